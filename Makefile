@@ -1,0 +1,81 @@
+# 3Dgen - a deterministic software renderer of tube models.
+#   make            build build/3dgen and build/lib3dgen.a
+#   make test       build and run every test
+#   make CC=clang test BUILD=build-clang     the same with another compiler
+# Determinism rules (docs/determinism.md): -std=c11 -ffp-contract=off, never
+# -ffast-math, -Ofast or -march=native.
+
+CC      ?= cc
+BUILD   ?= build
+OPT     ?= -O2
+CFLAGS  ?= $(OPT) -g
+STRICT  := -std=c11 -ffp-contract=off -Wall -Wextra -Iinclude
+PKG     ?= pkg-config
+PNG_CFLAGS := $(shell $(PKG) --cflags libpng)
+PNG_LIBS   := $(shell $(PKG) --libs libpng)
+CMOCKA_CFLAGS := $(shell $(PKG) --cflags cmocka 2>/dev/null)
+CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
+
+# The core: C standard library only (maths, render pipeline, model).
+CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c)
+IMAGE_SRC := $(wildcard src/image/*.c)
+CLI_SRC  := $(wildcard src/cli/*.c)
+TEST_SRC := $(wildcard tests/test_*.c)
+
+CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
+IMAGE_OBJ := $(IMAGE_SRC:%.c=$(BUILD)/%.o)
+CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
+TESTS     := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+
+LIB  := $(BUILD)/lib3dgen.a
+LIBIMG := $(BUILD)/lib3dgen-image.a
+BIN  := $(BUILD)/3dgen
+
+.PHONY: all test clean check-core
+all: $(BIN)
+
+$(BUILD)/src/image/%.o: src/image/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STRICT) $(CFLAGS) $(PNG_CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STRICT) $(CFLAGS) -MMD -MP -c $< -o $@
+
+$(LIB): $(CORE_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(LIBIMG): $(IMAGE_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BIN): $(CLI_OBJ) $(LIBIMG) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBIMG) $(LIB) $(PNG_LIBS) -lm $(LDFLAGS)
+
+$(BUILD)/tests/%.o: tests/%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) -Itests -MMD -MP -c $< -o $@
+
+$(BUILD)/tests/support.o: tests/support.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) $(PNG_CFLAGS) -Itests -MMD -MP -c $< -o $@
+
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBIMG) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
+
+# Every test runs from the top folder, so data/ and tests/ paths are relative.
+test: $(TESTS) $(BIN)
+	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) ./$$t; done
+	@echo "all test programs passed"
+
+# The core must not reach outside the C standard library.
+check-core:
+	@! grep -n '#include <' $(CORE_SRC) src/render/*.h include/3dgen/*.h | \
+	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype)\.h>' \
+	  || (echo "core includes a non-standard header"; exit 1)
+
+clean:
+	rm -rf build build-*
+
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d)

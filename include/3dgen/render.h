@@ -1,0 +1,148 @@
+/* 3dgen/render.h - a fixed-function software renderer with OpenGL 1.x semantics.
+ *
+ * Usage:
+ *     tg_framebuffer fb;  tg_framebuffer_init(&fb, 500, 500);
+ *     tg_context ctx;     tg_context_init(&ctx, &fb);
+ *     ctx.projection = tg_perspective(90, 1, 0.1, 200);
+ *     ctx.modelview  = tg_look_at(eye, aim, up);
+ *     tg_framebuffer_clear(&fb, black);
+ *     tg_draw_mesh(&ctx, &mesh);
+ *     ... fb.color holds the image: RGBA8, row 0 at the top ...
+ *     tg_context_free(&ctx);  tg_framebuffer_free(&fb);
+ *
+ * All state is in these structs; the library has no globals. Depends on the
+ * C standard library alone. The pipeline, stage by stage, is in src/render/
+ * (see src/render/README.md and docs/pipeline.md).
+ */
+#ifndef TG_RENDER_H
+#define TG_RENDER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "3dgen/maths.h"
+
+/* Largest framebuffer side. Keeps every snapped coordinate, guard band
+ * included, inside the fixed-point range of the rasteriser (src/render/setup.c). */
+#define TG_MAX_SIZE 16384
+#define TG_MAX_LIGHTS 8
+#define TG_DEPTH_BITS 24
+#define TG_DEPTH_MAX ((1u << TG_DEPTH_BITS) - 1u)
+
+typedef struct { float r, g, b, a; } tg_color;
+
+/* A colour component in [0, 1] to 8 bits: round(c * 255) (GL 1.5 spec 2.14.9),
+ * clamped; NaN gives 0. */
+static inline uint8_t tg_unit_to_byte(float c)
+{
+    float v = c * 255.0f + 0.5f;
+    if (!(v >= 0.0f)) return 0;
+    if (v >= 255.0f) return 255;
+    return (uint8_t)v;  /* truncating a non-negative value is floor */
+}
+
+/* ---- framebuffer (src/render/framebuffer.c) ---- */
+typedef struct tg_framebuffer {
+    int width, height;
+    uint8_t *color;      /* RGBA8, width * height * 4; row 0 is the TOP row of the image */
+    uint32_t *depth;     /* 24-bit window depth, 0 = near plane, TG_DEPTH_MAX = far */
+    uint32_t *overdraw;  /* fragments received per pixel; NULL unless tg_framebuffer_count_overdraw */
+} tg_framebuffer;
+
+int tg_framebuffer_init(tg_framebuffer *fb, int width, int height);   /* 0, or -1 (size or memory) */
+int tg_framebuffer_resize(tg_framebuffer *fb, int width, int height); /* contents undefined after */
+int tg_framebuffer_count_overdraw(tg_framebuffer *fb);                /* allocate and zero the counter */
+void tg_framebuffer_free(tg_framebuffer *fb);
+/* Colour to `clear`, depth to TG_DEPTH_MAX (glClearDepth(1)), overdraw to 0. */
+void tg_framebuffer_clear(tg_framebuffer *fb, tg_color clear);
+/* Pixel (x, row) counted from the top-left corner of the image. */
+static inline const uint8_t *tg_framebuffer_pixel(const tg_framebuffer *fb, int x, int row)
+{
+    return fb->color + ((size_t)row * (size_t)fb->width + (size_t)x) * 4u;
+}
+
+/* ---- lighting state (GL 1.5 spec, section 2.14) ---- */
+typedef struct tg_light {
+    int enabled;
+    tg_color ambient, diffuse, specular;
+    tg_vec4 position;        /* EYE space, as GL stores it; w = 0 is a directional light */
+    tg_vec3 spot_direction;  /* eye space */
+    float spot_exponent, spot_cutoff;  /* cutoff 180 = no spot */
+    float constant_attenuation, linear_attenuation, quadratic_attenuation;
+} tg_light;
+
+typedef struct tg_material {
+    tg_color emission, ambient, diffuse, specular;
+    float shininess;
+} tg_material;
+
+typedef struct tg_lighting {
+    int enabled;             /* GL_LIGHTING */
+    tg_color model_ambient;  /* GL_LIGHT_MODEL_AMBIENT */
+    int local_viewer;        /* GL_LIGHT_MODEL_LOCAL_VIEWER */
+    int two_sided;           /* GL_LIGHT_MODEL_TWO_SIDE */
+    int color_material;      /* GL_COLOR_MATERIAL, GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE */
+    tg_material material[2]; /* [0] front, [1] back */
+    tg_light light[TG_MAX_LIGHTS];
+} tg_lighting;
+
+/* ---- context ---- */
+typedef enum { TG_CULL_NONE, TG_CULL_BACK, TG_CULL_FRONT } tg_cull_mode;
+typedef enum { TG_SHADE_SMOOTH, TG_SHADE_FLAT } tg_shade_model;
+typedef enum { TG_FILL, TG_LINE } tg_polygon_mode;  /* glPolygonMode */
+/* What the vertex stage sends down the pipeline as the vertex colour. */
+typedef enum { TG_VERTEX_COLOR, TG_VERTEX_NORMAL } tg_vertex_output;
+
+typedef struct tg_viewport { int x, y, width, height; } tg_viewport;
+
+/* Per-frame scratch memory owned by the context (vertex results). */
+typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
+
+typedef struct tg_context {
+    tg_framebuffer *fb;
+    tg_mat4 modelview, projection;
+    tg_viewport viewport;        /* glViewport, window coordinates (origin bottom-left) */
+    double depth_near, depth_far;/* glDepthRange */
+    tg_lighting lighting;
+    int normalize;               /* GL_NORMALIZE (on by default here) */
+    int depth_test, depth_write; /* GL_DEPTH_TEST with GL_LESS; glDepthMask */
+    tg_cull_mode cull;
+    int front_ccw;               /* glFrontFace(GL_CCW) */
+    tg_shade_model shade;
+    tg_polygon_mode polygon_mode;
+    tg_vertex_output vertex_output;
+    int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
+    double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
+    tg_scratch scratch;
+} tg_context;
+
+/* GL's initial state, a viewport covering fb, depth test on, lighting off. */
+void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
+void tg_context_free(tg_context *ctx);
+/* glLightfv(GL_POSITION): the position is transformed by the current modelview. */
+void tg_light_set_position(tg_context *ctx, int index, tg_vec4 object_position);
+void tg_light_init(tg_light *light, int index);  /* GL defaults for GL_LIGHTi */
+
+/* ---- drawing ---- */
+typedef struct tg_vertex { tg_vec3 position, normal; tg_color color; } tg_vertex;
+
+/* An indexed triangle mesh: arrays of xyz floats and rgba floats. */
+typedef struct tg_mesh {
+    size_t vertex_count;
+    const float *positions;   /* 3 per vertex */
+    const float *normals;     /* 3 per vertex, or NULL (then (0,0,1)) */
+    const float *colors;      /* 4 per vertex, or NULL (then white) */
+    size_t triangle_count;
+    const uint32_t *indices;  /* 3 per triangle */
+} tg_mesh;
+
+/* Returns 0, or -1 when scratch memory cannot be had (nothing drawn). */
+int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
+/* A convex polygon (GL_POLYGON; a quad is n = 4), drawn as a fan. */
+void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n);
+/* GL_LINES: segment i joins v[2i] and v[2i+1]. Lines are not lit. */
+void tg_draw_lines(tg_context *ctx, const tg_vertex *v, int n);
+/* A filled rectangle in image pixels (x right, row down), no depth test. */
+void tg_fill_rect(tg_framebuffer *fb, int x, int row, int width, int height, tg_color c);
+
+#endif

@@ -1,0 +1,2 @@
+#include <stdio.h>
+int main(void){puts("3dgen");return 0;}

@@ -1,0 +1,207 @@
+/* PNG reading and writing with libpng (libpng manual, sections III and IV).
+ * libpng reports errors by longjmp; we catch them with setjmp and turn them
+ * into a message. Writes go to a temporary file that is renamed into place. */
+#include "3dgen/image.h"
+
+#include <errno.h>
+#include <png.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void set_err(char *err, size_t n, const char *fmt, ...)
+{
+    if (!err || !n) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+}
+
+typedef struct {
+    char message[256];
+} png_failure;
+
+static void on_png_error(png_structp png, png_const_charp msg)
+{
+    png_failure *f = png_get_error_ptr(png);
+    snprintf(f->message, sizeof f->message, "%s", msg);
+    png_longjmp(png, 1);
+}
+
+static void on_png_warning(png_structp png, png_const_charp msg)
+{
+    (void)png;
+    (void)msg; /* warnings (e.g. unknown chunks) do not fail a read */
+}
+
+/* A temporary name beside `path`, created exclusively (C11 fopen "wx"). */
+static FILE *open_temporary(const char *path, char *tmp, size_t tmp_size)
+{
+    for (int attempt = 0; attempt < 100; attempt++) {
+        snprintf(tmp, tmp_size, "%s.%d.tmp", path, attempt);
+        FILE *f = fopen(tmp, "wbx");
+        if (f) return f;
+        if (errno != EEXIST) return NULL;
+    }
+    return NULL;
+}
+
+static int commit_temporary(const char *tmp, const char *path, char *err, size_t n)
+{
+#ifdef _WIN32
+    remove(path); /* Windows rename() does not replace an existing file */
+#endif
+    if (rename(tmp, path) != 0) {
+        set_err(err, n, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
+        remove(tmp);
+        return -1;
+    }
+    return 0;
+}
+
+static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int level, png_failure *fail)
+{
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
+    if (!png) return -1;
+    png_infop info = png_create_info_struct(png);
+    png_bytep *rows = malloc((size_t)h * sizeof *rows);
+    if (!info || !rows) {
+        free(rows);
+        png_destroy_write_struct(&png, info ? &info : NULL);
+        snprintf(fail->message, sizeof fail->message, "out of memory");
+        return -1;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        free(rows);
+        png_destroy_write_struct(&png, &info);
+        return -1;
+    }
+    png_init_io(png, f);
+    png_set_compression_level(png, level);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    for (int y = 0; y < h; y++) rows[y] = (png_bytep)(rgba + (size_t)y * (size_t)w * 4u);
+    png_write_info(png, info);
+    png_write_image(png, rows);
+    png_write_end(png, NULL);
+    free(rows);
+    png_destroy_write_struct(&png, &info);
+    return 0;
+}
+
+int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t n)
+{
+    char tmp[4096];
+    if (strlen(path) + 16 > sizeof tmp) {
+        set_err(err, n, "%s: path too long", path);
+        return -1;
+    }
+    FILE *f = open_temporary(path, tmp, sizeof tmp);
+    if (!f) {
+        set_err(err, n, "cannot create %s: %s", path, strerror(errno));
+        return -1;
+    }
+    png_failure fail = {""};
+    int rc = write_png_stream(f, rgba, w, h, level, &fail);
+    int flush_failed = fflush(f) != 0 || ferror(f);
+    int close_failed = fclose(f) != 0;
+    if (rc != 0 || flush_failed || close_failed) {
+        set_err(err, n, "cannot write %s: %s", path, rc != 0 ? fail.message : strerror(errno));
+        remove(tmp);
+        return -1;
+    }
+    return commit_temporary(tmp, path, err, n);
+}
+
+int tg_write_file_atomic(const char *path, const void *data, size_t size, char *err, size_t n)
+{
+    char tmp[4096];
+    if (strlen(path) + 16 > sizeof tmp) {
+        set_err(err, n, "%s: path too long", path);
+        return -1;
+    }
+    FILE *f = open_temporary(path, tmp, sizeof tmp);
+    if (!f) {
+        set_err(err, n, "cannot create %s: %s", path, strerror(errno));
+        return -1;
+    }
+    int failed = fwrite(data, 1, size, f) != size;
+    failed |= fflush(f) != 0;
+    failed |= fclose(f) != 0;
+    if (failed) {
+        set_err(err, n, "cannot write %s: %s", path, strerror(errno));
+        remove(tmp);
+        return -1;
+    }
+    return commit_temporary(tmp, path, err, n);
+}
+
+static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
+{
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
+    if (!png) return -1;
+    png_infop info = png_create_info_struct(png);
+    /* volatile: both change after setjmp and are freed after a longjmp (C11 7.13.2.1) */
+    png_bytep *volatile rows = NULL;
+    uint8_t *volatile pixels = NULL;
+    if (!info) {
+        png_destroy_read_struct(&png, NULL, NULL);
+        return -1;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        free(rows);
+        free(pixels);
+        png_destroy_read_struct(&png, &info, NULL);
+        return -1;
+    }
+    png_init_io(png, f);
+    png_read_info(png, info);
+    png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+    if (w == 0 || h == 0 || w > 65536 || h > 65536) png_error(png, "image size out of range");
+    /* Expand everything to 8-bit RGBA (libpng manual, "Transformations"). */
+    png_set_expand(png);
+    png_set_strip_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    pixels = malloc((size_t)w * h * 4u);
+    rows = malloc(h * sizeof *rows);
+    if (!pixels || !rows) png_error(png, "out of memory");
+    for (png_uint_32 y = 0; y < h; y++) rows[y] = pixels + (size_t)y * w * 4u;
+    png_read_image(png, rows);
+    png_read_end(png, NULL);
+    free(rows);
+    png_destroy_read_struct(&png, &info, NULL);
+    out->width = (int)w;
+    out->height = (int)h;
+    out->rgba = pixels;
+    return 0;
+}
+
+int tg_png_read(const char *path, tg_image *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        set_err(err, n, "cannot open %s: %s", path, strerror(errno));
+        return -1;
+    }
+    png_failure fail = {""};
+    int rc = read_png_stream(f, out, &fail);
+    fclose(f);
+    if (rc != 0) {
+        set_err(err, n, "cannot read %s: %s", path, fail.message[0] ? fail.message : "not a PNG file");
+        return -1;
+    }
+    return 0;
+}
+
+void tg_image_free(tg_image *image)
+{
+    free(image->rgba);
+    image->rgba = NULL;
+    image->width = image->height = 0;
+}

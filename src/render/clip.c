@@ -1,0 +1,107 @@
+/* Stage 4: clipping in homogeneous coordinates (GL 1.5 specification, 2.12).
+ *
+ * A point is kept where every plane distance d = a*x + b*y + c*z + e*w >= 0.
+ * The near and far planes are clipped exactly (the camera sits inside the
+ * tube, so triangles cross the near plane all the time). For x and y we clip
+ * to a guard band a few thousand pixels outside the viewport instead of the
+ * viewport edge itself: the rasteriser's bounding box does the fine clipping,
+ * and the band keeps every snapped coordinate inside the fixed-point range.
+ *
+ * A new vertex on an edge is always interpolated from the vertex inside the
+ * plane towards the one outside, so an edge shared by two triangles (walked
+ * a->b in one and b->a in the other) is cut at bit-identical points.
+ */
+#include "pipeline.h"
+
+typedef struct { float a, b, c, e; } plane;
+
+static void clip_planes(const tg_context *ctx, plane p[TG_CLIP_PLANES])
+{
+    /* |x_ndc| <= gx puts x_window within guard_band pixels of the viewport. */
+    float gx = (float)(1.0 + 2.0 * ctx->guard_band / ctx->viewport.width);
+    float gy = (float)(1.0 + 2.0 * ctx->guard_band / ctx->viewport.height);
+    plane planes[TG_CLIP_PLANES] = {
+        {0, 0, 1, 1},   /* near:  z >= -w */
+        {0, 0, -1, 1},  /* far:   z <=  w */
+        {1, 0, 0, gx},  /* left guard band */
+        {-1, 0, 0, gx}, /* right */
+        {0, 1, 0, gy},  /* bottom */
+        {0, -1, 0, gy}, /* top */
+    };
+    for (int i = 0; i < TG_CLIP_PLANES; i++) p[i] = planes[i];
+}
+
+static float distance(const plane *p, const tg_clip_vertex *v)
+{
+    return p->a * v->v[TG_CLIP_X] + p->b * v->v[TG_CLIP_Y] + p->c * v->v[TG_CLIP_Z] +
+           p->e * v->v[TG_CLIP_W];
+}
+
+static tg_clip_vertex intersect(const tg_clip_vertex *in, float d_in, const tg_clip_vertex *out,
+                                float d_out)
+{
+    float t = d_in / (d_in - d_out);
+    tg_clip_vertex r;
+    for (int k = 0; k < TG_VARYINGS; k++) r.v[k] = in->v[k] + t * (out->v[k] - in->v[k]);
+    return r;
+}
+
+/* Sutherland-Hodgman against one plane. */
+static int clip_against(const plane *p, const tg_clip_vertex *in, int n, tg_clip_vertex *out)
+{
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        const tg_clip_vertex *a = &in[i], *b = &in[(i + 1) % n];
+        float da = distance(p, a), db = distance(p, b);
+        if (da >= 0) out[m++] = *a;
+        if ((da >= 0) != (db >= 0))
+            out[m++] = da >= 0 ? intersect(a, da, b, db) : intersect(b, db, a, da);
+    }
+    return m;
+}
+
+/* Bit i set: the vertex is outside plane i. */
+static unsigned outcode(const plane p[TG_CLIP_PLANES], const tg_clip_vertex *v)
+{
+    unsigned code = 0;
+    for (int i = 0; i < TG_CLIP_PLANES; i++)
+        if (!(distance(&p[i], v) >= 0)) code |= 1u << i;
+    return code;
+}
+
+int tg_clip_polygon(const tg_context *ctx, const tg_clip_vertex *in, int n, tg_clip_vertex *out)
+{
+    plane p[TG_CLIP_PLANES];
+    clip_planes(ctx, p);
+    unsigned any = 0, all = ~0u;
+    for (int i = 0; i < n; i++) {
+        unsigned code = outcode(p, &in[i]);
+        any |= code;
+        all &= code;
+    }
+    if (all) return 0;  /* every vertex outside one plane */
+    for (int i = 0; i < n; i++) out[i] = in[i];
+    if (!any) return n; /* the common case: nothing to clip */
+
+    tg_clip_vertex tmp[TG_MAX_POLY];
+    for (int i = 0; i < TG_CLIP_PLANES && n > 0; i++) {
+        if (!(any & (1u << i))) continue;
+        n = clip_against(&p[i], out, n, tmp);
+        for (int k = 0; k < n; k++) out[k] = tmp[k];
+    }
+    return n < 3 ? 0 : n;
+}
+
+int tg_clip_line(const tg_context *ctx, tg_clip_vertex *a, tg_clip_vertex *b)
+{
+    plane p[TG_CLIP_PLANES];
+    clip_planes(ctx, p);
+    for (int i = 0; i < TG_CLIP_PLANES; i++) {
+        float da = distance(&p[i], a), db = distance(&p[i], b);
+        if (!(da >= 0) && !(db >= 0)) return 0;
+        if (da >= 0 && db >= 0) continue;
+        if (da >= 0) *b = intersect(a, da, b, db);
+        else *a = intersect(b, db, a, da);
+    }
+    return 1;
+}

@@ -1,0 +1,70 @@
+/* Stage 1: the rendering context, holding every piece of pipeline state
+ * (the library has no globals). Initial values are OpenGL's (GL 1.5 spec,
+ * tables 6.5 to 6.11), except GL_NORMALIZE, which is on here because rotated
+ * and scaled models should light correctly without the caller asking. */
+#include "3dgen/render.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void tg_light_init(tg_light *light, int index)
+{
+    tg_color black = {0, 0, 0, 1}, white = {1, 1, 1, 1};
+    memset(light, 0, sizeof *light);
+    light->ambient = black;
+    light->diffuse = index == 0 ? white : black;
+    light->specular = index == 0 ? white : black;
+    light->position = (tg_vec4){0, 0, 1, 0};
+    light->spot_direction = tg_v3(0, 0, -1);
+    light->spot_cutoff = 180.0f;
+    light->constant_attenuation = 1.0f;
+}
+
+static void material_init(tg_material *m)
+{
+    tg_color black = {0, 0, 0, 1};
+    tg_color ambient = {0.2f, 0.2f, 0.2f, 1}, diffuse = {0.8f, 0.8f, 0.8f, 1};
+    m->emission = black;
+    m->ambient = ambient;
+    m->diffuse = diffuse;
+    m->specular = black;
+    m->shininess = 0.0f;
+}
+
+void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
+{
+    memset(ctx, 0, sizeof *ctx);
+    ctx->fb = fb;
+    ctx->modelview = tg_mat4_identity();
+    ctx->projection = tg_mat4_identity();
+    ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
+    ctx->depth_near = 0.0;
+    ctx->depth_far = 1.0;
+    ctx->lighting.model_ambient = (tg_color){0.2f, 0.2f, 0.2f, 1.0f};
+    material_init(&ctx->lighting.material[0]);
+    material_init(&ctx->lighting.material[1]);
+    for (int i = 0; i < TG_MAX_LIGHTS; i++) tg_light_init(&ctx->lighting.light[i], i);
+    ctx->normalize = 1;
+    ctx->depth_test = 1;
+    ctx->depth_write = 1;
+    ctx->cull = TG_CULL_NONE;
+    ctx->front_ccw = 1;
+    ctx->shade = TG_SHADE_SMOOTH;
+    ctx->polygon_mode = TG_FILL;
+    ctx->vertex_output = TG_VERTEX_COLOR;
+    ctx->top_left_rule = 1;
+    ctx->guard_band = 4096.0;
+}
+
+void tg_context_free(tg_context *ctx)
+{
+    free(ctx->scratch.data);
+    ctx->scratch.data = NULL;
+    ctx->scratch.capacity = 0;
+}
+
+void tg_light_set_position(tg_context *ctx, int index, tg_vec4 p)
+{
+    if (index < 0 || index >= TG_MAX_LIGHTS) return;
+    ctx->lighting.light[index].position = tg_mat4_apply(&ctx->modelview, p);
+}

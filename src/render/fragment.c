@@ -1,0 +1,75 @@
+/* Stage 7: per-fragment operations (GL 1.5 specification, chapter 4).
+ *
+ *   1. interpolate depth (linear in window space) and colour
+ *      (perspective-correct: weights lambda_i / w_i, spec 3.5.1 eq. 3.7)
+ *   2. the depth test, GL_LESS
+ *   3. write depth and colour
+ *
+ * Every value is computed from the pixel's own exact edge functions, never
+ * stepped from a neighbour, so a pixel's result does not depend on the
+ * order in which pixels or tiles are visited.
+ */
+#include "pipeline.h"
+
+#include <math.h>
+
+/* Window depth in [0, 1] to the integer depth buffer (spec 2.11.1). */
+static uint32_t depth_to_fixed(double z)
+{
+    double d = floor(z * TG_DEPTH_MAX + 0.5);
+    if (!(d >= 0.0)) return 0;
+    if (d > TG_DEPTH_MAX) return TG_DEPTH_MAX;
+    return (uint32_t)d;
+}
+
+/* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
+static int depth_test_passes(uint32_t fragment_depth, uint32_t stored_depth)
+{
+    return fragment_depth < stored_depth;
+}
+
+/* Runs the depth test for a fragment and updates the depth buffer; 1 if the
+ * colour is to be written. Counts the fragment for the overdraw view. */
+static int depth_stage(const tg_context *ctx, int x, int row, double z)
+{
+    tg_framebuffer *fb = ctx->fb;
+    size_t i = (size_t)row * (size_t)fb->width + (size_t)x;
+    if (fb->overdraw) fb->overdraw[i]++;
+    if (!ctx->depth_test) return 1;
+    uint32_t d = depth_to_fixed(z);
+    if (!depth_test_passes(d, fb->depth[i])) return 0;
+    if (ctx->depth_write) fb->depth[i] = d;
+    return 1;
+}
+
+static void write_color(const tg_context *ctx, int x, int row, const float rgba[4])
+{
+    uint8_t *p = ctx->fb->color + ((size_t)row * (size_t)ctx->fb->width + (size_t)x) * 4u;
+    for (int k = 0; k < 4; k++) p[k] = tg_unit_to_byte(rgba[k]);
+}
+
+void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4])
+{
+    if (depth_stage(ctx, x, row, z)) write_color(ctx, x, row, rgba);
+}
+
+void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
+                          const int64_t e[3])
+{
+    double area = (double)t->area2;
+    double l1 = (double)e[1] / area, l2 = (double)e[2] / area;
+    double z = t->z[0] + l1 * (t->z[1] - t->z[0]) + l2 * (t->z[2] - t->z[0]);
+    if (!depth_stage(ctx, x, row, z)) return;
+
+    float rgba[4];
+    if (t->flat) {
+        for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
+    } else {
+        double l0 = (double)e[0] / area;
+        double a0 = l0 * t->inv_w[0], a1 = l1 * t->inv_w[1], a2 = l2 * t->inv_w[2];
+        double sum = a0 + a1 + a2;
+        for (int k = 0; k < 4; k++)
+            rgba[k] = (float)((a0 * t->color[0][k] + a1 * t->color[1][k] + a2 * t->color[2][k]) / sum);
+    }
+    write_color(ctx, x, row, rgba);
+}

@@ -1,0 +1,90 @@
+/* The data that flows between the pipeline stages, in pipeline order.
+ * Internal to src/render/; the public API is include/3dgen/render.h.
+ *
+ *   vertex.c     object -> eye -> clip space, lighting (light.c)   -> tg_clip_vertex
+ *   assemble.c   triangles, polygon fans, lines                    -> primitives
+ *   clip.c       homogeneous clipping (near, far, guard band)      -> tg_clip_vertex polygon
+ *   viewport.c   perspective divide, viewport, image rows          -> tg_window_vertex
+ *   setup.c      fixed-point snap, facing, culling, edge functions -> tg_triangle
+ *   raster.c     top-left rule coverage of pixel centres           -> fragments
+ *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
+ *   line.c       lines (wireframe stage, layout window)
+ */
+#ifndef TG_PIPELINE_H
+#define TG_PIPELINE_H
+
+#include <stdint.h>
+
+#include "3dgen/render.h"
+
+/* Sub-pixel precision of snapped window coordinates (issue: at least 8 bits). */
+#define TG_SUBPIXEL_BITS 8
+#define TG_SUBPIXEL_ONE (1 << TG_SUBPIXEL_BITS)
+
+/* A vertex after the vertex stage: clip coordinates and the lit colours of
+ * both faces. Kept as one float array so clipping interpolates every
+ * attribute with a single loop. */
+enum { TG_CLIP_X, TG_CLIP_Y, TG_CLIP_Z, TG_CLIP_W, TG_FRONT_R = 4, TG_BACK_R = 8, TG_VARYINGS = 12 };
+typedef struct tg_clip_vertex { float v[TG_VARYINGS]; } tg_clip_vertex;
+
+/* Matrices the vertex stage needs, computed once per draw call. */
+typedef struct tg_transform {
+    tg_mat4 modelview, mvp, normal;
+} tg_transform;
+
+/* A polygon grows by at most one vertex per clip plane. */
+#define TG_CLIP_PLANES 6
+#define TG_MAX_POLY_IN 8
+#define TG_MAX_POLY (TG_MAX_POLY_IN + TG_CLIP_PLANES)
+
+/* After the perspective divide and viewport, in IMAGE coordinates:
+ * x to the right, y DOWN from the top edge (y_image = height - y_window),
+ * z the window depth in [0, 1]. */
+typedef struct tg_window_vertex {
+    double x, y, z, inv_w;
+    const float *front, *back;  /* into the clip vertex it came from */
+} tg_window_vertex;
+
+/* A triangle ready to rasterise: snapped vertices, counter-clockwise on the
+ * image (positive area with y down), edge function coefficients. */
+typedef struct tg_triangle {
+    int64_t x[3], y[3];        /* snapped, in 1/TG_SUBPIXEL_ONE pixels */
+    int64_t area2;             /* twice the area, > 0 */
+    int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
+    double z[3], inv_w[3];
+    float color[3][4];         /* colour of the visible face at each vertex */
+    int flat;                  /* use color[0] everywhere */
+    int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
+} tg_triangle;
+
+/* Floor division for a positive divisor (C's / truncates towards zero). */
+static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+/* vertex.c */
+tg_transform tg_transform_for(const tg_context *ctx);
+void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
+                     tg_vec3 normal, tg_color color, tg_clip_vertex *out);
+/* light.c: the GL 1.x lighting equation for one face of one vertex. */
+tg_color tg_light_vertex(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
+                         tg_vec3 eye_normal, tg_color vertex_color);
+/* assemble.c */
+void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_vertex *v, int n, int provoking);
+/* clip.c: returns the vertex count of the clipped polygon (0 if nothing is left). */
+int tg_clip_polygon(const tg_context *ctx, const tg_clip_vertex *in, int n, tg_clip_vertex *out);
+int tg_clip_line(const tg_context *ctx, tg_clip_vertex *a, tg_clip_vertex *b);
+/* viewport.c */
+tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v);
+/* setup.c: 1 if the triangle is visible and *t is ready to rasterise. */
+int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
+                      const tg_window_vertex *c, const tg_clip_vertex *provoking, tg_triangle *t);
+int64_t tg_snap(double window_coordinate);
+/* raster.c */
+void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t);
+/* fragment.c: e[i] are the edge functions at the pixel centre (unbiased). */
+void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
+                          const int64_t e[3]);
+void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4]);
+/* line.c */
+void tg_rasterise_line(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b);
+
+#endif

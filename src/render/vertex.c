@@ -1,0 +1,64 @@
+/* Stage 2: the vertex stage (GL 1.5 specification, sections 2.10 to 2.14).
+ *
+ *   eye  = modelview * object            (section 2.11)
+ *   n    = normal matrix * normal        (inverse transpose, section 2.11.3)
+ *   clip = projection * eye
+ *   colour = lighting(eye, n, vertex colour) for the front face,
+ *            and with -n for the back face when two-sided (section 2.14.1)
+ */
+#include "pipeline.h"
+
+tg_transform tg_transform_for(const tg_context *ctx)
+{
+    tg_transform xf;
+    xf.modelview = ctx->modelview;
+    xf.mvp = tg_mat4_mul(ctx->projection, ctx->modelview);
+    xf.normal = tg_normal_matrix(&ctx->modelview);
+    return xf;
+}
+
+static void store_color(float *dst, tg_color c)
+{
+    dst[0] = c.r;
+    dst[1] = c.g;
+    dst[2] = c.b;
+    dst[3] = c.a;
+}
+
+/* The normals stage view: the eye-space normal mapped from [-1,1] to [0,1]. */
+static tg_color normal_as_color(tg_vec3 n)
+{
+    tg_color c = {n.x * 0.5f + 0.5f, n.y * 0.5f + 0.5f, n.z * 0.5f + 0.5f, 1.0f};
+    return c;
+}
+
+void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
+                     tg_vec3 normal, tg_color color, tg_clip_vertex *out)
+{
+    tg_vec4 object = {position.x, position.y, position.z, 1.0f};
+    tg_vec4 clip = tg_mat4_apply(&xf->mvp, object);
+    out->v[TG_CLIP_X] = clip.x;
+    out->v[TG_CLIP_Y] = clip.y;
+    out->v[TG_CLIP_Z] = clip.z;
+    out->v[TG_CLIP_W] = clip.w;
+
+    const tg_lighting *L = &ctx->lighting;
+    int needs_normal = L->enabled || ctx->vertex_output == TG_VERTEX_NORMAL;
+    if (!needs_normal) {
+        store_color(out->v + TG_FRONT_R, color);
+        store_color(out->v + TG_BACK_R, color);
+        return;
+    }
+    tg_vec3 n = tg_mat4_apply_normal(&xf->normal, normal);
+    if (ctx->normalize) n = tg_v3_normalize(n);
+    if (ctx->vertex_output == TG_VERTEX_NORMAL) {
+        store_color(out->v + TG_FRONT_R, normal_as_color(n));
+        store_color(out->v + TG_BACK_R, normal_as_color(tg_v3_scale(n, -1.0f)));
+        return;
+    }
+    tg_vec3 eye = tg_mat4_apply_point(&xf->modelview, position);
+    tg_color front = tg_light_vertex(L, 0, eye, n, color);
+    store_color(out->v + TG_FRONT_R, front);
+    /* One-sided lighting lights both faces with the front material and n. */
+    store_color(out->v + TG_BACK_R, L->two_sided ? tg_light_vertex(L, 1, eye, n, color) : front);
+}

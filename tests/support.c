@@ -1,0 +1,88 @@
+#include "support.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "3dgen/image.h"
+#include "3dgen/sha256.h"
+
+void tg_hash_pixels(const uint8_t *rgba, int w, int h, char out[65])
+{
+    tg_sha256_hex(rgba, (size_t)w * (size_t)h * 4u, out);
+}
+
+char *tg_read_text(const char *path, size_t *size)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap + 1);
+    size_t got;
+    while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
+        n += got;
+        if (n == cap) {
+            char *bigger = realloc(buf, cap * 2 + 1);
+            if (!bigger) { free(buf); buf = NULL; break; }
+            buf = bigger;
+            cap *= 2;
+        }
+    }
+    fclose(f);
+    if (!buf) return NULL;
+    buf[n] = 0;
+    if (size) *size = n;
+    return buf;
+}
+
+static void write_diff(const char *name, const uint8_t *actual, const tg_image *golden)
+{
+    char err[512], path[512];
+    mkdir("build", 0777);
+    mkdir("build/test-output", 0777);
+    snprintf(path, sizeof path, "build/test-output/%s.actual.png", name);
+    if (tg_png_write(path, actual, golden->width, golden->height, 6, err, sizeof err) != 0)
+        print_error("%s\n", err);
+    size_t n = (size_t)golden->width * golden->height;
+    uint8_t *diff = malloc(n * 4);
+    if (!diff) return;
+    for (size_t i = 0; i < n; i++) {
+        int differs = memcmp(actual + 4 * i, golden->rgba + 4 * i, 4) != 0;
+        diff[4 * i] = differs ? 255 : golden->rgba[4 * i] / 4;
+        diff[4 * i + 1] = differs ? 0 : golden->rgba[4 * i + 1] / 4;
+        diff[4 * i + 2] = differs ? 255 : golden->rgba[4 * i + 2] / 4;
+        diff[4 * i + 3] = 255;
+    }
+    snprintf(path, sizeof path, "build/test-output/%s.diff.png", name);
+    if (tg_png_write(path, diff, golden->width, golden->height, 6, err, sizeof err) != 0)
+        print_error("%s\n", err);
+    free(diff);
+}
+
+void tg_assert_golden(const char *name, const uint8_t *rgba, int w, int h)
+{
+    char path[512], err[512];
+    snprintf(path, sizeof path, "tests/golden/%s.png", name);
+    const char *update = getenv("TG_UPDATE_GOLDEN");
+    if (update && strcmp(update, "1") == 0) {
+        if (tg_png_write(path, rgba, w, h, 9, err, sizeof err) != 0) fail_msg("%s", err);
+        return;
+    }
+    tg_image golden;
+    if (tg_png_read(path, &golden, err, sizeof err) != 0)
+        fail_msg("golden %s: %s (run with TG_UPDATE_GOLDEN=1 to create it)", name, err);
+    if (golden.width != w || golden.height != h) {
+        tg_image_free(&golden);
+        fail_msg("golden %s is %dx%d, the render %dx%d", name, golden.width, golden.height, w, h);
+    }
+    size_t n = (size_t)w * h, differing = 0;
+    for (size_t i = 0; i < n; i++) differing += memcmp(rgba + 4 * i, golden.rgba + 4 * i, 4) != 0;
+    if (differing) {
+        write_diff(name, rgba, &golden);
+        tg_image_free(&golden);
+        fail_msg("golden %s: %zu of %zu pixels differ; see build/test-output/%s.diff.png", name,
+                 differing, n, name);
+    }
+    tg_image_free(&golden);
+}
