@@ -95,8 +95,12 @@ static void test_sin_cos_match_reference(void **state)
     if (worst > 4e-15) fail_msg("largest error %g", worst);
     for (int d = -720; d <= 720; d++) {
         double s = tg_sin_deg(d), c = tg_cos_deg(d);
-        assert_true(fabs(s - sin(d * TG_PI / 180)) < 1e-15); /* libm is off by ~1e-16 at multiples of 180, as pi is rounded */
-        assert_true(fabs(c - cos(d * TG_PI / 180)) < 1e-15); /* libm is off by ~1e-16 at multiples of 180, as pi is rounded */
+        /* Reference on the reduced angle: d * pi / 180 itself carries a
+         * rounding error of up to 2e-15 at 720 degrees. libm is also off by
+         * ~1e-16 at multiples of 180, where ours is exact. */
+        double reduced = fmod(d, 360.0) * TG_PI / 180;
+        assert_true(fabs(s - sin(reduced)) < 1e-15);
+        assert_true(fabs(c - cos(reduced)) < 1e-15);
         if (d % 90 == 0) assert_true(fabs(s) == 0.0 || fabs(s) == 1.0);
         if (d % 90 == 0) assert_true(fabs(c) == 0.0 || fabs(c) == 1.0);
     }
