@@ -55,7 +55,7 @@ $(BIN): $(CLI_OBJ) $(LIBIMG) $(LIB)
 
 $(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
-	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) -Itests -MMD -MP -c $< -o $@
+	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) -Itests -Isrc -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/support.o: tests/support.c
 	@mkdir -p $(dir $@)
