@@ -1,2 +1,35 @@
-#include <stdio.h>
-int main(void){puts("3dgen");return 0;}
+/* 3dgen: subcommands in the manner of git. */
+#include <string.h>
+
+#include "cli.h"
+
+static void usage(FILE *f)
+{
+    fputs("usage: 3dgen <command> [options]\n"
+          "  render FILE -o OUT.png   render one image (main or layout window, or a pipeline stage)\n"
+          "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
+          "  --version                print the version\n"
+          "Run '3dgen <command> --help' for a command's options.\n",
+          f);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--version")) {
+        printf("3dgen %s\n", TG_VERSION);
+        return EXIT_OK;
+    }
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        usage(stdout);
+        return EXIT_OK;
+    }
+    if (!strcmp(cmd, "render")) return cmd_render(argc, argv);
+    if (!strcmp(cmd, "info")) return cmd_info(argc, argv);
+    fprintf(stderr, "3dgen: unknown command '%s' (expected render or info; see 3dgen --help)\n", cmd);
+    return EXIT_USAGE;
+}

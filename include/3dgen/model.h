@@ -1,0 +1,93 @@
+/* 3dgen/model.h - centreline files and the hollow tube meshes built from them.
+ *
+ *   tg_centreline line;  tg_error err;
+ *   if (tg_centreline_load("data/model2.txt", &line, &err) != 0) puts(err.message);
+ *   tg_tube tube;  tg_tube_options opt = tg_tube_defaults(&line);
+ *   tg_tube_build(&line, &opt, &tube, &err);
+ *   tg_draw_mesh(&ctx, &tube.mesh);
+ *
+ * C standard library only; no globals.
+ */
+#ifndef TG_MODEL_H
+#define TG_MODEL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "3dgen/render.h"
+
+/* Limits, enforced with a clear error rather than an out-of-memory crash. */
+#define TG_MAX_LINE 8192              /* bytes in one line */
+#define TG_MAX_FILE (512u << 20)      /* bytes in one file */
+#define TG_MAX_ROWS 20000000u         /* rows in one file */
+#define TG_MAX_COORD 1e7              /* |x|, |y|, |z|, radius */
+#define TG_MAX_SIDES 3600
+#define TG_MIN_SIDES 3
+
+typedef struct tg_error {
+    char message[600];  /* "FILE:LINE:COLUMN: what was expected, what was found" */
+} tg_error;
+
+/* One slice of the tube (thesis Table 4.1 / 5.1). */
+typedef struct tg_row {
+    double x, y, z;
+    double angle;         /* degrees; 0 when the file has no angle column */
+    double major, minor;  /* radii; equal unless the file gives both */
+    float r, g, b;
+    int line;             /* where it came from, for messages */
+} tg_row;
+
+typedef struct tg_path { size_t first, count; } tg_path;  /* rows [first, first + count) */
+
+typedef struct tg_centreline {
+    tg_row *rows;
+    size_t row_count;
+    tg_path *paths;
+    size_t path_count;
+    int has_angle;   /* the thesis formats */
+    int has_minor;   /* separate major and minor radii (Table 5.1) */
+    int has_color;
+} tg_centreline;
+
+/* Parses text (size bytes, need not be NUL-terminated); `name` is used in
+ * messages. 0 on success; -1 with err filled and *out empty otherwise. */
+int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err);
+int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err);
+void tg_centreline_free(tg_centreline *c);
+
+typedef struct tg_bounds { tg_vec3 min, max; } tg_bounds;
+tg_bounds tg_centreline_bounds(const tg_centreline *c);  /* of the row centres */
+double tg_path_length(const tg_centreline *c, const tg_path *p);
+
+/* ---- the tube mesh ---- */
+typedef enum { TG_GEOMETRY_SEED, TG_GEOMETRY_AUTO } tg_geometry;
+typedef enum { TG_NORMALS_SEED, TG_NORMALS_SMOOTH } tg_normals;
+
+typedef struct tg_tube_options {
+    tg_geometry geometry;
+    tg_normals normals;
+    int sides;             /* ring vertices; the thesis uses 360 (1 degree) */
+    int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
+    int marks;             /* the thesis's white reference patches (section 5.3.3) */
+    double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
+} tg_tube_options;
+
+/* Defaults: seed geometry for files with an angle column, auto otherwise;
+ * smooth outward normals; 360 sides; ring colours; marks on. */
+tg_tube_options tg_tube_defaults(const tg_centreline *c);
+
+typedef struct tg_tube {
+    tg_mesh mesh;            /* a view of the arrays below, ready for tg_draw_mesh */
+    float *positions, *normals, *colors;
+    uint32_t *indices;
+    size_t vertex_count, triangle_count;
+    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; marks follow */
+    tg_bounds bounds;        /* of the vertices */
+} tg_tube;
+
+int tg_tube_build(const tg_centreline *c, const tg_tube_options *opt, tg_tube *out, tg_error *err);
+void tg_tube_free(tg_tube *t);
+/* Triangles (and vertices) a build would make, without building it. */
+size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *opt);
+
+#endif

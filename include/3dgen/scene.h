@@ -1,0 +1,66 @@
+/* 3dgen/scene.h - the thesis program's views of a tube, on top of the
+ * renderer: its cameras (internal, external, layout), its light set-up and
+ * ours, and the teaching stage views. The command line and the viewer both
+ * render through tg_render_main, so their images are the same.
+ * C standard library only; no globals. */
+#ifndef TG_SCENE_H
+#define TG_SCENE_H
+
+#include "3dgen/model.h"
+#include "3dgen/render.h"
+
+typedef enum { TG_VIEW_INTERNAL, TG_VIEW_FRONT, TG_VIEW_BACK, TG_VIEW_LEFT, TG_VIEW_RIGHT, TG_VIEW_CUSTOM } tg_view_kind;
+
+typedef struct tg_view {
+    tg_view_kind kind;
+    size_t path;          /* internal: which path */
+    double at;            /* internal: eye position in rows from the path's first row (0-based,
+                             fractional in a flythrough); the aim is one row further on */
+    int look_back;        /* View Direction > Back: eye and aim swapped */
+    double zoom;          /* optical zoom: 1 = none, 2 = Zoom IN, 0.5 = Zoom OUT */
+    double rotate[3];     /* model spin about the world X, Y and Z axes, degrees */
+    tg_vec3 eye, aim, up; /* TG_VIEW_CUSTOM */
+    double fovy;          /* degrees; the thesis uses 90 */
+} tg_view;
+
+typedef enum { TG_PRESET_DEFAULT, TG_PRESET_SEED } tg_preset;
+typedef enum {
+    TG_STAGE_FINAL, TG_STAGE_WIREFRAME, TG_STAGE_DEPTH, TG_STAGE_NORMALS,
+    TG_STAGE_FLAT, TG_STAGE_UNLIT, TG_STAGE_OVERDRAW
+} tg_stage;
+
+typedef struct tg_style {
+    tg_preset preset;
+    int two_sided;
+    int specular;
+    int fit_far;          /* far plane fitted to the model (default) or the thesis's 200 */
+    tg_color background;
+    tg_stage stage;
+} tg_style;
+
+/* What there is to look at. */
+typedef struct tg_scene {
+    const tg_centreline *line;
+    const tg_tube *tube;
+    tg_bounds centres;    /* bounding box of the row centres (the thesis's min/max/mid) */
+} tg_scene;
+
+typedef struct tg_camera { tg_vec3 eye, aim, up; } tg_camera;
+
+tg_scene tg_scene_make(const tg_centreline *line, const tg_tube *tube);
+tg_view tg_view_start(void);                 /* --at 1: the thesis's start view */
+tg_style tg_style_for(tg_preset preset);
+/* Mesh options of a preset for this file (seed: thesis normals and colours). */
+tg_tube_options tg_preset_tube_options(tg_preset preset, const tg_centreline *line);
+
+/* Eye, aim and up of a view (program-facts.md, "Camera and windows"). */
+tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
+/* Renders the main window's image into ctx->fb, whose overdraw counter is
+ * allocated here for the overdraw stage. Returns 0, or -1 out of memory. */
+int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);
+/* The layout window: centreline in white, a yellow square at the camera. */
+void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
+/* Row index (0-based, global) of the internal eye, rounded down. */
+size_t tg_view_row(const tg_scene *scene, const tg_view *view);
+
+#endif

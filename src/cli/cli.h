@@ -1,0 +1,60 @@
+/* The 3dgen command: shared option parsing and loading. */
+#ifndef TG_CLI_H
+#define TG_CLI_H
+
+#include <stdio.h>
+
+#include "3dgen/model.h"
+#include "3dgen/scene.h"
+
+#define TG_VERSION "0.1.0"
+
+enum { EXIT_OK = 0, EXIT_INPUT = 1, EXIT_USAGE = 2 };
+
+typedef struct cli_options {
+    const char *command;
+    const char *file;
+    const char *output;
+    int width, height, size_given;
+    int at_given;
+    long at;                 /* 1-based row */
+    int look_back;
+    int view_given;
+    tg_view_kind view_kind;
+    double zoom, fovy;
+    double rotate[3];
+    int eye_given, aim_given, up_given;
+    tg_vec3 eye, aim, up;
+    int layout;
+    tg_preset preset;
+    int sides, geometry, two_sided, marks, normals;  /* -1: the preset decides */
+    int background_given;
+    tg_color background;
+    tg_stage stage;
+    int every, frame_first, frame_last, frames_given;  /* fly */
+    int threads;
+    int help;
+} cli_options;
+
+/* Parses argv[first..]; on a usage error prints one line and returns -1. */
+int cli_parse(cli_options *o, int argc, char **argv, int first, const char *allowed);
+/* Loads o->file and builds its mesh with the options; on failure prints the
+ * message and returns -1. */
+int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
+tg_style cli_style(const cli_options *o);
+/* The view the options describe; -1 (with a message) if --at is outside the data. */
+int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);
+int cli_usage_error(const cli_options *o, const char *fmt, ...);
+/* Checks that an output path can be written as a PNG: the .png extension
+ * (else EXIT_USAGE) and an existing directory (else EXIT_INPUT). */
+int cli_check_png_output(const cli_options *o, const char *path);
+
+/* Renders the image the options describe into fb (initialised here). */
+int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb);
+
+int cmd_render(int argc, char **argv);
+int cmd_info(int argc, char **argv);
+int cmd_fly(int argc, char **argv);
+int cmd_export(int argc, char **argv);
+
+#endif

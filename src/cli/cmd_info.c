@@ -1,0 +1,41 @@
+/* 3dgen info FILE: what the file holds and what would be built from it. */
+#include "cli.h"
+
+static const char INFO_OPTIONS[] = "--sides --geometry --normals --marks --preset";
+
+int cmd_info(int argc, char **argv)
+{
+    cli_options o;
+    if (cli_parse(&o, argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
+    if (o.help) {
+        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]");
+        return EXIT_OK;
+    }
+    tg_centreline line;
+    tg_tube tube;
+    if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
+    tg_bounds b = tg_centreline_bounds(&line);
+    double length = 0, rmin = line.rows[0].minor, rmax = line.rows[0].major;
+    for (size_t p = 0; p < line.path_count; p++) length += tg_path_length(&line, &line.paths[p]);
+    for (size_t i = 0; i < line.row_count; i++) {
+        if (line.rows[i].minor < rmin) rmin = line.rows[i].minor;
+        if (line.rows[i].major > rmax) rmax = line.rows[i].major;
+    }
+    const char *format = line.has_angle ? (line.has_minor ? "thesis revised (x y z angle major minor r g b)" : "thesis (x y z angle radius r g b)")
+                                        : (line.has_color ? "x y z radius r g b" : "x y z radius");
+    printf("file:         %s\n", o.file);
+    printf("format:       %s\n", format);
+    printf("rows:         %zu\n", line.row_count);
+    printf("paths:        %zu\n", line.path_count);
+    printf("bounds:       (%g, %g, %g) to (%g, %g, %g)\n", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);
+    printf("path length:  %g\n", length);
+    printf("radius:       %g to %g\n", rmin, rmax);
+    tg_tube_options t = tg_preset_tube_options(o.preset, &line);
+    if (o.geometry >= 0) t.geometry = o.geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
+    printf("geometry:     %s\n", t.geometry == TG_GEOMETRY_SEED ? "seed" : "auto");
+    printf("mesh:         %zu vertices, %zu triangles (%zu wall, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
+           tube.wall_triangles, tube.triangle_count - tube.wall_triangles);
+    tg_tube_free(&tube);
+    tg_centreline_free(&line);
+    return EXIT_OK;
+}

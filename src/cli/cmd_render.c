@@ -1,0 +1,86 @@
+/* 3dgen render FILE -o OUT.png: one image of the main or the layout window. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "3dgen/image.h"
+#include "cli.h"
+
+static const char RENDER_OPTIONS[] =
+    "-o --output --size --at --look --view --zoom --rotate --eye --aim --up --fov --layout --preset "
+    "--sides --geometry --normals --two-sided --marks --background --stage --threads";
+
+static void render_help(void)
+{
+    puts("usage: 3dgen render FILE -o OUT.png [options]\n"
+         "  --size WxH            image size (default 500x500; 300x300 with --layout)\n"
+         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start)\n"
+         "  --look front|back     view direction along the path\n"
+         "  --view front|back|left|right   the thesis's external views\n"
+         "  --zoom F              zoom factor (Zoom IN is 2, Zoom OUT 0.5)\n"
+         "  --rotate AX,AY,AZ     spin the model about the world axes, degrees\n"
+         "  --eye X,Y,Z --aim X,Y,Z [--up X,Y,Z]   any other camera\n"
+         "  --fov DEG             vertical field of view (default 90)\n"
+         "  --layout              render the layout window instead\n"
+         "  --preset default|seed seed reproduces the thesis program\n"
+         "  --sides N  --geometry seed|auto  --normals seed|smooth\n"
+         "  --two-sided on|off  --marks on|off  --background R,G,B\n"
+         "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
+         "  --threads N           worker threads (images are identical for any N)");
+}
+
+/* Renders the options' image into fb. 0, or an exit code. */
+int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb)
+{
+    tg_view view;
+    if (cli_view(o, line, &view) != 0) return EXIT_INPUT;
+    if (tg_framebuffer_init(fb, o->width, o->height) != 0) {
+        fprintf(stderr, "3dgen %s: --size %dx%d: expected a size that fits in memory, found none\n", o->command, o->width, o->height);
+        return EXIT_INPUT;
+    }
+    tg_scene scene = tg_scene_make(line, tube);
+    tg_style style = cli_style(o);
+    tg_context ctx;
+    tg_context_init(&ctx, fb);
+    int rc = 0;
+    if (o->layout) tg_render_layout(&ctx, &scene, &view);
+    else rc = tg_render_main(&ctx, &scene, &view, &style);
+    tg_context_free(&ctx);
+    if (rc != 0) {
+        fprintf(stderr, "3dgen %s: out of memory while rendering\n", o->command);
+        tg_framebuffer_free(fb);
+        return EXIT_INPUT;
+    }
+    return EXIT_OK;
+}
+
+int cmd_render(int argc, char **argv)
+{
+    cli_options o;
+    if (cli_parse(&o, argc, argv, 2, RENDER_OPTIONS) != 0) return EXIT_USAGE;
+    if (o.help) {
+        render_help();
+        return EXIT_OK;
+    }
+    if (!o.output) {
+        cli_usage_error(&o, "expected -o OUT.png, found no output");
+        return EXIT_USAGE;
+    }
+    int rc = cli_check_png_output(&o, o.output);
+    if (rc != EXIT_OK) return rc;
+    tg_centreline line;
+    tg_tube tube;
+    if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
+    tg_framebuffer fb;
+    rc = cli_render_image(&o, &line, &tube, &fb);
+    if (rc == EXIT_OK) {
+        char err[600];
+        if (tg_png_write(o.output, fb.color, fb.width, fb.height, 6, err, sizeof err) != 0) {
+            fprintf(stderr, "3dgen render: %s\n", err);
+            rc = EXIT_INPUT;
+        }
+        tg_framebuffer_free(&fb);
+    }
+    tg_tube_free(&tube);
+    tg_centreline_free(&line);
+    return rc;
+}

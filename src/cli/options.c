@@ -1,0 +1,347 @@
+/* Command-line options shared by the subcommands. Every bad option gets one
+ * line on stderr saying what was wrong and what is allowed, and exit 2. */
+#include <errno.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+
+int cli_usage_error(const cli_options *o, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "3dgen %s: ", o->command);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, " (see 3dgen %s --help)\n", o->command);
+    return -1;
+}
+
+static int parse_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi) return -1;
+    *out = v;
+    return 0;
+}
+
+static int parse_double(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (errno || end == s || *end || !(v >= lo && v <= hi)) return -1;
+    *out = v;
+    return 0;
+}
+
+/* "A,B,C" with each in [lo, hi]. */
+static int parse_triple(const char *s, double lo, double hi, double out[3])
+{
+    char buf[256];
+    if (strlen(s) >= sizeof buf) return -1;
+    strcpy(buf, s);
+    char *parts[3], *p = buf;
+    for (int i = 0; i < 3; i++) {
+        parts[i] = p;
+        char *comma = strchr(p, ',');
+        if (i < 2) {
+            if (!comma) return -1;
+            *comma = 0;
+            p = comma + 1;
+        } else if (comma) {
+            return -1;
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        if (parse_double(parts[i], lo, hi, &out[i]) != 0) return -1;
+    return 0;
+}
+
+static int parse_size(const char *s, int *w, int *h)
+{
+    const char *x = strchr(s, 'x');
+    if (!x) return -1;
+    char a[32];
+    if ((size_t)(x - s) >= sizeof a) return -1;
+    memcpy(a, s, (size_t)(x - s));
+    a[x - s] = 0;
+    long lw, lh;
+    if (parse_long(a, 1, TG_MAX_SIZE, &lw) != 0 || parse_long(x + 1, 1, TG_MAX_SIZE, &lh) != 0) return -1;
+    *w = (int)lw, *h = (int)lh;
+    return 0;
+}
+
+static int parse_word(const char *s, const char *const *words, int count)
+{
+    for (int i = 0; i < count; i++)
+        if (strcmp(s, words[i]) == 0) return i;
+    return -1;
+}
+
+static tg_vec3 vec(const double v[3]) { return tg_v3((float)v[0], (float)v[1], (float)v[2]); }
+
+static void defaults(cli_options *o, const char *command)
+{
+    memset(o, 0, sizeof *o);
+    o->command = command;
+    o->width = 500, o->height = 500;
+    o->zoom = 1.0;
+    o->fovy = 90.0;
+    o->preset = TG_PRESET_DEFAULT;
+    o->sides = o->geometry = o->two_sided = o->marks = o->normals = -1;
+    o->stage = TG_STAGE_FINAL;
+    o->every = 1;
+    o->threads = 0;
+}
+
+static int allowed_option(const char *allowed, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *p = strstr(allowed, name); p; p = strstr(p + 1, name))
+        if ((p == allowed || p[-1] == ' ') && (p[n] == ' ' || p[n] == 0)) return 1;
+    return 0;
+}
+
+static const char *const ON_OFF[] = {"off", "on"};
+
+/* One option with its value; returns -1 after printing an error. */
+static int apply(cli_options *o, const char *name, const char *value)
+{
+    static const char *const LOOKS[] = {"front", "back"};
+    static const char *const VIEWS[] = {"front", "back", "left", "right"};
+    static const char *const PRESETS[] = {"default", "seed"};
+    static const char *const GEOMETRIES[] = {"seed", "auto"};
+    static const char *const NORMALS[] = {"seed", "smooth"};
+    static const char *const STAGES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
+    double t[3];
+    long n;
+    int k;
+    if (!strcmp(name, "-o") || !strcmp(name, "--output")) { o->output = value; return 0; }
+    if (!strcmp(name, "--size")) {
+        if (parse_size(value, &o->width, &o->height) != 0)
+            return cli_usage_error(o, "--size: expected WIDTHxHEIGHT from 1x1 to %dx%d, found '%s'", TG_MAX_SIZE, TG_MAX_SIZE, value);
+        o->size_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--at")) {
+        if (parse_long(value, 1, 2000000000L, &o->at) != 0) return cli_usage_error(o, "--at: expected a row number from 1, found '%s'", value);
+        o->at_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--look")) {
+        if ((k = parse_word(value, LOOKS, 2)) < 0) return cli_usage_error(o, "--look: expected front or back, found '%s'", value);
+        o->look_back = k;
+        return 0;
+    }
+    if (!strcmp(name, "--view")) {
+        if ((k = parse_word(value, VIEWS, 4)) < 0) return cli_usage_error(o, "--view: expected front, back, left or right, found '%s'", value);
+        o->view_kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        o->view_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--zoom")) {
+        if (parse_double(value, 0.001, 1000, &o->zoom) != 0) return cli_usage_error(o, "--zoom: expected a factor from 0.001 to 1000, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--fov")) {
+        if (parse_double(value, 1, 179, &o->fovy) != 0) return cli_usage_error(o, "--fov: expected degrees from 1 to 179, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--rotate")) {
+        if (parse_triple(value, -1e6, 1e6, o->rotate) != 0) return cli_usage_error(o, "--rotate: expected AX,AY,AZ in degrees, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--eye") || !strcmp(name, "--aim") || !strcmp(name, "--up")) {
+        if (parse_triple(value, -1e7, 1e7, t) != 0) return cli_usage_error(o, "%s: expected X,Y,Z, found '%s'", name, value);
+        if (name[2] == 'e') o->eye = vec(t), o->eye_given = 1;
+        else if (name[2] == 'a') o->aim = vec(t), o->aim_given = 1;
+        else o->up = vec(t), o->up_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--preset")) {
+        if ((k = parse_word(value, PRESETS, 2)) < 0) return cli_usage_error(o, "--preset: expected default or seed, found '%s'", value);
+        o->preset = (tg_preset)k;
+        return 0;
+    }
+    if (!strcmp(name, "--sides")) {
+        if (parse_long(value, TG_MIN_SIDES, TG_MAX_SIDES, &n) != 0)
+            return cli_usage_error(o, "--sides: expected a whole number from %d to %d, found '%s'", TG_MIN_SIDES, TG_MAX_SIDES, value);
+        o->sides = (int)n;
+        return 0;
+    }
+    if (!strcmp(name, "--geometry")) {
+        if ((o->geometry = parse_word(value, GEOMETRIES, 2)) < 0) return cli_usage_error(o, "--geometry: expected seed or auto, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--normals")) {
+        if ((o->normals = parse_word(value, NORMALS, 2)) < 0) return cli_usage_error(o, "--normals: expected seed or smooth, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--two-sided") || !strcmp(name, "--marks")) {
+        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, value);
+        if (name[2] == 't') o->two_sided = k;
+        else o->marks = k;
+        return 0;
+    }
+    if (!strcmp(name, "--background")) {
+        if (parse_triple(value, 0, 1, t) != 0) return cli_usage_error(o, "--background: expected R,G,B from 0 to 1, found '%s'", value);
+        o->background = (tg_color){(float)t[0], (float)t[1], (float)t[2], 1};
+        o->background_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--stage")) {
+        if ((k = parse_word(value, STAGES, 7)) < 0)
+            return cli_usage_error(o, "--stage: expected wireframe, depth, normals, flat, unlit or overdraw, found '%s'", value);
+        o->stage = (tg_stage)k;
+        return 0;
+    }
+    if (!strcmp(name, "--every")) {
+        if (parse_long(value, 1, 1000000, &n) != 0) return cli_usage_error(o, "--every: expected frames per row from 1 to 1000000, found '%s'", value);
+        o->every = (int)n;
+        return 0;
+    }
+    if (!strcmp(name, "--frames")) {
+        const char *colon = strchr(value, ':');
+        long a, b;
+        char first[32];
+        if (!colon || (size_t)(colon - value) >= sizeof first) return cli_usage_error(o, "--frames: expected A:B, found '%s'", value);
+        memcpy(first, value, (size_t)(colon - value));
+        first[colon - value] = 0;
+        if (parse_long(first, 1, 2000000000L, &a) != 0 || parse_long(colon + 1, 1, 2000000000L, &b) != 0 || b < a)
+            return cli_usage_error(o, "--frames: expected A:B with 1 <= A <= B, found '%s'", value);
+        o->frame_first = (int)a, o->frame_last = (int)b, o->frames_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--threads")) {
+        if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
+        o->threads = (int)n;
+        return 0;
+    }
+    return cli_usage_error(o, "unknown option '%s'", name);
+}
+
+static int takes_value(const char *name) { return strcmp(name, "--layout") != 0 && strcmp(name, "--help") != 0 && strcmp(name, "-h") != 0; }
+
+int cli_parse(cli_options *o, int argc, char **argv, int first, const char *allowed)
+{
+    defaults(o, argv[first - 1]);
+    for (int i = first; i < argc; i++) {
+        const char *a = argv[i];
+        if (a[0] != '-' || a[1] == 0) {
+            if (o->file) return cli_usage_error(o, "expected one model file, found a second: '%s'", a);
+            o->file = a;
+            continue;
+        }
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) { o->help = 1; continue; }
+        if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", a);
+        if (!strcmp(a, "--layout")) { o->layout = 1; continue; }
+        if (takes_value(a)) {
+            if (i + 1 >= argc) return cli_usage_error(o, "%s: expected a value, found the end of the command", a);
+            if (apply(o, a, argv[++i]) != 0) return -1;
+        }
+    }
+    if (o->help) return 0;
+    if (!o->file) return cli_usage_error(o, "expected a model file, found none");
+    if (o->view_given && o->at_given) return cli_usage_error(o, "--view and --at: expected one of them, found both");
+    if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
+        return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
+    if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
+    if (o->layout && !o->size_given) o->width = o->height = 300;
+    return 0;
+}
+
+tg_style cli_style(const cli_options *o)
+{
+    tg_style s = tg_style_for(o->preset);
+    if (o->two_sided >= 0) s.two_sided = o->two_sided;
+    if (o->background_given) s.background = o->background;
+    s.stage = o->stage;
+    return s;
+}
+
+int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
+{
+    *v = tg_view_start();
+    v->zoom = o->zoom;
+    v->fovy = o->fovy;
+    v->look_back = o->look_back;
+    for (int i = 0; i < 3; i++) v->rotate[i] = o->rotate[i];
+    if (o->view_given) {
+        v->kind = o->view_kind;
+        return 0;
+    }
+    if (o->eye_given) {
+        v->kind = TG_VIEW_CUSTOM;
+        v->eye = o->eye, v->aim = o->aim;
+        v->up = o->up_given ? o->up : tg_v3(0, 1, 0);
+        return 0;
+    }
+    size_t row = o->at_given ? (size_t)o->at - 1 : 0;
+    if (row >= line->row_count) {
+        fprintf(stderr, "3dgen %s: --at %ld: expected a row from 1 to %zu, found one past the data\n", o->command, o->at,
+                line->row_count - 1);
+        return -1;
+    }
+    for (size_t p = 0; p < line->path_count; p++) {
+        const tg_path *path = &line->paths[p];
+        if (row < path->first || row >= path->first + path->count) continue;
+        if (row + 1 == path->first + path->count) {
+            fprintf(stderr, "3dgen %s: --at %ld: expected a row with a next row to aim at, found the last row of its path\n",
+                    o->command, o->at);
+            return -1;
+        }
+        v->path = p;
+        v->at = (double)(row - path->first);
+    }
+    return 0;
+}
+
+int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
+{
+    tg_error err;
+    if (tg_centreline_load(o->file, line, &err) != 0) {
+        fprintf(stderr, "%s\n", err.message);
+        return -1;
+    }
+    tg_tube_options t = tg_preset_tube_options(o->preset, line);
+    if (o->sides >= 0) t.sides = o->sides;
+    if (o->geometry >= 0) t.geometry = o->geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
+    if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
+    if (o->marks >= 0) t.marks = o->marks;
+    if (tg_tube_build(line, &t, tube, &err) != 0) {
+        fprintf(stderr, "%s: %s\n", o->file, err.message);
+        tg_centreline_free(line);
+        return -1;
+    }
+    return 0;
+}
+
+int cli_check_png_output(const cli_options *o, const char *path)
+{
+    size_t n = strlen(path);
+    if (n < 5 || strcmp(path + n - 4, ".png") != 0) {
+        cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", path);
+        return EXIT_USAGE;
+    }
+    const char *slash = strrchr(path, '/');
+    if (!slash || slash == path) return EXIT_OK;
+    char dir[4096];
+    size_t len = (size_t)(slash - path);
+    if (len >= sizeof dir) {
+        cli_usage_error(o, "-o: expected a shorter path, found %zu bytes", n);
+        return EXIT_USAGE;
+    }
+    memcpy(dir, path, len);
+    dir[len] = 0;
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "3dgen %s: -o %s: expected an existing directory, found no directory '%s'\n", o->command, path, dir);
+        return EXIT_INPUT;
+    }
+    return EXIT_OK;
+}

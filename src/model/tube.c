@@ -1,0 +1,325 @@
+/* From rings to a triangle mesh: the hollow tube (thesis 4.7.2).
+ *
+ * Between rings n and n+1, side k is the quad a = ring_n(k), b = ring_n(k+1),
+ * c = ring_n+1(k+1), d = ring_n+1(k), split as the thesis's GL_POLYGON fan
+ * into triangles (a, b, c) and (a, c, d): one consistent winding.
+ *
+ * Normals, two ways:
+ *  - seed (thesis 4.7.4, program-facts.md): face normal (a - c) x (a - b),
+ *    and each quad sends one normal for its four vertices, the normalised
+ *    sum of the face normals of quads k-1 and k of this segment and the
+ *    previous one. For data running like the sample models it points INTO
+ *    the tube; reversed data flips it (the thesis's dark gullet).
+ *  - smooth: per ring vertex, along-the-tube x around-the-ring, turned to
+ *    point away from the ring centre whatever the order of the rows.
+ *
+ * Reference marks (thesis 5.3.3): on every second segment a small white
+ * patch just inside the wall, from 184 to 185 degrees, so that movement
+ * along a smooth tube can be seen.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rings.h"
+
+#define MARK_FROM 184.0
+#define MARK_TO 185.0
+
+tg_tube_options tg_tube_defaults(const tg_centreline *c)
+{
+    tg_tube_options o;
+    o.geometry = c->has_angle ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
+    o.normals = TG_NORMALS_SMOOTH;
+    o.sides = 360;
+    o.ring_colors = 1;
+    o.marks = 1;
+    o.sharp_bend = 120.0;
+    return o;
+}
+
+typedef struct builder {
+    const tg_tube_options *opt;
+    int n;                    /* sides */
+    double *cosines, *sines;  /* at 360 k / n degrees */
+    tg_tube *t;
+    size_t v, tri;            /* next vertex, next triangle */
+    dvec3 *face_prev, *face_cur;  /* seed normals of the previous and this segment */
+} builder;
+
+static dvec3 ring_point(const tg_ring *r, double c, double s)
+{
+    return dv_add(r->centre, dv_add(dv_scale(r->u, c), dv_scale(r->v, s)));
+}
+
+static dvec3 ring_vertex(const builder *b, const tg_ring *r, int k)
+{
+    k %= b->n;
+    return ring_point(r, b->cosines[k], b->sines[k]);
+}
+
+static size_t emit_vertex(builder *b, dvec3 p, dvec3 n, const float rgb[3])
+{
+    tg_tube *t = b->t;
+    size_t i = b->v++;
+    t->positions[3 * i] = (float)p.x, t->positions[3 * i + 1] = (float)p.y, t->positions[3 * i + 2] = (float)p.z;
+    t->normals[3 * i] = (float)n.x, t->normals[3 * i + 1] = (float)n.y, t->normals[3 * i + 2] = (float)n.z;
+    t->colors[4 * i] = rgb[0], t->colors[4 * i + 1] = rgb[1], t->colors[4 * i + 2] = rgb[2];
+    t->colors[4 * i + 3] = 1.0f;
+    return i;
+}
+
+static void emit_quad(builder *b, size_t a, size_t bb, size_t c, size_t d)
+{
+    uint32_t *idx = b->t->indices + 3 * b->tri;
+    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
+    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
+    b->tri += 2;
+}
+
+/* Outward smooth normal at side k of ring i of a path of m rings. */
+static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, size_t i, int k)
+{
+    const tg_ring *r = &rings[i];
+    size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < m ? i + 1 : i;
+    dvec3 along = dv_sub(ring_vertex(b, &rings[hi], k), ring_vertex(b, &rings[lo], k));
+    dvec3 around = dv_add(dv_scale(r->u, -b->sines[k]), dv_scale(r->v, b->cosines[k]));
+    dvec3 n = dv_normalize(dv_cross(along, around));
+    dvec3 out = dv_sub(ring_vertex(b, r, k), r->centre);
+    return dv_dot(n, out) < 0 ? dv_scale(n, -1) : n;
+}
+
+/* Smooth normals, ring colours: one shared vertex per ring side. */
+static void build_shared(builder *b, const tg_ring *rings, size_t m)
+{
+    size_t base = b->v;
+    for (size_t i = 0; i < m; i++)
+        for (int k = 0; k < b->n; k++)
+            emit_vertex(b, ring_vertex(b, &rings[i], k), smooth_normal(b, rings, m, i, k), rings[i].rgb);
+    for (size_t i = 0; i + 1 < m; i++)
+        for (int k = 0; k < b->n; k++) {
+            size_t k1 = (size_t)(k + 1) % (size_t)b->n;
+            size_t a = base + i * b->n + k, bb = base + i * b->n + k1;
+            emit_quad(b, a, bb, bb + b->n, a + b->n);
+        }
+}
+
+static void seed_face_normals(const builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 *face)
+{
+    for (int k = 0; k < b->n; k++) {
+        dvec3 a = ring_vertex(b, r0, k), bb = ring_vertex(b, r0, k + 1), c = ring_vertex(b, r1, k + 1);
+        face[k] = dv_normalize(dv_cross(dv_sub(a, c), dv_sub(a, bb)));
+    }
+}
+
+/* The normal the thesis sends with quad k of the current segment. */
+static dvec3 seed_quad_normal(const builder *b, int k)
+{
+    int prev = (k + b->n - 1) % b->n;
+    dvec3 s = dv_add(dv_add(b->face_cur[prev], b->face_cur[k]), dv_add(b->face_prev[prev], b->face_prev[k]));
+    return dv_normalize(s);
+}
+
+/* Seed normals or segment colours: each segment has its own vertices. */
+static void build_segment(builder *b, const tg_ring *rings, size_t m, size_t i, int first)
+{
+    const tg_ring *r0 = &rings[i], *r1 = &rings[i + 1];
+    const float *c0 = r0->rgb, *c1 = b->opt->ring_colors ? r1->rgb : r0->rgb;
+    if (b->opt->normals == TG_NORMALS_SEED) {
+        seed_face_normals(b, r0, r1, b->face_cur);
+        if (first) memcpy(b->face_prev, b->face_cur, (size_t)b->n * sizeof *b->face_cur);
+        for (int k = 0; k < b->n; k++) {
+            dvec3 n = seed_quad_normal(b, k);
+            size_t a = emit_vertex(b, ring_vertex(b, r0, k), n, c0);
+            size_t bb = emit_vertex(b, ring_vertex(b, r0, k + 1), n, c0);
+            size_t c = emit_vertex(b, ring_vertex(b, r1, k + 1), n, c1);
+            size_t d = emit_vertex(b, ring_vertex(b, r1, k), n, c1);
+            emit_quad(b, a, bb, c, d);
+        }
+        dvec3 *swap = b->face_prev;
+        b->face_prev = b->face_cur;
+        b->face_cur = swap;
+        return;
+    }
+    size_t base = b->v;
+    for (int k = 0; k < b->n; k++) emit_vertex(b, ring_vertex(b, r0, k), smooth_normal(b, rings, m, i, k), c0);
+    for (int k = 0; k < b->n; k++) emit_vertex(b, ring_vertex(b, r1, k), smooth_normal(b, rings, m, i + 1, k), c1);
+    for (int k = 0; k < b->n; k++) {
+        size_t k1 = (size_t)(k + 1) % (size_t)b->n;
+        emit_quad(b, base + k, base + k1, base + b->n + k1, base + b->n + k);
+    }
+}
+
+/* The white patch on segment i, at 0.99 of the wall's inner radius (the
+ * wall between ring vertices is at cos(180/n) of the ring radius). */
+static void build_mark(builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 seed_normal)
+{
+    static const float white[3] = {1, 1, 1};
+    double f = 0.99 * tg_cos_deg(180.0 / b->n);
+    double c0 = f * tg_cos_deg(MARK_FROM), s0 = f * tg_sin_deg(MARK_FROM);
+    double c1 = f * tg_cos_deg(MARK_TO), s1 = f * tg_sin_deg(MARK_TO);
+    dvec3 mid = dv_add(dv_scale(r0->u, tg_cos_deg((MARK_FROM + MARK_TO) / 2)),
+                       dv_scale(r0->v, tg_sin_deg((MARK_FROM + MARK_TO) / 2)));
+    dvec3 n = b->opt->normals == TG_NORMALS_SEED ? seed_normal : dv_normalize(mid);
+    size_t a = emit_vertex(b, ring_point(r0, c0, s0), n, white);
+    size_t bb = emit_vertex(b, ring_point(r0, c1, s1), n, white);
+    size_t c = emit_vertex(b, ring_point(r1, c1, s1), n, white);
+    size_t d = emit_vertex(b, ring_point(r1, c0, s0), n, white);
+    emit_quad(b, a, bb, c, d);
+}
+
+static int shared_vertices(const tg_tube_options *o) { return o->normals == TG_NORMALS_SMOOTH && o->ring_colors; }
+
+typedef struct { size_t vertices, triangles, marks; } mesh_size;
+
+static mesh_size size_for(const tg_ring_list *rings, const tg_tube_options *o)
+{
+    mesh_size s = {0, 0, 0};
+    size_t n = (size_t)o->sides;
+    for (size_t p = 0; p < rings->path_total; p++) {
+        size_t m = rings->path_count[p], segments = m - 1;
+        s.vertices += shared_vertices(o) ? m * n : segments * n * (o->normals == TG_NORMALS_SEED ? 4 : 2);
+        s.triangles += segments * n * 2;
+        if (o->marks) s.marks += segments / 2;
+    }
+    s.vertices += 4 * s.marks;
+    s.triangles += 2 * s.marks;
+    return s;
+}
+
+static int make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *rings)
+{
+    return o->geometry == TG_GEOMETRY_SEED ? tg_rings_seed(c, rings) : tg_rings_auto(c, o->sharp_bend, rings);
+}
+
+size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
+{
+    tg_ring_list rings;
+    if (make_rings(c, o, &rings) != 0) return 0;
+    mesh_size s = size_for(&rings, o);
+    tg_rings_free(&rings);
+    return s.triangles;
+}
+
+static void compute_bounds(tg_tube *t)
+{
+    tg_bounds b = {tg_v3(0, 0, 0), tg_v3(0, 0, 0)};
+    for (size_t i = 0; i < t->vertex_count; i++) {
+        tg_vec3 p = tg_v3(t->positions[3 * i], t->positions[3 * i + 1], t->positions[3 * i + 2]);
+        if (i == 0) b.min = b.max = p;
+        b.min = tg_v3(p.x < b.min.x ? p.x : b.min.x, p.y < b.min.y ? p.y : b.min.y, p.z < b.min.z ? p.z : b.min.z);
+        b.max = tg_v3(p.x > b.max.x ? p.x : b.max.x, p.y > b.max.y ? p.y : b.max.y, p.z > b.max.z ? p.z : b.max.z);
+    }
+    t->bounds = b;
+}
+
+static int allocate(tg_tube *t, mesh_size s)
+{
+    t->positions = malloc(s.vertices * 3 * sizeof(float));
+    t->normals = malloc(s.vertices * 3 * sizeof(float));
+    t->colors = malloc(s.vertices * 4 * sizeof(float));
+    t->indices = malloc(s.triangles * 3 * sizeof(uint32_t));
+    return t->positions && t->normals && t->colors && t->indices ? 0 : -1;
+}
+
+static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
+{
+    memset(b, 0, sizeof *b);
+    b->opt = o;
+    b->n = o->sides;
+    b->t = t;
+    b->cosines = malloc((size_t)b->n * sizeof(double));
+    b->sines = malloc((size_t)b->n * sizeof(double));
+    b->face_prev = malloc((size_t)b->n * sizeof(dvec3));
+    b->face_cur = malloc((size_t)b->n * sizeof(dvec3));
+    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur) return -1;
+    for (int k = 0; k < b->n; k++) {
+        b->cosines[k] = tg_cos_deg(360.0 * k / b->n);
+        b->sines[k] = tg_sin_deg(360.0 * k / b->n);
+    }
+    return 0;
+}
+
+static void free_builder(builder *b)
+{
+    free(b->cosines);
+    free(b->sines);
+    free(b->face_prev);
+    free(b->face_cur);
+}
+
+static void build_path(builder *b, const tg_ring *rings, size_t m)
+{
+    if (shared_vertices(b->opt)) build_shared(b, rings, m);
+    else
+        for (size_t i = 0; i + 1 < m; i++) build_segment(b, rings, m, i, i == 0);
+}
+
+/* Marks after the wall, so the wall is triangles [0, wall_triangles). Seed
+ * normals need the face normals again, per marked segment. */
+static void build_marks(builder *b, const tg_ring *rings, size_t m)
+{
+    int k = (int)(MARK_FROM * b->n / 360.0);
+    for (size_t i = 1; i + 1 < m; i += 2) {
+        dvec3 n = dv(0, 0, 0);
+        if (b->opt->normals == TG_NORMALS_SEED) {
+            seed_face_normals(b, &rings[i - 1], &rings[i], b->face_prev);
+            seed_face_normals(b, &rings[i], &rings[i + 1], b->face_cur);
+            n = seed_quad_normal(b, k);
+        }
+        build_mark(b, &rings[i], &rings[i + 1], n);
+    }
+}
+
+int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)
+{
+    memset(t, 0, sizeof *t);
+    if (o->sides < TG_MIN_SIDES || o->sides > TG_MAX_SIDES) {
+        snprintf(err->message, sizeof err->message, "expected a side count from %d to %d, found %d", TG_MIN_SIDES,
+                 TG_MAX_SIDES, o->sides);
+        return -1;
+    }
+    tg_ring_list rings;
+    if (make_rings(c, o, &rings) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory building the rings");
+        return -1;
+    }
+    mesh_size s = size_for(&rings, o);
+    if (s.vertices > UINT32_MAX || s.triangles > ((size_t)-1) / 16) {
+        snprintf(err->message, sizeof err->message,
+                 "expected a mesh of at most %u vertices, found %zu (use fewer sides)", UINT32_MAX, s.vertices);
+        tg_rings_free(&rings);
+        return -1;
+    }
+    builder b;
+    memset(&b, 0, sizeof b);
+    if (allocate(t, s) != 0 || setup_builder(&b, o, t) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+        free_builder(&b);
+        tg_rings_free(&rings);
+        tg_tube_free(t);
+        return -1;
+    }
+    for (size_t p = 0; p < rings.path_total; p++) build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+    t->wall_triangles = b.tri;
+    if (o->marks)
+        for (size_t p = 0; p < rings.path_total; p++)
+            build_marks(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+    t->vertex_count = b.v;
+    t->triangle_count = b.tri;
+    free_builder(&b);
+    tg_rings_free(&rings);
+    compute_bounds(t);
+    t->mesh = (tg_mesh){t->vertex_count, t->positions, t->normals, t->colors, t->triangle_count, t->indices};
+    return 0;
+}
+
+void tg_tube_free(tg_tube *t)
+{
+    free(t->positions);
+    free(t->normals);
+    free(t->colors);
+    free(t->indices);
+    memset(t, 0, sizeof *t);
+}

@@ -1,0 +1,102 @@
+/* The thesis program's cameras (program-facts.md, "Camera and windows";
+ * thesis sections 4.4.2 to 4.4.5).
+ *
+ * Internal: the eye at row k, aiming at row k+1, up (0, 1, 1); the arrow
+ * keys step k. Back swaps eye and aim. A fractional k (flythrough) moves the
+ * eye and the aim along the centreline between rows.
+ * External: the aim at the middle of the centres' bounding box, up (0,1,0),
+ * and the eye in front of, behind, left or right of the model.
+ */
+#include "3dgen/scene.h"
+
+#include <math.h>
+
+tg_scene tg_scene_make(const tg_centreline *line, const tg_tube *tube)
+{
+    tg_scene s = {line, tube, tg_centreline_bounds(line)};
+    return s;
+}
+
+tg_view tg_view_start(void)
+{
+    tg_view v = {0};
+    v.kind = TG_VIEW_INTERNAL;
+    v.zoom = 1.0;
+    v.fovy = 90.0;
+    v.up = tg_v3(0, 1, 1);
+    return v;
+}
+
+static tg_vec3 row_point(const tg_row *r) { return tg_v3((float)r->x, (float)r->y, (float)r->z); }
+
+/* The centreline of a path at fractional row u, clamped to its ends. */
+static tg_vec3 path_point(const tg_scene *s, size_t path, double u)
+{
+    const tg_path *p = &s->line->paths[path];
+    double last = (double)(p->count - 1);
+    if (u < 0) u = 0;
+    if (u > last) u = last;
+    size_t i = (size_t)floor(u);
+    if (i >= p->count - 1) return row_point(&s->line->rows[p->first + p->count - 1]);
+    double f = u - (double)i;
+    tg_vec3 a = row_point(&s->line->rows[p->first + i]), b = row_point(&s->line->rows[p->first + i + 1]);
+    if (f == 0.0) return a;
+    return tg_v3((float)(a.x + f * (b.x - a.x)), (float)(a.y + f * (b.y - a.y)), (float)(a.z + f * (b.z - a.z)));
+}
+
+size_t tg_view_row(const tg_scene *s, const tg_view *v)
+{
+    return s->line->paths[v->path].first + (size_t)floor(v->at);
+}
+
+static tg_vec3 mid(const tg_bounds *b)
+{
+    return tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
+}
+
+static tg_camera external_camera(const tg_scene *s, tg_view_kind kind)
+{
+    const tg_bounds *b = &s->centres;
+    tg_vec3 m = mid(b);
+    float back_off = (b->max.y - b->min.y) / 2 + 2;
+    float side = 1.5f * fabsf(m.y - b->max.y);
+    tg_camera c = {m, m, tg_v3(0, 1, 0)};
+    switch (kind) {
+    case TG_VIEW_FRONT: c.eye = tg_v3(m.x, m.y, b->min.z - back_off); break;
+    case TG_VIEW_BACK: c.eye = tg_v3(m.x, m.y, b->max.z + back_off); break;
+    case TG_VIEW_LEFT: c.eye = tg_v3(m.x + side, m.y, m.z); break;
+    default: c.eye = tg_v3(m.x - side, m.y, m.z); break;
+    }
+    return c;
+}
+
+tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
+{
+    tg_camera c;
+    switch (v->kind) {
+    case TG_VIEW_INTERNAL:
+        c.eye = path_point(s, v->path, v->at);
+        c.aim = path_point(s, v->path, v->at + 1.0);
+        c.up = tg_v3(0, 1, 1);
+        if (v->look_back) {
+            tg_vec3 t = c.eye;
+            c.eye = c.aim;
+            c.aim = t;
+        }
+        break;
+    case TG_VIEW_CUSTOM:
+        c.eye = v->eye, c.aim = v->aim, c.up = v->up;
+        break;
+    default:
+        c = external_camera(s, v->kind);
+    }
+    /* gluLookAt is undefined when up is parallel to the view direction; the
+     * thesis data never does that, other paths may. */
+    tg_vec3 f = tg_v3_sub(c.aim, c.eye);
+    tg_vec3 side = tg_v3_cross(f, c.up);
+    if (tg_v3_dot(side, side) <= 1e-12f * tg_v3_dot(f, f) * tg_v3_dot(c.up, c.up)) {
+        c.up = fabsf(f.y) < fabsf(f.x) ? tg_v3(0, 1, 0) : tg_v3(1, 0, 0);
+        if (tg_v3_length(tg_v3_cross(f, c.up)) == 0) c.up = tg_v3(0, 0, 1);
+    }
+    return c;
+}

@@ -1,0 +1,173 @@
+/* One frame of the main window or the layout window.
+ *
+ * Order as in the thesis's window_display: clear, gluLookAt, place the light
+ * at the eye, then the model spin (glRotate X, Y, Z: the light stays with
+ * the eye), then the mesh. The stage views change one stage's setting or
+ * show one stage's buffer; they never draw by another path. */
+#include "3dgen/scene.h"
+
+#include <math.h>
+
+static tg_vec3 bounds_corner(const tg_bounds *b, int i)
+{
+    return tg_v3(i & 1 ? b->max.x : b->min.x, i & 2 ? b->max.y : b->min.y, i & 4 ? b->max.z : b->min.z);
+}
+
+/* gluPerspective with the field of view narrowed by the zoom factor:
+ * cot(fov'/2) = zoom * cot(fov/2). */
+static tg_mat4 projection(const tg_view *v, double aspect, double n, double f)
+{
+    double half = v->fovy / 2.0;
+    double top = n * tg_sin_deg(half) / tg_cos_deg(half) / (v->zoom > 0 ? v->zoom : 1.0);
+    return tg_frustum(-top * aspect, top * aspect, -top, top, n, f);
+}
+
+/* The far plane: the thesis's 200, or just past the farthest mesh corner. */
+static double far_plane(const tg_style *st, const tg_scene *s, tg_vec3 eye)
+{
+    if (!st->fit_far) return 200.0;
+    double far = 0;
+    for (int i = 0; i < 8; i++) {
+        double d = tg_v3_length(tg_v3_sub(bounds_corner(&s->tube->bounds, i), eye));
+        if (d > far) far = d;
+    }
+    return far * 1.01 + 1.0;
+}
+
+static void set_lights(tg_context *ctx, const tg_style *st)
+{
+    tg_lighting *L = &ctx->lighting;
+    L->enabled = st->stage != TG_STAGE_UNLIT;
+    L->color_material = 1;
+    L->two_sided = st->two_sided;
+    L->light[0].enabled = 1;
+    L->light[0].ambient = (tg_color){0, 0, 0, 1};
+    if (st->preset == TG_PRESET_SEED) {
+        L->model_ambient = (tg_color){0.65f, 0.65f, 0.65f, 1};
+        L->light[0].diffuse = (tg_color){0.5f, 0.5f, 0.5f, 1};
+        L->light[0].specular = (tg_color){0.5f, 0.5f, 0.5f, 1};
+    } else {
+        L->model_ambient = (tg_color){0.35f, 0.35f, 0.35f, 1};
+        L->light[0].diffuse = (tg_color){0.75f, 0.75f, 0.75f, 1};
+        L->light[0].specular = (tg_color){0.5f, 0.5f, 0.5f, 1};
+    }
+    for (int side = 0; side < 2; side++) {
+        float k = st->specular ? 0.5f : 0.0f;
+        L->material[side].specular = (tg_color){k, k, k, 1};
+        L->material[side].shininess = st->specular ? 24.0f : 10.0f;
+    }
+    /* At the eye: position (0,0,0,1) given with the modelview of gluLookAt. */
+    L->light[0].position = (tg_vec4){0, 0, 0, 1};
+}
+
+static tg_mat4 model_spin(const tg_view *v)
+{
+    tg_mat4 m = tg_rotate((float)v->rotate[0], 1, 0, 0);
+    m = tg_mat4_mul(m, tg_rotate((float)v->rotate[1], 0, 1, 0));
+    return tg_mat4_mul(m, tg_rotate((float)v->rotate[2], 0, 0, 1));
+}
+
+/* Depth stage: the z-buffer as grey, stretched over the range present
+ * (near white, far dark); untouched pixels black. */
+static void show_depth(tg_framebuffer *fb)
+{
+    size_t n = (size_t)fb->width * fb->height;
+    uint32_t lo = TG_DEPTH_MAX, hi = 0;
+    for (size_t i = 0; i < n; i++)
+        if (fb->depth[i] != TG_DEPTH_MAX) {
+            if (fb->depth[i] < lo) lo = fb->depth[i];
+            if (fb->depth[i] > hi) hi = fb->depth[i];
+        }
+    for (size_t i = 0; i < n; i++) {
+        uint8_t g = 0;
+        if (fb->depth[i] != TG_DEPTH_MAX) {
+            double t = hi > lo ? (double)(fb->depth[i] - lo) / (double)(hi - lo) : 0.0;
+            g = (uint8_t)floor(255.0 - 215.0 * t + 0.5);  /* 255 near .. 40 far */
+        }
+        uint8_t *p = fb->color + 4 * i;
+        p[0] = p[1] = p[2] = g;
+        p[3] = 255;
+    }
+}
+
+/* Overdraw stage: fragments per pixel, 0 black, then blue, green, yellow,
+ * red, white for 5 or more. */
+static void show_overdraw(tg_framebuffer *fb)
+{
+    static const uint8_t ramp[6][3] = {{0, 0, 0}, {30, 60, 200}, {40, 180, 60}, {230, 210, 40}, {230, 60, 30}, {255, 255, 255}};
+    size_t n = (size_t)fb->width * fb->height;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t k = fb->overdraw[i] > 5 ? 5 : fb->overdraw[i];
+        uint8_t *p = fb->color + 4 * i;
+        p[0] = ramp[k][0], p[1] = ramp[k][1], p[2] = ramp[k][2], p[3] = 255;
+    }
+}
+
+static void configure_stage(tg_context *ctx, const tg_style *st)
+{
+    ctx->polygon_mode = st->stage == TG_STAGE_WIREFRAME ? TG_LINE : TG_FILL;
+    ctx->shade = st->stage == TG_STAGE_FLAT ? TG_SHADE_FLAT : TG_SHADE_SMOOTH;
+    ctx->vertex_output = st->stage == TG_STAGE_NORMALS ? TG_VERTEX_NORMAL : TG_VERTEX_COLOR;
+}
+
+int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st)
+{
+    tg_framebuffer *fb = ctx->fb;
+    if (st->stage == TG_STAGE_OVERDRAW && !fb->overdraw && tg_framebuffer_count_overdraw(fb) != 0) return -1;
+    tg_color bg = st->stage == TG_STAGE_WIREFRAME ? (tg_color){0, 0, 0, 1} : st->background;
+    tg_framebuffer_clear(fb, bg);
+    tg_camera cam = tg_view_camera(s, v);
+    ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
+    ctx->projection = projection(v, (double)fb->width / fb->height, 0.1, far_plane(st, s, cam.eye));
+    ctx->modelview = tg_look_at(cam.eye, cam.aim, cam.up);
+    set_lights(ctx, st);
+    ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
+    configure_stage(ctx, st);
+    int rc = tg_draw_mesh(ctx, &s->tube->mesh);
+    if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
+    if (st->stage == TG_STAGE_OVERDRAW) show_overdraw(fb);
+    return rc;
+}
+
+/* The layout window (program-facts.md): gluPerspective(90, w/h, 0.1, 200),
+ * the eye at (mid.x - 1.5 |mid.y - max.y|, mid.y, mid.z) looking at mid, no
+ * lighting; white centreline, a yellow square of half-size 0.8 in the YZ
+ * plane at the camera. For paths flat in y the thesis eye would sit on the
+ * model, so the distance is at least what shows the whole box. */
+void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
+{
+    tg_framebuffer *fb = ctx->fb;
+    tg_framebuffer_clear(fb, (tg_color){0, 0, 0, 1});
+    const tg_bounds *b = &s->centres;
+    tg_vec3 m = tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
+    double d = 1.5 * fabs(m.y - b->max.y);
+    double reach = 1.2 * tg_v3_length(tg_v3_sub(b->max, m)) + 0.8;
+    if (d < reach) d = reach;
+    ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
+    ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, d > 100 ? 2 * d : 200);
+    ctx->modelview = tg_look_at(tg_v3((float)(m.x - d), m.y, m.z), m, tg_v3(0, 1, 0));
+    ctx->lighting.enabled = 0;
+    ctx->polygon_mode = TG_FILL;
+    ctx->shade = TG_SHADE_SMOOTH;
+    ctx->vertex_output = TG_VERTEX_COLOR;
+
+    const tg_color white = {1, 1, 1, 1}, yellow = {1, 1, 0, 1};
+    const tg_centreline *c = s->line;
+    for (size_t p = 0; p < c->path_count; p++)
+        for (size_t i = c->paths[p].first + 1; i < c->paths[p].first + c->paths[p].count; i++) {
+            tg_vertex seg[2] = {
+                {tg_v3((float)c->rows[i - 1].x, (float)c->rows[i - 1].y, (float)c->rows[i - 1].z), tg_v3(0, 0, 1), white},
+                {tg_v3((float)c->rows[i].x, (float)c->rows[i].y, (float)c->rows[i].z), tg_v3(0, 0, 1), white},
+            };
+            tg_draw_lines(ctx, seg, 2);
+        }
+    tg_vec3 e = tg_view_camera(s, v).eye;
+    const float h = 0.8f;
+    tg_vertex q[4] = {
+        {tg_v3(e.x, e.y - h, e.z - h), tg_v3(1, 0, 0), yellow}, {tg_v3(e.x, e.y - h, e.z + h), tg_v3(1, 0, 0), yellow},
+        {tg_v3(e.x, e.y + h, e.z + h), tg_v3(1, 0, 0), yellow}, {tg_v3(e.x, e.y + h, e.z - h), tg_v3(1, 0, 0), yellow},
+    };
+    ctx->depth_test = 0;  /* the marker is drawn over the line, as a marker should */
+    tg_draw_polygon(ctx, q, 4);
+    ctx->depth_test = 1;
+}
