@@ -31,8 +31,18 @@ LIB  := $(BUILD)/lib3dgen.a
 LIBIMG := $(BUILD)/lib3dgen-image.a
 BIN  := $(BUILD)/3dgen
 
-.PHONY: all test clean check-core
-all: $(BIN)
+GEN  := $(BUILD)/gen-digestive
+
+.PHONY: all test clean check-core data
+all: $(BIN) $(GEN)
+
+# The sample digestive models are generated (src/tools/gen_digestive.c).
+$(GEN): $(BUILD)/src/tools/gen_digestive.o $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ -lm $(LDFLAGS)
+
+data: $(GEN)
+	$(GEN) plane > data/digestive.txt.tmp && mv data/digestive.txt.tmp data/digestive.txt
+	$(GEN) 3d > data/digestive-3d.txt.tmp && mv data/digestive-3d.txt.tmp data/digestive-3d.txt
 
 $(BUILD)/src/image/%.o: src/image/%.c
 	@mkdir -p $(dir $@)
@@ -65,7 +75,7 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBIMG
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
-test: $(TESTS) $(BIN)
+test: $(TESTS) $(BIN) $(GEN)
 	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) ./$$t; done
 	@echo "all test programs passed"
 
