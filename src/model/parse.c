@@ -359,11 +359,13 @@ static int check_text(parser *p, const char *s, size_t n)
 static int parse_lines(parser *p, const char *text, size_t size)
 {
     size_t pos = 0;
+    p->line = 1;  /* for the checks of the first bytes */
     if (size >= 2 && ((unsigned char)text[0] == 0xFF && (unsigned char)text[1] == 0xFE))
         return fail(p, 1, "expected ASCII or UTF-8 text, found UTF-16 (byte order mark FF FE)");
     if (size >= 2 && ((unsigned char)text[0] == 0xFE && (unsigned char)text[1] == 0xFF))
         return fail(p, 1, "expected ASCII or UTF-8 text, found UTF-16 (byte order mark FE FF)");
     if (size >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) pos = 3;  /* a UTF-8 byte order mark is harmless */
+    p->line = 0;
     token tok[MAX_COLUMNS];
     while (pos < size) {
         p->line++;

@@ -78,16 +78,30 @@ static void emit_quad(builder *b, size_t a, size_t bb, size_t c, size_t d)
     b->tri += 2;
 }
 
-/* Outward smooth normal at side k of ring i of a path of m rings. */
+/* Outward smooth normal at side k of ring i of a path of m rings: along
+ * the tube (central difference) cross around the ring. Where the seed
+ * geometry's overshoot makes the neighbouring rings meet, fall back to one
+ * side's difference, and at a crease to the direction from the centre. */
 static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, size_t i, int k)
 {
     const tg_ring *r = &rings[i];
     size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < m ? i + 1 : i;
-    dvec3 along = dv_sub(ring_vertex(b, &rings[hi], k), ring_vertex(b, &rings[lo], k));
+    dvec3 here = ring_vertex(b, r, k);
+    dvec3 out = dv_sub(here, r->centre);
     dvec3 around = dv_add(dv_scale(r->u, -b->sines[k]), dv_scale(r->v, b->cosines[k]));
-    dvec3 n = dv_normalize(dv_cross(along, around));
-    dvec3 out = dv_sub(ring_vertex(b, r, k), r->centre);
-    return dv_dot(n, out) < 0 ? dv_scale(n, -1) : n;
+    dvec3 along[3] = {dv_sub(ring_vertex(b, &rings[hi], k), ring_vertex(b, &rings[lo], k)),
+                      dv_sub(ring_vertex(b, &rings[hi], k), here), dv_sub(here, ring_vertex(b, &rings[lo], k))};
+    for (int j = 0; j < 3; j++) {
+        dvec3 n = dv_cross(along[j], around);
+        double len2 = dv_dot(n, n), scale = dv_dot(along[j], along[j]) * dv_dot(around, around);
+        if (len2 > 1e-18 * scale && len2 > 0) {
+            n = dv_normalize(n);
+            if (dv_dot(n, out) < 0) n = dv_scale(n, -1);
+            /* A normal along the wall means a crease where rings meet. */
+            if (dv_dot(n, out) > 1e-3 * sqrt(dv_dot(out, out))) return n;
+        }
+    }
+    return dv_normalize(out);
 }
 
 /* Smooth normals, ring colours: one shared vertex per ring side. */

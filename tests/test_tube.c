@@ -1,0 +1,318 @@
+/* Tube meshes: the thesis equations, counts, normals, and the auto
+ * geometry's frames and mitres. */
+#include "support.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "3dgen/model.h"
+#include "model/rings.h"
+
+static tg_centreline load(const char *path)
+{
+    tg_centreline c;
+    tg_error err;
+    if (tg_centreline_load(path, &c, &err) != 0) fail_msg("%s", err.message);
+    return c;
+}
+
+static tg_centreline parse(const char *text)
+{
+    tg_centreline c;
+    tg_error err;
+    if (tg_centreline_parse(text, strlen(text), "t.txt", &c, &err) != 0) fail_msg("%s", err.message);
+    return c;
+}
+
+static tg_tube build(const tg_centreline *c, tg_tube_options o)
+{
+    tg_tube t;
+    tg_error err;
+    if (tg_tube_build(c, &o, &t, &err) != 0) fail_msg("%s", err.message);
+    return t;
+}
+
+static tg_vec3 vertex(const tg_tube *t, size_t i)
+{
+    return tg_v3(t->positions[3 * i], t->positions[3 * i + 1], t->positions[3 * i + 2]);
+}
+
+static tg_vec3 normal(const tg_tube *t, size_t i)
+{
+    return tg_v3(t->normals[3 * i], t->normals[3 * i + 1], t->normals[3 * i + 2]);
+}
+
+/* Seed geometry, thesis normals: quad k of segment s has vertices
+ * a, b (ring s at k, k+1 degrees) and c, d (ring s+1 at k+1, k), where a ring
+ * point is P + r cos(phi) X + r sin(phi) (cos(theta) Y + sin(theta) Z). */
+static void test_model2_vertices_follow_thesis_equations(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model2.txt");
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.normals = TG_NORMALS_SEED;
+    o.marks = 0;
+    tg_tube t = build(&c, o);
+    assert_int_equal(t.triangle_count, 27 * 360 * 2);
+    assert_int_equal(t.vertex_count, 27 * 360 * 4);
+    double worst = 0;
+    for (size_t s = 0; s < 27; s++)
+        for (int k = 0; k < 360; k++) {
+            const tg_row *rows[4] = {&c.rows[s], &c.rows[s], &c.rows[s + 1], &c.rows[s + 1]};
+            int phi[4] = {k, k + 1, k + 1, k};
+            for (int v = 0; v < 4; v++) {
+                double a = phi[v] * acos(-1.0) / 180, th = rows[v]->angle * acos(-1.0) / 180, r = rows[v]->major;
+                double ex = rows[v]->x + r * cos(a), ey = rows[v]->y + r * sin(a) * cos(th),
+                       ez = rows[v]->z + r * sin(a) * sin(th);
+                tg_vec3 p = vertex(&t, (s * 360 + (size_t)k) * 4 + (size_t)v);
+                double d = fabs(p.x - ex) + fabs(p.y - ey) + fabs(p.z - ez);
+                if (d > worst) worst = d;
+            }
+        }
+    if (worst > 3e-6) fail_msg("largest difference %g", worst);
+    /* One normal per quad, unit length, pointing into the tube for this data. */
+    for (size_t q = 0; q < 27 * 360; q++) {
+        tg_vec3 n = normal(&t, 4 * q);
+        assert_true(fabsf(tg_v3_length(n) - 1) < 1e-5f);
+        for (int v = 1; v < 4; v++) assert_memory_equal(&t.normals[3 * (4 * q + v)], &t.normals[3 * 4 * q], 12);
+    }
+    tg_vec3 n0 = normal(&t, 0);  /* quad 0 of segment 0: the vertex is at +x */
+    assert_true(n0.x < -0.99f);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
+/* Rows in reverse order: the thesis normals flip (its dark gullet); smooth
+ * normals point out of the tube either way. */
+static void check_outward(const tg_tube *t, const tg_centreline *c, int expect_out)
+{
+    (void)c;
+    size_t n = t->wall_triangles * 3, outward = 0, total = 0;
+    for (size_t i = 0; i < n; i += 3) {
+        uint32_t v = t->indices[i];
+        /* The outward direction from the axis: the vertex minus its ring centre
+         * is not stored; use the triangle's own centroid against the face. */
+        tg_vec3 p = vertex(t, v), q = vertex(t, t->indices[i + 1]), r = vertex(t, t->indices[i + 2]);
+        tg_vec3 face = tg_v3_cross(tg_v3_sub(q, p), tg_v3_sub(r, p));
+        if (tg_v3_length(face) < 1e-9f) continue;
+        total++;
+        outward += (tg_v3_dot(face, normal(t, v)) > 0) == (expect_out != 0);
+    }
+    assert_true(total > 0);
+    assert_int_equal(outward, total);
+}
+
+static void test_normals_orientation_for_both_row_orders(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model3.txt");
+    tg_centreline rev = load("data/model3.txt");
+    for (size_t i = 0; i < rev.row_count; i++) rev.rows[i] = c.rows[c.row_count - 1 - i];
+    for (size_t i = 0; i < rev.row_count; i++) rev.rows[i].angle = c.rows[c.row_count - 1 - i].angle;
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.marks = 0;
+    /* Smooth: every wall vertex normal is unit and points away from the
+     * tube's axis, for both orders. */
+    for (int order = 0; order < 2; order++) {
+        const tg_centreline *src = order ? &rev : &c;
+        tg_tube t = build(src, o);
+        for (size_t i = 0; i < t.vertex_count; i++) {
+            tg_vec3 n = normal(&t, i), p = vertex(&t, i);
+            assert_true(fabsf(tg_v3_length(n) - 1) < 1e-5f);
+            size_t ring = i / 360;
+            const tg_row *row = &src->rows[ring];
+            tg_vec3 out = tg_v3_sub(p, tg_v3((float)row->x, (float)row->y, (float)row->z));
+            assert_true(tg_v3_dot(n, out) > 0);
+        }
+        tg_tube_free(&t);
+    }
+    /* Thesis normals: the face winding is consistent, so the normals agree
+     * with the faces one way for the sample order and the other way reversed. */
+    o.normals = TG_NORMALS_SEED;
+    tg_tube a = build(&c, o), b = build(&rev, o);
+    tg_vec3 na = normal(&a, 0), nb = normal(&b, 0);
+    tg_vec3 pa = vertex(&a, 0), pb = vertex(&b, 0);
+    tg_vec3 ca = tg_v3((float)c.rows[0].x, (float)c.rows[0].y, (float)c.rows[0].z);
+    tg_vec3 cb = tg_v3((float)rev.rows[0].x, (float)rev.rows[0].y, (float)rev.rows[0].z);
+    assert_true(tg_v3_dot(na, tg_v3_sub(pa, ca)) < 0);  /* into the tube */
+    assert_true(tg_v3_dot(nb, tg_v3_sub(pb, cb)) > 0);  /* reversed data: out of it */
+    check_outward(&a, &c, 0);
+    tg_tube_free(&a);
+    tg_tube_free(&b);
+    tg_centreline_free(&c);
+    tg_centreline_free(&rev);
+}
+
+static void test_counts_marks_and_colours(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model2.txt");
+    tg_tube_options o = tg_tube_defaults(&c);
+    tg_tube t = build(&c, o);
+    /* Shared ring vertices, 2 triangles per quad, a white mark on every
+     * second segment (13 of 27). */
+    assert_int_equal(t.wall_triangles, 27 * 360 * 2);
+    assert_int_equal(t.triangle_count, t.wall_triangles + 13 * 2);
+    assert_int_equal(t.vertex_count, 28 * 360 + 13 * 4);
+    assert_int_equal(tg_tube_triangle_count(&c, &o), t.triangle_count);
+    assert_true(t.colors[4 * (t.vertex_count - 1)] == 1.0f && t.colors[4 * (t.vertex_count - 1) + 2] == 1.0f);
+    /* A mark sits just inside the wall: 0.99 of the radius. */
+    tg_vec3 m = vertex(&t, 28 * 360);
+    const tg_row *r = &c.rows[1];
+    float d = tg_v3_length(tg_v3_sub(m, tg_v3((float)r->x, (float)r->y, (float)r->z)));
+    assert_true(fabsf(d - 0.99f * (float)r->major) < 1e-4f);
+    tg_tube_free(&t);
+    /* Fewer sides. */
+    o.sides = 12;
+    o.marks = 0;
+    t = build(&c, o);
+    assert_int_equal(t.triangle_count, 27 * 12 * 2);
+    assert_true(t.bounds.min.x == -0.706f || fabsf(t.bounds.min.x + 0.706f) < 1e-6f);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
+/* Semi-axes of the ellipse centre + cos(phi) u + sin(phi) v. */
+static void semi_axes(const tg_ring *r, double *small, double *large)
+{
+    double a = dv_dot(r->u, r->u), b = dv_dot(r->u, r->v), d = dv_dot(r->v, r->v);
+    double mean = (a + d) / 2, root = sqrt((a - d) * (a - d) / 4 + b * b);
+    *small = sqrt(mean - root);
+    *large = sqrt(mean + root);
+}
+
+static tg_ring_list auto_rings(const tg_centreline *c)
+{
+    tg_ring_list rings;
+    assert_int_equal(tg_rings_auto(c, 120.0, &rings), 0);
+    return rings;
+}
+
+static void test_mitre_at_right_angle(void **state)
+{
+    (void)state;
+    tg_centreline c = parse("0 0 0 0.5\n0 1 0 0.5\n0 1 1 0.5\n");
+    tg_ring_list rings = auto_rings(&c);
+    assert_int_equal(rings.count, 3);
+    double small, large;
+    semi_axes(&rings.rings[1], &small, &large);
+    assert_true(fabs(small - 0.5) < 1e-12 && fabs(large - 0.5 * sqrt(2.0)) < 1e-12);
+    semi_axes(&rings.rings[0], &small, &large);
+    assert_true(fabs(small - 0.5) < 1e-12 && fabs(large - 0.5) < 1e-12);
+    tg_rings_free(&rings);
+    tg_centreline_free(&c);
+    /* Thesis data stores the mitre's long radius at a bend (0.706): across
+     * the bend the tube keeps its 0.5. */
+    c = load("data/model2.txt");
+    rings = auto_rings(&c);
+    semi_axes(&rings.rings[7], &small, &large);
+    assert_true(fabs(small - 0.706 / sqrt(2.0)) < 1e-9 && fabs(large - 0.706) < 1e-9);
+    tg_rings_free(&rings);
+    tg_centreline_free(&c);
+}
+
+static dvec3 row_point(const tg_row *r) { return dv(r->x, r->y, r->z); }
+
+static void check_planes_bisect_and_rings_do_not_cross(const char *path)
+{
+    tg_centreline c = load(path);
+    tg_ring_list rings = auto_rings(&c);
+    assert_int_equal(rings.count, c.row_count);  /* no sharp corners in the samples */
+    for (size_t i = 1; i + 1 < c.row_count; i++) {
+        dvec3 tin = dv_normalize(dv_sub(row_point(&c.rows[i]), row_point(&c.rows[i - 1])));
+        dvec3 tout = dv_normalize(dv_sub(row_point(&c.rows[i + 1]), row_point(&c.rows[i])));
+        dvec3 n = rings.rings[i].plane_normal;
+        assert_true(fabs(dv_dot(n, tin) - dv_dot(n, tout)) < 1e-12);  /* the bisecting plane */
+        assert_true(dv_dot(n, tin) > 0);
+    }
+    /* Ring i+1 lies wholly on the far side of ring i's plane (touching allowed). */
+    for (size_t i = 0; i + 1 < rings.count; i++) {
+        const tg_ring *a = &rings.rings[i], *b = &rings.rings[i + 1];
+        for (int k = 0; k < 360; k++) {
+            double cs = cos(k * acos(-1.0) / 180), sn = sin(k * acos(-1.0) / 180);
+            dvec3 pb = dv_add(b->centre, dv_add(dv_scale(b->u, cs), dv_scale(b->v, sn)));
+            dvec3 pa = dv_add(a->centre, dv_add(dv_scale(a->u, cs), dv_scale(a->v, sn)));
+            assert_true(dv_dot(dv_sub(pb, a->centre), a->plane_normal) > -1e-9);
+            assert_true(dv_dot(dv_sub(pa, b->centre), b->plane_normal) < 1e-9);
+        }
+    }
+    tg_rings_free(&rings);
+    tg_centreline_free(&c);
+}
+
+static void test_auto_rings_bisect_bends_and_do_not_intersect(void **state)
+{
+    (void)state;
+    check_planes_bisect_and_rings_do_not_cross("data/model2.txt");
+    check_planes_bisect_and_rings_do_not_cross("data/model3.txt");
+}
+
+static void test_straight_tube_has_no_twist_and_3d_paths_work(void **state)
+{
+    (void)state;
+    tg_centreline c = parse("0 0 0 1\n1 2 3 1\n2 4 6 1\n3 6 9 1\n10 20 30 1\n");
+    tg_ring_list rings = auto_rings(&c);
+    for (size_t i = 1; i < rings.count; i++) {
+        assert_true(fabs(rings.rings[i].u.x - rings.rings[0].u.x) < 1e-12);
+        assert_true(fabs(rings.rings[i].u.y - rings.rings[0].u.y) < 1e-12);
+        assert_true(fabs(rings.rings[i].v.z - rings.rings[0].v.z) < 1e-12);
+    }
+    tg_rings_free(&rings);
+    tg_centreline_free(&c);
+    /* A helix: the reference vector is carried round without flips, each
+     * ring across its path. */
+    char text[8192] = "";
+    for (int i = 0; i < 60; i++) {
+        char row[128];
+        snprintf(row, sizeof row, "%.6f %.6f %.6f 0.3\n", 2 * cos(i * 0.3), 2 * sin(i * 0.3), 0.2 * i);
+        strcat(text, row);
+    }
+    c = parse(text);
+    rings = auto_rings(&c);
+    for (size_t i = 1; i < rings.count; i++) {
+        double du = dv_dot(dv_normalize(rings.rings[i].u), dv_normalize(rings.rings[i - 1].u));
+        assert_true(du > 0.9);
+        double small, large;
+        semi_axes(&rings.rings[i], &small, &large);
+        assert_true(fabs(small - 0.3) < 1e-6 && large < 0.3 * 1.05);
+    }
+    tg_rings_free(&rings);
+    tg_centreline_free(&c);
+}
+
+static void test_sharp_bend_gets_a_rounded_corner(void **state)
+{
+    (void)state;
+    /* 150 degrees: a mitre would stretch to r / cos(75) = 3.9 r. */
+    tg_centreline c = parse("0 0 0 0.2\n0 4 0 0.2\n0 0.536 2 0.2\n");
+    tg_ring_list rings = auto_rings(&c);
+    assert_true(rings.count > 3);
+    for (size_t i = 0; i < rings.count; i++) {
+        double small, large;
+        semi_axes(&rings.rings[i], &small, &large);
+        assert_true(large < 0.2 * 1.2);
+    }
+    size_t ring_count = rings.count;
+    tg_rings_free(&rings);
+    tg_tube_options o = tg_tube_defaults(&c);
+    tg_tube t = build(&c, o);
+    assert_int_equal(t.wall_triangles, (ring_count - 1) * 360 * 2);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_model2_vertices_follow_thesis_equations),
+        cmocka_unit_test(test_normals_orientation_for_both_row_orders),
+        cmocka_unit_test(test_counts_marks_and_colours),
+        cmocka_unit_test(test_mitre_at_right_angle),
+        cmocka_unit_test(test_auto_rings_bisect_bends_and_do_not_intersect),
+        cmocka_unit_test(test_straight_tube_has_no_twist_and_3d_paths_work),
+        cmocka_unit_test(test_sharp_bend_gets_a_rounded_corner),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
