@@ -33,7 +33,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: all test clean check-core data
+.PHONY: all test clean check-core data golden-matrix run
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -76,8 +76,27 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBIMG
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
 test: $(TESTS) $(BIN) $(GEN)
-	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) ./$$t; done
+	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) GEN=$(GEN) ./$$t; done
+	@$(MAKE) --no-print-directory golden-matrix
 	@echo "all test programs passed"
+
+# The golden scene must come out bit-identical from gcc -O0, gcc -O2 and
+# clang -O2 (each build compares against the same tests/golden/scene.png).
+golden-matrix:
+	@set -e; for cfg in "gcc -O0" "gcc -O2" "clang -O2"; do \
+	  set -- $$cfg; dir=build-golden-$$1$$2; \
+	  $(MAKE) --no-print-directory -s CC=$$1 OPT=$$2 BUILD=$$dir $$dir/tests/test_golden >/dev/null; \
+	  echo "== golden scene with $$1 $$2"; ./$$dir/tests/test_golden; \
+	done
+
+# The main job until the viewer lands: render the digestive model's thesis
+# views to out/.
+run: $(BIN)
+	@mkdir -p out
+	$(BIN) render data/digestive.txt --at 1200 -o out/internal.png
+	$(BIN) render data/digestive.txt --view right -o out/external.png
+	$(BIN) render data/digestive.txt --at 1200 --layout -o out/layout.png
+	@echo "wrote out/internal.png out/external.png out/layout.png"
 
 # The core must not reach outside the C standard library.
 check-core:
@@ -86,6 +105,6 @@ check-core:
 	  || (echo "core includes a non-standard header"; exit 1)
 
 clean:
-	rm -rf build build-*
+	rm -rf build build-* out
 
 -include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d)
