@@ -18,7 +18,7 @@ CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
 # The core: C standard library only (maths, render pipeline, model).
 CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
-IMAGE_SRC := $(wildcard src/image/*.c)
+IMAGE_SRC := $(wildcard src/io/*.c)
 CLI_SRC  := $(wildcard src/cli/*.c)
 TEST_SRC := $(wildcard tests/test_*.c)
 
@@ -44,7 +44,7 @@ data: $(GEN)
 	$(GEN) plane > data/digestive.txt.tmp && mv data/digestive.txt.tmp data/digestive.txt
 	$(GEN) 3d > data/digestive-3d.txt.tmp && mv data/digestive-3d.txt.tmp data/digestive-3d.txt
 
-$(BUILD)/src/image/%.o: src/image/%.c
+$(BUILD)/src/io/%.o: src/io/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) $(PNG_CFLAGS) -MMD -MP -c $< -o $@
 
@@ -108,3 +108,4 @@ clean:
 	rm -rf build build-* out
 
 -include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d)
+.SECONDARY:

@@ -26,4 +26,18 @@ void tg_image_free(tg_image *image);
 /* Writes `size` bytes with the same temporary-file-and-rename discipline. */
 int tg_write_file_atomic(const char *path, const void *data, size_t size, char *err, size_t err_size);
 
+/* For writers that stream: tg_atomic_open creates a temporary file beside
+ * `path` (its name goes to out->tmp); tg_atomic_commit closes it and renames
+ * it over `path` if every write succeeded, else removes it; tg_atomic_abort
+ * removes it. All return 0 or -1 with a message. */
+#include <stdio.h>
+typedef struct tg_atomic_file {
+    FILE *f;
+    char tmp[4096];
+    const char *path;
+} tg_atomic_file;
+int tg_atomic_open(tg_atomic_file *out, const char *path, char *err, size_t err_size);
+int tg_atomic_commit(tg_atomic_file *a, char *err, size_t err_size);
+void tg_atomic_abort(tg_atomic_file *a);
+
 #endif

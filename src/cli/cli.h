@@ -31,7 +31,7 @@ typedef struct cli_options {
     int background_given;
     tg_color background;
     tg_stage stage;
-    int every, frame_first, frame_last, frames_given;  /* fly */
+    int per_row, every, path, frame_first, frame_last, frames_given;  /* fly */
     int threads;
     int help;
 } cli_options;
@@ -48,6 +48,10 @@ int cli_usage_error(const cli_options *o, const char *fmt, ...);
 /* Checks that an output path can be written as a PNG: the .png extension
  * (else EXIT_USAGE) and an existing directory (else EXIT_INPUT). */
 int cli_check_png_output(const cli_options *o, const char *path);
+/* EXIT_INPUT (with a message) unless the directory part of path exists. */
+int cli_check_output_directory(const cli_options *o, const char *path);
+/* EXIT_INPUT (with a message) unless dir is an existing directory. */
+int cli_check_directory(const cli_options *o, const char *dir);
 
 /* Renders the image the options describe into fb (initialised here). */
 int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb);

@@ -7,6 +7,8 @@ static void usage(FILE *f)
 {
     fputs("usage: 3dgen <command> [options]\n"
           "  render FILE -o OUT.png   render one image (main or layout window, or a pipeline stage)\n"
+          "  fly FILE -o DIR          the internal flythrough as numbered PNG frames\n"
+          "  export FILE -o OUT       the mesh as .obj (normals), .ply (colours) or .stl\n"
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  --version                print the version\n"
           "Run '3dgen <command> --help' for a command's options.\n",
@@ -30,6 +32,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "render")) return cmd_render(argc, argv);
     if (!strcmp(cmd, "info")) return cmd_info(argc, argv);
-    fprintf(stderr, "3dgen: unknown command '%s' (expected render or info; see 3dgen --help)\n", cmd);
+    if (!strcmp(cmd, "fly")) return cmd_fly(argc, argv);
+    if (!strcmp(cmd, "export")) return cmd_export(argc, argv);
+    fprintf(stderr, "3dgen: unknown command '%s' (expected render, fly, export or info; see 3dgen --help)\n", cmd);
     return EXIT_USAGE;
 }

@@ -95,7 +95,9 @@ static void defaults(cli_options *o, const char *command)
     o->preset = TG_PRESET_DEFAULT;
     o->sides = o->geometry = o->two_sided = o->marks = o->normals = -1;
     o->stage = TG_STAGE_FINAL;
+    o->per_row = 8;
     o->every = 1;
+    o->path = 1;
     o->threads = 0;
 }
 
@@ -201,8 +203,18 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--every")) {
-        if (parse_long(value, 1, 1000000, &n) != 0) return cli_usage_error(o, "--every: expected frames per row from 1 to 1000000, found '%s'", value);
+        if (parse_long(value, 1, 1000000, &n) != 0) return cli_usage_error(o, "--every: expected a whole number from 1 to 1000000, found '%s'", value);
         o->every = (int)n;
+        return 0;
+    }
+    if (!strcmp(name, "--per-row")) {
+        if (parse_long(value, 1, 1000, &n) != 0) return cli_usage_error(o, "--per-row: expected frames per row from 1 to 1000, found '%s'", value);
+        o->per_row = (int)n;
+        return 0;
+    }
+    if (!strcmp(name, "--path")) {
+        if (parse_long(value, 1, 100000000L, &n) != 0) return cli_usage_error(o, "--path: expected a path number from 1, found '%s'", value);
+        o->path = (int)n;
         return 0;
     }
     if (!strcmp(name, "--frames")) {
@@ -282,23 +294,21 @@ int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
         return 0;
     }
     size_t row = o->at_given ? (size_t)o->at - 1 : 0;
-    if (row >= line->row_count) {
-        fprintf(stderr, "3dgen %s: --at %ld: expected a row from 1 to %zu, found one past the data\n", o->command, o->at,
-                line->row_count - 1);
-        return -1;
-    }
     for (size_t p = 0; p < line->path_count; p++) {
         const tg_path *path = &line->paths[p];
         if (row < path->first || row >= path->first + path->count) continue;
-        if (row + 1 == path->first + path->count) {
-            fprintf(stderr, "3dgen %s: --at %ld: expected a row with a next row to aim at, found the last row of its path\n",
-                    o->command, o->at);
-            return -1;
-        }
+        if (row + 1 == path->first + path->count) break;  /* nothing to aim at */
         v->path = p;
         v->at = (double)(row - path->first);
+        return 0;
     }
-    return 0;
+    if (line->path_count == 1)
+        fprintf(stderr, "3dgen %s: --at: expected a row from 1 to %zu (the camera aims at the next row), found %ld\n",
+                o->command, line->row_count - 1, o->at);
+    else
+        fprintf(stderr, "3dgen %s: --at: expected a row that is not the last of its path (the camera aims at the next row), found %ld\n",
+                o->command, o->at);
+    return -1;
 }
 
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
@@ -328,20 +338,30 @@ int cli_check_png_output(const cli_options *o, const char *path)
         cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", path);
         return EXIT_USAGE;
     }
+    return cli_check_output_directory(o, path);
+}
+
+int cli_check_directory(const cli_options *o, const char *dir)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "3dgen %s: expected an existing directory, found no directory '%s'\n", o->command, dir);
+        return EXIT_INPUT;
+    }
+    return EXIT_OK;
+}
+
+int cli_check_output_directory(const cli_options *o, const char *path)
+{
     const char *slash = strrchr(path, '/');
     if (!slash || slash == path) return EXIT_OK;
     char dir[4096];
     size_t len = (size_t)(slash - path);
     if (len >= sizeof dir) {
-        cli_usage_error(o, "-o: expected a shorter path, found %zu bytes", n);
+        cli_usage_error(o, "-o: expected a shorter path, found %zu bytes", strlen(path));
         return EXIT_USAGE;
     }
     memcpy(dir, path, len);
     dir[len] = 0;
-    struct stat st;
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "3dgen %s: -o %s: expected an existing directory, found no directory '%s'\n", o->command, path, dir);
-        return EXIT_INPUT;
-    }
-    return EXIT_OK;
+    return cli_check_directory(o, dir);
 }

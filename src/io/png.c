@@ -36,31 +36,6 @@ static void on_png_warning(png_structp png, png_const_charp msg)
     (void)msg; /* warnings (e.g. unknown chunks) do not fail a read */
 }
 
-/* A temporary name beside `path`, created exclusively (C11 fopen "wx"). */
-static FILE *open_temporary(const char *path, char *tmp, size_t tmp_size)
-{
-    for (int attempt = 0; attempt < 100; attempt++) {
-        snprintf(tmp, tmp_size, "%s.%d.tmp", path, attempt);
-        FILE *f = fopen(tmp, "wbx");
-        if (f) return f;
-        if (errno != EEXIST) return NULL;
-    }
-    return NULL;
-}
-
-static int commit_temporary(const char *tmp, const char *path, char *err, size_t n)
-{
-#ifdef _WIN32
-    remove(path); /* Windows rename() does not replace an existing file */
-#endif
-    if (rename(tmp, path) != 0) {
-        set_err(err, n, "cannot rename %s to %s: %s", tmp, path, strerror(errno));
-        remove(tmp);
-        return -1;
-    }
-    return 0;
-}
-
 static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int level, png_failure *fail)
 {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
@@ -93,49 +68,15 @@ static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int leve
 
 int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t n)
 {
-    char tmp[4096];
-    if (strlen(path) + 16 > sizeof tmp) {
-        set_err(err, n, "%s: path too long", path);
-        return -1;
-    }
-    FILE *f = open_temporary(path, tmp, sizeof tmp);
-    if (!f) {
-        set_err(err, n, "cannot create %s: %s", path, strerror(errno));
-        return -1;
-    }
+    tg_atomic_file out;
+    if (tg_atomic_open(&out, path, err, n) != 0) return -1;
     png_failure fail = {""};
-    int rc = write_png_stream(f, rgba, w, h, level, &fail);
-    int flush_failed = fflush(f) != 0 || ferror(f);
-    int close_failed = fclose(f) != 0;
-    if (rc != 0 || flush_failed || close_failed) {
-        set_err(err, n, "cannot write %s: %s", path, rc != 0 ? fail.message : strerror(errno));
-        remove(tmp);
+    if (write_png_stream(out.f, rgba, w, h, level, &fail) != 0) {
+        set_err(err, n, "cannot write %s: %s", path, fail.message);
+        tg_atomic_abort(&out);
         return -1;
     }
-    return commit_temporary(tmp, path, err, n);
-}
-
-int tg_write_file_atomic(const char *path, const void *data, size_t size, char *err, size_t n)
-{
-    char tmp[4096];
-    if (strlen(path) + 16 > sizeof tmp) {
-        set_err(err, n, "%s: path too long", path);
-        return -1;
-    }
-    FILE *f = open_temporary(path, tmp, sizeof tmp);
-    if (!f) {
-        set_err(err, n, "cannot create %s: %s", path, strerror(errno));
-        return -1;
-    }
-    int failed = fwrite(data, 1, size, f) != size;
-    failed |= fflush(f) != 0;
-    failed |= fclose(f) != 0;
-    if (failed) {
-        set_err(err, n, "cannot write %s: %s", path, strerror(errno));
-        remove(tmp);
-        return -1;
-    }
-    return commit_temporary(tmp, path, err, n);
+    return tg_atomic_commit(&out, err, n);
 }
 
 static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
