@@ -1,0 +1,131 @@
+#define _POSIX_C_SOURCE 200809L
+/* Golden images of every thesis view, through the 3dgen command, compared as
+ * decoded pixels with tests/golden/views/NAME.png and with the SHA-256 of the
+ * decoded pixels listed in tests/golden/views.sha256 (one list for every
+ * platform). TG_UPDATE_GOLDEN=1 rewrites both. */
+#include "support.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+
+#include "3dgen/image.h"
+
+#define OUT "build/test-output/views"
+#define HASHES "tests/golden/views.sha256"
+
+typedef struct { char name[64]; char args[256]; } view_case;
+
+static view_case cases[128];
+static int case_count;
+
+static void copy(char *dst, size_t size, const char *src)
+{
+    assert_true(strlen(src) < size);
+    memcpy(dst, src, strlen(src) + 1);
+}
+
+static void add(const char *name, const char *args)
+{
+    copy(cases[case_count].name, sizeof cases[0].name, name);
+    copy(cases[case_count].args, sizeof cases[0].args, args);
+    case_count++;
+}
+
+static void make_cases(void)
+{
+    static const char *models[] = {"model2", "model3"};
+    static const char *presets[] = {"default", "seed"};
+    static const char *views[][2] = {
+        {"at1", "--at 1"}, {"at4", "--at 4"}, {"at9", "--at 9"}, {"back", "--at 1 --look back"},
+        {"front", "--view front"}, {"rear", "--view back"}, {"left", "--view left"}, {"right", "--view right"},
+        {"layout", "--at 4 --layout"},
+    };
+    char name[64], args[256];
+    for (int m = 0; m < 2; m++)
+        for (int p = 0; p < 2; p++)
+            for (int v = 0; v < 9; v++) {
+                snprintf(name, sizeof name, "%s-%s-%s", models[m], presets[p], views[v][0]);
+                snprintf(args, sizeof args, "data/%s.txt --preset %s %s", models[m], presets[p], views[v][1]);
+                add(name, args);
+            }
+    static const char *stages[] = {"wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
+    for (int s = 0; s < 6; s++) {
+        snprintf(name, sizeof name, "model2-stage-%s", stages[s]);
+        snprintf(args, sizeof args, "data/model2.txt --at 4 --stage %s", stages[s]);
+        add(name, args);
+        snprintf(name, sizeof name, "model3-stage-%s-right", stages[s]);
+        snprintf(args, sizeof args, "data/model3.txt --view right --sides 24 --stage %s", stages[s]);
+        add(name, args);
+    }
+    add("digestive-at1200", "data/digestive.txt --at 1200");
+    add("digestive-right", "data/digestive.txt --view right");
+    add("digestive3d-custom", "data/digestive-3d.txt --eye 60,30,40 --aim 0,20,5");
+}
+
+static char *stored_hashes;
+
+static const char *stored_hash(const char *name, char out[65])
+{
+    char key[80];
+    snprintf(key, sizeof key, "%s ", name);
+    for (const char *p = stored_hashes; p && *p;) {
+        if (!strncmp(p, key, strlen(key))) {
+            memcpy(out, p + strlen(key), 64);
+            out[64] = 0;
+            return out;
+        }
+        const char *nl = strchr(p, '\n');
+        p = nl ? nl + 1 : NULL;
+    }
+    return NULL;
+}
+
+static int updating(void)
+{
+    const char *u = getenv("TG_UPDATE_GOLDEN");
+    return u && !strcmp(u, "1");
+}
+
+static void test_views_match_goldens(void **state)
+{
+    (void)state;
+    const char *bin = getenv("BIN") ? getenv("BIN") : "build/3dgen";
+    assert_int_equal(system("mkdir -p " OUT " tests/golden/views"), 0);
+    stored_hashes = tg_read_text(HASHES, NULL);
+    FILE *update = updating() ? fopen(HASHES, "w") : NULL;
+    int failures = 0;
+    for (int i = 0; i < case_count; i++) {
+        char cmd[1024], path[256], err[600], hex[65], want[65], golden[128];
+        assert_true(strlen(cases[i].args) + strlen(bin) + 2 * sizeof path < sizeof cmd);
+        snprintf(path, sizeof path, OUT "/%s.png", cases[i].name);
+        snprintf(cmd, sizeof cmd, "%s render %s -o %s", bin, cases[i].args, path);
+        int status = system(cmd);
+        assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+        tg_image img;
+        assert_int_equal(tg_png_read(path, &img, err, sizeof err), 0);
+        tg_hash_pixels(img.rgba, img.width, img.height, hex);
+        snprintf(golden, sizeof golden, "views/%s", cases[i].name);
+        tg_assert_golden(golden, img.rgba, img.width, img.height);
+        if (update) fprintf(update, "%s %s\n", cases[i].name, hex);
+        else if (!stored_hash(cases[i].name, want) || strcmp(want, hex) != 0) {
+            print_error("%s: pixels hash %s, %s lists %s\n", cases[i].name, hex, HASHES,
+                        stored_hash(cases[i].name, want) ? want : "nothing");
+            failures++;
+        }
+        tg_image_free(&img);
+    }
+    if (update) fclose(update);
+    free(stored_hashes);
+    assert_int_equal(failures, 0);
+}
+
+int main(void)
+{
+    make_cases();
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_views_match_goldens),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
