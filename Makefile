@@ -33,7 +33,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: all test clean check-core data golden-matrix run
+.PHONY: all test clean check-core data golden-matrix run docs-images
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -88,6 +88,18 @@ golden-matrix:
 	  $(MAKE) --no-print-directory -s CC=$$1 OPT=$$2 BUILD=$$dir $$dir/tests/test_golden >/dev/null; \
 	  echo "== golden scene with $$1 $$2"; ./$$dir/tests/test_golden; \
 	done
+
+# The pictures in README.md and docs/, made by the program itself so they
+# stay true.
+docs-images: $(BIN)
+	@mkdir -p docs/images
+	$(BIN) render data/digestive.txt --at 1200 -o docs/images/internal.png
+	$(BIN) render data/digestive.txt --view right -o docs/images/external.png
+	$(BIN) render data/digestive-3d.txt --eye 60,30,40 --aim 0,20,5 -o docs/images/external-3d.png
+	$(BIN) render data/digestive.txt --at 1200 --layout -o docs/images/layout.png
+	$(BIN) render data/model2.txt --at 4 --preset seed -o docs/images/model2-seed.png
+	$(BIN) render data/model3.txt --view right --sides 24 --stage wireframe -o docs/images/stage-wireframe.png
+	$(BIN) render data/model2.txt --at 4 --stage depth -o docs/images/stage-depth.png
 
 # The main job until the viewer lands: render the digestive model's thesis
 # views to out/.
