@@ -33,7 +33,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: all test clean check-core data golden-matrix run docs-images
+.PHONY: all test clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -87,6 +87,23 @@ golden-matrix:
 	  set -- $$cfg; dir=build-golden-$$1$$2; \
 	  $(MAKE) --no-print-directory -s CC=$$1 OPT=$$2 BUILD=$$dir $$dir/tests/test_golden >/dev/null; \
 	  echo "== golden scene with $$1 $$2"; ./$$dir/tests/test_golden; \
+	done
+
+# Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
+# make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
+FUZZ_TARGETS := parse model raster
+FUZZ_SECONDS ?= 20
+FUZZ_FLAGS := -std=c11 -ffp-contract=off -g -O1 -Iinclude -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+fuzz: $(FUZZ_TARGETS:%=build-fuzz/fuzz_%)
+build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CORE_SRC)
+	@mkdir -p build-fuzz
+	clang $(FUZZ_FLAGS) -o $@ $^ -lm
+fuzz-smoke: fuzz
+	@set -e; for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus-$$t; \
+	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
+	  ./build-fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -print_final_stats=1 \
+	    build-fuzz/corpus-$$t tests/fuzz/corpus/$$t 2>&1 | grep -E "stat::number_of_executed_units|stat::peak_rss|Done|ERROR|SUMMARY" || true; \
+	  test -z "$$(ls crash-* leak-* timeout-* 2>/dev/null)" || (echo "fuzz_$$t found a failure"; exit 1); \
 	done
 
 # The pictures in README.md and docs/, made by the program itself so they
