@@ -13,22 +13,27 @@ STRICT  := -std=c11 -ffp-contract=off -Wall -Wextra -Iinclude
 PKG     ?= pkg-config
 PNG_CFLAGS := $(shell $(PKG) --cflags libpng)
 PNG_LIBS   := $(shell $(PKG) --libs libpng)
+SDL_CFLAGS := $(shell $(PKG) --cflags sdl2)
+SDL_LIBS   := $(shell $(PKG) --libs sdl2)
 CMOCKA_CFLAGS := $(shell $(PKG) --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
 # The core: C standard library only (maths, render pipeline, model).
 CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
-CLI_SRC  := $(wildcard src/cli/*.c)
+CLI_SRC  := $(wildcard src/cli/*.c) src/viewer/app.c
+VIEW_SRC := $(filter-out src/viewer/app.c,$(wildcard src/viewer/*.c))
 TEST_SRC := $(wildcard tests/test_*.c)
 
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 IMAGE_OBJ := $(IMAGE_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
+VIEW_OBJ  := $(VIEW_SRC:%.c=$(BUILD)/%.o)
 TESTS     := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 LIB  := $(BUILD)/lib3dgen.a
 LIBIMG := $(BUILD)/lib3dgen-image.a
+LIBVIEW := $(BUILD)/lib3dgen-viewer.a
 BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
@@ -48,6 +53,9 @@ $(BUILD)/src/io/%.o: src/io/%.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) $(PNG_CFLAGS) -MMD -MP -c $< -o $@
 
+# The SDL front end and the commands that open it.
+$(BUILD)/src/viewer/app.o $(BUILD)/src/cli/cmd_view.o $(BUILD)/tests/test_sdl.o: CFLAGS += $(SDL_CFLAGS)
+
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) -MMD -MP -c $< -o $@
@@ -60,8 +68,12 @@ $(LIBIMG): $(IMAGE_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(BIN): $(CLI_OBJ) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBIMG) $(LIB) $(PNG_LIBS) -lm $(LDFLAGS)
+$(LIBVIEW): $(VIEW_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
 
 $(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -71,8 +83,12 @@ $(BUILD)/tests/support.o: tests/support.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) $(PNG_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBIMG) $(LIB)
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
+
+# The viewer under SDL's dummy video driver: links the SDL front end.
+$(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BUILD)/src/viewer/app.o $(LIBVIEW) $(LIBIMG) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
 test: $(TESTS) $(BIN) $(GEN)
@@ -136,5 +152,5 @@ check-core:
 clean:
 	rm -rf build build-* out
 
--include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d)
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d)
 .SECONDARY:

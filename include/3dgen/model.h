@@ -90,4 +90,8 @@ void tg_tube_free(tg_tube *t);
 /* Triangles (and vertices) a build would make, without building it. */
 size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *opt);
 
+/* The sample human digestive system as centreline text (src/model/digestive.c):
+ * three_d 0 gives data/digestive.txt, 1 gives data/digestive-3d.txt. malloc'd. */
+char *tg_digestive_model(int three_d, size_t *size);
+
 #endif

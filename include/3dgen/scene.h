@@ -17,6 +17,7 @@ typedef struct tg_view {
     double at;            /* internal: eye position in rows from the path's first row (0-based,
                              fractional in a flythrough); the aim is one row further on */
     int look_back;        /* View Direction > Back: eye and aim swapped */
+    double turn[2];       /* internal: looking around from the eye, yaw and pitch in degrees */
     double zoom;          /* optical zoom: 1 = none, 2 = Zoom IN, 0.5 = Zoom OUT */
     double rotate[3];     /* model spin about the world X, Y and Z axes, degrees */
     tg_vec3 eye, aim, up; /* TG_VIEW_CUSTOM */

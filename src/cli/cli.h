@@ -17,7 +17,8 @@ typedef struct cli_options {
     const char *output;
     int width, height, size_given;
     int at_given;
-    long at;                 /* 1-based row */
+    double at;               /* 1-based row; a fraction lies between rows */
+    double turn[2];          /* --turn YAW,PITCH: look around from the eye */
     int look_back;
     int view_given;
     tg_view_kind view_kind;
@@ -36,8 +37,12 @@ typedef struct cli_options {
     int help;
 } cli_options;
 
-/* Parses argv[first..]; on a usage error prints one line and returns -1. */
-int cli_parse(cli_options *o, int argc, char **argv, int first, const char *allowed);
+/* Parses argv[first..] for `command`; `allowed` lists its options (and
+ * FILE? when the model file may be left out). On a usage error prints one
+ * line and returns -1. */
+int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first, const char *allowed);
+/* The mesh options of the preset with the command line's overrides. */
+tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line);
 /* Loads o->file and builds its mesh with the options; on failure prints the
  * message and returns -1. */
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
@@ -60,5 +65,6 @@ int cmd_render(int argc, char **argv);
 int cmd_info(int argc, char **argv);
 int cmd_fly(int argc, char **argv);
 int cmd_export(int argc, char **argv);
+int cmd_view(int argc, char **argv, int first);
 
 #endif

@@ -7,7 +7,7 @@ static const char EXPORT_OPTIONS[] = "-o --output --preset --sides --geometry --
 int cmd_export(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, argc, argv, 2, EXPORT_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "export", argc, argv, 2, EXPORT_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
         puts("usage: 3dgen export FILE -o OUT.obj|OUT.ply|OUT.stl [--preset default|seed] [--sides N]\n"
              "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]\n"

@@ -32,7 +32,7 @@ static void fly_help(void)
 int cmd_fly(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, argc, argv, 2, FLY_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "fly", argc, argv, 2, FLY_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
         fly_help();
         return EXIT_OK;

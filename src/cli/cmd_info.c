@@ -6,7 +6,7 @@ static const char INFO_OPTIONS[] = "--sides --geometry --normals --marks --prese
 int cmd_info(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "info", argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
         puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]");
         return EXIT_OK;

@@ -6,15 +6,17 @@
 #include "cli.h"
 
 static const char RENDER_OPTIONS[] =
-    "-o --output --size --at --look --view --zoom --rotate --eye --aim --up --fov --layout --preset "
+    "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --preset "
     "--sides --geometry --normals --two-sided --marks --background --stage --threads";
 
 static void render_help(void)
 {
     puts("usage: 3dgen render FILE -o OUT.png [options]\n"
          "  --size WxH            image size (default 500x500; 300x300 with --layout)\n"
-         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start)\n"
+         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start);\n"
+         "                        a fraction such as 4.5 puts the eye between rows\n"
          "  --look front|back     view direction along the path\n"
+         "  --turn YAW,PITCH      look around from the eye, degrees (as dragging in the viewer)\n"
          "  --view front|back|left|right   the thesis's external views\n"
          "  --zoom F              zoom factor (Zoom IN is 2, Zoom OUT 0.5)\n"
          "  --rotate AX,AY,AZ     spin the model about the world axes, degrees\n"
@@ -56,7 +58,7 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
 int cmd_render(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, argc, argv, 2, RENDER_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "render", argc, argv, 2, RENDER_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
         render_help();
         return EXIT_OK;

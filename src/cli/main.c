@@ -6,6 +6,7 @@
 static void usage(FILE *f)
 {
     fputs("usage: 3dgen <command> [options]\n"
+          "  [view] [FILE]            the interactive viewer (no FILE: the built-in digestive model)\n"
           "  render FILE -o OUT.png   render one image (main or layout window, or a pipeline stage)\n"
           "  fly FILE -o DIR          the internal flythrough as numbered PNG frames\n"
           "  export FILE -o OUT       the mesh as .obj (normals), .ply (colours) or .stl\n"
@@ -17,10 +18,7 @@ static void usage(FILE *f)
 
 int main(int argc, char **argv)
 {
-    if (argc < 2) {
-        usage(stderr);
-        return EXIT_USAGE;
-    }
+    if (argc < 2) return cmd_view(argc, argv, 1);
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--version")) {
         printf("3dgen %s\n", TG_VERSION);
@@ -34,6 +32,13 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "info")) return cmd_info(argc, argv);
     if (!strcmp(cmd, "fly")) return cmd_fly(argc, argv);
     if (!strcmp(cmd, "export")) return cmd_export(argc, argv);
-    fprintf(stderr, "3dgen: unknown command '%s' (expected render, fly, export or info; see 3dgen --help)\n", cmd);
+    if (!strcmp(cmd, "view")) return cmd_view(argc, argv, 2);
+    /* `3dgen FILE` opens the viewer (and reports a file that will not load). */
+    if (cmd[0] != '-') {
+        FILE *f = fopen(cmd, "rb");
+        if (f) fclose(f);
+        if (f || strchr(cmd, '.') || strchr(cmd, '/')) return cmd_view(argc, argv, 1);
+    }
+    fprintf(stderr, "3dgen: unknown command '%s' (expected view, render, fly, export, info or a model file; see 3dgen --help)\n", cmd);
     return EXIT_USAGE;
 }

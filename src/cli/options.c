@@ -1,6 +1,7 @@
 /* Command-line options shared by the subcommands. Every bad option gets one
  * line on stderr saying what was wrong and what is allowed, and exit 2. */
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -131,8 +132,18 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--at")) {
-        if (parse_long(value, 1, 2000000000L, &o->at) != 0) return cli_usage_error(o, "--at: expected a row number from 1, found '%s'", value);
+        if (parse_double(value, 1, 2e9, &o->at) != 0) return cli_usage_error(o, "--at: expected a row number from 1, found '%s'", value);
         o->at_given = 1;
+        return 0;
+    }
+    if (!strcmp(name, "--turn")) {
+        double t2[3];
+        char buf[128];
+        if (strlen(value) > 100) return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees, found '%s'", value);
+        snprintf(buf, sizeof buf, "%s,0", value);
+        if (parse_triple(buf, -360, 360, t2) != 0 || t2[1] < -89 || t2[1] > 89)
+            return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees (pitch from -89 to 89), found '%s'", value);
+        o->turn[0] = t2[0], o->turn[1] = t2[1];
         return 0;
     }
     if (!strcmp(name, "--look")) {
@@ -239,9 +250,9 @@ static int apply(cli_options *o, const char *name, const char *value)
 
 static int takes_value(const char *name) { return strcmp(name, "--layout") != 0 && strcmp(name, "--help") != 0 && strcmp(name, "-h") != 0; }
 
-int cli_parse(cli_options *o, int argc, char **argv, int first, const char *allowed)
+int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first, const char *allowed)
 {
-    defaults(o, argv[first - 1]);
+    defaults(o, command);
     for (int i = first; i < argc; i++) {
         const char *a = argv[i];
         if (a[0] != '-' || a[1] == 0) {
@@ -258,7 +269,7 @@ int cli_parse(cli_options *o, int argc, char **argv, int first, const char *allo
         }
     }
     if (o->help) return 0;
-    if (!o->file) return cli_usage_error(o, "expected a model file, found none");
+    if (!o->file && !allowed_option(allowed, "FILE?")) return cli_usage_error(o, "expected a model file, found none");
     if (o->view_given && o->at_given) return cli_usage_error(o, "--view and --at: expected one of them, found both");
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
@@ -276,12 +287,20 @@ tg_style cli_style(const cli_options *o)
     return s;
 }
 
+/* A number as the user would write it: 28, 4.5. */
+static const char *cli_number(double x, char buf[32])
+{
+    snprintf(buf, 32, "%.15g", x);
+    return buf;
+}
+
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
 {
     *v = tg_view_start();
     v->zoom = o->zoom;
     v->fovy = o->fovy;
     v->look_back = o->look_back;
+    v->turn[0] = o->turn[0], v->turn[1] = o->turn[1];
     for (int i = 0; i < 3; i++) v->rotate[i] = o->rotate[i];
     if (o->view_given) {
         v->kind = o->view_kind;
@@ -293,22 +312,36 @@ int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
         v->up = o->up_given ? o->up : tg_v3(0, 1, 0);
         return 0;
     }
-    size_t row = o->at_given ? (size_t)o->at - 1 : 0;
-    for (size_t p = 0; p < line->path_count; p++) {
+    double at = o->at_given ? o->at - 1 : 0;   /* 0-based, maybe between rows */
+    size_t row = (size_t)floor(at);
+    int between = at != floor(at);
+    for (size_t p = 0; p < line->path_count && row < line->row_count; p++) {
         const tg_path *path = &line->paths[p];
         if (row < path->first || row >= path->first + path->count) continue;
-        if (row + 1 == path->first + path->count) break;  /* nothing to aim at */
+        /* The eye may go from the first row to the one before the last. */
+        if (row + 1 == path->first + path->count || (between && row + 2 == path->first + path->count)) break;
         v->path = p;
-        v->at = (double)(row - path->first);
+        v->at = at - (double)path->first;
         return 0;
     }
+    char number[32];
     if (line->path_count == 1)
-        fprintf(stderr, "3dgen %s: --at: expected a row from 1 to %zu (the camera aims at the next row), found %ld\n",
-                o->command, line->row_count - 1, o->at);
+        fprintf(stderr, "3dgen %s: --at: expected a row from 1 to %zu (the camera aims at the next row), found %s\n",
+                o->command, line->row_count - 1, cli_number(o->at, number));
     else
-        fprintf(stderr, "3dgen %s: --at: expected a row that is not the last of its path (the camera aims at the next row), found %ld\n",
-                o->command, o->at);
+        fprintf(stderr, "3dgen %s: --at: expected a row that is not the last of its path (the camera aims at the next row), found %s\n",
+                o->command, cli_number(o->at, number));
     return -1;
+}
+
+tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line)
+{
+    tg_tube_options t = tg_preset_tube_options(o->preset, line);
+    if (o->sides >= 0) t.sides = o->sides;
+    if (o->geometry >= 0) t.geometry = o->geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
+    if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
+    if (o->marks >= 0) t.marks = o->marks;
+    return t;
 }
 
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
@@ -318,11 +351,7 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }
-    tg_tube_options t = tg_preset_tube_options(o->preset, line);
-    if (o->sides >= 0) t.sides = o->sides;
-    if (o->geometry >= 0) t.geometry = o->geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
-    if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
-    if (o->marks >= 0) t.marks = o->marks;
+    tg_tube_options t = cli_tube_options(o, line);
     if (tg_tube_build(line, &t, tube, &err) != 0) {
         fprintf(stderr, "%s: %s\n", o->file, err.message);
         tg_centreline_free(line);

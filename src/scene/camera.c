@@ -70,6 +70,22 @@ static tg_camera external_camera(const tg_scene *s, tg_view_kind kind)
     return c;
 }
 
+/* Looking around: the view direction turned by yaw about the camera's up
+ * and by pitch about its right-hand axis, at the same distance. */
+static tg_vec3 turned_aim(const tg_camera *c, const double turn[2])
+{
+    tg_vec3 f = tg_v3_sub(c->aim, c->eye);
+    float length = tg_v3_length(f);
+    tg_vec3 d = tg_v3_normalize(f);
+    tg_vec3 right = tg_v3_normalize(tg_v3_cross(d, c->up));
+    tg_vec3 up = tg_v3_cross(right, d);
+    float cy = (float)tg_cos_deg(turn[0]), sy = (float)tg_sin_deg(turn[0]);
+    float cp = (float)tg_cos_deg(turn[1]), sp = (float)tg_sin_deg(turn[1]);
+    tg_vec3 yawed = tg_v3_add(tg_v3_scale(d, cy), tg_v3_scale(right, -sy));
+    tg_vec3 dir = tg_v3_add(tg_v3_scale(yawed, cp), tg_v3_scale(up, sp));
+    return tg_v3_add(c->eye, tg_v3_scale(dir, length));
+}
+
 tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
 {
     tg_camera c;
@@ -90,6 +106,7 @@ tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
     default:
         c = external_camera(s, v->kind);
     }
+    if (v->kind == TG_VIEW_INTERNAL && (v->turn[0] != 0 || v->turn[1] != 0)) c.aim = turned_aim(&c, v->turn);
     /* gluLookAt is undefined when up is parallel to the view direction; the
      * thesis data never does that, other paths may. */
     tg_vec3 f = tg_v3_sub(c.aim, c.eye);
