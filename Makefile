@@ -94,6 +94,7 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 test: $(TESTS) $(BIN) $(GEN)
 	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) GEN=$(GEN) ./$$t; done
 	@$(MAKE) --no-print-directory golden-matrix
+	BIN=$(BIN) bash tests/viewer_xvfb.sh
 	@echo "all test programs passed"
 
 # The golden scene must come out bit-identical from gcc -O0, gcc -O2 and
@@ -134,14 +135,9 @@ docs-images: $(BIN)
 	$(BIN) render data/model3.txt --view right --sides 24 --stage wireframe -o docs/images/stage-wireframe.png
 	$(BIN) render data/model2.txt --at 4 --stage depth -o docs/images/stage-depth.png
 
-# The main job until the viewer lands: render the digestive model's thesis
-# views to out/.
+# The main job: the viewer on the default model (the digestive system).
 run: $(BIN)
-	@mkdir -p out
-	$(BIN) render data/digestive.txt --at 1200 -o out/internal.png
-	$(BIN) render data/digestive.txt --view right -o out/external.png
-	$(BIN) render data/digestive.txt --at 1200 --layout -o out/layout.png
-	@echo "wrote out/internal.png out/external.png out/layout.png"
+	$(BIN) data/digestive.txt
 
 # The core must not reach outside the C standard library.
 check-core:
@@ -150,7 +146,7 @@ check-core:
 	  || (echo "core includes a non-standard header"; exit 1)
 
 clean:
-	rm -rf build build-* out
+	rm -rf build build-*
 
 -include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d)
 .SECONDARY:
