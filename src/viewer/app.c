@@ -54,9 +54,25 @@ int tg_app_open(tg_app *app, const tg_scene *scene, tg_style style)
     memset(app, 0, sizeof *app);
     app->scene = *scene;
     SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");  /* a software surface, never GL */
+#if !defined(_WIN32) && !defined(__APPLE__)
+    /* No X11 or Wayland display named: say so before SDL's drivers try
+     * (SDL_VIDEODRIVER=kmsdrm and the like still choose one by hand). */
+    if (!SDL_getenv("DISPLAY") && !SDL_getenv("WAYLAND_DISPLAY") && !SDL_getenv("SDL_VIDEODRIVER")) {
+        fprintf(stderr, "3dgen: no display available (DISPLAY is not set); 3dgen render and 3dgen fly make images without a window\n");
+        return -1;
+    }
+#endif
     if (SDL_Init(SDL_INIT_VIDEO) != 0) {
         fprintf(stderr, "3dgen: no display available (%s); 3dgen render and 3dgen fly make images without a window\n",
                 SDL_GetError());
+        return -1;
+    }
+    /* With no display SDL falls back to drivers that show nothing; only a
+     * test that asks for one by name may use them. */
+    const char *driver = SDL_GetCurrentVideoDriver(), *asked = SDL_getenv("SDL_VIDEODRIVER");
+    if (driver && (!strcmp(driver, "offscreen") || !strcmp(driver, "dummy")) && !(asked && !strcmp(asked, driver))) {
+        fprintf(stderr, "3dgen: no display available; 3dgen render and 3dgen fly make images without a window\n");
+        SDL_Quit();
         return -1;
     }
     /* The thesis's windows: "3Dgen" 500x500 at (0,0), "Layout" 300x300 at (510,0). */
