@@ -133,7 +133,9 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
  * the eye at (mid.x - 1.5 |mid.y - max.y|, mid.y, mid.z) looking at mid, no
  * lighting; white centreline, a yellow square of half-size 0.8 in the YZ
  * plane at the camera. For paths flat in y the thesis eye would sit on the
- * model, so the distance is at least what shows the whole box. */
+ * model, so the distance is at least what shows the whole box. Paths in 3D
+ * (files without the thesis's angle column) are seen from a corner of their
+ * box, so that depth shows; the marker then faces that eye. */
 void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
 {
     tg_framebuffer *fb = ctx->fb;
@@ -143,9 +145,12 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
     double d = 1.5 * fabs(m.y - b->max.y);
     double reach = 1.2 * tg_v3_length(tg_v3_sub(b->max, m)) + 0.8;
     if (d < reach) d = reach;
+    int oblique = !s->line->has_angle;
+    tg_vec3 toward = oblique ? tg_v3_normalize(tg_v3(-0.75f, 0.45f, 0.5f)) : tg_v3(-1, 0, 0);
+    tg_vec3 eye = tg_v3_add(m, tg_v3_scale(toward, (float)d));
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
     ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, d > 100 ? 2 * d : 200);
-    ctx->modelview = tg_look_at(tg_v3((float)(m.x - d), m.y, m.z), m, tg_v3(0, 1, 0));
+    ctx->modelview = tg_look_at(eye, m, tg_v3(0, 1, 0));
     ctx->lighting.enabled = 0;
     ctx->polygon_mode = TG_FILL;
     ctx->shade = TG_SHADE_SMOOTH;
@@ -162,10 +167,16 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
             tg_draw_lines(ctx, seg, 2);
         }
     tg_vec3 e = tg_view_camera(s, v).eye;
-    const float h = 0.8f;
+    /* The thesis's 0.8 suits its 10-unit models; larger ones get a marker
+     * that stays visible. */
+    const float h = reach * 0.04 > 0.8 ? (float)(reach * 0.04) : 0.8f;
+    /* The square's two axes: Y and Z for the thesis, else across the view. */
+    tg_vec3 across = oblique ? tg_v3_normalize(tg_v3_cross(toward, tg_v3(0, 1, 0))) : tg_v3(0, 0, 1);
+    tg_vec3 upward = oblique ? tg_v3_normalize(tg_v3_cross(across, toward)) : tg_v3(0, 1, 0);
+    across = tg_v3_scale(across, h), upward = tg_v3_scale(upward, h);
     tg_vertex q[4] = {
-        {tg_v3(e.x, e.y - h, e.z - h), tg_v3(1, 0, 0), yellow}, {tg_v3(e.x, e.y - h, e.z + h), tg_v3(1, 0, 0), yellow},
-        {tg_v3(e.x, e.y + h, e.z + h), tg_v3(1, 0, 0), yellow}, {tg_v3(e.x, e.y + h, e.z - h), tg_v3(1, 0, 0), yellow},
+        {tg_v3_sub(tg_v3_sub(e, upward), across), toward, yellow}, {tg_v3_add(tg_v3_sub(e, upward), across), toward, yellow},
+        {tg_v3_add(tg_v3_add(e, upward), across), toward, yellow}, {tg_v3_sub(tg_v3_add(e, upward), across), toward, yellow},
     };
     ctx->depth_test = 0;  /* the marker is drawn over the line, as a marker should */
     tg_draw_polygon(ctx, q, 4);
