@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: all test clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench all test clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -73,7 +73,7 @@ $(LIBVIEW): $(VIEW_OBJ)
 	$(AR) rcs $@ $^
 
 $(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 $(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -84,11 +84,11 @@ $(BUILD)/tests/support.o: tests/support.c
 	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) $(PNG_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
 $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 # The viewer under SDL's dummy video driver: links the SDL front end.
 $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BUILD)/src/viewer/app.o $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm $(LDFLAGS)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
 test: $(TESTS) $(BIN) $(GEN)
@@ -105,6 +105,12 @@ golden-matrix:
 	  $(MAKE) --no-print-directory -s CC=$$1 OPT=$$2 BUILD=$$dir $$dir/tests/test_golden >/dev/null; \
 	  echo "== golden scene with $$1 $$2"; ./$$dir/tests/test_golden; \
 	done
+
+# Speed is measured here, never in the tests (shared, noisy machines).
+$(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
+	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+bench: $(BUILD)/bench
+	./$(BUILD)/bench $(BENCH_ARGS)
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.

@@ -303,6 +303,44 @@ static void test_sharp_bend_gets_a_rounded_corner(void **state)
     tg_centreline_free(&c);
 }
 
+/* Culling chunks partition the triangles in drawing order, each triangle's
+ * vertices lie in its chunk's range, and the sphere holds them all. */
+static void check_chunks(const tg_tube *t)
+{
+    size_t next = 0;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        assert_int_equal(c->first_triangle, next);
+        next += c->triangle_count;
+        for (size_t k = 3 * c->first_triangle; k < 3 * next; k++) {
+            assert_true(t->indices[k] >= c->first_vertex && t->indices[k] < c->first_vertex + c->vertex_count);
+            tg_vec3 p = vertex(t, t->indices[k]);
+            assert_true(tg_v3_length(tg_v3_sub(p, c->centre)) <= c->radius);
+        }
+    }
+    assert_int_equal(next, t->triangle_count);
+}
+
+static void test_culling_chunks_cover_the_mesh(void **state)
+{
+    (void)state;
+    const char *files[] = {"data/model2.txt", "data/network.txt"};
+    for (int f = 0; f < 2; f++) {
+        tg_centreline c = load(files[f]);
+        tg_tube_options o = tg_tube_defaults(&c);
+        o.sides = 16;
+        for (int mode = 0; mode < 3; mode++) {
+            o.normals = mode == 1 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
+            o.ring_colors = mode != 2;
+            tg_tube t = build(&c, o);
+            assert_true(t.chunk_count > 1);
+            check_chunks(&t);
+            tg_tube_free(&t);
+        }
+        tg_centreline_free(&c);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -313,6 +351,7 @@ int main(void)
         cmocka_unit_test(test_auto_rings_bisect_bends_and_do_not_intersect),
         cmocka_unit_test(test_straight_tube_has_no_twist_and_3d_paths_work),
         cmocka_unit_test(test_sharp_bend_gets_a_rounded_corner),
+        cmocka_unit_test(test_culling_chunks_cover_the_mesh),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

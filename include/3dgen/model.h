@@ -76,6 +76,16 @@ typedef struct tg_tube_options {
  * smooth outward normals; 360 sides; ring colours; marks on. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
+/* A run of consecutive segments with its bounding sphere, so that a view
+ * can skip the parts of the tube it cannot see (frustum culling). */
+typedef struct tg_chunk {
+    size_t first_vertex, vertex_count, first_triangle, triangle_count;
+    tg_vec3 centre;
+    float radius;
+} tg_chunk;
+
+#define TG_CHUNK_SEGMENTS 8
+
 typedef struct tg_tube {
     tg_mesh mesh;            /* a view of the arrays below, ready for tg_draw_mesh */
     float *positions, *normals, *colors;
@@ -83,6 +93,8 @@ typedef struct tg_tube {
     size_t vertex_count, triangle_count;
     size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; marks follow */
     tg_bounds bounds;        /* of the vertices */
+    tg_chunk *chunks;        /* in drawing order: the wall's, then one for all the marks */
+    size_t chunk_count;
 } tg_tube;
 
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *opt, tg_tube *out, tg_error *err);

@@ -95,6 +95,18 @@ typedef enum { TG_VERTEX_COLOR, TG_VERTEX_NORMAL } tg_vertex_output;
 
 typedef struct tg_viewport { int x, y, width, height; } tg_viewport;
 
+/* Parallel work, supplied by the caller (the core has no threads of its
+ * own: it needs only the C library). run(pool, n, fn, data) must call
+ * fn(data, i) once for every task i in [0, n), on any threads, and return
+ * when all are done. Tasks write disjoint memory, so the result is the same
+ * for any thread count. NULL run: tasks run in order on the caller's thread. */
+typedef void (*tg_task_fn)(void *data, size_t task);
+typedef struct tg_executor {
+    void (*run)(void *pool, size_t n, tg_task_fn fn, void *data);
+    void *pool;
+    int threads;
+} tg_executor;
+
 /* Per-frame scratch memory owned by the context (vertex results). */
 typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
 
@@ -113,6 +125,7 @@ typedef struct tg_context {
     tg_vertex_output vertex_output;
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
+    tg_executor executor;
     tg_scratch scratch;
 } tg_context;
 
@@ -138,6 +151,14 @@ typedef struct tg_mesh {
 
 /* Returns 0, or -1 when scratch memory cannot be had (nothing drawn). */
 int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
+/* Part of a mesh: triangles [first_triangle, +triangle_count), whose indices
+ * all lie in vertices [first_vertex, +vertex_count). */
+int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                      size_t first_triangle, size_t triangle_count);
+/* The six planes of the view volume of ctx's projection * modelview, in
+ * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
+ * outside one of them, so that drawing it could not change a pixel. */
+int tg_sphere_visible(const tg_context *ctx, tg_vec3 centre, float radius);
 /* A convex polygon (GL_POLYGON; a quad is n = 4), drawn as a fan. */
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n);
 /* GL_LINES: segment i joins v[2i] and v[2i+1]. Lines are not lit. */

@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "3dgen/model.h"
+#include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
 #define TG_VERSION "0.1.0"
@@ -60,6 +61,9 @@ int cli_check_directory(const cli_options *o, const char *dir);
 
 /* Renders the image the options describe into fb (initialised here). */
 int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb);
+
+/* The worker pool --threads asks for (default: one per processor). */
+tg_pool *cli_pool(const cli_options *o);
 
 int cmd_render(int argc, char **argv);
 int cmd_info(int argc, char **argv);

@@ -76,6 +76,8 @@ int cmd_fly(int argc, char **argv)
     view.path = (size_t)o.path - 1;
     tg_context ctx;
     tg_context_init(&ctx, &fb);
+    tg_pool *pool = cli_pool(&o);
+    ctx.executor = tg_pool_executor(pool);
     long written = 0, wanted = (last - first) / o.every + 1;
     for (long f = first; f <= last && rc == EXIT_OK; f += o.every) {
         view.at = (double)(f - 1) / o.per_row;
@@ -98,6 +100,7 @@ int cmd_fly(int argc, char **argv)
     }
     if (rc == EXIT_OK) fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s\n", written, o.output);
     tg_context_free(&ctx);
+    tg_pool_destroy(pool);
     tg_framebuffer_free(&fb);
     tg_tube_free(&tube);
     tg_centreline_free(&line);

@@ -43,10 +43,13 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
     tg_style style = cli_style(o);
     tg_context ctx;
     tg_context_init(&ctx, fb);
+    tg_pool *pool = cli_pool(o);
+    ctx.executor = tg_pool_executor(pool);
     int rc = 0;
     if (o->layout) tg_render_layout(&ctx, &scene, &view);
     else rc = tg_render_main(&ctx, &scene, &view, &style);
     tg_context_free(&ctx);
+    tg_pool_destroy(pool);
     if (rc != 0) {
         fprintf(stderr, "3dgen %s: out of memory while rendering\n", o->command);
         tg_framebuffer_free(fb);

@@ -46,10 +46,13 @@ int cmd_view(int argc, char **argv, int first)
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_app app;
     int rc = EXIT_INPUT;
+    tg_pool *pool = cli_pool(&o);
     if (tg_app_open(&app, &scene, cli_style(&o)) == 0) {
+        app.main.ctx.executor = tg_pool_executor(pool);
         rc = tg_app_run(&app) == 0 ? EXIT_OK : EXIT_INPUT;
         tg_app_close(&app);
     }
+    tg_pool_destroy(pool);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;

@@ -394,3 +394,5 @@ int cli_check_output_directory(const cli_options *o, const char *path)
     dir[len] = 0;
     return cli_check_directory(o, dir);
 }
+
+tg_pool *cli_pool(const cli_options *o) { return tg_pool_create(o->threads); }

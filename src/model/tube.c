@@ -185,14 +185,15 @@ static void build_mark(builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 s
 
 static int shared_vertices(const tg_tube_options *o) { return o->normals == TG_NORMALS_SMOOTH && o->ring_colors; }
 
-typedef struct { size_t vertices, triangles, marks; } mesh_size;
+typedef struct { size_t vertices, triangles, marks, chunks; } mesh_size;
 
 static mesh_size size_for(const tg_ring_list *rings, const tg_tube_options *o)
 {
-    mesh_size s = {0, 0, 0};
+    mesh_size s = {0, 0, 0, 0};
     size_t n = (size_t)o->sides;
     for (size_t p = 0; p < rings->path_total; p++) {
         size_t m = rings->path_count[p], segments = m - 1;
+        s.chunks += (segments + TG_CHUNK_SEGMENTS - 1) / TG_CHUNK_SEGMENTS;
         s.vertices += shared_vertices(o) ? m * n : segments * n * (o->normals == TG_NORMALS_SEED ? 4 : 2);
         s.triangles += segments * n * 2;
         if (o->marks) s.marks += segments / 2;
@@ -234,7 +235,8 @@ static int allocate(tg_tube *t, mesh_size s)
     t->normals = malloc(s.vertices * 3 * sizeof(float));
     t->colors = malloc(s.vertices * 4 * sizeof(float));
     t->indices = malloc(s.triangles * 3 * sizeof(uint32_t));
-    return t->positions && t->normals && t->colors && t->indices ? 0 : -1;
+    t->chunks = malloc((s.chunks + 1) * sizeof *t->chunks);
+    return t->positions && t->normals && t->colors && t->indices && t->chunks ? 0 : -1;
 }
 
 static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
@@ -263,11 +265,43 @@ static void free_builder(builder *b)
     free(b->face_cur);
 }
 
+/* Chunks: TG_CHUNK_SEGMENTS segments of a path each; the ranges follow
+ * from the layouts above (shared ring vertices, or vertices per segment). */
+static void add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
+{
+    tg_chunk *c = &t->chunks[t->chunk_count++];
+    c->first_vertex = v0, c->vertex_count = v1 - v0;
+    c->first_triangle = t0, c->triangle_count = t1 - t0;
+    tg_vec3 lo = tg_v3(0, 0, 0), hi = lo;
+    for (size_t i = v0; i < v1; i++) {
+        const float *p = t->positions + 3 * i;
+        if (i == v0) lo = hi = tg_v3(p[0], p[1], p[2]);
+        lo = tg_v3(p[0] < lo.x ? p[0] : lo.x, p[1] < lo.y ? p[1] : lo.y, p[2] < lo.z ? p[2] : lo.z);
+        hi = tg_v3(p[0] > hi.x ? p[0] : hi.x, p[1] > hi.y ? p[1] : hi.y, p[2] > hi.z ? p[2] : hi.z);
+    }
+    c->centre = tg_v3_scale(tg_v3_add(lo, hi), 0.5f);
+    float r = 0;
+    for (size_t i = v0; i < v1; i++) {
+        const float *p = t->positions + 3 * i;
+        float d = tg_v3_length(tg_v3_sub(tg_v3(p[0], p[1], p[2]), c->centre));
+        if (d > r) r = d;
+    }
+    c->radius = r * 1.0001f + 1e-6f;  /* a little over, never under */
+}
+
 static void build_path(builder *b, const tg_ring *rings, size_t m)
 {
+    size_t v_start = b->v, t_start = b->tri, n = (size_t)b->n;
     if (shared_vertices(b->opt)) build_shared(b, rings, m);
     else
         for (size_t i = 0; i + 1 < m; i++) build_segment(b, rings, m, i, i == 0);
+    size_t per_segment_vertices = b->opt->normals == TG_NORMALS_SEED ? 4 * n : 2 * n;
+    for (size_t s = 0; s + 1 < m; s += TG_CHUNK_SEGMENTS) {
+        size_t e = s + TG_CHUNK_SEGMENTS < m - 1 ? s + TG_CHUNK_SEGMENTS : m - 1;  /* segments [s, e) */
+        size_t v0 = shared_vertices(b->opt) ? v_start + s * n : v_start + s * per_segment_vertices;
+        size_t v1 = shared_vertices(b->opt) ? v_start + (e + 1) * n : v_start + e * per_segment_vertices;
+        add_chunk(b->t, v0, v1, t_start + s * 2 * n, t_start + e * 2 * n);
+    }
 }
 
 /* Marks after the wall, so the wall is triangles [0, wall_triangles). Seed
@@ -317,9 +351,11 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     }
     for (size_t p = 0; p < rings.path_total; p++) build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
     t->wall_triangles = b.tri;
+    size_t mark_vertices = b.v;
     if (o->marks)
         for (size_t p = 0; p < rings.path_total; p++)
             build_marks(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+    if (b.tri > t->wall_triangles) add_chunk(t, mark_vertices, b.v, t->wall_triangles, b.tri);
     t->vertex_count = b.v;
     t->triangle_count = b.tri;
     free_builder(&b);
@@ -335,5 +371,6 @@ void tg_tube_free(tg_tube *t)
     free(t->normals);
     free(t->colors);
     free(t->indices);
+    free(t->chunks);
     memset(t, 0, sizeof *t);
 }

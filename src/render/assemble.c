@@ -8,6 +8,7 @@
  */
 #include "pipeline.h"
 
+#include <math.h>
 #include <stdlib.h>
 
 static int is_finite_vertex(const tg_clip_vertex *v)
@@ -27,12 +28,12 @@ static void draw_outline(tg_context *ctx, const tg_window_vertex *w, int n)
 
 /* Clip one polygon, then fill it as a fan (0, i, i+1). `provoking` names the
  * vertex whose colour flat shading uses (GL 1.5 Table 2.13). */
-void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_vertex *v, int n, int provoking)
+void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking)
 {
     for (int i = 0; i < n; i++)
         if (!is_finite_vertex(&v[i])) return;  /* GL leaves this undefined; we draw nothing */
     tg_clip_vertex clipped[TG_MAX_POLY];
-    int m = tg_clip_polygon(ctx, v, n, clipped);
+    int m = tg_clip_polygon(planes, v, n, clipped);
     if (m < 3) return;
 
     tg_window_vertex w[TG_MAX_POLY];
@@ -51,10 +52,22 @@ void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_vertex *v, int n, int p
     }
 }
 
+/* The vertex stage's results for an indexed mesh, one per vertex. Colours
+ * are lit only when a triangle that uses the vertex covers a pixel or must
+ * be clipped: from outside, most of a 2-million-triangle tube covers no
+ * pixel centre at all. The result does not depend on when it is computed. */
+typedef struct cached_vertex {
+    tg_clip_vertex clip;   /* position, and colours once lit */
+    double z, inv_w;       /* window depth and 1/w, when code == 0 */
+    int32_t sx, sy;        /* snapped window position, when code == 0 */
+    unsigned code;         /* outcode against the clip planes */
+    int lit;
+} cached_vertex;
+
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
-    size_t need = vertices * sizeof(tg_clip_vertex);
-    if (vertices > (size_t)-1 / sizeof(tg_clip_vertex)) return -1;
+    if (vertices > (size_t)-1 / sizeof(cached_vertex)) return -1;
+    size_t need = vertices * sizeof(cached_vertex);
     if (need <= ctx->scratch.capacity) return 0;
     void *p = realloc(ctx->scratch.data, need);
     if (!p) return -1;
@@ -76,21 +89,123 @@ static tg_color read_color(const float *a, size_t i)
     return c;
 }
 
+typedef struct mesh_draw {
+    tg_context *ctx;
+    const tg_mesh *mesh;
+    tg_transform xf;
+    tg_clip_planes planes;
+    cached_vertex *cache;
+} mesh_draw;
+
+static void transform_vertex(mesh_draw *d, size_t i)
+{
+    cached_vertex *c = &d->cache[i];
+    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &c->clip);
+    c->code = tg_outcode(&d->planes, &c->clip);
+    c->lit = 0;
+    if (c->code) return;
+    tg_window_vertex w = tg_to_window(d->ctx, &c->clip);
+    c->sx = (int32_t)tg_snap(w.x);
+    c->sy = (int32_t)tg_snap(w.y);
+    c->z = w.z;
+    c->inv_w = w.inv_w;
+}
+
+/* Lights a vertex if not yet done; 0 if its colours are not finite. */
+static int light_vertex(mesh_draw *d, uint32_t i)
+{
+    cached_vertex *c = &d->cache[i];
+    if (!c->lit) {
+        tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
+                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), &c->clip);
+        c->lit = is_finite_vertex(&c->clip) ? 1 : -1;
+    }
+    return c->lit > 0;
+}
+
+/* A triangle wholly inside the clip volume: set up straight from the cached
+ * window positions, and light its vertices only if it covers something.
+ * Gives exactly what the clipping path would (clip.c returns such a
+ * triangle unchanged). */
+static void draw_inside(mesh_draw *d, const uint32_t idx[3])
+{
+    const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+    int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
+    tg_triangle t;
+    int order[3], front;
+    if (!tg_setup_geometry(d->ctx, x, y, &t, order, &front)) return;
+    for (int k = 0; k < 3; k++)
+        if (!light_vertex(d, idx[k])) return;
+    double z[3] = {v[0]->z, v[1]->z, v[2]->z}, inv_w[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
+    const float *colors[3][2];
+    for (int k = 0; k < 3; k++) {
+        colors[k][0] = v[k]->clip.v + TG_FRONT_R;
+        colors[k][1] = v[k]->clip.v + TG_BACK_R;
+    }
+    const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
+    tg_setup_attributes(d->ctx, &t, order, front, z, inv_w, colors, provoking);
+    tg_rasterise_triangle(d->ctx, &t);
+}
+
+static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
+{
+    const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+    if (v[0]->code & v[1]->code & v[2]->code) return;  /* wholly outside one plane */
+    if (!(v[0]->code | v[1]->code | v[2]->code) && d->ctx->polygon_mode == TG_FILL) {
+        draw_inside(d, idx);
+        return;
+    }
+    for (int k = 0; k < 3; k++) light_vertex(d, idx[k]);
+    tg_clip_vertex tri[3] = {v[0]->clip, v[1]->clip, v[2]->clip};
+    tg_draw_clip_polygon(d->ctx, &d->planes, tri, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
+}
+
 int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh)
 {
-    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
-    tg_clip_vertex *out = ctx->scratch.data;
-    tg_transform xf = tg_transform_for(ctx);
-    for (size_t i = 0; i < mesh->vertex_count; i++)
-        tg_vertex_stage(ctx, &xf, read3(mesh->positions, i, tg_v3(0, 0, 0)),
-                        read3(mesh->normals, i, tg_v3(0, 0, 1)), read_color(mesh->colors, i), &out[i]);
+    return tg_draw_mesh_part(ctx, mesh, 0, mesh->vertex_count, 0, mesh->triangle_count);
+}
 
-    for (size_t t = 0; t < mesh->triangle_count; t++) {
+/* The vertex stage in blocks of vertices, one task each. */
+#define VERTEX_BLOCK 4096
+typedef struct { mesh_draw *d; size_t first, end; } vertex_job;
+
+static void transform_block(void *data, size_t task)
+{
+    vertex_job *job = data;
+    size_t begin = job->first + task * VERTEX_BLOCK, end = begin + VERTEX_BLOCK < job->end ? begin + VERTEX_BLOCK : job->end;
+    for (size_t i = begin; i < end; i++) transform_vertex(job->d, i);
+}
+
+static void run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data)
+{
+    if (ctx->executor.run && n > 1) {
+        ctx->executor.run(ctx->executor.pool, n, fn, data);
+        return;
+    }
+    for (size_t i = 0; i < n; i++) fn(data, i);
+}
+
+int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                      size_t first_triangle, size_t triangle_count)
+{
+    if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
+    if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
+    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
+    mesh_draw d;
+    d.ctx = ctx;
+    d.mesh = mesh;
+    d.xf = tg_transform_for(ctx);
+    d.cache = ctx->scratch.data;
+    tg_clip_planes_for(ctx, &d.planes);
+    size_t v_end = first_vertex + vertex_count;
+    vertex_job job = {&d, first_vertex, v_end};
+    run_tasks(ctx, (vertex_count + VERTEX_BLOCK - 1) / VERTEX_BLOCK, transform_block, &job);
+    for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
-        if (idx[0] >= mesh->vertex_count || idx[1] >= mesh->vertex_count || idx[2] >= mesh->vertex_count)
+        if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
+            idx[1] >= v_end || idx[2] >= v_end)
             continue;
-        tg_clip_vertex tri[3] = {out[idx[0]], out[idx[1]], out[idx[2]]};
-        tg_draw_clip_polygon(ctx, tri, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
+        draw_triangle(&d, idx);
     }
     return 0;
 }
@@ -101,22 +216,47 @@ void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)
     tg_transform xf = tg_transform_for(ctx);
     tg_clip_vertex c[TG_MAX_POLY_IN];
     for (int i = 0; i < n; i++) tg_vertex_stage(ctx, &xf, v[i].position, v[i].normal, v[i].color, &c[i]);
-    tg_draw_clip_polygon(ctx, c, n, 0);  /* GL_POLYGON: the first vertex provokes */
+    tg_clip_planes planes;
+    tg_clip_planes_for(ctx, &planes);
+    tg_draw_clip_polygon(ctx, &planes, c, n, 0);  /* GL_POLYGON: the first vertex provokes */
 }
 
 void tg_draw_lines(tg_context *ctx, const tg_vertex *v, int n)
 {
     tg_transform xf = tg_transform_for(ctx);
+    tg_clip_planes planes;
+    tg_clip_planes_for(ctx, &planes);
     tg_lighting saved = ctx->lighting;
     ctx->lighting.enabled = 0;  /* lines carry their own colour */
     for (int i = 0; i + 1 < n; i += 2) {
         tg_clip_vertex a, b;
         tg_vertex_stage(ctx, &xf, v[i].position, v[i].normal, v[i].color, &a);
         tg_vertex_stage(ctx, &xf, v[i + 1].position, v[i + 1].normal, v[i + 1].color, &b);
-        if (!is_finite_vertex(&a) || !is_finite_vertex(&b) || !tg_clip_line(ctx, &a, &b)) continue;
+        if (!is_finite_vertex(&a) || !is_finite_vertex(&b) || !tg_clip_line(&planes, &a, &b)) continue;
         if (!(a.v[TG_CLIP_W] > 0.0f) || !(b.v[TG_CLIP_W] > 0.0f)) continue;
         tg_window_vertex wa = tg_to_window(ctx, &a), wb = tg_to_window(ctx, &b);
         tg_rasterise_line(ctx, &wa, &wb);
     }
     ctx->lighting = saved;
+}
+
+/* Culling (an optimisation that may never change a pixel): a plane of the
+ * view volume is a row combination of M = projection * modelview, e.g. the
+ * left plane w + x >= 0 is (row 3 + row 0) . (p, 1) >= 0. A sphere wholly on
+ * the outer side of one plane gives no fragment. The test is loose by 0.1%
+ * and a little more so float rounding can only keep a sphere, never drop it. */
+int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
+{
+    tg_mat4 m = tg_mat4_mul(ctx->projection, ctx->modelview);
+    const float *e = m.m;
+    for (int row = 0; row < 3; row++)
+        for (int sign = -1; sign <= 1; sign += 2) {
+            double a = e[3] + sign * e[row], b = e[7] + sign * e[4 + row], cc = e[11] + sign * e[8 + row],
+                   d = e[15] + sign * e[12 + row];
+            double len = sqrt(a * a + b * b + cc * cc);
+            if (len == 0) continue;
+            double dist = (a * c.x + b * c.y + cc * c.z + d) / len;
+            if (dist < -(double)radius * 1.001 - 1e-4 * (1 + fabs(d) / len)) return 0;
+        }
+    return 1;
 }

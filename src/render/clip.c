@@ -13,10 +13,11 @@
  */
 #include "pipeline.h"
 
-typedef struct { float a, b, c, e; } plane;
+typedef tg_plane plane;
 
-static void clip_planes(const tg_context *ctx, plane p[TG_CLIP_PLANES])
+void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out)
 {
+    plane *p = out->p;
     /* |x_ndc| <= gx puts x_window within guard_band pixels of the viewport. */
     float gx = (float)(1.0 + 2.0 * ctx->guard_band / ctx->viewport.width);
     float gy = (float)(1.0 + 2.0 * ctx->guard_band / ctx->viewport.height);
@@ -60,22 +61,20 @@ static int clip_against(const plane *p, const tg_clip_vertex *in, int n, tg_clip
     return m;
 }
 
-/* Bit i set: the vertex is outside plane i. */
-static unsigned outcode(const plane p[TG_CLIP_PLANES], const tg_clip_vertex *v)
+unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v)
 {
     unsigned code = 0;
     for (int i = 0; i < TG_CLIP_PLANES; i++)
-        if (!(distance(&p[i], v) >= 0)) code |= 1u << i;
+        if (!(distance(&planes->p[i], v) >= 0)) code |= 1u << i;  /* NaN is outside every plane */
     return code;
 }
 
-int tg_clip_polygon(const tg_context *ctx, const tg_clip_vertex *in, int n, tg_clip_vertex *out)
+int tg_clip_polygon(const tg_clip_planes *planes, const tg_clip_vertex *in, int n, tg_clip_vertex *out)
 {
-    plane p[TG_CLIP_PLANES];
-    clip_planes(ctx, p);
+    const plane *p = planes->p;
     unsigned any = 0, all = ~0u;
     for (int i = 0; i < n; i++) {
-        unsigned code = outcode(p, &in[i]);
+        unsigned code = tg_outcode(planes, &in[i]);
         any |= code;
         all &= code;
     }
@@ -92,10 +91,9 @@ int tg_clip_polygon(const tg_context *ctx, const tg_clip_vertex *in, int n, tg_c
     return n < 3 ? 0 : n;
 }
 
-int tg_clip_line(const tg_context *ctx, tg_clip_vertex *a, tg_clip_vertex *b)
+int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex *b)
 {
-    plane p[TG_CLIP_PLANES];
-    clip_planes(ctx, p);
+    const plane *p = planes->p;
     for (int i = 0; i < TG_CLIP_PLANES; i++) {
         float da = distance(&p[i], a), db = distance(&p[i], b);
         if (!(da >= 0) && !(db >= 0)) return 0;

@@ -13,6 +13,7 @@
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H
 
+#include <math.h>
 #include <stdint.h>
 
 #include "3dgen/render.h"
@@ -27,13 +28,18 @@
 enum { TG_CLIP_X, TG_CLIP_Y, TG_CLIP_Z, TG_CLIP_W, TG_FRONT_R = 4, TG_BACK_R = 8, TG_VARYINGS = 12 };
 typedef struct tg_clip_vertex { float v[TG_VARYINGS]; } tg_clip_vertex;
 
+#define TG_CLIP_PLANES 6
+
+/* The clip planes of a draw: keep a*x + b*y + c*z + e*w >= 0. */
+typedef struct { float a, b, c, e; } tg_plane;
+typedef struct tg_clip_planes { tg_plane p[TG_CLIP_PLANES]; } tg_clip_planes;
+
 /* Matrices the vertex stage needs, computed once per draw call. */
 typedef struct tg_transform {
     tg_mat4 modelview, mvp, normal;
 } tg_transform;
 
 /* A polygon grows by at most one vertex per clip plane. */
-#define TG_CLIP_PLANES 6
 #define TG_MAX_POLY_IN 8
 #define TG_MAX_POLY (TG_MAX_POLY_IN + TG_CLIP_PLANES)
 
@@ -60,24 +66,48 @@ typedef struct tg_triangle {
 /* Floor division for a positive divisor (C's / truncates towards zero). */
 static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
-/* vertex.c */
+/* vertex.c: the position, the colours, or both. */
 tg_transform tg_transform_for(const tg_context *ctx);
+void tg_vertex_position(const tg_transform *xf, tg_vec3 position, tg_clip_vertex *out);
+void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 position, tg_vec3 normal,
+                      tg_color color, tg_clip_vertex *out);
 void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
                      tg_vec3 normal, tg_color color, tg_clip_vertex *out);
 /* light.c: the GL 1.x lighting equation for one face of one vertex. */
 tg_color tg_light_vertex(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
                          tg_vec3 eye_normal, tg_color vertex_color);
 /* assemble.c */
-void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_vertex *v, int n, int provoking);
-/* clip.c: returns the vertex count of the clipped polygon (0 if nothing is left). */
-int tg_clip_polygon(const tg_context *ctx, const tg_clip_vertex *in, int n, tg_clip_vertex *out);
-int tg_clip_line(const tg_context *ctx, tg_clip_vertex *a, tg_clip_vertex *b);
+void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking);
+/* clip.c: the planes, once per draw; a vertex's outcode (bit i: outside
+ * plane i); the clipped polygon's vertex count (0 if nothing is left). */
+void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out);
+unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v);
+int tg_clip_polygon(const tg_clip_planes *planes, const tg_clip_vertex *in, int n, tg_clip_vertex *out);
+int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex *b);
 /* viewport.c */
 tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v);
-/* setup.c: 1 if the triangle is visible and *t is ready to rasterise. */
+/* setup.c, in two phases so that a triangle covering no pixel costs no
+ * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
+ * biases, bounding box; 0 if nothing can be covered), then attributes.
+ * order[] says which input vertex became triangle vertex i. */
+int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
+                      int *front);
+void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[3], int front, const double z[3],
+                         const double inv_w[3], const float *colors[][2], const float *const provoking[2]);
+/* Both phases for a clipped triangle; 1 if it is visible and *t is ready. */
 int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
                       const tg_window_vertex *c, const tg_clip_vertex *provoking, tg_triangle *t);
-int64_t tg_snap(double window_coordinate);
+/* Snapped coordinates stay within +-2^24 sub-pixels (2^16 pixels): edge
+ * function products then fit in 50 bits, far inside int64_t. The guard band
+ * and TG_MAX_SIZE keep real coordinates well inside this clamp. */
+#define TG_SNAP_LIMIT ((double)(1 << 24))
+static inline int64_t tg_snap(double coordinate)
+{
+    double s = floor(coordinate * TG_SUBPIXEL_ONE + 0.5);
+    if (!(s > -TG_SNAP_LIMIT)) s = -TG_SNAP_LIMIT;  /* also catches NaN */
+    if (s > TG_SNAP_LIMIT) s = TG_SNAP_LIMIT;
+    return (int64_t)s;
+}
 /* raster.c */
 void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t);
 /* fragment.c: e[i] are the edge functions at the pixel centre (unbiased). */

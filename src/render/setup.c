@@ -16,19 +16,6 @@
 
 #include <math.h>
 
-/* Snapped coordinates stay within +-2^24 sub-pixels (2^16 pixels): edge
- * function products then fit in 50 bits, far inside int64_t. The guard band
- * and TG_MAX_SIZE keep real coordinates well inside this clamp. */
-#define SNAP_LIMIT ((double)(1 << 24))
-
-int64_t tg_snap(double coordinate)
-{
-    double s = floor(coordinate * TG_SUBPIXEL_ONE + 0.5);
-    if (!(s > -SNAP_LIMIT)) s = -SNAP_LIMIT;  /* also catches NaN */
-    if (s > SNAP_LIMIT) s = SNAP_LIMIT;
-    return (int64_t)s;
-}
-
 static void copy4(float dst[4], const float *src)
 {
     for (int k = 0; k < 4; k++) dst[k] = src[k];
@@ -75,40 +62,70 @@ static int bounding_box(const tg_context *ctx, tg_triangle *t)
     return 1;
 }
 
-int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
-                      const tg_window_vertex *c, const tg_clip_vertex *provoking, tg_triangle *t)
+/* Does [lo, hi] (sub-pixel units) hold a pixel centre? Most triangles of a
+ * distant tube are smaller than a pixel and fall between centres: they are
+ * dropped here, before any other work. */
+static int spans_a_centre(int64_t lo, int64_t hi)
 {
-    const tg_window_vertex *v[3] = {a, b, c};
-    for (int i = 0; i < 3; i++) {
-        t->x[i] = tg_snap(v[i]->x);
-        t->y[i] = tg_snap(v[i]->y);
-    }
-    int64_t area2 = (t->x[1] - t->x[0]) * (t->y[2] - t->y[0]) - (t->y[1] - t->y[0]) * (t->x[2] - t->x[0]);
+    int64_t first, last;
+    pixel_span(lo, hi, &first, &last);
+    return first <= last;
+}
+
+int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
+                      int *front)
+{
+    if (!spans_a_centre(min3(x[0], x[1], x[2]), max3(x[0], x[1], x[2])) ||
+        !spans_a_centre(min3(y[0], y[1], y[2]), max3(y[0], y[1], y[2])))
+        return 0;
+    int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
     if (area2 == 0) return 0;  /* degenerate: covers no pixel centre */
-
-    int front = ctx->front_ccw ? area2 < 0 : area2 > 0;
-    if ((ctx->cull == TG_CULL_BACK && !front) || (ctx->cull == TG_CULL_FRONT && front)) return 0;
-
-    if (area2 < 0) {  /* make the orientation positive: swap vertices 1 and 2 */
-        const tg_window_vertex *tmp = v[1];
-        v[1] = v[2];
-        v[2] = tmp;
-        int64_t tx = t->x[1], ty = t->y[1];
-        t->x[1] = t->x[2], t->y[1] = t->y[2];
-        t->x[2] = tx, t->y[2] = ty;
-        area2 = -area2;
-    }
-    t->area2 = area2;
+    *front = ctx->front_ccw ? area2 < 0 : area2 > 0;
+    if ((ctx->cull == TG_CULL_BACK && !*front) || (ctx->cull == TG_CULL_FRONT && *front)) return 0;
+    /* Make the orientation positive: if needed, swap vertices 1 and 2. */
+    int swap = area2 < 0;
+    order[0] = 0, order[1] = swap ? 2 : 1, order[2] = swap ? 1 : 2;
+    for (int i = 0; i < 3; i++) t->x[i] = x[order[i]], t->y[i] = y[order[i]];
+    t->area2 = swap ? -area2 : area2;
     for (int i = 0; i < 3; i++) {
-        t->z[i] = v[i]->z;
-        t->inv_w[i] = v[i]->inv_w;
-        copy4(t->color[i], front ? v[i]->front : v[i]->back);
         /* Edge i runs from vertex i+1 to vertex i+2 (opposite vertex i). */
         int j = (i + 1) % 3, k = (i + 2) % 3;
         int top_left = is_top_left(t->x[k] - t->x[j], t->y[k] - t->y[j]);
         t->bias[i] = (top_left || !ctx->top_left_rule) ? 0 : -1;
     }
-    t->flat = ctx->shade == TG_SHADE_FLAT;
-    if (t->flat) copy4(t->color[0], provoking->v + (front ? TG_FRONT_R : TG_BACK_R));
     return bounding_box(ctx, t);
+}
+
+void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[3], int front, const double z[3],
+                         const double inv_w[3], const float *colors[][2], const float *const provoking[2])
+{
+    for (int i = 0; i < 3; i++) {
+        t->z[i] = z[order[i]];
+        t->inv_w[i] = inv_w[order[i]];
+        copy4(t->color[i], colors[order[i]][front ? 0 : 1]);
+    }
+    t->flat = ctx->shade == TG_SHADE_FLAT;
+    if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
+}
+
+int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
+                      const tg_window_vertex *c, const tg_clip_vertex *provoking, tg_triangle *t)
+{
+    const tg_window_vertex *v[3] = {a, b, c};
+    int64_t x[3], y[3];
+    double z[3], inv_w[3];
+    const float *colors[3][2];
+    for (int i = 0; i < 3; i++) {
+        x[i] = tg_snap(v[i]->x);
+        y[i] = tg_snap(v[i]->y);
+        z[i] = v[i]->z;
+        inv_w[i] = v[i]->inv_w;
+        colors[i][0] = v[i]->front;
+        colors[i][1] = v[i]->back;
+    }
+    int order[3], front;
+    if (!tg_setup_geometry(ctx, x, y, t, order, &front)) return 0;
+    const float *prov[2] = {provoking->v + TG_FRONT_R, provoking->v + TG_BACK_R};
+    tg_setup_attributes(ctx, t, order, front, z, inv_w, colors, prov);
+    return 1;
 }

@@ -32,16 +32,23 @@ static tg_color normal_as_color(tg_vec3 n)
     return c;
 }
 
+/* clip = MVP * (p, 1), each row summed in the order tg_mat4_apply uses. */
+void tg_vertex_position(const tg_transform *xf, tg_vec3 p, tg_clip_vertex *out)
+{
+    const float *e = xf->mvp.m;
+    for (int r = 0; r < 4; r++) out->v[r] = e[r] * p.x + e[4 + r] * p.y + e[8 + r] * p.z + e[12 + r] * 1.0f;
+}
+
 void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
                      tg_vec3 normal, tg_color color, tg_clip_vertex *out)
 {
-    tg_vec4 object = {position.x, position.y, position.z, 1.0f};
-    tg_vec4 clip = tg_mat4_apply(&xf->mvp, object);
-    out->v[TG_CLIP_X] = clip.x;
-    out->v[TG_CLIP_Y] = clip.y;
-    out->v[TG_CLIP_Z] = clip.z;
-    out->v[TG_CLIP_W] = clip.w;
+    tg_vertex_position(xf, position, out);
+    tg_vertex_colors(ctx, xf, position, normal, color, out);
+}
 
+void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 position, tg_vec3 normal,
+                      tg_color color, tg_clip_vertex *out)
+{
     const tg_lighting *L = &ctx->lighting;
     int needs_normal = L->enabled || ctx->vertex_output == TG_VERTEX_NORMAL;
     if (!needs_normal) {

@@ -1,0 +1,146 @@
+#define _POSIX_C_SOURCE 200809L /* clock_gettime, getrusage */
+/* make bench: mesh build and frame times for the sample models, as a table
+ * (or --json). Medians and 95th percentiles over --frames frames (at least
+ * 50 by default) per configuration; the peer comparison with Mesa's OSMesa
+ * is bench/osmesa_peer.c, run by the same make target when OSMesa exists. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+#include "3dgen/model.h"
+#include "3dgen/pool.h"
+#include "3dgen/scene.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+static int compare(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double percentile(double *v, int n, double p)
+{
+    qsort(v, (size_t)n, sizeof *v, compare);
+    int i = (int)(p * (n - 1) + 0.5);
+    return v[i];
+}
+
+typedef struct { const char *name; tg_view view; int spin; } bench_view;
+
+typedef struct {
+    int frames, json, quick;
+    const char *only;
+} bench_options;
+
+static void run_model(const char *path, const bench_options *bo, int *first_row)
+{
+    tg_centreline line;
+    tg_error err;
+    if (tg_centreline_load(path, &line, &err) != 0) {
+        fprintf(stderr, "%s\n", err.message);
+        exit(1);
+    }
+    tg_tube_options topt = tg_tube_defaults(&line);
+    double builds[7];
+    tg_tube tube;
+    for (int i = 0; i < 7; i++) {
+        double t0 = now();
+        if (tg_tube_build(&line, &topt, &tube, &err) != 0) exit(1);
+        builds[i] = now() - t0;
+        if (i < 6) tg_tube_free(&tube);
+    }
+    double build_ms = percentile(builds, 7, 0.5) * 1e3;
+    tg_scene scene = tg_scene_make(&line, &tube);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    bench_view views[8];
+    int nv = 0;
+    tg_view v = tg_view_start();
+    views[nv++] = (bench_view){"start", v, 0};
+    v.at = (double)(line.paths[0].count / 2);
+    views[nv++] = (bench_view){"middle", v, 0};
+    views[nv++] = (bench_view){"spinning", v, 1};
+    const char *ext[] = {"front", "back", "left", "right"};
+    for (int k = 0; k < 4; k++) {
+        tg_view e = tg_view_start();
+        e.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        views[nv++] = (bench_view){ext[k], e, 0};
+    }
+    static const int sizes[][2] = {{500, 500}, {1920, 1080}};
+    int thread_counts[2] = {1, tg_cpu_count()};
+    for (int s = 0; s < (bo->quick ? 1 : 2); s++)
+    for (int th = 0; th < (thread_counts[1] > 1 ? 2 : 1); th++) {
+        tg_framebuffer fb;
+        tg_framebuffer_init(&fb, sizes[s][0], sizes[s][1]);
+        tg_context ctx;
+        tg_context_init(&ctx, &fb);
+        tg_pool *pool = tg_pool_create(thread_counts[th]);
+        ctx.executor = tg_pool_executor(pool);
+        for (int k = 0; k < nv; k++) {
+            double *t = malloc((size_t)bo->frames * sizeof *t);
+            tg_view view = views[k].view;
+            tg_render_main(&ctx, &scene, &view, &style);  /* warm up */
+            for (int f = 0; f < bo->frames; f++) {
+                if (views[k].spin) view.rotate[1] = (double)(f * 7 % 360);
+                double t0 = now();
+                tg_render_main(&ctx, &scene, &view, &style);
+                t[f] = now() - t0;
+            }
+            double p95 = percentile(t, bo->frames, 0.95) * 1e3, med = percentile(t, bo->frames, 0.5) * 1e3;
+            struct rusage ru;
+            getrusage(RUSAGE_SELF, &ru);
+            double tris = (double)tube.triangle_count;
+            if (bo->json) {
+                printf("%s{\"model\":\"%s\",\"build_ms\":%.2f,\"size\":\"%dx%d\",\"view\":\"%s\",\"threads\":%d,"
+                       "\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.1f,\"triangles\":%zu,\"mtris_per_s\":%.1f,"
+                       "\"peak_mb\":%.1f}",
+                       *first_row ? "" : ",\n", path, build_ms, fb.width, fb.height, views[k].name, thread_counts[th], med, p95, 1e3 / med,
+                       tube.triangle_count, tris / med / 1e3, ru.ru_maxrss / 1024.0);
+            } else {
+                if (*first_row) printf("%-22s %8s %9s %-9s %7s %9s %9s %8s %10s %9s %8s\n", "model", "build ms", "size", "view",
+                                       "threads", "median ms", "p95 ms", "fps", "triangles", "Mtri/s", "peak MB");
+                printf("%-22s %8.1f %9s %-9s %7d %9.2f %9.2f %8.1f %10zu %9.1f %8.1f\n", path, build_ms,
+                       s ? "1920x1080" : "500x500", views[k].name, thread_counts[th], med, p95, 1e3 / med, tube.triangle_count,
+                       tris / med / 1e3, ru.ru_maxrss / 1024.0);
+            }
+            *first_row = 0;
+            fflush(stdout);
+            free(t);
+        }
+        tg_context_free(&ctx);
+        tg_pool_destroy(pool);
+        tg_framebuffer_free(&fb);
+    }
+    tg_tube_free(&tube);
+    tg_centreline_free(&line);
+}
+
+int main(int argc, char **argv)
+{
+    bench_options bo = {50, 0, 0, NULL};
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--json")) bo.json = 1;
+        else if (!strcmp(argv[i], "--quick")) bo.quick = 1, bo.frames = 10;
+        else if (!strcmp(argv[i], "--frames") && i + 1 < argc) bo.frames = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--model") && i + 1 < argc) bo.only = argv[++i];
+        else {
+            fprintf(stderr, "usage: bench [--json] [--quick] [--frames N] [--model FILE]\n");
+            return 2;
+        }
+    }
+    if (bo.frames < 1) bo.frames = 1;
+    const char *models[] = {"data/model2.txt", "data/model3.txt", "data/digestive.txt", "data/digestive-3d.txt"};
+    int first = 1;
+    if (bo.json) printf("[\n");
+    for (int m = 0; m < 4; m++)
+        if (!bo.only || !strcmp(bo.only, models[m])) run_model(models[m], &bo, &first);
+    if (bo.json) printf("\n]\n");
+    return 0;
+}

@@ -1,0 +1,114 @@
+/* A fixed pool of worker threads. run() hands out task numbers from a shared
+ * counter under a mutex; the caller's thread works too. Which thread runs a
+ * task never matters: tasks write disjoint memory. */
+#define _POSIX_C_SOURCE 200809L
+#include "3dgen/pool.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+struct tg_pool {
+    pthread_t *workers;
+    int count;
+    pthread_mutex_t lock;
+    pthread_cond_t wake, done;
+    tg_task_fn fn;
+    void *data;
+    size_t next, total, finished;
+    unsigned long generation;
+    int quit;
+};
+
+int tg_cpu_count(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n > 0 && n < 256 ? (int)n : 1;
+}
+
+/* Runs tasks until none is left; called with the lock held. */
+static void work(tg_pool *p)
+{
+    while (p->next < p->total) {
+        size_t task = p->next++;
+        pthread_mutex_unlock(&p->lock);
+        p->fn(p->data, task);
+        pthread_mutex_lock(&p->lock);
+        if (++p->finished == p->total) pthread_cond_broadcast(&p->done);
+    }
+}
+
+static void *worker(void *arg)
+{
+    tg_pool *p = arg;
+    unsigned long seen = 0;
+    pthread_mutex_lock(&p->lock);
+    for (;;) {
+        while (!p->quit && p->generation == seen) pthread_cond_wait(&p->wake, &p->lock);
+        if (p->quit) break;
+        seen = p->generation;
+        work(p);
+    }
+    pthread_mutex_unlock(&p->lock);
+    return NULL;
+}
+
+static void pool_run(void *pool, size_t n, tg_task_fn fn, void *data)
+{
+    tg_pool *p = pool;
+    pthread_mutex_lock(&p->lock);
+    p->fn = fn, p->data = data;
+    p->next = 0, p->total = n, p->finished = 0;
+    p->generation++;
+    pthread_cond_broadcast(&p->wake);
+    work(p);
+    while (p->finished < p->total) pthread_cond_wait(&p->done, &p->lock);
+    pthread_mutex_unlock(&p->lock);
+}
+
+tg_pool *tg_pool_create(int threads)
+{
+    if (threads <= 0) threads = tg_cpu_count();
+    if (threads <= 1) return NULL;
+    tg_pool *p = calloc(1, sizeof *p);
+    if (!p) return NULL;
+    p->workers = calloc((size_t)threads - 1, sizeof *p->workers);
+    if (!p->workers) {
+        free(p);
+        return NULL;
+    }
+    pthread_mutex_init(&p->lock, NULL);
+    pthread_cond_init(&p->wake, NULL);
+    pthread_cond_init(&p->done, NULL);
+    for (int i = 0; i < threads - 1; i++) {
+        if (pthread_create(&p->workers[i], NULL, worker, p) != 0) break;
+        p->count++;
+    }
+    return p;
+}
+
+void tg_pool_destroy(tg_pool *p)
+{
+    if (!p) return;
+    pthread_mutex_lock(&p->lock);
+    p->quit = 1;
+    pthread_cond_broadcast(&p->wake);
+    pthread_mutex_unlock(&p->lock);
+    for (int i = 0; i < p->count; i++) pthread_join(p->workers[i], NULL);
+    pthread_mutex_destroy(&p->lock);
+    pthread_cond_destroy(&p->wake);
+    pthread_cond_destroy(&p->done);
+    free(p->workers);
+    free(p);
+}
+
+tg_executor tg_pool_executor(tg_pool *pool)
+{
+    tg_executor e = {NULL, NULL, 1};
+    if (pool) {
+        e.run = pool_run;
+        e.pool = pool;
+        e.threads = pool->count + 1;
+    }
+    return e;
+}
