@@ -109,8 +109,17 @@ golden-matrix:
 # Speed is measured here, never in the tests (shared, noisy machines).
 $(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
-bench: $(BUILD)/bench
+OSMESA := $(shell $(PKG) --exists osmesa 2>/dev/null && echo yes)
+$(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
+	$(CC) $(STRICT) $(CFLAGS) $(shell $(PKG) --cflags osmesa) -o $@ $^ $(shell $(PKG) --libs osmesa) -lm -lpthread $(LDFLAGS)
+bench: $(BUILD)/bench $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
+ifeq ($(OSMESA),yes)
+	./$(BUILD)/osmesa-peer data/digestive.txt 10 right
+	./$(BUILD)/osmesa-peer data/digestive.txt 10 middle
+else
+	@echo "peer comparison: OSMesa not installed (Debian: apt-get install libosmesa6-dev); skipped"
+endif
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
@@ -154,5 +163,5 @@ check-core:
 clean:
 	rm -rf build build-*
 
--include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d)
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
 .SECONDARY:

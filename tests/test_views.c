@@ -121,11 +121,43 @@ static void test_views_match_goldens(void **state)
     assert_int_equal(failures, 0);
 }
 
+/* Bit-identical images for every thread count: a few golden views again
+ * with 1, 2, 3 and 8 worker threads. */
+static void test_thread_count_changes_no_bit(void **state)
+{
+    (void)state;
+    static const char *names[] = {"model2-default-at4", "model3-seed-right", "model2-stage-overdraw", "digestive-right",
+                                  "digestive3d-custom"};
+    static const int threads[] = {1, 2, 3, 8};
+    const char *bin = getenv("BIN") ? getenv("BIN") : "build/3dgen";
+    stored_hashes = tg_read_text(HASHES, NULL);
+    for (int n = 0; n < 5; n++) {
+        const view_case *c = NULL;
+        for (int i = 0; i < case_count; i++)
+            if (!strcmp(cases[i].name, names[n])) c = &cases[i];
+        assert_non_null(c);
+        for (int k = 0; k < 4; k++) {
+            char cmd[1024], path[256], err[600], hex[65], want[65];
+            snprintf(path, sizeof path, OUT "/threads-%d-%s.png", threads[k], c->name);
+            snprintf(cmd, sizeof cmd, "%s render %s --threads %d -o %s", bin, c->args, threads[k], path);
+            assert_int_equal(system(cmd), 0);
+            tg_image img;
+            assert_int_equal(tg_png_read(path, &img, err, sizeof err), 0);
+            tg_hash_pixels(img.rgba, img.width, img.height, hex);
+            assert_non_null(stored_hash(c->name, want));
+            assert_string_equal(hex, want);
+            tg_image_free(&img);
+        }
+    }
+    free(stored_hashes);
+}
+
 int main(void)
 {
     make_cases();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_views_match_goldens),
+        cmocka_unit_test(test_thread_count_changes_no_bit),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -9,6 +9,9 @@
  * being the top-left rule of setup.c. Everything is exact in int64_t, so
  * coverage never depends on the order pixels or triangles are visited.
  * E_i / area2 are the barycentric weights the fragment stage interpolates with.
+ * Each row's covered span is found by solving the three edge inequalities
+ * for the pixel index, again exactly, so long thin triangles cost no more
+ * than the pixels they cover.
  */
 #include "pipeline.h"
 
@@ -16,6 +19,31 @@ static int64_t edge_at(const tg_triangle *t, int i, int64_t px, int64_t py)
 {
     int j = (i + 1) % 3, k = (i + 2) % 3;
     return (t->x[k] - t->x[j]) * (py - t->y[j]) - (t->y[k] - t->y[j]) * (px - t->x[j]);
+}
+
+/* Ceiling division for a positive divisor. */
+static int64_t ceil_div(int64_t a, int64_t b) { return -tg_floor_div(-a, b); }
+
+/* The pixels k = 0, 1, ... of a row where e + k * step >= 0, as [lo, hi]
+ * intersected into *lo, *hi. Exact integers: the same pixels as testing each
+ * one, without walking the empty part of a long thin triangle's box. */
+static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
+{
+    if (step > 0) {
+        if (e < 0) {
+            int64_t k = ceil_div(-e, step);
+            if (k > *lo) *lo = k;
+        }
+    } else if (step < 0) {
+        if (e < 0) {
+            *hi = -1;  /* already negative and falling: nothing */
+            return;
+        }
+        int64_t k = tg_floor_div(e, -step);
+        if (k < *hi) *hi = k;
+    } else if (e < 0) {
+        *hi = -1;
+    }
 }
 
 void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
@@ -26,11 +54,14 @@ void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
 
     for (int row = t->min_row; row <= t->max_row; row++) {
         int64_t py = row * one + half, px = t->min_x * one + half;
-        int64_t e[3];
-        for (int i = 0; i < 3; i++) e[i] = edge_at(t, i, px, py);
-        for (int x = t->min_x; x <= t->max_x; x++) {
-            if (e[0] + t->bias[0] >= 0 && e[1] + t->bias[1] >= 0 && e[2] + t->bias[2] >= 0)
-                tg_triangle_fragment(ctx, t, x, row, e);
+        int64_t e[3], lo = 0, hi = t->max_x - t->min_x;
+        for (int i = 0; i < 3; i++) {
+            e[i] = edge_at(t, i, px, py);
+            clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
+        }
+        for (int i = 0; i < 3; i++) e[i] += step[i] * lo;
+        for (int64_t k = lo; k <= hi; k++) {
+            tg_triangle_fragment(ctx, t, t->min_x + (int)k, row, e);
             for (int i = 0; i < 3; i++) e[i] += step[i];
         }
     }
