@@ -426,6 +426,24 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
         snprintf(err->message, sizeof err->message, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
+    /* A directory or unreadable device fails its first read. */
+    if (getc(f) == EOF && ferror(f)) {
+        snprintf(err->message, sizeof err->message, "%s: cannot read: %s", path, strerror(errno));
+        fclose(f);
+        return -1;
+    }
+    /* Say at once when a file is over the limit (a 1 GB file of zeros is not
+     * read first); where the size cannot be told, the read below checks. */
+    if (fseek(f, 0, SEEK_END) == 0) {
+        long end = ftell(f);
+        if (end > (long)TG_MAX_FILE) {
+            snprintf(err->message, sizeof err->message, "%s:1:1: expected a file of at most %u MiB, found one of %ld MiB",
+                     path, TG_MAX_FILE >> 20, end >> 20);
+            fclose(f);
+            return -1;
+        }
+    }
+    rewind(f);
     size_t cap = 1 << 16, n = 0, got;
     char *buf = malloc(cap);
     while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
