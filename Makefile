@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench all test clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench all test test-programs asan memcheck clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -54,7 +54,7 @@ $(BUILD)/src/io/%.o: src/io/%.c
 	$(CC) $(STRICT) $(CFLAGS) $(PNG_CFLAGS) -MMD -MP -c $< -o $@
 
 # The SDL front end and the commands that open it.
-$(BUILD)/src/viewer/app.o $(BUILD)/src/cli/cmd_view.o $(BUILD)/tests/test_sdl.o: CFLAGS += $(SDL_CFLAGS)
+$(BUILD)/src/viewer/app.o $(BUILD)/src/cli/cmd_view.o $(BUILD)/tests/test_sdl.o: override CFLAGS += $(SDL_CFLAGS)
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
@@ -91,11 +91,35 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
-test: $(TESTS) $(BIN) $(GEN)
-	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) GEN=$(GEN) ./$$t; done
+test: test-programs
 	@$(MAKE) --no-print-directory golden-matrix
 	BIN=$(BIN) bash tests/viewer_xvfb.sh
 	@echo "all test programs passed"
+
+test-programs: $(TESTS) $(BIN) $(GEN)
+	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) GEN=$(GEN) ./$$t; done
+
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
+# (make asan CC=clang for clang's).
+SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+asan:
+	$(MAKE) --no-print-directory BUILD=build-asan-$(notdir $(CC)) OPT=-O1 CFLAGS="-O1 -g $(SAN)" LDFLAGS="$(SAN)" test-programs
+
+# valgrind memcheck over renders, fly, export and the bad-input corpus.
+VALGRIND := valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q
+memcheck: $(BIN)
+	@mkdir -p build/test-output/memcheck
+	@set -e; V="$(VALGRIND)"; O=build/test-output/memcheck; \
+	$$V $(BIN) render data/model2.txt --at 4 -o $$O/a.png; \
+	$$V $(BIN) render data/model3.txt --view right --preset seed --sides 36 -o $$O/b.png; \
+	$$V $(BIN) render data/model2.txt --stage overdraw --sides 24 -o $$O/c.png; \
+	$$V $(BIN) render data/model2.txt --layout -o $$O/d.png; \
+	$$V $(BIN) fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
+	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
+	$$V $(BIN) info data/network.txt >/dev/null; \
+	for f in tests/bad/*.txt tests/bad/*.bin; do \
+	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
+	done; echo "memcheck: no errors, no leaks"
 
 # The golden scene must come out bit-identical from gcc -O0, gcc -O2 and
 # clang -O2 (each build compares against the same tests/golden/scene.png).
