@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench all test test-programs asan memcheck clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench all test test-programs asan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -98,6 +98,11 @@ test: test-programs
 
 test-programs: $(TESTS) $(BIN) $(GEN)
 	@set -e; for t in $(TESTS); do echo "== $$t"; BIN=$(BIN) GEN=$(GEN) ./$$t; done
+
+# Bit-identical results across compilers, C libraries, CPUs and thread
+# counts (tests/check_determinism.sh lists the configurations).
+check-determinism:
+	bash tests/check_determinism.sh
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
 # (make asan CC=clang for clang's).

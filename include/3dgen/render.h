@@ -155,6 +155,11 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
  * all lie in vertices [first_vertex, +vertex_count). */
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count);
+/* For the determinism checks: runs the vertex stage of ctx over a mesh and
+ * writes each vertex's clip coordinates (4 floats) and snapped window
+ * position (2 int32, both INT32_MIN when the vertex needs clipping), by the
+ * very code tg_draw_mesh uses. 0, or -1 out of memory. */
+int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */

@@ -6,7 +6,11 @@
 
 #include <pthread.h>
 #include <stdlib.h>
+#ifdef _WIN32
+#include <windows.h>
+#else
 #include <unistd.h>
+#endif
 
 struct tg_pool {
     pthread_t *workers;
@@ -22,7 +26,13 @@ struct tg_pool {
 
 int tg_cpu_count(void)
 {
+#ifdef _WIN32
+    SYSTEM_INFO info;
+    GetSystemInfo(&info);
+    long n = (long)info.dwNumberOfProcessors;
+#else
     long n = sysconf(_SC_NPROCESSORS_ONLN);
+#endif
     return n > 0 && n < 256 ? (int)n : 1;
 }
 

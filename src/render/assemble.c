@@ -260,3 +260,21 @@ int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
         }
     return 1;
 }
+
+int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped)
+{
+    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
+    mesh_draw d;
+    d.ctx = ctx;
+    d.mesh = mesh;
+    d.xf = tg_transform_for(ctx);
+    d.cache = ctx->scratch.data;
+    tg_clip_planes_for(ctx, &d.planes);
+    for (size_t i = 0; i < mesh->vertex_count; i++) {
+        transform_vertex(&d, i);
+        for (int k = 0; k < 4; k++) clip[4 * i + (size_t)k] = d.cache[i].clip.v[k];
+        snapped[2 * i] = d.cache[i].code ? INT32_MIN : d.cache[i].sx;
+        snapped[2 * i + 1] = d.cache[i].code ? INT32_MIN : d.cache[i].sy;
+    }
+    return 0;
+}
