@@ -101,7 +101,7 @@ static void test_bad_usage(void **state)
            "3dgen render: --stage: expected wireframe, depth, normals, flat, unlit or overdraw, found 'shiny' (see 3dgen render --help)");
     expect("export data/model2.txt -o " OUT "/a.dxf", 2,
            "3dgen export: -o: expected a file name ending in .obj, .ply or .stl, found 'build/test-output/cli/a.dxf' (see 3dgen export --help)");
-    expect("frobnicate", 2, "3dgen: unknown command 'frobnicate' (expected view, render, fly, export, info or a model file; see 3dgen --help)");
+    expect("frobnicate", 2, "3dgen: unknown command 'frobnicate' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)");
     assert_int_equal(count_entries(OUT, ".png"), 0);
     assert_int_equal(count_entries(OUT, ".tmp"), 0);
 }

@@ -95,6 +95,9 @@ typedef struct tg_tube {
     tg_bounds bounds;        /* of the vertices */
     tg_chunk *chunks;        /* in drawing order: the wall's, then one for all the marks */
     size_t chunk_count;
+    size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
+    size_t path_count;
+    int sides;               /* each segment is sides quads, 2 triangles each */
 } tg_tube;
 
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *opt, tg_tube *out, tg_error *err);

@@ -110,6 +110,36 @@ typedef struct tg_executor {
 /* Per-frame scratch memory owned by the context (vertex results). */
 typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
 
+/* Following one pixel through the pipeline (3dgen explain): when a context
+ * has a probe, the fragment stage records every triangle fragment at that
+ * pixel, in order, with the numbers it used. Filled by the same code that
+ * renders; costs one test per fragment when absent. */
+#define TG_PROBE_MAX 32
+typedef struct tg_fragment_record {
+    size_t primitive;        /* mesh triangle index (or the call's polygon) */
+    int clipped;             /* it went through the clipper */
+    int64_t x[3], y[3];      /* the rasterised triangle, snapped, positive orientation */
+    int64_t area2, bias[3], edge[3];   /* edge functions at the pixel centre */
+    double weight[3];        /* barycentric weights e_i / area2 */
+    double z;                /* interpolated window depth */
+    uint32_t depth, depth_before;      /* 24-bit, and what the buffer held */
+    int passed;              /* the depth test */
+    int front;               /* facing */
+    float color[4];          /* interpolated colour (when passed) */
+    float vertex_color[3][4];/* the colours at its three vertices */
+    double vertex_z[3], vertex_inv_w[3];
+    int flat;
+} tg_fragment_record;
+
+typedef struct tg_probe {
+    int x, row;              /* the pixel, from the image's top-left */
+    size_t primitive;        /* set by assembly before each primitive */
+    int clipping;            /* set while a clipped primitive is rasterised */
+    int count;               /* records kept (at most TG_PROBE_MAX) */
+    int total;               /* fragments seen */
+    tg_fragment_record record[TG_PROBE_MAX];
+} tg_probe;
+
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -126,6 +156,7 @@ typedef struct tg_context {
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
+    tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_scratch scratch;
 } tg_context;
 

@@ -35,6 +35,7 @@ typedef struct cli_options {
     tg_stage stage;
     int per_row, every, path, frame_first, frame_last, frames_given;  /* fly */
     int threads;
+    int pixel_given, pixel[2], json;  /* explain */
     int help;
 } cli_options;
 
@@ -70,5 +71,6 @@ int cmd_info(int argc, char **argv);
 int cmd_fly(int argc, char **argv);
 int cmd_export(int argc, char **argv);
 int cmd_view(int argc, char **argv, int first);
+int cmd_explain(int argc, char **argv);
 
 #endif

@@ -11,6 +11,7 @@ static void usage(FILE *f)
           "  fly FILE -o DIR          the internal flythrough as numbered PNG frames\n"
           "  export FILE -o OUT       the mesh as .obj (normals), .ply (colours) or .stl\n"
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
+          "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
           "Run '3dgen <command> --help' for a command's options.\n",
           f);
@@ -33,12 +34,13 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "fly")) return cmd_fly(argc, argv);
     if (!strcmp(cmd, "export")) return cmd_export(argc, argv);
     if (!strcmp(cmd, "view")) return cmd_view(argc, argv, 2);
+    if (!strcmp(cmd, "explain")) return cmd_explain(argc, argv);
     /* `3dgen FILE` opens the viewer (and reports a file that will not load). */
     if (cmd[0] != '-') {
         FILE *f = fopen(cmd, "rb");
         if (f) fclose(f);
         if (f || strchr(cmd, '.') || strchr(cmd, '/')) return cmd_view(argc, argv, 1);
     }
-    fprintf(stderr, "3dgen: unknown command '%s' (expected view, render, fly, export, info or a model file; see 3dgen --help)\n", cmd);
+    fprintf(stderr, "3dgen: unknown command '%s' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)\n", cmd);
     return EXIT_USAGE;
 }

@@ -240,6 +240,16 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->frame_first = (int)a, o->frame_last = (int)b, o->frames_given = 1;
         return 0;
     }
+    if (!strcmp(name, "--pixel")) {
+        double t2[3];
+        char buf[128];
+        if (strlen(value) > 100) return cli_usage_error(o, "--pixel: expected X,Y, found '%s'", value);
+        snprintf(buf, sizeof buf, "%s,0", value);
+        if (parse_triple(buf, 0, TG_MAX_SIZE - 1, t2) != 0 || t2[0] != (int)t2[0] || t2[1] != (int)t2[1])
+            return cli_usage_error(o, "--pixel: expected X,Y in whole pixels from the top-left corner, found '%s'", value);
+        o->pixel[0] = (int)t2[0], o->pixel[1] = (int)t2[1], o->pixel_given = 1;
+        return 0;
+    }
     if (!strcmp(name, "--threads")) {
         if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
         o->threads = (int)n;
@@ -248,7 +258,10 @@ static int apply(cli_options *o, const char *name, const char *value)
     return cli_usage_error(o, "unknown option '%s'", name);
 }
 
-static int takes_value(const char *name) { return strcmp(name, "--layout") != 0 && strcmp(name, "--help") != 0 && strcmp(name, "-h") != 0; }
+static int takes_value(const char *name)
+{
+    return strcmp(name, "--layout") != 0 && strcmp(name, "--json") != 0 && strcmp(name, "--help") != 0 && strcmp(name, "-h") != 0;
+}
 
 int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first, const char *allowed)
 {
@@ -263,6 +276,7 @@ int cli_parse(cli_options *o, const char *command, int argc, char **argv, int fi
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { o->help = 1; continue; }
         if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", a);
         if (!strcmp(a, "--layout")) { o->layout = 1; continue; }
+        if (!strcmp(a, "--json")) { o->json = 1; continue; }
         if (takes_value(a)) {
             if (i + 1 >= argc) return cli_usage_error(o, "%s: expected a value, found the end of the command", a);
             if (apply(o, a, argv[++i]) != 0) return -1;

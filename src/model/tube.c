@@ -349,7 +349,21 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
         tg_tube_free(t);
         return -1;
     }
-    for (size_t p = 0; p < rings.path_total; p++) build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+    t->path_triangles = malloc((rings.path_total + 1) * sizeof *t->path_triangles);
+    if (!t->path_triangles) {
+        snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+        free_builder(&b);
+        tg_rings_free(&rings);
+        tg_tube_free(t);
+        return -1;
+    }
+    t->path_count = rings.path_total;
+    t->sides = o->sides;
+    for (size_t p = 0; p < rings.path_total; p++) {
+        t->path_triangles[p] = b.tri;
+        build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+    }
+    t->path_triangles[rings.path_total] = b.tri;
     t->wall_triangles = b.tri;
     size_t mark_vertices = b.v;
     if (o->marks)
@@ -372,5 +386,6 @@ void tg_tube_free(tg_tube *t)
     free(t->colors);
     free(t->indices);
     free(t->chunks);
+    free(t->path_triangles);
     memset(t, 0, sizeof *t);
 }

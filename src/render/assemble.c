@@ -150,6 +150,10 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
 static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
 {
     const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+    if (d->ctx->probe) {
+        d->ctx->probe->primitive = (size_t)(idx - d->mesh->indices) / 3;
+        d->ctx->probe->clipping = (v[0]->code | v[1]->code | v[2]->code) != 0;
+    }
     if (v[0]->code & v[1]->code & v[2]->code) return;  /* wholly outside one plane */
     if (!(v[0]->code | v[1]->code | v[2]->code) && d->ctx->polygon_mode == TG_FILL) {
         draw_inside(d, idx);

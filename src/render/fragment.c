@@ -53,12 +53,39 @@ void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rg
     if (depth_stage(ctx, x, row, z)) write_color(ctx, x, row, rgba);
 }
 
+/* 3dgen explain: the numbers of this fragment, as used. */
+static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle *t, const int64_t e[3], double z)
+{
+    tg_probe *p = ctx->probe;
+    p->total++;
+    if (p->count == TG_PROBE_MAX) return NULL;
+    tg_fragment_record *r = &p->record[p->count++];
+    r->primitive = p->primitive;
+    r->clipped = p->clipping;
+    for (int i = 0; i < 3; i++) {
+        r->x[i] = t->x[i], r->y[i] = t->y[i], r->bias[i] = t->bias[i], r->edge[i] = e[i];
+        r->weight[i] = (double)e[i] / (double)t->area2;
+        r->vertex_z[i] = t->z[i], r->vertex_inv_w[i] = t->inv_w[i];
+        for (int k = 0; k < 4; k++) r->vertex_color[i][k] = t->color[i][k];
+    }
+    r->area2 = t->area2;
+    r->z = z;
+    r->depth = depth_to_fixed(z);
+    r->depth_before = ctx->fb->depth[(size_t)p->row * (size_t)ctx->fb->width + (size_t)p->x];
+    r->flat = t->flat;
+    r->front = t->front;
+    r->passed = 0;
+    return r;
+}
+
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
                           const int64_t e[3])
 {
     double area = (double)t->area2;
     double l1 = (double)e[1] / area, l2 = (double)e[2] / area;
     double z = t->z[0] + l1 * (t->z[1] - t->z[0]) + l2 * (t->z[2] - t->z[0]);
+    tg_fragment_record *record = NULL;
+    if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
     if (!depth_stage(ctx, x, row, z)) return;
 
     float rgba[4];
@@ -70,6 +97,10 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
         double sum = a0 + a1 + a2;
         for (int k = 0; k < 4; k++)
             rgba[k] = (float)((a0 * t->color[0][k] + a1 * t->color[1][k] + a2 * t->color[2][k]) / sum);
+    }
+    if (record) {
+        record->passed = 1;
+        for (int k = 0; k < 4; k++) record->color[k] = rgba[k];
     }
     write_color(ctx, x, row, rgba);
 }

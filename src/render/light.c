@@ -64,6 +64,18 @@ static tg_vec3 half_vector(int local_viewer, tg_vec3 vertex, tg_vec3 to_light)
 tg_color tg_light_vertex(const tg_lighting *L, int back_face, tg_vec3 vertex, tg_vec3 normal,
                          tg_color vertex_color)
 {
+    return tg_light_vertex_terms(L, back_face, vertex, normal, vertex_color, NULL);
+}
+
+static tg_color term(tg_color a, tg_color b, float k)
+{
+    tg_color z = {0, 0, 0, 0};
+    return color_scale_add(z, a, b, k);
+}
+
+tg_color tg_light_vertex_terms(const tg_lighting *L, int back_face, tg_vec3 vertex, tg_vec3 normal,
+                               tg_color vertex_color, tg_light_terms *terms)
+{
     const tg_material *m = &L->material[back_face ? 1 : 0];
     tg_color ambient = L->color_material ? vertex_color : m->ambient;
     tg_color diffuse = L->color_material ? vertex_color : m->diffuse;
@@ -71,27 +83,41 @@ tg_color tg_light_vertex(const tg_lighting *L, int back_face, tg_vec3 vertex, tg
 
     tg_color c = m->emission;
     c = color_scale_add(c, ambient, L->model_ambient, 1.0f);
+    if (terms) terms->base = c, terms->lights = 0;
     for (int i = 0; i < TG_MAX_LIGHTS; i++) {
         const tg_light *light = &L->light[i];
         if (!light->enabled) continue;
         float distance;
         tg_vec3 to_light = direction_to_light(light, vertex, &distance);
-        float k = attenuation(light, distance) * spot_factor(light, to_light);
-        if (k == 0.0f) continue;
-        float n_dot_l = tg_v3_dot(n, to_light);
-        c = color_scale_add(c, ambient, light->ambient, k);
-        if (n_dot_l > 0.0f) c = color_scale_add(c, diffuse, light->diffuse, k * n_dot_l);
-        if (n_dot_l != 0.0f) {  /* f_i */
-            float n_dot_h = tg_v3_dot(n, half_vector(L->local_viewer, vertex, to_light));
-            if (n_dot_h > 0.0f) {
-                float s = (float)tg_pow(n_dot_h, m->shininess);
-                c = color_scale_add(c, m->specular, light->specular, k * s);
+        float att = attenuation(light, distance), spot = spot_factor(light, to_light);
+        float k = att * spot;
+        float n_dot_l = tg_v3_dot(n, to_light), n_dot_h = 0.0f, s = 0.0f;
+        if (k == 0.0f) n_dot_l = 0.0f;
+        if (k != 0.0f) {
+            c = color_scale_add(c, ambient, light->ambient, k);
+            if (n_dot_l > 0.0f) c = color_scale_add(c, diffuse, light->diffuse, k * n_dot_l);
+            if (n_dot_l != 0.0f) {  /* f_i */
+                n_dot_h = tg_v3_dot(n, half_vector(L->local_viewer, vertex, to_light));
+                if (n_dot_h > 0.0f) {
+                    s = (float)tg_pow(n_dot_h, m->shininess);
+                    c = color_scale_add(c, m->specular, light->specular, k * s);
+                }
             }
+        }
+        if (terms) {
+            int j = terms->lights++;
+            terms->light[j].index = i;
+            terms->light[j].attenuation = att, terms->light[j].spot = spot;
+            terms->light[j].n_dot_l = n_dot_l, terms->light[j].n_dot_h = n_dot_h;
+            terms->light[j].ambient = term(ambient, light->ambient, k);
+            terms->light[j].diffuse = term(diffuse, light->diffuse, n_dot_l > 0.0f ? k * n_dot_l : 0.0f);
+            terms->light[j].specular = term(m->specular, light->specular, k * s);
         }
     }
     c.r = clamp01(c.r);
     c.g = clamp01(c.g);
     c.b = clamp01(c.b);
     c.a = clamp01(diffuse.a);
+    if (terms) terms->result = c;
     return c;
 }

@@ -60,6 +60,7 @@ typedef struct tg_triangle {
     double z[3], inv_w[3];
     float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
+    int front;                 /* front-facing */
     int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
 } tg_triangle;
 
@@ -73,9 +74,18 @@ void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 pos
                       tg_color color, tg_clip_vertex *out);
 void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
                      tg_vec3 normal, tg_color color, tg_clip_vertex *out);
-/* light.c: the GL 1.x lighting equation for one face of one vertex. */
+/* light.c: the GL 1.x lighting equation for one face of one vertex; with
+ * terms non-NULL it also reports each term (3dgen explain). */
+typedef struct tg_light_terms {
+    tg_color base;                     /* emission + material ambient x model ambient */
+    int lights;
+    struct { int index; float attenuation, spot, n_dot_l, n_dot_h; tg_color ambient, diffuse, specular; } light[TG_MAX_LIGHTS];
+    tg_color result;                   /* clamped */
+} tg_light_terms;
 tg_color tg_light_vertex(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
                          tg_vec3 eye_normal, tg_color vertex_color);
+tg_color tg_light_vertex_terms(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
+                               tg_vec3 eye_normal, tg_color vertex_color, tg_light_terms *terms);
 /* assemble.c */
 void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking);
 /* clip.c: the planes, once per draw; a vertex's outcode (bit i: outside

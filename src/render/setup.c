@@ -105,6 +105,7 @@ void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[
         copy4(t->color[i], colors[order[i]][front ? 0 : 1]);
     }
     t->flat = ctx->shade == TG_SHADE_FLAT;
+    t->front = front;
     if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
 }
 
