@@ -167,17 +167,14 @@ fuzz-smoke: fuzz
 	  test -z "$$(ls crash-* leak-* timeout-* 2>/dev/null)" || (echo "fuzz_$$t found a failure"; exit 1); \
 	done
 
-# The pictures in README.md and docs/, made by the program itself so they
-# stay true.
+# The pictures in README.md and docs/, listed in docs/images.list and made
+# by the program itself so they stay true (tests/test_docs.c checks them).
+DOCS_OUT ?= docs/images
 docs-images: $(BIN)
-	@mkdir -p docs/images
-	$(BIN) render data/digestive.txt --at 1200 -o docs/images/internal.png
-	$(BIN) render data/digestive.txt --view right -o docs/images/external.png
-	$(BIN) render data/digestive-3d.txt --eye 60,30,40 --aim 0,20,5 -o docs/images/external-3d.png
-	$(BIN) render data/digestive.txt --at 1200 --layout -o docs/images/layout.png
-	$(BIN) render data/model2.txt --at 4 --preset seed -o docs/images/model2-seed.png
-	$(BIN) render data/model3.txt --view right --sides 24 --stage wireframe -o docs/images/stage-wireframe.png
-	$(BIN) render data/model2.txt --at 4 --stage depth -o docs/images/stage-depth.png
+	@mkdir -p $(DOCS_OUT)
+	@grep -v '^#' docs/images.list | while read -r name args; do \
+	  [ -n "$$name" ] || continue; echo "$(BIN) $$args -o $(DOCS_OUT)/$$name"; \
+	  $(BIN) $$args -o $(DOCS_OUT)/$$name >/dev/null || exit 1; done
 
 # The main job: the viewer on the default model (the digestive system).
 run: $(BIN)

@@ -373,6 +373,37 @@ static void test_culling_and_flat_shading(void **state)
     scene_free(&s);
 }
 
+/* Slow motion: a budget of triangles, and the depth test's rejections of
+ * the latest ones marked. */
+static void test_slow_motion_budget_and_rejections(void **state)
+{
+    (void)state;
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 64, 64), 0);
+    tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    ctx.projection = tg_perspective(60, 1, 0.5, 10);
+    uint8_t rejected[64 * 64] = {0};
+    tg_slow_motion slow = {1, 0, 0, rejected};
+    ctx.slow = &slow;
+    draw_two_overlapping(&ctx, 1);  /* red near first, then blue far */
+    assert_int_equal(slow.count, 1);
+    assert_int_equal(tg_framebuffer_pixel(&fb, 32, 34)[0], 255);
+    int marked = 0;
+    for (int i = 0; i < 64 * 64; i++) marked += rejected[i];
+    assert_int_equal(marked, 0);    /* the blue one was never rasterised */
+    slow = (tg_slow_motion){2, 0, 1, rejected};
+    tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
+    draw_two_overlapping(&ctx, 1);
+    assert_int_equal(slow.count, 2);
+    for (int i = 0; i < 64 * 64; i++) marked += rejected[i];
+    assert_true(marked > 100);      /* the far triangle lost behind the near one */
+    assert_int_equal(rejected[34 * 64 + 32], 1);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -386,6 +417,7 @@ int main(void)
         cmocka_unit_test(test_colour_is_perspective_correct),
         cmocka_unit_test(test_lines_and_rectangles),
         cmocka_unit_test(test_culling_and_flat_shading),
+        cmocka_unit_test(test_slow_motion_budget_and_rejections),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

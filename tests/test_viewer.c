@@ -259,6 +259,15 @@ static void test_spin_fly_and_other_keys(void **state)
     assert_false(f->v.quit);
     tg_viewer_key(&f->v, 'p');
     assert_true(f->v.save_requested);
+    /* T: slow motion grows its triangle budget every tick, at a set speed. */
+    tg_viewer_key(&f->v, 't');
+    assert_true(f->v.slow_motion && tg_viewer_animating(&f->v));
+    tg_viewer_key(&f->v, '.');
+    tg_viewer_tick(&f->v, 1.0 / 30.0);
+    tg_viewer_tick(&f->v, 1.0 / 30.0);
+    assert_int_equal(f->v.slow_budget, 32);
+    tg_viewer_key(&f->v, 't');
+    assert_false(f->v.slow_motion);
 }
 
 static void test_drag_orbits_outside_and_looks_around_inside(void **state)

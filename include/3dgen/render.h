@@ -140,6 +140,17 @@ typedef struct tg_probe {
     tg_fragment_record record[TG_PROBE_MAX];
 } tg_probe;
 
+/* Slow motion (the viewer's T key): rasterise only the first `budget`
+ * triangles that reach the rasteriser, and mark in `rejected` the pixels
+ * where fragments of triangles numbered from `mark_from` on failed the
+ * depth test, so they can be shown flashing. */
+typedef struct tg_slow_motion {
+    size_t budget;           /* 0: no limit */
+    size_t count;            /* triangles rasterised so far in this frame */
+    size_t mark_from;
+    uint8_t *rejected;       /* width * height, or NULL */
+} tg_slow_motion;
+
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -157,6 +168,7 @@ typedef struct tg_context {
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
     tg_probe *probe;             /* NULL unless a pixel is being explained */
+    tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
 } tg_context;
 

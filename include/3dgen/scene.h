@@ -37,6 +37,7 @@ typedef struct tg_style {
     int fit_far;          /* far plane fitted to the model (default) or the thesis's 200 */
     tg_color background;
     tg_stage stage;
+    int top_left_rule;    /* 0 only for the classroom exercise: shared edges drawn twice */
 } tg_style;
 
 /* What there is to look at. */

@@ -36,6 +36,7 @@ typedef struct cli_options {
     int per_row, every, path, frame_first, frame_last, frames_given;  /* fly */
     int threads;
     int pixel_given, pixel[2], json;  /* explain */
+    int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int help;
 } cli_options;
 

@@ -6,7 +6,7 @@
 
 static const char EXPLAIN_OPTIONS[] =
     "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --preset --sides --geometry "
-    "--normals --two-sided --marks --background --stage --threads";
+    "--normals --two-sided --marks --background --stage --fill-rule --threads";
 
 int cmd_explain(int argc, char **argv)
 {

@@ -14,7 +14,7 @@
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --per-row --every --frames --path --threads --layout";
+    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
 
 static void fly_help(void)
 {

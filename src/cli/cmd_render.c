@@ -7,7 +7,7 @@
 
 static const char RENDER_OPTIONS[] =
     "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --threads";
+    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads";
 
 static void render_help(void)
 {
@@ -27,6 +27,7 @@ static void render_help(void)
          "  --sides N  --geometry seed|auto  --normals seed|smooth\n"
          "  --two-sided on|off  --marks on|off  --background R,G,B\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
+         "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
          "  --threads N           worker threads (images are identical for any N)");
 }
 
@@ -77,6 +78,12 @@ int cmd_render(int argc, char **argv)
     if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
     tg_framebuffer fb;
     rc = cli_render_image(&o, &line, &tube, &fb);
+    if (rc == EXIT_OK && o.stage == TG_STAGE_OVERDRAW && fb.overdraw) {
+        /* The numbers behind the picture, for the fill-rule exercise. */
+        size_t count[4] = {0, 0, 0, 0}, n = (size_t)fb.width * fb.height;
+        for (size_t i = 0; i < n; i++) count[fb.overdraw[i] > 3 ? 3 : fb.overdraw[i]]++;
+        printf("fragments per pixel: 0: %zu, 1: %zu, 2: %zu, 3 or more: %zu\n", count[0], count[1], count[2], count[3]);
+    }
     if (rc == EXIT_OK) {
         char err[600];
         if (tg_png_write(o.output, fb.color, fb.width, fb.height, 6, err, sizeof err) != 0) {

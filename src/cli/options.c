@@ -97,6 +97,7 @@ static void defaults(cli_options *o, const char *command)
     o->sides = o->geometry = o->two_sided = o->marks = o->normals = -1;
     o->stage = TG_STAGE_FINAL;
     o->per_row = 8;
+    o->fill_rule = 1;
     o->every = 1;
     o->path = 1;
     o->threads = 0;
@@ -240,6 +241,12 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->frame_first = (int)a, o->frame_last = (int)b, o->frames_given = 1;
         return 0;
     }
+    if (!strcmp(name, "--fill-rule")) {
+        static const char *const RULES[] = {"none", "top-left"};
+        if ((k = parse_word(value, RULES, 2)) < 0) return cli_usage_error(o, "--fill-rule: expected top-left or none, found '%s'", value);
+        o->fill_rule = k;
+        return 0;
+    }
     if (!strcmp(name, "--pixel")) {
         double t2[3];
         char buf[128];
@@ -298,6 +305,7 @@ tg_style cli_style(const cli_options *o)
     if (o->two_sided >= 0) s.two_sided = o->two_sided;
     if (o->background_given) s.background = o->background;
     s.stage = o->stage;
+    s.top_left_rule = o->fill_rule;
     return s;
 }
 

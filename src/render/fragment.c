@@ -37,7 +37,11 @@ static int depth_stage(const tg_context *ctx, int x, int row, double z)
     if (fb->overdraw) fb->overdraw[i]++;
     if (!ctx->depth_test) return 1;
     uint32_t d = depth_to_fixed(z);
-    if (!depth_test_passes(d, fb->depth[i])) return 0;
+    if (!depth_test_passes(d, fb->depth[i])) {
+        const tg_slow_motion *slow = ctx->slow;
+        if (slow && slow->rejected && slow->count > slow->mark_from) slow->rejected[i] = 1;  /* shown flashing */
+        return 0;
+    }
     if (ctx->depth_write) fb->depth[i] = d;
     return 1;
 }

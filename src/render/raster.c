@@ -48,6 +48,10 @@ static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
 
 void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
 {
+    if (ctx->slow) {  /* slow motion: the frame so far */
+        if (ctx->slow->budget && ctx->slow->count >= ctx->slow->budget) return;
+        ctx->slow->count++;
+    }
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
     int64_t step[3];  /* change of E_i for one pixel to the right */
     for (int i = 0; i < 3; i++) step[i] = -(t->y[(i + 2) % 3] - t->y[(i + 1) % 3]) * one;

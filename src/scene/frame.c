@@ -108,6 +108,7 @@ static void configure_stage(tg_context *ctx, const tg_style *st)
     ctx->polygon_mode = st->stage == TG_STAGE_WIREFRAME ? TG_LINE : TG_FILL;
     ctx->shade = st->stage == TG_STAGE_FLAT ? TG_SHADE_FLAT : TG_SHADE_SMOOTH;
     ctx->vertex_output = st->stage == TG_STAGE_NORMALS ? TG_VERTEX_NORMAL : TG_VERTEX_COLOR;
+    ctx->top_left_rule = st->top_left_rule;
 }
 
 int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st)

@@ -3,6 +3,7 @@
  * blitted to the window surface (SDL's software path). The loop sleeps in
  * SDL_WaitEvent whenever nothing moves, so an idle viewer uses no CPU. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "3dgen/image.h"
@@ -188,7 +189,27 @@ void tg_app_update(tg_app *app)
     app->last_tick = now;
     if (v->dirty) {
         Uint64 t0 = SDL_GetPerformanceCounter();
+        tg_slow_motion slow = {0, 0, 0, NULL};
+        size_t pixels = (size_t)app->main.scene.width * app->main.scene.height;
+        if (v->slow_motion) {  /* the first slow_budget triangles; the last step's rejections marked */
+            slow.budget = v->slow_budget ? v->slow_budget : 1;
+            slow.mark_from = slow.budget > v->slow_step ? slow.budget - v->slow_step : 0;
+            slow.rejected = calloc(pixels, 1);
+            app->main.ctx.slow = &slow;
+        }
         if (tg_render_main(&app->main.ctx, &app->scene, &v->view, &v->style) != 0) tg_viewer_say(v, "Out of memory rendering");
+        app->main.ctx.slow = NULL;
+        if (v->slow_motion) {
+            if (slow.count < slow.budget) {
+                v->slow_done = 1;
+                char msg[96];
+                snprintf(msg, sizeof msg, "Slow motion: frame complete, %zu triangles rasterised", slow.count);
+                tg_viewer_say(v, msg);
+            }
+            for (size_t i = 0; slow.rejected && i < pixels; i++)
+                if (slow.rejected[i]) memcpy(app->main.scene.color + 4 * i, "\xff\x20\x20\xff", 4);
+            free(slow.rejected);
+        }
         v->frame_ms = 1000.0 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
         v->dirty = 0;
         v->overlay_dirty = 1;

@@ -47,6 +47,8 @@ static const char *const HELP[] = {
     "+ - wheel      zoom",
     "drag           look around / orbit",
     "S              depth, normals, wireframe stages",
+    "T              slow motion: fill triangle by triangle",
+    ", .            slow motion slower / faster",
     "P              save main and layout as PNG",
     "L              show or hide the layout window",
     "H F1           this help",

@@ -39,6 +39,7 @@ void tg_viewer_init(tg_viewer *v, const tg_scene *scene, tg_style style, int wid
     v->width = width;
     v->height = height;
     v->spin_speed = 5;
+    v->slow_step = 8;
     v->fly_speed = 4.0;
     v->show_layout = 1;
     v->show_status = 1;
@@ -230,6 +231,21 @@ void tg_viewer_key(tg_viewer *v, int key)
         tg_viewer_say(v, v->show_layout ? "Layout window shown" : "Layout window hidden");
         break;
     case 's': cycle_stage(v); break;
+    case 't':
+        v->slow_motion = !v->slow_motion;
+        v->slow_budget = 0, v->slow_done = 0;
+        changed(v);
+        tg_viewer_say(v, v->slow_motion ? "Slow motion: triangle by triangle, < > for speed; rejected fragments flash red"
+                                        : "Slow motion off");
+        break;
+    case ',': case '.': {
+        if (key == '.') v->slow_step *= 2;
+        else if (v->slow_step > 1) v->slow_step /= 2;
+        char msg[64];
+        snprintf(msg, sizeof msg, "Slow motion: %zu triangles per tick", v->slow_step);
+        tg_viewer_say(v, msg);
+        break;
+    }
     default: break;
     }
 }
@@ -308,7 +324,7 @@ void tg_viewer_resize(tg_viewer *v, int width, int height)
 int tg_viewer_animating(const tg_viewer *v)
 {
     int spinning = (v->spin[0] || v->spin[1] || v->spin[2]) && v->spin_speed != 0;
-    return spinning || v->flying;
+    return spinning || v->flying || (v->slow_motion && !v->slow_done);
 }
 
 #define TICK (1.0 / 30.0)
@@ -329,6 +345,10 @@ void tg_viewer_tick(tg_viewer *v, double seconds)
         for (int a = 0; a < 3; a++)
             if (v->spin[a]) v->view.rotate[a] = wrap_degrees(v->view.rotate[a] + (double)v->spin_speed * ticks);
         changed(v);
+    }
+    if (v->slow_motion && !v->slow_done) {
+        v->slow_budget += v->slow_step;
+        v->dirty = 1;
     }
     if (v->flying && v->view.kind == TG_VIEW_INTERNAL) {
         double d = v->fly_speed * seconds * (v->view.look_back ? -1 : 1);

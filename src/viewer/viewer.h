@@ -84,6 +84,10 @@ typedef struct tg_viewer {
     int layout_dirty;
     int overlay_dirty;         /* only the overlays changed */
     int stage_index;           /* the stage views cycled by S */
+    int slow_motion;           /* T: the frame fills triangle by triangle */
+    size_t slow_budget;        /* triangles shown so far */
+    size_t slow_step;          /* triangles added per tick (< and > change it) */
+    int slow_done;             /* the whole frame is drawn */
 } tg_viewer;
 
 void tg_viewer_init(tg_viewer *v, const tg_scene *scene, tg_style style, int width, int height);
