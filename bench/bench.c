@@ -3,6 +3,7 @@
  * (or --json). Medians and 95th percentiles over --frames frames (at least
  * 50 by default) per configuration; the peer comparison with Mesa's OSMesa
  * is bench/osmesa_peer.c, run by the same make target when OSMesa exists. */
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,7 +77,9 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
     static const int sizes[][2] = {{500, 500}, {1920, 1080}};
     int thread_counts[2] = {1, tg_cpu_count()};
     for (int s = 0; s < (bo->quick ? 1 : 2); s++)
+    for (int lod = 1; lod >= 0; lod--)
     for (int th = 0; th < (thread_counts[1] > 1 ? 2 : 1); th++) {
+        style.lod = lod;
         tg_framebuffer fb;
         tg_framebuffer_init(&fb, sizes[s][0], sizes[s][1]);
         tg_context ctx;
@@ -94,20 +97,40 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
                 t[f] = now() - t0;
             }
             double p95 = percentile(t, bo->frames, 0.95) * 1e3, med = percentile(t, bo->frames, 0.5) * 1e3;
+            /* How far the level of detail moves the image from full detail:
+             * % of pixels differing by more than 2 levels. */
+            double differ = 0;
+            if (lod) {
+                size_t n = (size_t)fb.width * fb.height;
+                uint8_t *lod_image = malloc(n * 4);
+                memcpy(lod_image, fb.color, n * 4);
+                tg_style full = style;
+                full.lod = 0;
+                tg_render_main(&ctx, &scene, &view, &full);
+                for (size_t i = 0; i < 4 * n; i += 4) {
+                    int d = 0;
+                    for (int c = 0; c < 3; c++) d |= abs(lod_image[i + c] - fb.color[i + c]) > 2;
+                    differ += d;
+                }
+                differ = 100.0 * differ / (double)n;
+                free(lod_image);
+            }
             struct rusage ru;
             getrusage(RUSAGE_SELF, &ru);
             double tris = (double)tube.triangle_count;
             if (bo->json) {
-                printf("%s{\"model\":\"%s\",\"build_ms\":%.2f,\"size\":\"%dx%d\",\"view\":\"%s\",\"threads\":%d,"
+                printf("%s{\"model\":\"%s\",\"build_ms\":%.2f,\"size\":\"%dx%d\",\"view\":\"%s\",\"lod\":%s,\"lod_differs_pct\":%.3f,\"threads\":%d,"
                        "\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.1f,\"triangles\":%zu,\"mtris_per_s\":%.1f,"
                        "\"peak_mb\":%.1f}",
-                       *first_row ? "" : ",\n", path, build_ms, fb.width, fb.height, views[k].name, thread_counts[th], med, p95, 1e3 / med,
+                       *first_row ? "" : ",\n", path, build_ms, fb.width, fb.height, views[k].name, lod ? "true" : "false", differ,
+                       thread_counts[th], med, p95, 1e3 / med,
                        tube.triangle_count, tris / med / 1e3, ru.ru_maxrss / 1024.0);
             } else {
-                if (*first_row) printf("%-22s %8s %9s %-9s %7s %9s %9s %8s %10s %9s %8s\n", "model", "build ms", "size", "view",
-                                       "threads", "median ms", "p95 ms", "fps", "triangles", "Mtri/s", "peak MB");
-                printf("%-22s %8.1f %9s %-9s %7d %9.2f %9.2f %8.1f %10zu %9.1f %8.1f\n", path, build_ms,
-                       s ? "1920x1080" : "500x500", views[k].name, thread_counts[th], med, p95, 1e3 / med, tube.triangle_count,
+                if (*first_row) printf("%-22s %8s %9s %-9s %4s %7s %7s %9s %9s %8s %10s %9s %8s\n", "model", "build ms", "size", "view",
+                                       "lod", "differs", "threads", "median ms", "p95 ms", "fps", "triangles", "Mtri/s", "peak MB");
+                printf("%-22s %8.1f %9s %-9s %4s %6.2f%% %7d %9.2f %9.2f %8.1f %10zu %9.1f %8.1f\n", path, build_ms,
+                       s ? "1920x1080" : "500x500", views[k].name, lod ? "on" : "off", differ, thread_counts[th], med, p95, 1e3 / med,
+                       tube.triangle_count,
                        tris / med / 1e3, ru.ru_maxrss / 1024.0);
             }
             *first_row = 0;

@@ -82,6 +82,14 @@ typedef struct tg_chunk {
     size_t first_vertex, vertex_count, first_triangle, triangle_count;
     tg_vec3 centre;
     float radius;
+    /* Level of detail: where the chunk's rings share vertices (smooth
+     * normals, ring colours), it is `segments` segments between rings of
+     * `sides` vertices from first_vertex on, and its ring radius is at most
+     * tube_radius; lod_ok is 0 elsewhere (and for the marks). */
+    int lod_ok;
+    int segments;
+    int first_of_path, last_of_path;
+    float tube_radius;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

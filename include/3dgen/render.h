@@ -170,6 +170,7 @@ typedef struct tg_context {
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
+    unsigned draw_generation;    /* numbers the sparse draws (tg_draw_mesh_sparse) */
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */
@@ -203,6 +204,10 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
  * position (2 int32, both INT32_MIN when the vertex needs clipping), by the
  * very code tg_draw_mesh uses. 0, or -1 out of memory. */
 int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped);
+/* The same, transforming only the vertices the triangles use, when they
+ * use few of the range (level of detail). The image is the same. */
+int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                        size_t first_triangle, size_t triangle_count);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */

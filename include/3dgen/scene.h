@@ -38,6 +38,7 @@ typedef struct tg_style {
     tg_color background;
     tg_stage stage;
     int top_left_rule;    /* 0 only for the classroom exercise: shared edges drawn twice */
+    int lod;              /* level of detail by screen size (src/scene/lod.c); 0 = full detail */
 } tg_style;
 
 /* What there is to look at. */
@@ -60,6 +61,9 @@ tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
 /* Renders the main window's image into ctx->fb, whose overdraw counter is
  * allocated here for the overdraw stage. Returns 0, or -1 out of memory. */
 int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);
+/* Draws the tube's chunks that can be seen, at their level of detail when
+ * lod is set (src/scene/lod.c). 0, or -1 out of memory. */
+int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod);
 /* The layout window: centreline in white, a yellow square at the camera. */
 void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
 /* Row index (0-based, global) of the internal eye, rounded down. */

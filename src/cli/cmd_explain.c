@@ -5,7 +5,7 @@
 #include "cli.h"
 
 static const char EXPLAIN_OPTIONS[] =
-    "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --preset --sides --geometry "
+    "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --lod --preset --sides --geometry "
     "--normals --two-sided --marks --background --stage --fill-rule --threads";
 
 int cmd_explain(int argc, char **argv)

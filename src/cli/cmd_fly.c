@@ -13,7 +13,7 @@
 #include "cli.h"
 
 static const char FLY_OPTIONS[] =
-    "-o --output --size --look --zoom --rotate --fov --preset --sides --geometry --normals --two-sided --marks "
+    "-o --output --size --look --zoom --rotate --fov --lod --preset --sides --geometry --normals --two-sided --marks "
     "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
 
 static void fly_help(void)

@@ -98,6 +98,7 @@ static void defaults(cli_options *o, const char *command)
     o->stage = TG_STAGE_FINAL;
     o->per_row = 8;
     o->fill_rule = 1;
+    o->lod = 1;
     o->every = 1;
     o->path = 1;
     o->threads = 0;
@@ -194,6 +195,11 @@ static int apply(cli_options *o, const char *name, const char *value)
     }
     if (!strcmp(name, "--normals")) {
         if ((o->normals = parse_word(value, NORMALS, 2)) < 0) return cli_usage_error(o, "--normals: expected seed or smooth, found '%s'", value);
+        return 0;
+    }
+    if (!strcmp(name, "--lod")) {
+        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "--lod: expected on or off, found '%s'", value);
+        o->lod = k;
         return 0;
     }
     if (!strcmp(name, "--two-sided") || !strcmp(name, "--marks")) {
@@ -306,6 +312,7 @@ tg_style cli_style(const cli_options *o)
     if (o->background_given) s.background = o->background;
     s.stage = o->stage;
     s.top_left_rule = o->fill_rule;
+    s.lod = o->lod;
     return s;
 }
 

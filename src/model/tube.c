@@ -270,6 +270,7 @@ static void free_builder(builder *b)
 static void add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
 {
     tg_chunk *c = &t->chunks[t->chunk_count++];
+    memset(c, 0, sizeof *c);
     c->first_vertex = v0, c->vertex_count = v1 - v0;
     c->first_triangle = t0, c->triangle_count = t1 - t0;
     tg_vec3 lo = tg_v3(0, 0, 0), hi = lo;
@@ -301,6 +302,18 @@ static void build_path(builder *b, const tg_ring *rings, size_t m)
         size_t v0 = shared_vertices(b->opt) ? v_start + s * n : v_start + s * per_segment_vertices;
         size_t v1 = shared_vertices(b->opt) ? v_start + (e + 1) * n : v_start + e * per_segment_vertices;
         add_chunk(b->t, v0, v1, t_start + s * 2 * n, t_start + e * 2 * n);
+        tg_chunk *c = &b->t->chunks[b->t->chunk_count - 1];
+        c->lod_ok = shared_vertices(b->opt);
+        c->segments = (int)(e - s);
+        c->first_of_path = s == 0;
+        c->last_of_path = e == m - 1;
+        double r = 0;
+        for (size_t i = s; i <= e; i++) {
+            double ru = sqrt(dv_dot(rings[i].u, rings[i].u)), rv = sqrt(dv_dot(rings[i].v, rings[i].v));
+            if (ru > r) r = ru;
+            if (rv > r) r = rv;
+        }
+        c->tube_radius = (float)r;
     }
 }
 

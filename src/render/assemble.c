@@ -10,6 +10,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 static int is_finite_vertex(const tg_clip_vertex *v)
 {
@@ -61,7 +62,9 @@ typedef struct cached_vertex {
     double z, inv_w;       /* window depth and 1/w, when code == 0 */
     int32_t sx, sy;        /* snapped window position, when code == 0 */
     unsigned code;         /* outcode against the clip planes */
-    int lit;
+    int lit;               /* TG_FACE_* bits of the colours computed */
+    int bad;               /* TG_FACE_* bits of colours that are not finite */
+    unsigned generation;   /* sparse draws: transformed in the draw with this number */
 } cached_vertex;
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
@@ -71,6 +74,8 @@ static int reserve_scratch(tg_context *ctx, size_t vertices)
     if (need <= ctx->scratch.capacity) return 0;
     void *p = realloc(ctx->scratch.data, need);
     if (!p) return -1;
+    /* New entries belong to no draw yet. */
+    memset((char *)p + ctx->scratch.capacity, 0, need - ctx->scratch.capacity);
     ctx->scratch.data = p;
     ctx->scratch.capacity = need;
     return 0;
@@ -95,14 +100,17 @@ typedef struct mesh_draw {
     tg_transform xf;
     tg_clip_planes planes;
     cached_vertex *cache;
+    unsigned generation;   /* nonzero: transform vertices when first used */
 } mesh_draw;
 
 static void transform_vertex(mesh_draw *d, size_t i)
 {
     cached_vertex *c = &d->cache[i];
+    c->generation = d->generation;
     tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &c->clip);
     c->code = tg_outcode(&d->planes, &c->clip);
     c->lit = 0;
+    c->bad = 0;
     if (c->code) return;
     tg_window_vertex w = tg_to_window(d->ctx, &c->clip);
     c->sx = (int32_t)tg_snap(w.x);
@@ -111,16 +119,26 @@ static void transform_vertex(mesh_draw *d, size_t i)
     c->inv_w = w.inv_w;
 }
 
-/* Lights a vertex if not yet done; 0 if its colours are not finite. */
-static int light_vertex(mesh_draw *d, uint32_t i)
+static int finite4(const float *v)
+{
+    for (int k = 0; k < 4; k++)
+        if (v[k] - v[k] != 0.0f) return 0;
+    return 1;
+}
+
+/* Lights the faces of a vertex not yet lit; 0 if any asked for is not finite. */
+static int light_vertex(mesh_draw *d, uint32_t i, int faces)
 {
     cached_vertex *c = &d->cache[i];
-    if (!c->lit) {
+    int missing = faces & ~c->lit;
+    if (missing) {
         tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
-                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), &c->clip);
-        c->lit = is_finite_vertex(&c->clip) ? 1 : -1;
+                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &c->clip);
+        if ((missing & TG_FACE_FRONT) && !finite4(c->clip.v + TG_FRONT_R)) c->bad |= TG_FACE_FRONT;
+        if ((missing & TG_FACE_BACK) && !finite4(c->clip.v + TG_BACK_R)) c->bad |= TG_FACE_BACK;
+        c->lit |= missing;
     }
-    return c->lit > 0;
+    return !(c->bad & faces);
 }
 
 /* A triangle wholly inside the clip volume: set up straight from the cached
@@ -134,8 +152,9 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
     tg_triangle t;
     int order[3], front;
     if (!tg_setup_geometry(d->ctx, x, y, &t, order, &front)) return;
+    int face = front ? TG_FACE_FRONT : TG_FACE_BACK;  /* only the colour that shows */
     for (int k = 0; k < 3; k++)
-        if (!light_vertex(d, idx[k])) return;
+        if (!light_vertex(d, idx[k], face)) return;
     double z[3] = {v[0]->z, v[1]->z, v[2]->z}, inv_w[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
     const float *colors[3][2];
     for (int k = 0; k < 3; k++) {
@@ -149,6 +168,9 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
 
 static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
 {
+    if (d->generation)
+        for (int k = 0; k < 3; k++)
+            if (d->cache[idx[k]].generation != d->generation) transform_vertex(d, idx[k]);
     const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
     if (d->ctx->probe) {
         d->ctx->probe->primitive = (size_t)(idx - d->mesh->indices) / 3;
@@ -159,7 +181,7 @@ static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
         draw_inside(d, idx);
         return;
     }
-    for (int k = 0; k < 3; k++) light_vertex(d, idx[k]);
+    for (int k = 0; k < 3; k++) light_vertex(d, idx[k], TG_FACE_FRONT | TG_FACE_BACK);
     tg_clip_vertex tri[3] = {v[0]->clip, v[1]->clip, v[2]->clip};
     tg_draw_clip_polygon(d->ctx, &d->planes, tri, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
 }
@@ -189,8 +211,26 @@ static void run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data
     for (size_t i = 0; i < n; i++) fn(data, i);
 }
 
+/* Eager: the vertex stage over the whole range first, in parallel blocks.
+ * Sparse: each vertex when a triangle first uses it, for index lists that
+ * use a few of the vertices (the level of detail). Same numbers either way. */
+static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                     size_t first_triangle, size_t triangle_count, int sparse);
+
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count)
+{
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, 0);
+}
+
+int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                        size_t first_triangle, size_t triangle_count)
+{
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, 1);
+}
+
+static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                     size_t first_triangle, size_t triangle_count, int sparse)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -200,10 +240,19 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
     d.mesh = mesh;
     d.xf = tg_transform_for(ctx);
     d.cache = ctx->scratch.data;
+    d.generation = 0;
     tg_clip_planes_for(ctx, &d.planes);
     size_t v_end = first_vertex + vertex_count;
-    vertex_job job = {&d, first_vertex, v_end};
-    run_tasks(ctx, (vertex_count + VERTEX_BLOCK - 1) / VERTEX_BLOCK, transform_block, &job);
+    if (sparse) {
+        if (++ctx->draw_generation == 0) {  /* wrapped: forget every old number */
+            memset(ctx->scratch.data, 0, ctx->scratch.capacity);
+            ctx->draw_generation = 1;
+        }
+        d.generation = ctx->draw_generation;
+    } else {
+        vertex_job job = {&d, first_vertex, v_end};
+        run_tasks(ctx, (vertex_count + VERTEX_BLOCK - 1) / VERTEX_BLOCK, transform_block, &job);
+    }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
         if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
@@ -273,6 +322,7 @@ int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t
     d.mesh = mesh;
     d.xf = tg_transform_for(ctx);
     d.cache = ctx->scratch.data;
+    d.generation = 0;
     tg_clip_planes_for(ctx, &d.planes);
     for (size_t i = 0; i < mesh->vertex_count; i++) {
         transform_vertex(&d, i);

@@ -70,8 +70,11 @@ static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b
 /* vertex.c: the position, the colours, or both. */
 tg_transform tg_transform_for(const tg_context *ctx);
 void tg_vertex_position(const tg_transform *xf, tg_vec3 position, tg_clip_vertex *out);
+/* faces: which of the colours to compute (the other is left as it was,
+ * except that without two-sided lighting both are always the same). */
+enum { TG_FACE_FRONT = 1, TG_FACE_BACK = 2 };
 void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 position, tg_vec3 normal,
-                      tg_color color, tg_clip_vertex *out);
+                      tg_color color, int faces, tg_clip_vertex *out);
 void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,
                      tg_vec3 normal, tg_color color, tg_clip_vertex *out);
 /* light.c: the GL 1.x lighting equation for one face of one vertex; with

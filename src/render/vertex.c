@@ -43,11 +43,11 @@ void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 posi
                      tg_vec3 normal, tg_color color, tg_clip_vertex *out)
 {
     tg_vertex_position(xf, position, out);
-    tg_vertex_colors(ctx, xf, position, normal, color, out);
+    tg_vertex_colors(ctx, xf, position, normal, color, TG_FACE_FRONT | TG_FACE_BACK, out);
 }
 
 void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 position, tg_vec3 normal,
-                      tg_color color, tg_clip_vertex *out)
+                      tg_color color, int faces, tg_clip_vertex *out)
 {
     const tg_lighting *L = &ctx->lighting;
     int needs_normal = L->enabled || ctx->vertex_output == TG_VERTEX_NORMAL;
@@ -64,8 +64,13 @@ void tg_vertex_colors(const tg_context *ctx, const tg_transform *xf, tg_vec3 pos
         return;
     }
     tg_vec3 eye = tg_mat4_apply_point(&xf->modelview, position);
-    tg_color front = tg_light_vertex(L, 0, eye, n, color);
-    store_color(out->v + TG_FRONT_R, front);
     /* One-sided lighting lights both faces with the front material and n. */
-    store_color(out->v + TG_BACK_R, L->two_sided ? tg_light_vertex(L, 1, eye, n, color) : front);
+    if (!L->two_sided) {
+        tg_color front = tg_light_vertex(L, 0, eye, n, color);
+        store_color(out->v + TG_FRONT_R, front);
+        store_color(out->v + TG_BACK_R, front);
+        return;
+    }
+    if (faces & TG_FACE_FRONT) store_color(out->v + TG_FRONT_R, tg_light_vertex(L, 0, eye, n, color));
+    if (faces & TG_FACE_BACK) store_color(out->v + TG_BACK_R, tg_light_vertex(L, 1, eye, n, color));
 }

@@ -124,13 +124,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     set_lights(ctx, st);
     ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
     configure_stage(ctx, st);
-    int rc = 0;
-    const tg_tube *t = s->tube;
-    for (size_t i = 0; i < t->chunk_count && rc == 0; i++) {
-        const tg_chunk *c = &t->chunks[i];
-        if (!tg_sphere_visible(ctx, c->centre, c->radius)) continue;  /* cannot be seen */
-        rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
-    }
+    int rc = tg_render_chunks(ctx, s->tube, st->lod);
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
     if (st->stage == TG_STAGE_OVERDRAW) show_overdraw(fb);
     return rc;

@@ -18,6 +18,7 @@ tg_style tg_style_for(tg_preset preset)
     s.preset = preset;
     s.stage = TG_STAGE_FINAL;
     s.top_left_rule = 1;
+    s.lod = 1;
     if (preset == TG_PRESET_SEED) {
         s.two_sided = 0;
         s.specular = 0;

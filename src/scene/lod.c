@@ -1,0 +1,128 @@
+/* Level of detail (thesis 6.2, future work): each chunk of the tube is drawn
+ * with as many ring sides as its size on screen needs, about one side per
+ * LOD_PIXELS pixels of circumference, from the full count down to a floor.
+ *
+ * No cracks: the side counts form a chain N, N/2, ... in which each divides
+ * the one before (360, 180, 90, 45, 15), so a coarse ring's vertices are some
+ * of the fine ring's, the mesh's own vertices and normals are used as they
+ * are, and a ring shared by two chunks takes the coarser of their counts,
+ * the finer chunk stitching its first (or last) strip to it. At full detail
+ * the indices are exactly the mesh's own, in the same order. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "3dgen/scene.h"
+
+#define LOD_FLOOR 12
+#define LOD_PIXELS 1.0
+
+/* The chain of side counts for n sides, finest first; returns its length. */
+static int chain(int n, int levels[8])
+{
+    int count = 0;
+    levels[count++] = n;
+    while (count < 8) {
+        int cur = levels[count - 1], next = 0;
+        static const int factors[] = {2, 3, 5};
+        for (int f = 0; f < 3 && !next; f++)
+            if (cur % factors[f] == 0 && cur / factors[f] >= LOD_FLOOR) next = cur / factors[f];
+        if (!next) break;
+        levels[count++] = next;
+    }
+    return count;
+}
+
+/* The step (1 = every ring vertex) a chunk needs. */
+static int chunk_step(const tg_context *ctx, const tg_chunk *c, int sides, const int *levels, int nlevels)
+{
+    if (!c->lod_ok) return 1;
+    tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
+    double d = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius;
+    if (d <= 1e-6) return 1;  /* the eye is in or at the chunk: full detail */
+    double px_per_unit = ctx->viewport.height * 0.5 * fabs(ctx->projection.m[5]) / d;
+    double need = 2.0 * TG_PI * c->tube_radius * px_per_unit / LOD_PIXELS;
+    int level = levels[0];
+    for (int i = 0; i < nlevels; i++)
+        if (levels[i] >= need) level = levels[i];
+    return sides / level;
+}
+
+typedef struct strip_writer {
+    uint32_t *out;
+    size_t count;  /* triangles written */
+    size_t base;   /* first vertex of the chunk */
+    int n;         /* ring vertices */
+} strip_writer;
+
+static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base + (size_t)ring * w->n + (size_t)(k % w->n)); }
+
+static void tri(strip_writer *w, uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t *o = w->out + 3 * w->count++;
+    o[0] = a, o[1] = b, o[2] = c;
+}
+
+/* The strip between local rings r and r+1, with steps sa and sb. Winding as
+ * the mesh's quads (a, b, c), (a, c, d). */
+static void strip(strip_writer *w, int r, int sa, int sb)
+{
+    int n = w->n;
+    if (sa == sb) {
+        for (int k = 0; k < n; k += sa) {
+            uint32_t a = at(w, r, k), b = at(w, r, k + sa), c = at(w, r + 1, k + sa), d = at(w, r + 1, k);
+            tri(w, a, b, c);
+            tri(w, a, c, d);
+        }
+    } else if (sa > sb) {  /* ring r coarse: fans from its vertices */
+        for (int k = 0; k < n; k += sa) {
+            uint32_t c0 = at(w, r, k), c1 = at(w, r, k + sa);
+            tri(w, c0, c1, at(w, r + 1, k + sa));
+            for (int j = k; j < k + sa; j += sb) tri(w, c0, at(w, r + 1, j + sb), at(w, r + 1, j));
+        }
+    } else {               /* ring r+1 coarse */
+        for (int k = 0; k < n; k += sb) {
+            uint32_t d0 = at(w, r + 1, k), d1 = at(w, r + 1, k + sb);
+            for (int j = k; j < k + sb; j += sa) tri(w, at(w, r, j), at(w, r, j + sa), d0);
+            tri(w, at(w, r, k + sb), d1, d0);
+        }
+    }
+}
+
+static int max_int(int a, int b) { return a > b ? a : b; }
+
+int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
+{
+    int levels[8], nlevels = chain(t->sides, levels);
+    int *steps = malloc((t->chunk_count ? t->chunk_count : 1) * sizeof *steps);
+    uint32_t *indices = malloc((size_t)t->sides * 2 * TG_CHUNK_SEGMENTS * 3 * sizeof *indices);
+    if (!steps || !indices) {
+        free(steps);
+        free(indices);
+        return -1;
+    }
+    for (size_t i = 0; i < t->chunk_count; i++) steps[i] = lod ? chunk_step(ctx, &t->chunks[i], t->sides, levels, nlevels) : 1;
+    int rc = 0;
+    for (size_t i = 0; i < t->chunk_count && rc == 0; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (!tg_sphere_visible(ctx, c->centre, c->radius)) continue;  /* cannot be seen */
+        int s = steps[i];
+        int first = c->first_of_path || i == 0 ? s : max_int(s, steps[i - 1]);
+        int last = c->last_of_path || i + 1 == t->chunk_count ? s : max_int(s, steps[i + 1]);
+        if (!c->lod_ok || (s == 1 && first == 1 && last == 1)) {
+            rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
+            continue;
+        }
+        strip_writer w = {indices, 0, c->first_vertex, t->sides};
+        for (int r = 0; r < c->segments; r++) {
+            int sa = r == 0 ? first : s, sb = r + 1 == c->segments ? last : s;
+            strip(&w, r, sa, sb);
+        }
+        tg_mesh part = t->mesh;
+        part.indices = indices;
+        part.triangle_count = w.count;
+        rc = tg_draw_mesh_sparse(ctx, &part, c->first_vertex, c->vertex_count, 0, w.count);
+    }
+    free(steps);
+    free(indices);
+    return rc;
+}
