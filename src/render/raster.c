@@ -56,13 +56,21 @@ void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
     int64_t step[3];  /* change of E_i for one pixel to the right */
     for (int i = 0; i < 3; i++) step[i] = -(t->y[(i + 2) % 3] - t->y[(i + 1) % 3]) * one;
 
+    /* Narrow boxes: testing each pixel is cheaper than solving for the span. */
+    int narrow = t->max_x - t->min_x < 8;
     for (int row = t->min_row; row <= t->max_row; row++) {
         int64_t py = row * one + half, px = t->min_x * one + half;
         int64_t e[3], lo = 0, hi = t->max_x - t->min_x;
-        for (int i = 0; i < 3; i++) {
-            e[i] = edge_at(t, i, px, py);
-            clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
+        for (int i = 0; i < 3; i++) e[i] = edge_at(t, i, px, py);
+        if (narrow) {
+            for (int x = t->min_x; x <= t->max_x; x++) {
+                if (e[0] + t->bias[0] >= 0 && e[1] + t->bias[1] >= 0 && e[2] + t->bias[2] >= 0)
+                    tg_triangle_fragment(ctx, t, x, row, e);
+                for (int i = 0; i < 3; i++) e[i] += step[i];
+            }
+            continue;
         }
+        for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
         for (int i = 0; i < 3; i++) e[i] += step[i] * lo;
         for (int64_t k = lo; k <= hi; k++) {
             tg_triangle_fragment(ctx, t, t->min_x + (int)k, row, e);
