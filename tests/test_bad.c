@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -161,12 +162,39 @@ static void test_bad_command_lines(void **state)
     assert_true(S_ISDIR(st.st_mode));
 }
 
+/* A million rows load and render within the memory the README states
+ * (about 230 bytes per mesh vertex all told): at 4 sides, 4 million vertices. */
+static void test_million_rows_within_stated_memory(void **state)
+{
+    (void)state;
+    FILE *f = fopen(OUT "/million.txt", "wb");
+    assert_non_null(f);
+    for (long i = 0; i < 1000000; i++)  /* a long, gently winding pipe */
+        fprintf(f, "%.4f %.4f %.4f 0.3\n", 0.5 * (double)i, 40.0 * ((i / 1000) % 2 ? 1 : -1) * ((double)(i % 1000) / 1000.0),
+                (double)(i % 7) * 0.01);
+    fclose(f);
+    char line[2048];
+    int status = run("render " OUT "/million.txt --sides 4 --view right --size 200x200 -o " OUT "/million.png", line, sizeof line);
+    assert_int_equal(status, 0);
+    struct rusage ru;
+    assert_int_equal(getrusage(RUSAGE_CHILDREN, &ru), 0);
+    double mb = ru.ru_maxrss / 1024.0;
+    print_message("1,000,000 rows at 4 sides: peak %.0f MB\n", mb);
+    assert_true(mb < 4e6 * 230 / 1e6 * 1.1);  /* 230 bytes a vertex, with a tenth to spare */
+    /* At the default 360 sides the mesh would be too large: a clear refusal. */
+    status = run("render " OUT "/million.txt -o " OUT "/million.png", line, sizeof line);
+    assert_int_equal(status, 1);
+    assert_string_equal(line, OUT "/million.txt: expected a mesh of at most 32000000 vertices, found 361999996: use --sides 31 or fewer");
+    remove(OUT "/million.txt");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_corpus),
         cmocka_unit_test(test_made_here_long_line_sparse_file_directory),
         cmocka_unit_test(test_bad_command_lines),
+        cmocka_unit_test(test_million_rows_within_stated_memory),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -23,6 +23,9 @@
 #define TG_MAX_COORD 1e7              /* |x|, |y|, |z|, radius */
 #define TG_MAX_SIDES 3600
 #define TG_MIN_SIDES 3
+/* Mesh vertices: about 40 bytes each in the mesh and 88 in the renderer's
+ * scratch, so this bounds a model at about 4 GB. */
+#define TG_MAX_VERTICES 32000000u
 
 typedef struct tg_error {
     char message[600];  /* "FILE:LINE:COLUMN: what was expected, what was found" */

@@ -1,7 +1,7 @@
 /* 3dgen info FILE: what the file holds and what would be built from it. */
 #include "cli.h"
 
-static const char INFO_OPTIONS[] = "--sides --geometry --normals --marks --preset";
+static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset";
 
 int cmd_info(int argc, char **argv)
 {

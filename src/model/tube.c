@@ -347,9 +347,12 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
         return -1;
     }
     mesh_size s = size_for(&rings, o);
-    if (s.vertices > UINT32_MAX || s.triangles > ((size_t)-1) / 16) {
+    if (s.vertices > TG_MAX_VERTICES || s.triangles > ((size_t)-1) / 16) {
+        size_t per_side = s.vertices / (size_t)o->sides + 1;
+        size_t fit = TG_MAX_VERTICES / per_side;
         snprintf(err->message, sizeof err->message,
-                 "expected a mesh of at most %u vertices, found %zu (use fewer sides)", UINT32_MAX, s.vertices);
+                 "expected a mesh of at most %u vertices, found %zu: use --sides %zu or fewer", TG_MAX_VERTICES, s.vertices,
+                 fit < TG_MIN_SIDES ? (size_t)TG_MIN_SIDES : fit);
         tg_rings_free(&rings);
         return -1;
     }
