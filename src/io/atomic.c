@@ -7,8 +7,9 @@
 #include <string.h>
 
 #include "3dgen/image.h"
+#include "io.h"
 
-static void set_err(char *err, size_t n, const char *fmt, ...)
+void tg_io_error(char *err, size_t n, const char *fmt, ...)
 {
     if (!err || !n) return;
     va_list ap;
@@ -22,7 +23,7 @@ int tg_atomic_open(tg_atomic_file *a, const char *path, char *err, size_t n)
     a->f = NULL;
     a->path = path;
     if (strlen(path) + 16 > sizeof a->tmp) {
-        set_err(err, n, "cannot create %s: path too long", path);
+        tg_io_error(err, n, "cannot create %s: path too long", path);
         return -1;
     }
     /* C11 fopen "x": fails if the name exists, so two writers never share one. */
@@ -32,7 +33,7 @@ int tg_atomic_open(tg_atomic_file *a, const char *path, char *err, size_t n)
         if (!a->f && errno != EEXIST) break;
     }
     if (!a->f) {
-        set_err(err, n, "cannot create %s: %s", path, strerror(errno));
+        tg_io_error(err, n, "cannot create %s: %s", path, strerror(errno));
         return -1;
     }
     return 0;
@@ -53,7 +54,7 @@ int tg_atomic_commit(tg_atomic_file *a, char *err, size_t n)
     failed |= fclose(a->f) != 0;
     a->f = NULL;
     if (failed) {
-        set_err(err, n, "cannot write %s: %s", a->path, strerror(saved ? saved : errno));
+        tg_io_error(err, n, "cannot write %s: %s", a->path, strerror(saved ? saved : errno));
         remove(a->tmp);
         return -1;
     }
@@ -61,7 +62,7 @@ int tg_atomic_commit(tg_atomic_file *a, char *err, size_t n)
     remove(a->path); /* Windows rename() does not replace an existing file */
 #endif
     if (rename(a->tmp, a->path) != 0) {
-        set_err(err, n, "cannot rename %s to %s: %s", a->tmp, a->path, strerror(errno));
+        tg_io_error(err, n, "cannot rename %s to %s: %s", a->tmp, a->path, strerror(errno));
         remove(a->tmp);
         return -1;
     }
@@ -73,7 +74,7 @@ int tg_write_file_atomic(const char *path, const void *data, size_t size, char *
     tg_atomic_file a;
     if (tg_atomic_open(&a, path, err, n) != 0) return -1;
     if (fwrite(data, 1, size, a.f) != size) {
-        set_err(err, n, "cannot write %s: %s", path, strerror(errno));
+        tg_io_error(err, n, "cannot write %s: %s", path, strerror(errno));
         tg_atomic_abort(&a);
         return -1;
     }

@@ -2,6 +2,7 @@
  * libpng reports errors by longjmp; we catch them with setjmp and turn them
  * into a message. Writes go to a temporary file that is renamed into place. */
 #include "3dgen/image.h"
+#include "io.h"
 
 #include <errno.h>
 #include <png.h>
@@ -9,15 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static void set_err(char *err, size_t n, const char *fmt, ...)
-{
-    if (!err || !n) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
-}
 
 typedef struct {
     char message[256];
@@ -72,7 +64,7 @@ int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level,
     if (tg_atomic_open(&out, path, err, n) != 0) return -1;
     png_failure fail = {""};
     if (write_png_stream(out.f, rgba, w, h, level, &fail) != 0) {
-        set_err(err, n, "cannot write %s: %s", path, fail.message);
+        tg_io_error(err, n, "cannot write %s: %s", path, fail.message);
         tg_atomic_abort(&out);
         return -1;
     }
@@ -127,14 +119,14 @@ int tg_png_read(const char *path, tg_image *out, char *err, size_t n)
     memset(out, 0, sizeof *out);
     FILE *f = fopen(path, "rb");
     if (!f) {
-        set_err(err, n, "cannot open %s: %s", path, strerror(errno));
+        tg_io_error(err, n, "cannot open %s: %s", path, strerror(errno));
         return -1;
     }
     png_failure fail = {""};
     int rc = read_png_stream(f, out, &fail);
     fclose(f);
     if (rc != 0) {
-        set_err(err, n, "cannot read %s: %s", path, fail.message[0] ? fail.message : "not a PNG file");
+        tg_io_error(err, n, "cannot read %s: %s", path, fail.message[0] ? fail.message : "not a PNG file");
         return -1;
     }
     return 0;

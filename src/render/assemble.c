@@ -211,6 +211,19 @@ static void run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data
     for (size_t i = 0; i < n; i++) fn(data, i);
 }
 
+/* Scratch for the vertex cache, the matrices and the planes of one draw. */
+static int begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh)
+{
+    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
+    d->ctx = ctx;
+    d->mesh = mesh;
+    d->xf = tg_transform_for(ctx);
+    d->cache = ctx->scratch.data;
+    d->generation = 0;
+    tg_clip_planes_for(ctx, &d->planes);
+    return 0;
+}
+
 /* Eager: the vertex stage over the whole range first, in parallel blocks.
  * Sparse: each vertex when a triangle first uses it, for index lists that
  * use a few of the vertices (the level of detail). Same numbers either way. */
@@ -234,14 +247,8 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
-    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
     mesh_draw d;
-    d.ctx = ctx;
-    d.mesh = mesh;
-    d.xf = tg_transform_for(ctx);
-    d.cache = ctx->scratch.data;
-    d.generation = 0;
-    tg_clip_planes_for(ctx, &d.planes);
+    if (begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
     if (sparse) {
         if (++ctx->draw_generation == 0) {  /* wrapped: forget every old number */
@@ -316,14 +323,8 @@ int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
 
 int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped)
 {
-    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
     mesh_draw d;
-    d.ctx = ctx;
-    d.mesh = mesh;
-    d.xf = tg_transform_for(ctx);
-    d.cache = ctx->scratch.data;
-    d.generation = 0;
-    tg_clip_planes_for(ctx, &d.planes);
+    if (begin_draw(&d, ctx, mesh) != 0) return -1;
     for (size_t i = 0; i < mesh->vertex_count; i++) {
         transform_vertex(&d, i);
         for (int k = 0; k < 4; k++) clip[4 * i + (size_t)k] = d.cache[i].clip.v[k];
