@@ -91,6 +91,8 @@ static void test_comments_networks_crlf_commas_no_final_newline(void **state)
     assert_true(tg_path_length(&c, &c.paths[0]) == 9.0);
     tg_bounds b = tg_centreline_bounds(&c);
     assert_true(b.max.x == 5 && b.max.z == 9 && b.min.x == 0);
+    tg_bounds b1 = tg_path_bounds(&c, &c.paths[1]);
+    assert_true(b1.min.x == 5 && b1.max.x == 5 && b1.min.y == 0 && b1.max.y == 5 && b1.max.z == 0);
     tg_centreline_free(&c);
 }
 

@@ -60,6 +60,7 @@ void tg_centreline_free(tg_centreline *c);
 
 typedef struct tg_bounds { tg_vec3 min, max; } tg_bounds;
 tg_bounds tg_centreline_bounds(const tg_centreline *c);  /* of the row centres */
+tg_bounds tg_path_bounds(const tg_centreline *c, const tg_path *p);  /* of one path's centres */
 double tg_path_length(const tg_centreline *c, const tg_path *p);
 
 /* ---- the tube mesh ---- */

@@ -29,6 +29,11 @@ int cmd_info(int argc, char **argv)
     printf("paths:        %zu\n", line.path_count);
     printf("bounds:       (%g, %g, %g) to (%g, %g, %g)\n", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);
     printf("path length:  %g\n", length);
+    for (size_t p = 0; p < line.path_count && line.path_count > 1; p++) {
+        tg_bounds pb = tg_path_bounds(&line, &line.paths[p]);
+        printf("  path %zu:     %zu rows, length %g, (%g, %g, %g) to (%g, %g, %g)\n", p + 1, line.paths[p].count,
+               tg_path_length(&line, &line.paths[p]), pb.min.x, pb.min.y, pb.min.z, pb.max.x, pb.max.y, pb.max.z);
+    }
     printf("radius:       %g to %g\n", rmin, rmax);
     tg_tube_options t = tg_preset_tube_options(o.preset, &line);
     if (o.geometry >= 0) t.geometry = o.geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;

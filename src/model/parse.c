@@ -483,10 +483,16 @@ void tg_centreline_free(tg_centreline *c)
 
 tg_bounds tg_centreline_bounds(const tg_centreline *c)
 {
+    tg_path all = {0, c->row_count};
+    return tg_path_bounds(c, &all);
+}
+
+tg_bounds tg_path_bounds(const tg_centreline *c, const tg_path *path)
+{
     tg_bounds b = {tg_v3(0, 0, 0), tg_v3(0, 0, 0)};
-    for (size_t i = 0; i < c->row_count; i++) {
+    for (size_t i = path->first; i < path->first + path->count; i++) {
         tg_vec3 p = tg_v3((float)c->rows[i].x, (float)c->rows[i].y, (float)c->rows[i].z);
-        if (i == 0) b.min = b.max = p;
+        if (i == path->first) b.min = b.max = p;
         if (p.x < b.min.x) b.min.x = p.x;
         if (p.y < b.min.y) b.min.y = p.y;
         if (p.z < b.min.z) b.min.z = p.z;

@@ -58,14 +58,14 @@ void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const t
  * be clipped: from outside, most of a 2-million-triangle tube covers no
  * pixel centre at all. The result does not depend on when it is computed. */
 typedef struct cached_vertex {
-    tg_clip_vertex clip;   /* position, and colours once lit */
-    double z, inv_w;       /* window depth and 1/w, when code == 0 */
-    int32_t sx, sy;        /* snapped window position, when code == 0 */
+    unsigned generation;   /* sparse draws: transformed in the draw with this number */
     unsigned code;         /* outcode against the clip planes */
+    int32_t sx, sy;        /* snapped window position, when code == 0 */
+    double z, inv_w;       /* window depth and 1/w, when code == 0 */
     int lit;               /* TG_FACE_* bits of the colours computed */
     int bad;               /* TG_FACE_* bits of colours that are not finite */
-    unsigned generation;   /* sparse draws: transformed in the draw with this number */
-} cached_vertex;
+    tg_clip_vertex clip;   /* position, and colours once lit */
+} cached_vertex;           /* what a triangle's setup reads comes first, in one cache line */
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
