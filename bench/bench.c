@@ -11,28 +11,9 @@
 #include <time.h>
 
 #include "3dgen/model.h"
+#include "timing.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
-}
-
-static int compare(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double percentile(double *v, int n, double p)
-{
-    qsort(v, (size_t)n, sizeof *v, compare);
-    int i = (int)(p * (n - 1) + 0.5);
-    return v[i];
-}
 
 typedef struct { const char *name; tg_view view; int spin; } bench_view;
 
@@ -53,12 +34,12 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
     double builds[7];
     tg_tube tube;
     for (int i = 0; i < 7; i++) {
-        double t0 = now();
+        double t0 = bench_now();
         if (tg_tube_build(&line, &topt, &tube, &err) != 0) exit(1);
-        builds[i] = now() - t0;
+        builds[i] = bench_now() - t0;
         if (i < 6) tg_tube_free(&tube);
     }
-    double build_ms = percentile(builds, 7, 0.5) * 1e3;
+    double build_ms = bench_percentile(builds, 7, 0.5) * 1e3;
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     bench_view views[8];
@@ -92,11 +73,11 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
             tg_render_main(&ctx, &scene, &view, &style);  /* warm up */
             for (int f = 0; f < bo->frames; f++) {
                 if (views[k].spin) view.rotate[1] = (double)(f * 7 % 360);
-                double t0 = now();
+                double t0 = bench_now();
                 tg_render_main(&ctx, &scene, &view, &style);
-                t[f] = now() - t0;
+                t[f] = bench_now() - t0;
             }
-            double p95 = percentile(t, bo->frames, 0.95) * 1e3, med = percentile(t, bo->frames, 0.5) * 1e3;
+            double p95 = bench_percentile(t, bo->frames, 0.95) * 1e3, med = bench_percentile(t, bo->frames, 0.5) * 1e3;
             /* How far the level of detail moves the image from full detail:
              * % of pixels differing by more than 2 levels. */
             double differ = 0;

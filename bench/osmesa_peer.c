@@ -14,21 +14,9 @@
 #include <time.h>
 
 #include "3dgen/model.h"
+#include "timing.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
-}
-
-static int compare(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* The GL state 3Dgen's default preset uses (src/scene/frame.c), set on OSMesa. */
 static void gl_frame(const tg_context *ctx, const tg_tube *t, tg_color bg)
@@ -109,15 +97,15 @@ int main(int argc, char **argv)
     }
     double *ours = malloc(sizeof(double) * frames), *theirs = malloc(sizeof(double) * frames);
     for (int f = -1; f < frames; f++) {  /* frame -1 warms both up */
-        double t0 = now();
+        double t0 = bench_now();
         tg_render_main(&ctx, &scene, &view, &style);
-        double t1 = now();
+        double t1 = bench_now();
         gl_frame(&ctx, &tube, style.background);
-        double t2 = now();
+        double t2 = bench_now();
         if (f >= 0) ours[f] = t1 - t0, theirs[f] = t2 - t1;
     }
-    qsort(ours, (size_t)frames, sizeof *ours, compare);
-    qsort(theirs, (size_t)frames, sizeof *theirs, compare);
+    qsort(ours, (size_t)frames, sizeof *ours, bench_compare);
+    qsort(theirs, (size_t)frames, sizeof *theirs, bench_compare);
     /* OSMesa's rows are bottom-up (GL window coordinates). */
     long differ = 0;
     int worst = 0;
