@@ -170,7 +170,10 @@ typedef struct tg_context {
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
-    unsigned draw_generation;    /* numbers the sparse draws (tg_draw_mesh_sparse) */
+    tg_scratch batch_scratch;    /* the parallel path's batch of set-up triangles */
+    unsigned draw_generation;    /* numbers the draws, for the vertex cache */
+    int batch_open;              /* tg_begin_batch: draws share one batch */
+    unsigned batch_generation;
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */
@@ -208,6 +211,12 @@ int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t
  * use few of the range (level of detail). The image is the same. */
 int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                         size_t first_triangle, size_t triangle_count);
+/* Many draws of parts of one mesh with the same state (the chunks of a
+ * frame): the parallel path then sets up their triangles in one batch and
+ * wakes the threads once per batch. tg_end_batch draws what is left. The
+ * image is the same as without. */
+void tg_begin_batch(tg_context *ctx);
+void tg_end_batch(tg_context *ctx);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */

@@ -61,6 +61,9 @@ void tg_context_free(tg_context *ctx)
     free(ctx->scratch.data);
     ctx->scratch.data = NULL;
     ctx->scratch.capacity = 0;
+    free(ctx->batch_scratch.data);
+    ctx->batch_scratch.data = NULL;
+    ctx->batch_scratch.capacity = 0;
 }
 
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 p)

@@ -90,7 +90,11 @@ tg_color tg_light_vertex(const tg_lighting *lighting, int back_face, tg_vec3 eye
 tg_color tg_light_vertex_terms(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
                                tg_vec3 eye_normal, tg_color vertex_color, tg_light_terms *terms);
 /* assemble.c */
+/* Clips, sets up and hands each resulting triangle to emit (NULL: rasterise now). */
+typedef void (*tg_emit_fn)(void *sink, const tg_triangle *t);
 void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking);
+void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking,
+                      tg_emit_fn emit, void *sink);
 /* clip.c: the planes, once per draw; a vertex's outcode (bit i: outside
  * plane i); the clipped polygon's vertex count (0 if nothing is left). */
 void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out);
@@ -121,8 +125,10 @@ static inline int64_t tg_snap(double coordinate)
     if (s > TG_SNAP_LIMIT) s = TG_SNAP_LIMIT;
     return (int64_t)s;
 }
-/* raster.c */
+/* raster.c; _rows draws only rows [first_row, last_row] (a band of a
+ * parallel draw: each band belongs to one thread). */
 void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t);
+void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
 /* fragment.c: e[i] are the edge functions at the pixel centre (unbiased). */
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
                           const int64_t e[3]);

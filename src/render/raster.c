@@ -52,13 +52,20 @@ void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
         if (ctx->slow->budget && ctx->slow->count >= ctx->slow->budget) return;
         ctx->slow->count++;
     }
+    tg_rasterise_rows(ctx, t, t->min_row, t->max_row);
+}
+
+void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
+{
+    if (first_row < t->min_row) first_row = t->min_row;
+    if (last_row > t->max_row) last_row = t->max_row;
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
     int64_t step[3];  /* change of E_i for one pixel to the right */
     for (int i = 0; i < 3; i++) step[i] = -(t->y[(i + 2) % 3] - t->y[(i + 1) % 3]) * one;
 
     /* Narrow boxes: testing each pixel is cheaper than solving for the span. */
     int narrow = t->max_x - t->min_x < 8;
-    for (int row = t->min_row; row <= t->max_row; row++) {
+    for (int row = first_row; row <= last_row; row++) {
         int64_t py = row * one + half, px = t->min_x * one + half;
         int64_t e[3], lo = 0, hi = t->max_x - t->min_x;
         for (int i = 0; i < 3; i++) e[i] = edge_at(t, i, px, py);

@@ -102,6 +102,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
     }
     for (size_t i = 0; i < t->chunk_count; i++) steps[i] = lod ? chunk_step(ctx, &t->chunks[i], t->sides, levels, nlevels) : 1;
     int rc = 0;
+    tg_begin_batch(ctx);
     for (size_t i = 0; i < t->chunk_count && rc == 0; i++) {
         const tg_chunk *c = &t->chunks[i];
         if (!tg_sphere_visible(ctx, c->centre, c->radius)) continue;  /* cannot be seen */
@@ -122,6 +123,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
         part.triangle_count = w.count;
         rc = tg_draw_mesh_sparse(ctx, &part, c->first_vertex, c->vertex_count, 0, w.count);
     }
+    tg_end_batch(ctx);
     free(steps);
     free(indices);
     return rc;
