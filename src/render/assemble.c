@@ -251,6 +251,7 @@ typedef struct pending {
 typedef struct batch {
     mesh_draw *d;        /* points at draw below */
     mesh_draw draw;      /* the draw the batch's triangles come from */
+    tg_mesh mesh;        /* its mesh (a caller's may be gone by the flush) */
     pending *items;
     size_t count;
     uint32_t *to_light;  /* vertices to light for this batch, each once */
@@ -386,14 +387,16 @@ static int draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_co
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
-    if (b->count && b->draw.mesh->positions != d->mesh->positions) flush_batch(b);  /* another mesh */
+    if (b->count && b->mesh.positions != d->mesh->positions) flush_batch(b);  /* another mesh */
     b->draw = *d;
+    b->mesh = *d->mesh;
+    b->draw.mesh = &b->mesh;
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = d->mesh->indices + 3 * t;
         if (idx[0] < v_first || idx[1] < v_first || idx[2] < v_first || idx[0] >= v_end || idx[1] >= v_end ||
             idx[2] >= v_end)
             continue;
-        batch_triangle(b, idx);
+        batch_triangle(b, idx);  /* idx points into the caller's mesh, read now */
         if (b->count >= BATCH) flush_batch(b);
     }
     if (!d->ctx->batch_open) flush_batch(b);
