@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench all test test-programs asan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench all test test-programs asan tsan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -109,6 +109,15 @@ check-determinism:
 SAN := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
 asan:
 	$(MAKE) --no-print-directory BUILD=build-asan-$(notdir $(CC)) OPT=-O1 CFLAGS="-O1 -g $(SAN)" LDFLAGS="$(SAN)" test-programs
+
+# ThreadSanitizer over threaded renders, flythrough and the viewer's dummy-driver test.
+tsan:
+	$(MAKE) --no-print-directory -s BUILD=build-tsan CC=clang OPT=-O1 CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build-tsan/3dgen build-tsan/tests/test_sdl
+	@set -e; export TSAN_OPTIONS=halt_on_error=1; O=build/test-output/tsan; mkdir -p $$O; \
+	build-tsan/3dgen render data/digestive.txt --view right --threads 4 -o $$O/a.png; \
+	build-tsan/3dgen render data/model2.txt --at 4 --threads 3 --stage overdraw -o $$O/b.png >/dev/null; \
+	build-tsan/3dgen fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
+	BIN=build-tsan/3dgen build-tsan/tests/test_sdl >/dev/null; echo "tsan: no data races"
 
 # valgrind memcheck over renders, fly, export and the bad-input corpus.
 VALGRIND := valgrind --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect -q
