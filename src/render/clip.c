@@ -13,6 +13,8 @@
  */
 #include "pipeline.h"
 
+#include <math.h>
+
 typedef tg_plane plane;
 
 void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out)
@@ -103,3 +105,25 @@ int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex
     }
     return 1;
 }
+
+/* Culling (an optimisation that may never change a pixel): a plane of the
+ * view volume is a row combination of M = projection * modelview, e.g. the
+ * left plane w + x >= 0 is (row 3 + row 0) . (p, 1) >= 0. A sphere wholly on
+ * the outer side of one plane gives no fragment. The test is loose by 0.1%
+ * and a little more so float rounding can only keep a sphere, never drop it. */
+int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
+{
+    tg_mat4 m = tg_mat4_mul(ctx->projection, ctx->modelview);
+    const float *e = m.m;
+    for (int row = 0; row < 3; row++)
+        for (int sign = -1; sign <= 1; sign += 2) {
+            double a = e[3] + sign * e[row], b = e[7] + sign * e[4 + row], cc = e[11] + sign * e[8 + row],
+                   d = e[15] + sign * e[12 + row];
+            double len = sqrt(a * a + b * b + cc * cc);
+            if (len == 0) continue;
+            double dist = (a * c.x + b * c.y + cc * c.z + d) / len;
+            if (dist < -(double)radius * 1.001 - 1e-4 * (1 + fabs(d) / len)) return 0;
+        }
+    return 1;
+}
+

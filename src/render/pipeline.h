@@ -2,6 +2,7 @@
  * Internal to src/render/; the public API is include/3dgen/render.h.
  *
  *   vertex.c     object -> eye -> clip space, lighting (light.c)   -> tg_clip_vertex
+ *   cache.c      a mesh's vertices, each through vertex.c once
  *   assemble.c   triangles, polygon fans, lines                    -> primitives
  *   clip.c       homogeneous clipping (near, far, guard band)      -> tg_clip_vertex polygon
  *   viewport.c   perspective divide, viewport, image rows          -> tg_window_vertex
@@ -9,6 +10,7 @@
  *   raster.c     top-left rule coverage of pixel centres           -> fragments
  *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
  *   line.c       lines (wireframe stage, layout window)
+ *   bands.c      the same on several threads, in bands of rows
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H
