@@ -46,6 +46,7 @@ typedef struct builder {
     tg_tube *t;
     size_t v, tri;            /* next vertex, next triangle */
     dvec3 *face_prev, *face_cur;  /* seed normals of the previous and this segment */
+    dvec3 *points[3];             /* three rings' points, for the smooth normals */
 } builder;
 
 static dvec3 ring_point(const tg_ring *r, double c, double s)
@@ -78,19 +79,17 @@ static void emit_quad(builder *b, size_t a, size_t bb, size_t c, size_t d)
     b->tri += 2;
 }
 
-/* Outward smooth normal at side k of ring i of a path of m rings: along
- * the tube (central difference) cross around the ring. Where the seed
- * geometry's overshoot makes the neighbouring rings meet, fall back to one
- * side's difference, and at a crease to the direction from the centre. */
-static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, size_t i, int k)
+/* Outward smooth normal at side k of a ring, given the ring's point there
+ * and its neighbours' (lo, hi: the previous and next ring, or this one at a
+ * path's end): along the tube (central difference) cross around the ring.
+ * Where the seed geometry's overshoot makes the neighbouring rings meet,
+ * fall back to one side's difference, and at a crease to the direction from
+ * the centre. */
+static dvec3 smooth_normal_at(const builder *b, const tg_ring *r, int k, dvec3 lo, dvec3 here, dvec3 hi)
 {
-    const tg_ring *r = &rings[i];
-    size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < m ? i + 1 : i;
-    dvec3 here = ring_vertex(b, r, k);
     dvec3 out = dv_sub(here, r->centre);
     dvec3 around = dv_add(dv_scale(r->u, -b->sines[k]), dv_scale(r->v, b->cosines[k]));
-    dvec3 along[3] = {dv_sub(ring_vertex(b, &rings[hi], k), ring_vertex(b, &rings[lo], k)),
-                      dv_sub(ring_vertex(b, &rings[hi], k), here), dv_sub(here, ring_vertex(b, &rings[lo], k))};
+    dvec3 along[3] = {dv_sub(hi, lo), dv_sub(hi, here), dv_sub(here, lo)};
     for (int j = 0; j < 3; j++) {
         dvec3 n = dv_cross(along[j], around);
         double len2 = dv_dot(n, n), scale = dv_dot(along[j], along[j]) * dv_dot(around, around);
@@ -104,13 +103,33 @@ static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, siz
     return dv_normalize(out);
 }
 
+static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, size_t i, int k)
+{
+    size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < m ? i + 1 : i;
+    return smooth_normal_at(b, &rings[i], k, ring_vertex(b, &rings[lo], k), ring_vertex(b, &rings[i], k),
+                            ring_vertex(b, &rings[hi], k));
+}
+
+static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
+{
+    for (int k = 0; k < b->n; k++) out[k] = ring_vertex(b, r, k);
+}
+
 /* Smooth normals, ring colours: one shared vertex per ring side. */
 static void build_shared(builder *b, const tg_ring *rings, size_t m)
 {
     size_t base = b->v;
-    for (size_t i = 0; i < m; i++)
+    /* Each ring's points are computed once and kept while its neighbours need them. */
+    dvec3 *lo = b->points[0], *here = b->points[1], *hi = b->points[2];
+    ring_points(b, &rings[0], here);
+    for (size_t i = 0; i < m; i++) {
+        if (i + 1 < m) ring_points(b, &rings[i + 1], hi);
+        const dvec3 *prev = i > 0 ? lo : here, *next = i + 1 < m ? hi : here;
         for (int k = 0; k < b->n; k++)
-            emit_vertex(b, ring_vertex(b, &rings[i], k), smooth_normal(b, rings, m, i, k), rings[i].rgb);
+            emit_vertex(b, here[k], smooth_normal_at(b, &rings[i], k, prev[k], here[k], next[k]), rings[i].rgb);
+        dvec3 *t = lo;
+        lo = here, here = hi, hi = t;
+    }
     for (size_t i = 0; i + 1 < m; i++)
         for (int k = 0; k < b->n; k++) {
             size_t k1 = (size_t)(k + 1) % (size_t)b->n;
@@ -249,7 +268,9 @@ static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
     b->sines = malloc((size_t)b->n * sizeof(double));
     b->face_prev = malloc((size_t)b->n * sizeof(dvec3));
     b->face_cur = malloc((size_t)b->n * sizeof(dvec3));
-    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur) return -1;
+    for (int i = 0; i < 3; i++) b->points[i] = malloc((size_t)b->n * sizeof(dvec3));
+    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur || !b->points[0] || !b->points[1] || !b->points[2])
+        return -1;
     for (int k = 0; k < b->n; k++) {
         b->cosines[k] = tg_cos_deg(360.0 * k / b->n);
         b->sines[k] = tg_sin_deg(360.0 * k / b->n);
@@ -263,6 +284,7 @@ static void free_builder(builder *b)
     free(b->sines);
     free(b->face_prev);
     free(b->face_cur);
+    for (int i = 0; i < 3; i++) free(b->points[i]);
 }
 
 /* Chunks: TG_CHUNK_SEGMENTS segments of a path each; the ranges follow
@@ -281,13 +303,14 @@ static void add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
         hi = tg_v3(p[0] > hi.x ? p[0] : hi.x, p[1] > hi.y ? p[1] : hi.y, p[2] > hi.z ? p[2] : hi.z);
     }
     c->centre = tg_v3_scale(tg_v3_add(lo, hi), 0.5f);
-    float r = 0;
+    float r2 = 0;  /* sqrt is monotonic: the root of the largest square is the largest distance */
     for (size_t i = v0; i < v1; i++) {
         const float *p = t->positions + 3 * i;
-        float d = tg_v3_length(tg_v3_sub(tg_v3(p[0], p[1], p[2]), c->centre));
-        if (d > r) r = d;
+        tg_vec3 d = tg_v3_sub(tg_v3(p[0], p[1], p[2]), c->centre);
+        float d2 = tg_v3_dot(d, d);
+        if (d2 > r2) r2 = d2;
     }
-    c->radius = r * 1.0001f + 1e-6f;  /* a little over, never under */
+    c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
 }
 
 static void build_path(builder *b, const tg_ring *rings, size_t m)
