@@ -91,7 +91,7 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
-test: test-programs
+test: check-core test-programs
 	@$(MAKE) --no-print-directory golden-matrix
 	BIN=$(BIN) bash tests/viewer_xvfb.sh
 	@echo "all test programs passed"
