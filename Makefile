@@ -153,8 +153,9 @@ $(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
 bench: $(BUILD)/bench $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
 ifeq ($(OSMESA),yes)
-	./$(BUILD)/osmesa-peer data/digestive.txt 10 right
-	./$(BUILD)/osmesa-peer data/digestive.txt 10 middle
+	./$(BUILD)/osmesa-peer data/digestive.txt 20 right full
+	./$(BUILD)/osmesa-peer data/digestive.txt 20 right
+	./$(BUILD)/osmesa-peer data/digestive.txt 20 middle full
 else
 	@echo "peer comparison: OSMesa not installed (Debian: apt-get install libosmesa6-dev); skipped"
 endif

@@ -79,6 +79,8 @@ int main(int argc, char **argv)
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     style.specular = 1;
+    int full = argc > 4 && !strcmp(argv[4], "full");
+    style.lod = !full;  /* OSMesa always draws the whole mesh */
     tg_view view = tg_view_start();
     if (!strcmp(view_name, "right")) view.kind = TG_VIEW_RIGHT;
     else if (!strcmp(view_name, "middle")) view.at = (double)(line.paths[0].count / 2);
@@ -117,9 +119,9 @@ int main(int argc, char **argv)
             differ += d > 2;
             if (d > worst) worst = d;
         }
-    printf("peer %s %s 500x500: 3dgen %.2f ms, osmesa %.2f ms (median of %d), ratio %.1fx; "
+    printf("peer %s %s 500x500 (3dgen at %s): 3dgen %.2f ms, osmesa %.2f ms (median of %d), ratio %.1fx; "
            "%.2f%% of pixels differ by more than 2 levels, largest difference %d\n",
-           model, view_name, ours[frames / 2] * 1e3, theirs[frames / 2] * 1e3, frames,
+           model, view_name, full ? "full detail" : "its default level of detail", ours[frames / 2] * 1e3, theirs[frames / 2] * 1e3, frames,
            theirs[frames / 2] / ours[frames / 2], 100.0 * differ / (W * H), worst);
     OSMesaDestroyContext(gl);
     tg_context_free(&ctx);
