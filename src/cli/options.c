@@ -40,28 +40,24 @@ static int parse_double(const char *s, double lo, double hi, double *out)
     return 0;
 }
 
-/* "A,B,C" with each in [lo, hi]. */
-static int parse_triple(const char *s, double lo, double hi, double out[3])
+/* "A,B" or "A,B,C" (count values) with each in [lo, hi]. */
+static int parse_list(const char *s, int count, double lo, double hi, double *out)
 {
     char buf[256];
     if (strlen(s) >= sizeof buf) return -1;
     strcpy(buf, s);
-    char *parts[3], *p = buf;
-    for (int i = 0; i < 3; i++) {
-        parts[i] = p;
+    char *p = buf;
+    for (int i = 0; i < count; i++) {
         char *comma = strchr(p, ',');
-        if (i < 2) {
-            if (!comma) return -1;
-            *comma = 0;
-            p = comma + 1;
-        } else if (comma) {
-            return -1;
-        }
+        if ((i < count - 1) != (comma != NULL)) return -1;  /* exactly count - 1 commas */
+        if (comma) *comma = 0;
+        if (parse_double(p, lo, hi, &out[i]) != 0) return -1;
+        p = comma ? comma + 1 : p;
     }
-    for (int i = 0; i < 3; i++)
-        if (parse_double(parts[i], lo, hi, &out[i]) != 0) return -1;
     return 0;
 }
+
+static int parse_triple(const char *s, double lo, double hi, double out[3]) { return parse_list(s, 3, lo, hi, out); }
 
 static int parse_size(const char *s, int *w, int *h)
 {
@@ -139,11 +135,8 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--turn")) {
-        double t2[3];
-        char buf[128];
-        if (strlen(value) > 100) return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees, found '%s'", value);
-        snprintf(buf, sizeof buf, "%s,0", value);
-        if (parse_triple(buf, -360, 360, t2) != 0 || t2[1] < -89 || t2[1] > 89)
+        double t2[2];
+        if (parse_list(value, 2, -360, 360, t2) != 0 || t2[1] < -89 || t2[1] > 89)
             return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees (pitch from -89 to 89), found '%s'", value);
         o->turn[0] = t2[0], o->turn[1] = t2[1];
         return 0;
@@ -254,11 +247,8 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--pixel")) {
-        double t2[3];
-        char buf[128];
-        if (strlen(value) > 100) return cli_usage_error(o, "--pixel: expected X,Y, found '%s'", value);
-        snprintf(buf, sizeof buf, "%s,0", value);
-        if (parse_triple(buf, 0, TG_MAX_SIZE - 1, t2) != 0 || t2[0] != (int)t2[0] || t2[1] != (int)t2[1])
+        double t2[2];
+        if (parse_list(value, 2, 0, TG_MAX_SIZE - 1, t2) != 0 || t2[0] != (int)t2[0] || t2[1] != (int)t2[1])
             return cli_usage_error(o, "--pixel: expected X,Y in whole pixels from the top-left corner, found '%s'", value);
         o->pixel[0] = (int)t2[0], o->pixel[1] = (int)t2[1], o->pixel_given = 1;
         return 0;
