@@ -19,7 +19,8 @@ typedef struct { const char *name; tg_view view; int spin; } bench_view;
 
 typedef struct {
     int frames, json, quick;
-    const char *only;
+    const char *only;   /* --model: one model */
+    const char *view;   /* --view: one view */
 } bench_options;
 
 static void run_model(const char *path, const bench_options *bo, int *first_row)
@@ -68,11 +69,12 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         tg_pool *pool = tg_pool_create(thread_counts[th]);
         ctx.executor = tg_pool_executor(pool);
         for (int k = 0; k < nv; k++) {
+            if (bo->view && strcmp(bo->view, views[k].name)) continue;
             double *t = malloc((size_t)bo->frames * sizeof *t);
             tg_view view = views[k].view;
             tg_render_main(&ctx, &scene, &view, &style);  /* warm up */
             for (int f = 0; f < bo->frames; f++) {
-                if (views[k].spin) view.rotate[1] = (double)(f * 7 % 360);
+                if (views[k].spin) view.turn[0] = (double)(f * 7 % 360);  /* looking round from the eye */
                 double t0 = bench_now();
                 tg_render_main(&ctx, &scene, &view, &style);
                 t[f] = bench_now() - t0;
@@ -128,14 +130,15 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
 
 int main(int argc, char **argv)
 {
-    bench_options bo = {50, 0, 0, NULL};
+    bench_options bo = {50, 0, 0, NULL, NULL};
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) bo.json = 1;
         else if (!strcmp(argv[i], "--quick")) bo.quick = 1, bo.frames = 10;
         else if (!strcmp(argv[i], "--frames") && i + 1 < argc) bo.frames = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--model") && i + 1 < argc) bo.only = argv[++i];
+        else if (!strcmp(argv[i], "--view") && i + 1 < argc) bo.view = argv[++i];
         else {
-            fprintf(stderr, "usage: bench [--json] [--quick] [--frames N] [--model FILE]\n");
+            fprintf(stderr, "usage: bench [--json] [--quick] [--frames N] [--model FILE] [--view NAME]\n");
             return 2;
         }
     }

@@ -151,6 +151,14 @@ typedef struct tg_slow_motion {
     uint8_t *rejected;       /* width * height, or NULL */
 } tg_slow_motion;
 
+/* Occlusion culling's summary of the depth buffer (occlusion.c). */
+typedef struct tg_occlusion {
+    uint32_t *tile_max;      /* farthest stored depth per tile, row-major */
+    int cols, rows;
+    size_t capacity;
+    int valid;               /* describes this frame's depth buffer (or an older state of it) */
+} tg_occlusion;
+
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -174,6 +182,7 @@ typedef struct tg_context {
     unsigned draw_generation;    /* numbers the draws, for the vertex cache */
     int batch_open;              /* tg_begin_batch: draws share one batch */
     unsigned batch_generation;
+    tg_occlusion occlusion;
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */
@@ -217,6 +226,15 @@ int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_verte
  * image is the same as without. */
 void tg_begin_batch(tg_context *ctx);
 void tg_end_batch(tg_context *ctx);
+/* Draws what a batch holds so far and keeps it open. */
+void tg_flush_batch(tg_context *ctx);
+/* Occlusion culling for chunks drawn nearest first: forget the summary
+ * (at the start of a frame), summarise the depth buffer as it is now, and
+ * ask whether a sphere's contents would fail the depth test everywhere
+ * (1: drawing it could not change a pixel). */
+void tg_occlusion_begin(tg_context *ctx);
+void tg_occlusion_refresh(tg_context *ctx);
+int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */

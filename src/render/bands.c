@@ -185,6 +185,14 @@ void tg_begin_batch(tg_context *ctx)
     ctx->batch_generation = tg_next_generation(ctx);
 }
 
+void tg_flush_batch(tg_context *ctx)
+{
+    tg_scratch *s = &ctx->batch_scratch;
+    if (!ctx->batch_open || !s->data || !((batch *)s->data)->count) return;
+    batch *b = context_batch(ctx);
+    if (b) flush_batch(b);
+}
+
 void tg_end_batch(tg_context *ctx)
 {
     if (!ctx->batch_open) return;

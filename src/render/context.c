@@ -64,6 +64,8 @@ void tg_context_free(tg_context *ctx)
     free(ctx->batch_scratch.data);
     ctx->batch_scratch.data = NULL;
     ctx->batch_scratch.capacity = 0;
+    free(ctx->occlusion.tile_max);
+    ctx->occlusion = (tg_occlusion){0};
 }
 
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 p)

@@ -11,6 +11,7 @@
  *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
  *   line.c       lines (wireframe stage, layout window)
  *   bands.c      the same on several threads, in bands of rows
+ *   occlusion.c  skipping chunks hidden behind what is already drawn
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H

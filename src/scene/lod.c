@@ -90,41 +90,82 @@ static void strip(strip_writer *w, int r, int sa, int sb)
 
 static int max_int(int a, int b) { return a > b ? a : b; }
 
+/* Chunk i at its level of detail, stitched to its neighbours' levels. */
+static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const int *steps, uint32_t *indices)
+{
+    const tg_chunk *c = &t->chunks[i];
+    int s = steps[i];
+    int first = c->first_of_path || i == 0 ? s : max_int(s, steps[i - 1]);
+    int last = c->last_of_path || i + 1 == t->chunk_count ? s : max_int(s, steps[i + 1]);
+    if (!c->lod_ok || (s == 1 && first == 1 && last == 1))
+        return tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
+    strip_writer w = {indices, 0, c->first_vertex, t->sides};
+    for (int r = 0; r < c->segments; r++) {
+        int sa = r == 0 ? first : s, sb = r + 1 == c->segments ? last : s;
+        strip(&w, r, sa, sb);
+    }
+    tg_mesh part = t->mesh;
+    part.indices = indices;
+    part.triangle_count = w.count;
+    return tg_draw_mesh_sparse(ctx, &part, c->first_vertex, c->vertex_count, 0, w.count);
+}
+
+/* Drawing order: nearest chunk first, so that occlusion culling has walls
+ * in the depth buffer to test the farther chunks against. The marks stay
+ * last, as the thesis draws them after the wall. Ties go by index, so the
+ * order is a function of the view alone. */
+typedef struct { double distance; size_t index; } chunk_order;
+
+static int nearer_first(const void *pa, const void *pb)
+{
+    const chunk_order *a = pa, *b = pb;
+    if (a->distance != b->distance) return a->distance < b->distance ? -1 : 1;
+    return a->index < b->index ? -1 : (a->index > b->index);
+}
+
+static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_order *order)
+{
+    size_t n = 0, walls;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
+        tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
+        order[n++] = (chunk_order){sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius, i};
+    }
+    walls = n;
+    qsort(order, walls, sizeof *order, nearer_first);
+    for (size_t i = 0; i < t->chunk_count; i++)
+        if (t->chunks[i].first_triangle >= t->wall_triangles && tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
+            order[n++] = (chunk_order){0, i};
+    return n;
+}
+
 int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
 {
     int levels[8], nlevels = chain(t->sides, levels);
-    int *steps = malloc((t->chunk_count ? t->chunk_count : 1) * sizeof *steps);
+    size_t slots = t->chunk_count ? t->chunk_count : 1;
+    int *steps = malloc(slots * sizeof *steps);
+    chunk_order *order = malloc(slots * sizeof *order);
     uint32_t *indices = malloc((size_t)t->sides * 2 * TG_CHUNK_SEGMENTS * 3 * sizeof *indices);
-    if (!steps || !indices) {
-        free(steps);
-        free(indices);
-        return -1;
-    }
-    for (size_t i = 0; i < t->chunk_count; i++) steps[i] = lod ? chunk_step(ctx, &t->chunks[i], t->sides, levels, nlevels) : 1;
-    int rc = 0;
-    tg_begin_batch(ctx);
-    for (size_t i = 0; i < t->chunk_count && rc == 0; i++) {
-        const tg_chunk *c = &t->chunks[i];
-        if (!tg_sphere_visible(ctx, c->centre, c->radius)) continue;  /* cannot be seen */
-        int s = steps[i];
-        int first = c->first_of_path || i == 0 ? s : max_int(s, steps[i - 1]);
-        int last = c->last_of_path || i + 1 == t->chunk_count ? s : max_int(s, steps[i + 1]);
-        if (!c->lod_ok || (s == 1 && first == 1 && last == 1)) {
-            rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
-            continue;
+    int rc = steps && order && indices ? 0 : -1;
+    if (rc == 0) {
+        for (size_t i = 0; i < t->chunk_count; i++) steps[i] = lod ? chunk_step(ctx, &t->chunks[i], t->sides, levels, nlevels) : 1;
+        size_t n = visible_in_order(ctx, t, order), next_refresh = 4;
+        tg_occlusion_begin(ctx);
+        tg_begin_batch(ctx);
+        for (size_t k = 0; k < n && rc == 0; k++) {
+            const tg_chunk *c = &t->chunks[order[k].index];
+            if (k == next_refresh) {  /* a fresh summary now and then: 4, 8, 16, ... chunks in */
+                tg_occlusion_refresh(ctx);
+                next_refresh *= 2;
+            }
+            if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
+            rc = draw_chunk(ctx, t, order[k].index, steps, indices);
         }
-        strip_writer w = {indices, 0, c->first_vertex, t->sides};
-        for (int r = 0; r < c->segments; r++) {
-            int sa = r == 0 ? first : s, sb = r + 1 == c->segments ? last : s;
-            strip(&w, r, sa, sb);
-        }
-        tg_mesh part = t->mesh;
-        part.indices = indices;
-        part.triangle_count = w.count;
-        rc = tg_draw_mesh_sparse(ctx, &part, c->first_vertex, c->vertex_count, 0, w.count);
+        tg_end_batch(ctx);
     }
-    tg_end_batch(ctx);
     free(steps);
+    free(order);
     free(indices);
     return rc;
 }

@@ -1,0 +1,123 @@
+/* Occlusion culling (src/render/occlusion.c): it skips what is hidden, and
+ * skipping never changes a pixel. */
+#include "support.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "3dgen/model.h"
+#include "3dgen/scene.h"
+
+static uint32_t next_random(uint32_t *s)
+{
+    *s = *s * 1664525u + 1013904223u;
+    return *s >> 8;
+}
+
+static float uniform(uint32_t *s, float lo, float hi) { return lo + (hi - lo) * (float)next_random(s) / 16777216.0f; }
+
+/* A wall across part of the view, then random spheres: whenever one is
+ * reported occluded, triangles inside it must leave colour and depth as
+ * they were. Some must be reported occluded and some not. */
+static void test_occluded_spheres_change_nothing(void **state)
+{
+    (void)state;
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 120, 100), 0);
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    ctx.projection = tg_perspective(60, 1.2, 0.5, 100);
+    tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
+    tg_color grey = {0.5f, 0.5f, 0.5f, 1};
+    tg_vertex wall[4] = {{tg_v3(-4, -3, -5), tg_v3(0, 0, 1), grey}, {tg_v3(1, -3, -5), tg_v3(0, 0, 1), grey},
+                         {tg_v3(1, 3, -4), tg_v3(0, 0, 1), grey}, {tg_v3(-4, 3, -4), tg_v3(0, 0, 1), grey}};
+    tg_draw_polygon(&ctx, wall, 4);
+    tg_occlusion_begin(&ctx);
+    tg_occlusion_refresh(&ctx);
+    size_t n = (size_t)fb.width * fb.height;
+    uint32_t *depth = malloc(n * sizeof *depth);
+    uint8_t *color = malloc(n * 4);
+    assert_non_null(depth);
+    assert_non_null(color);
+    memcpy(depth, fb.depth, n * sizeof *depth);
+    memcpy(color, fb.color, n * 4);
+    uint32_t seed = 7;
+    int occluded = 0, visible = 0;
+    for (int i = 0; i < 2000; i++) {
+        tg_vec3 c = tg_v3(uniform(&seed, -8, 4), uniform(&seed, -5, 5), uniform(&seed, -20, -3));
+        float r = uniform(&seed, 0.05f, 1.5f);
+        if (!tg_sphere_occluded(&ctx, c, r)) {
+            visible++;
+            continue;
+        }
+        occluded++;
+        for (int k = 0; k < 8; k++) {
+            tg_color red = {1, 0, 0, 1};
+            tg_vertex t[3];
+            for (int j = 0; j < 3; j++) {
+                tg_vec3 d;
+                do d = tg_v3(uniform(&seed, -1, 1), uniform(&seed, -1, 1), uniform(&seed, -1, 1));
+                while (tg_v3_dot(d, d) > 1.0f);
+                t[j] = (tg_vertex){tg_v3_add(c, tg_v3_scale(d, r)), tg_v3(0, 0, 1), red};
+            }
+            tg_draw_polygon(&ctx, t, 3);
+        }
+        assert_memory_equal(fb.depth, depth, n * sizeof *depth);
+        assert_memory_equal(fb.color, color, n * 4);
+    }
+    assert_true(occluded > 100);
+    assert_true(visible > 100);
+    free(depth);
+    free(color);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+}
+
+/* Inside the digestive tract most of the tube is behind the first bend:
+ * the culled frame is the same image as the frame drawn in full (counting
+ * overdraw turns culling off), and most chunks are found hidden. */
+static void test_inside_view_culls_hidden_chunks(void **state)
+{
+    (void)state;
+    tg_centreline line;
+    tg_error err;
+    assert_int_equal(tg_centreline_load("data/digestive.txt", &line, &err), 0);
+    tg_tube_options opt = tg_tube_defaults(&line);
+    tg_tube tube;
+    assert_int_equal(tg_tube_build(&line, &opt, &tube, &err), 0);
+    tg_scene scene = tg_scene_make(&line, &tube);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    tg_view view = tg_view_start();
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 200, 200), 0);
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+    size_t n = (size_t)fb.width * fb.height * 4;
+    uint8_t *culled = malloc(n);
+    assert_non_null(culled);
+    memcpy(culled, fb.color, n);
+
+    tg_occlusion_refresh(&ctx);
+    size_t hidden = 0;
+    for (size_t i = 0; i < tube.chunk_count; i++) hidden += (size_t)tg_sphere_occluded(&ctx, tube.chunks[i].centre, tube.chunks[i].radius);
+    assert_true(hidden * 2 > tube.chunk_count);
+
+    assert_int_equal(tg_framebuffer_count_overdraw(&fb), 0);
+    assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+    assert_memory_equal(fb.color, culled, n);
+    free(culled);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    tg_tube_free(&tube);
+    tg_centreline_free(&line);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_occluded_spheres_change_nothing),
+        cmocka_unit_test(test_inside_view_culls_hidden_chunks),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
