@@ -9,6 +9,8 @@
 #ifndef TG_MATHS_H
 #define TG_MATHS_H
 
+#include <math.h>  /* sqrtf: exactly rounded, as IEEE 754 requires */
+
 typedef struct { float x, y, z; } tg_vec3;
 typedef struct { float x, y, z, w; } tg_vec4;
 typedef struct { float m[16]; } tg_mat4;
@@ -35,15 +37,34 @@ static inline tg_vec3 tg_v3_cross(tg_vec3 a, tg_vec3 b)
 {
     return tg_v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-float tg_v3_length(tg_vec3 a);
+static inline float tg_v3_length(tg_vec3 a) { return sqrtf(tg_v3_dot(a, a)); }
 /* Unit vector along a; the zero vector stays zero (GL leaves it undefined). */
-tg_vec3 tg_v3_normalize(tg_vec3 a);
+static inline tg_vec3 tg_v3_normalize(tg_vec3 a)
+{
+    float len = tg_v3_length(a);
+    return len > 0.0f ? tg_v3_scale(a, 1.0f / len) : a;
+}
 
 /* ---- mat4 (src/maths/mat4.c) ---- */
 tg_mat4 tg_mat4_identity(void);
 tg_mat4 tg_mat4_mul(tg_mat4 a, tg_mat4 b);                 /* a * b */
-tg_vec4 tg_mat4_apply(const tg_mat4 *m, tg_vec4 v);        /* m * v */
-tg_vec3 tg_mat4_apply_point(const tg_mat4 *m, tg_vec3 p);  /* xyz of m * (p, 1) */
+/* m * v (inline, as the vertex stage runs it for every vertex) */
+static inline tg_vec4 tg_mat4_apply(const tg_mat4 *m, tg_vec4 v)
+{
+    const float *e = m->m;
+    tg_vec4 o;
+    o.x = e[0] * v.x + e[4] * v.y + e[8] * v.z + e[12] * v.w;
+    o.y = e[1] * v.x + e[5] * v.y + e[9] * v.z + e[13] * v.w;
+    o.z = e[2] * v.x + e[6] * v.y + e[10] * v.z + e[14] * v.w;
+    o.w = e[3] * v.x + e[7] * v.y + e[11] * v.z + e[15] * v.w;
+    return o;
+}
+/* xyz of m * (p, 1) */
+static inline tg_vec3 tg_mat4_apply_point(const tg_mat4 *m, tg_vec3 p)
+{
+    tg_vec4 o = tg_mat4_apply(m, (tg_vec4){p.x, p.y, p.z, 1.0f});
+    return tg_v3(o.x, o.y, o.z);
+}
 /* The matrices built by the GL/GLU calls of the same name (GL 1.5 spec 2.11.2, GLU 1.3). */
 tg_mat4 tg_translate(float x, float y, float z);
 tg_mat4 tg_scale(float x, float y, float z);
@@ -55,6 +76,11 @@ tg_mat4 tg_look_at(tg_vec3 eye, tg_vec3 centre, tg_vec3 up);
 /* Inverse transpose of the upper-left 3x3 (GL 1.5 spec 2.11.3), in the
  * upper-left of a mat4. A singular matrix gives the zero matrix. */
 tg_mat4 tg_normal_matrix(const tg_mat4 *modelview);
-tg_vec3 tg_mat4_apply_normal(const tg_mat4 *normal_matrix, tg_vec3 n);
+static inline tg_vec3 tg_mat4_apply_normal(const tg_mat4 *normal_matrix, tg_vec3 v)
+{
+    const float *e = normal_matrix->m;
+    return tg_v3(e[0] * v.x + e[4] * v.y + e[8] * v.z, e[1] * v.x + e[5] * v.y + e[9] * v.z,
+                 e[2] * v.x + e[6] * v.y + e[10] * v.z);
+}
 
 #endif

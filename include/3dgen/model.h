@@ -94,6 +94,7 @@ typedef struct tg_chunk {
     int segments;
     int first_of_path, last_of_path;
     float tube_radius;
+    float ring_spacing;      /* the largest distance between its consecutive ring centres */
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

@@ -6,13 +6,6 @@
 
 #define AT(mat, r, c) ((mat).m[(c) * 4 + (r)])
 
-float tg_v3_length(tg_vec3 a) { return sqrtf(tg_v3_dot(a, a)); }
-
-tg_vec3 tg_v3_normalize(tg_vec3 a)
-{
-    float len = tg_v3_length(a);
-    return len > 0.0f ? tg_v3_scale(a, 1.0f / len) : a;
-}
 
 tg_mat4 tg_mat4_identity(void)
 {
@@ -31,22 +24,6 @@ tg_mat4 tg_mat4_mul(tg_mat4 a, tg_mat4 b)
     return out;
 }
 
-tg_vec4 tg_mat4_apply(const tg_mat4 *m, tg_vec4 v)
-{
-    const float *e = m->m;
-    tg_vec4 o;
-    o.x = e[0] * v.x + e[4] * v.y + e[8] * v.z + e[12] * v.w;
-    o.y = e[1] * v.x + e[5] * v.y + e[9] * v.z + e[13] * v.w;
-    o.z = e[2] * v.x + e[6] * v.y + e[10] * v.z + e[14] * v.w;
-    o.w = e[3] * v.x + e[7] * v.y + e[11] * v.z + e[15] * v.w;
-    return o;
-}
-
-tg_vec3 tg_mat4_apply_point(const tg_mat4 *m, tg_vec3 p)
-{
-    tg_vec4 o = tg_mat4_apply(m, (tg_vec4){p.x, p.y, p.z, 1.0f});
-    return tg_v3(o.x, o.y, o.z);
-}
 
 tg_mat4 tg_translate(float x, float y, float z)
 {
@@ -158,10 +135,3 @@ tg_mat4 tg_normal_matrix(const tg_mat4 *mv)
     return n;
 }
 
-tg_vec3 tg_mat4_apply_normal(const tg_mat4 *n, tg_vec3 v)
-{
-    const float *e = n->m;
-    return tg_v3(e[0] * v.x + e[4] * v.y + e[8] * v.z,
-                 e[1] * v.x + e[5] * v.y + e[9] * v.z,
-                 e[2] * v.x + e[6] * v.y + e[10] * v.z);
-}

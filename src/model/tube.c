@@ -337,6 +337,14 @@ static void build_path(builder *b, const tg_ring *rings, size_t m)
             if (rv > r) r = rv;
         }
         c->tube_radius = (float)r;
+        double gap = 0;
+        for (size_t i = s; i < e; i++) {
+            dvec3 d = {rings[i + 1].centre.x - rings[i].centre.x, rings[i + 1].centre.y - rings[i].centre.y,
+                       rings[i + 1].centre.z - rings[i].centre.z};
+            double len = sqrt(dv_dot(d, d));
+            if (len > gap) gap = len;
+        }
+        c->ring_spacing = (float)gap;
     }
 }
 

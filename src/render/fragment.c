@@ -13,13 +13,35 @@
 
 #include <math.h>
 
-/* Window depth in [0, 1] to the integer depth buffer (spec 2.11.1). */
+/* Window depth in [0, 1] to the integer depth buffer (spec 2.11.1):
+ * round(z * (2^24 - 1)). Truncating a non-negative value is floor. */
 static uint32_t depth_to_fixed(double z)
 {
-    double d = floor(z * TG_DEPTH_MAX + 0.5);
+    double d = z * TG_DEPTH_MAX + 0.5;
     if (!(d >= 0.0)) return 0;
-    if (d > TG_DEPTH_MAX) return TG_DEPTH_MAX;
+    if (d >= TG_DEPTH_MAX) return TG_DEPTH_MAX;
     return (uint32_t)d;
+}
+
+/* Depth at a pixel from its edge functions: linear in window space. */
+static double interpolate_depth(const tg_triangle *t, const int64_t e[3])
+{
+    return t->z[0] + (double)e[1] * t->dz[1] + (double)e[2] * t->dz[2];
+}
+
+/* Perspective-correct colour (spec 3.5.1, eq. 3.7): the weights
+ * lambda_i / w_i, normalised (lambda_i = E_i / area2, and area2 cancels),
+ * in double; the colour sum in float, as the colours are floats. */
+static void interpolate_color(const tg_triangle *t, int64_t e0, int64_t e1, int64_t e2, float rgba[4])
+{
+    if (t->flat) {
+        for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
+        return;
+    }
+    double a0 = (double)e0 * t->inv_w[0], a1 = (double)e1 * t->inv_w[1], a2 = (double)e2 * t->inv_w[2];
+    double inv_sum = 1.0 / (a0 + a1 + a2);
+    float w0 = (float)(a0 * inv_sum), w1 = (float)(a1 * inv_sum), w2 = (float)(a2 * inv_sum);
+    for (int k = 0; k < 4; k++) rgba[k] = w0 * t->color[0][k] + w1 * t->color[1][k] + w2 * t->color[2][k];
 }
 
 /* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
@@ -85,26 +107,43 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
                           const int64_t e[3])
 {
-    double area = (double)t->area2;
-    double l1 = (double)e[1] / area, l2 = (double)e[2] / area;
-    double z = t->z[0] + l1 * (t->z[1] - t->z[0]) + l2 * (t->z[2] - t->z[0]);
+    double z = interpolate_depth(t, e);
     tg_fragment_record *record = NULL;
     if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
     if (!depth_stage(ctx, x, row, z)) return;
-
     float rgba[4];
-    if (t->flat) {
-        for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
-    } else {
-        double l0 = (double)e[0] / area;
-        double a0 = l0 * t->inv_w[0], a1 = l1 * t->inv_w[1], a2 = l2 * t->inv_w[2];
-        double sum = a0 + a1 + a2;
-        for (int k = 0; k < 4; k++)
-            rgba[k] = (float)((a0 * t->color[0][k] + a1 * t->color[1][k] + a2 * t->color[2][k]) / sum);
-    }
+    interpolate_color(t, e[0], e[1], e[2], rgba);
     if (record) {
         record->passed = 1;
         for (int k = 0; k < 4; k++) record->color[k] = rgba[k];
     }
     write_color(ctx, x, row, rgba);
+}
+
+/* A row's span. When nobody watches single fragments (explain, slow
+ * motion, the overdraw count) this is the hot loop of the renderer: the
+ * same numbers as tg_triangle_fragment, with the buffers' row pointers and
+ * the state tests hoisted out. */
+void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,
+                      int64_t e2, const int64_t step[3])
+{
+    tg_framebuffer *fb = ctx->fb;
+    if (ctx->probe || ctx->slow || fb->overdraw || !ctx->depth_test || !ctx->depth_write) {
+        for (int x = x0; x <= x1; x++, e0 += step[0], e1 += step[1], e2 += step[2]) {
+            int64_t e[3] = {e0, e1, e2};
+            tg_triangle_fragment(ctx, t, x, row, e);
+        }
+        return;
+    }
+    uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
+    uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
+    const int64_t s0 = step[0], s1 = step[1], s2 = step[2];
+    for (int x = x0; x <= x1; x++, e0 += s0, e1 += s1, e2 += s2) {
+        uint32_t d = depth_to_fixed(t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2]);
+        if (!depth_test_passes(d, depth[x])) continue;
+        depth[x] = d;
+        float rgba[4];
+        interpolate_color(t, e0, e1, e2, rgba);
+        for (int k = 0; k < 4; k++) color[4 * x + k] = tg_unit_to_byte(rgba[k]);
+    }
 }

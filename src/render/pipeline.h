@@ -61,6 +61,7 @@ typedef struct tg_triangle {
     int64_t area2;             /* twice the area, > 0 */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
     double z[3], inv_w[3];
+    double dz[3];              /* (z_i - z_0) / area2: depth is z_0 + E_1 dz_1 + E_2 dz_2 */
     float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
     int front;                 /* front-facing */
@@ -133,6 +134,9 @@ static inline int64_t tg_snap(double coordinate)
 void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t);
 void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
 /* fragment.c: e[i] are the edge functions at the pixel centre (unbiased). */
+/* The covered pixels [x0, x1] of one row, e the edge functions at x0. */
+void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,
+                      int64_t e2, const int64_t step[3]);
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
                           const int64_t e[3]);
 void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4]);

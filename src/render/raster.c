@@ -21,25 +21,34 @@ static int64_t edge_at(const tg_triangle *t, int i, int64_t px, int64_t py)
     return (t->x[k] - t->x[j]) * (py - t->y[j]) - (t->y[k] - t->y[j]) * (px - t->x[j]);
 }
 
-/* Ceiling division for a positive divisor. */
-static int64_t ceil_div(int64_t a, int64_t b) { return -tg_floor_div(-a, b); }
-
 /* The pixels k = 0, 1, ... of a row where e + k * step >= 0, as [lo, hi]
- * intersected into *lo, *hi. Exact integers: the same pixels as testing each
- * one, without walking the empty part of a long thin triangle's box. */
+ * intersected into *lo, *hi. Exact: the bound is estimated in double (a
+ * 64-bit integer division costs as much as walking 30 pixels) and then
+ * corrected with the exact integer test, so these are the very pixels that
+ * testing each one would find. */
 static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
 {
     if (step > 0) {
-        if (e < 0) {
-            int64_t k = ceil_div(-e, step);
-            if (k > *lo) *lo = k;
+        if (e >= 0) return;
+        double estimate = (double)-e / (double)step;  /* first k with e + k step >= 0, within one */
+        if (estimate > (double)*hi + 1.0) {
+            *hi = -1;
+            return;
         }
+        int64_t k = (int64_t)estimate;
+        while (e + k * step < 0) k++;
+        while (k > 0 && e + (k - 1) * step >= 0) k--;
+        if (k > *lo) *lo = k;
     } else if (step < 0) {
         if (e < 0) {
             *hi = -1;  /* already negative and falling: nothing */
             return;
         }
-        int64_t k = tg_floor_div(e, -step);
+        double estimate = (double)e / (double)-step;  /* last k with e + k step >= 0, within one */
+        if (estimate >= (double)*hi + 1.0) return;
+        int64_t k = (int64_t)estimate;
+        while (k >= 0 && e + k * step < 0) k--;
+        while (e + (k + 1) * step >= 0) k++;
         if (k < *hi) *hi = k;
     } else if (e < 0) {
         *hi = -1;
@@ -59,29 +68,30 @@ void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_ro
 {
     if (first_row < t->min_row) first_row = t->min_row;
     if (last_row > t->max_row) last_row = t->max_row;
+    if (first_row > last_row) return;
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
-    int64_t step[3];  /* change of E_i for one pixel to the right */
-    for (int i = 0; i < 3; i++) step[i] = -(t->y[(i + 2) % 3] - t->y[(i + 1) % 3]) * one;
-
-    /* Narrow boxes: testing each pixel is cheaper than solving for the span. */
+    int64_t step[3], down[3], e[3];  /* E_i: one pixel right, one row down, at the first row's min_x */
+    for (int i = 0; i < 3; i++) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        step[i] = -(t->y[k] - t->y[j]) * one;
+        down[i] = (t->x[k] - t->x[j]) * one;
+        e[i] = edge_at(t, i, t->min_x * one + half, first_row * one + half);
+    }
+    /* Narrow boxes: walking to the run is cheaper than solving for it. */
     int narrow = t->max_x - t->min_x < 8;
-    for (int row = first_row; row <= last_row; row++) {
-        int64_t py = row * one + half, px = t->min_x * one + half;
-        int64_t e[3], lo = 0, hi = t->max_x - t->min_x;
-        for (int i = 0; i < 3; i++) e[i] = edge_at(t, i, px, py);
-        if (narrow) {
-            for (int x = t->min_x; x <= t->max_x; x++) {
-                if (e[0] + t->bias[0] >= 0 && e[1] + t->bias[1] >= 0 && e[2] + t->bias[2] >= 0)
-                    tg_triangle_fragment(ctx, t, x, row, e);
-                for (int i = 0; i < 3; i++) e[i] += step[i];
-            }
-            continue;
+    for (int row = first_row; row <= last_row; row++, e[0] += down[0], e[1] += down[1], e[2] += down[2]) {
+        int64_t lo = 0, hi = t->max_x - t->min_x;
+        if (narrow) {  /* the covered pixels of a row are one run: find its ends */
+            int64_t b0 = e[0] + t->bias[0], b1 = e[1] + t->bias[1], b2 = e[2] + t->bias[2];
+            while (lo <= hi && (b0 < 0 || b1 < 0 || b2 < 0)) lo++, b0 += step[0], b1 += step[1], b2 += step[2];
+            int64_t end = lo;
+            while (end <= hi && b0 >= 0 && b1 >= 0 && b2 >= 0) end++, b0 += step[0], b1 += step[1], b2 += step[2];
+            hi = end - 1;
+        } else {
+            for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
         }
-        for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
-        for (int i = 0; i < 3; i++) e[i] += step[i] * lo;
-        for (int64_t k = lo; k <= hi; k++) {
-            tg_triangle_fragment(ctx, t, t->min_x + (int)k, row, e);
-            for (int i = 0; i < 3; i++) e[i] += step[i];
-        }
+        if (lo > hi) continue;
+        tg_triangle_span(ctx, t, row, t->min_x + (int)lo, t->min_x + (int)hi, e[0] + step[0] * lo,
+                         e[1] + step[1] * lo, e[2] + step[2] * lo, step);
     }
 }

@@ -104,6 +104,12 @@ void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[
         t->inv_w[i] = inv_w[order[i]];
         copy4(t->color[i], colors[order[i]][front ? 0 : 1]);
     }
+    /* Depth is linear in window space: precomputed so that a fragment pays
+     * two products, not two divisions. */
+    double inv_area = 1.0 / (double)t->area2;
+    t->dz[0] = 0.0;
+    t->dz[1] = (t->z[1] - t->z[0]) * inv_area;
+    t->dz[2] = (t->z[2] - t->z[0]) * inv_area;
     t->flat = ctx->shade == TG_SHADE_FLAT;
     t->front = front;
     if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
