@@ -182,6 +182,7 @@ typedef struct tg_context {
     unsigned draw_generation;    /* numbers the draws, for the vertex cache */
     int batch_open;              /* tg_begin_batch: draws share one batch */
     unsigned batch_generation;
+    const float *batch_positions;/* the mesh the batch's vertex cache holds */
     tg_occlusion occlusion;
 } tg_context;
 

@@ -132,11 +132,17 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
+    /* A vertex is transformed once per draw, or once per batch of draws
+     * of the same mesh (and matrices): the cache is indexed by vertex, so
+     * another mesh starts a new batch. */
+    if (ctx->batch_open && ctx->batch_positions != mesh->positions) {
+        tg_flush_batch(ctx);
+        ctx->batch_generation = tg_next_generation(ctx);
+        ctx->batch_positions = mesh->positions;
+    }
     mesh_draw d;
     if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
-    /* A vertex is transformed once per draw, or once per batch of draws
-     * (the same mesh and matrices), whichever is open. */
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
     if (!sparse) tg_cache_transform_range(&d, first_vertex, v_end);
     if (tg_use_parallel(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;

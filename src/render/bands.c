@@ -183,6 +183,7 @@ void tg_begin_batch(tg_context *ctx)
     if (ctx->batch_open) return;
     ctx->batch_open = 1;
     ctx->batch_generation = tg_next_generation(ctx);
+    ctx->batch_positions = NULL;
 }
 
 void tg_flush_batch(tg_context *ctx)

@@ -11,6 +11,7 @@ static int reserve_scratch(tg_context *ctx, size_t vertices)
     if (vertices > (size_t)-1 / sizeof(cached_vertex)) return -1;
     size_t need = vertices * sizeof(cached_vertex);
     if (need <= ctx->scratch.capacity) return 0;
+    tg_flush_batch(ctx);  /* a pending batch points into the cache about to move */
     void *p = realloc(ctx->scratch.data, need);
     if (!p) return -1;
     /* New entries belong to no draw yet. */

@@ -16,6 +16,7 @@
  * the indices are exactly the mesh's own, in the same order. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "3dgen/scene.h"
 
@@ -69,18 +70,33 @@ static detail chunk_detail(const tg_context *ctx, const tg_chunk *c, int sides, 
     return d;
 }
 
+/* The frame's own mesh: the vertices each drawn chunk uses, copied side by
+ * side (a coarse chunk uses every 8th vertex of every 2nd ring: reaching
+ * them in the tube's arrays would cost a cache miss each, in the vertex
+ * stage and again in triangle setup), and their triangles. Sized before the
+ * first draw and never moved, as a batch keeps pointers into it until
+ * tg_end_batch. */
+typedef struct frame_mesh {
+    const tg_mesh *tube;
+    float *positions, *normals, *colors;
+    uint32_t *indices;
+    size_t vertices, triangles;  /* used so far */
+    tg_mesh mesh;                /* the arrays, as a mesh to draw */
+} frame_mesh;
+
+/* Where a chunk's used rings begin in the frame mesh, and their steps. */
 typedef struct strip_writer {
-    uint32_t *out;
-    size_t count;  /* triangles written */
-    size_t base;   /* first vertex of the chunk */
-    int n;         /* ring vertices */
+    frame_mesh *f;
+    int n;                                  /* vertices of a full ring */
+    size_t base[TG_CHUNK_SEGMENTS + 1];     /* first frame vertex of each used local ring */
+    int step[TG_CHUNK_SEGMENTS + 1];        /* its side step */
 } strip_writer;
 
-static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base + (size_t)ring * w->n + (size_t)(k % w->n)); }
+static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base[ring] + (size_t)((k % w->n) / w->step[ring])); }
 
 static void tri(strip_writer *w, uint32_t a, uint32_t b, uint32_t c)
 {
-    uint32_t *o = w->out + 3 * w->count++;
+    uint32_t *o = w->f->indices + 3 * w->f->triangles++;
     o[0] = a, o[1] = b, o[2] = c;
 }
 
@@ -113,33 +129,95 @@ static void strip(strip_writer *w, int r, int q, int sa, int sb)
 
 static int max_int(int a, int b) { return a > b ? a : b; }
 
-/* Chunk i at its level of detail, its first and last rings at the side
- * counts its neighbours need too (the coarser of the two). */
-static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail *details, uint32_t *indices)
-{
-    const tg_chunk *c = &t->chunks[i];
-    detail d = details[i];
-    int s = d.side_step;
-    int first = c->first_of_path || i == 0 ? s : max_int(s, details[i - 1].side_step);
-    int last = c->last_of_path || i + 1 == t->chunk_count ? s : max_int(s, details[i + 1].side_step);
-    if (!c->lod_ok || (s == 1 && first == 1 && last == 1 && d.ring_step == 1))
-        return tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
-    strip_writer w = {indices, 0, c->first_vertex, t->sides};
-    for (int r = 0; r < c->segments; r += d.ring_step) {
-        int q = r + d.ring_step < c->segments ? r + d.ring_step : c->segments;
-        strip(&w, r, q, r == 0 ? first : s, q == c->segments ? last : s);
-    }
-    tg_mesh part = t->mesh;
-    part.indices = indices;
-    part.triangle_count = w.count;
-    return tg_draw_mesh_sparse(ctx, &part, c->first_vertex, c->vertex_count, 0, w.count);
-}
-
 /* Drawing order: nearest chunk first, so that occlusion culling has walls
  * in the depth buffer to test the farther chunks against. The marks stay
  * last, as the thesis draws them after the wall. Ties go by index, so the
  * order is a function of the view alone. */
 typedef struct { double distance; size_t index; } chunk_order;
+
+/* The side steps of a chunk's first ring, its inner rings and its last
+ * ring: the ends take the coarser of their own and the neighbour's. */
+static void ring_steps(const tg_tube *t, size_t i, const detail *details, int *first, int *inner, int *last)
+{
+    const tg_chunk *c = &t->chunks[i];
+    *inner = details[i].side_step;
+    *first = c->first_of_path || i == 0 ? *inner : max_int(*inner, details[i - 1].side_step);
+    *last = c->last_of_path || i + 1 == t->chunk_count ? *inner : max_int(*inner, details[i + 1].side_step);
+}
+
+/* The local rings drawn (0, ring_step, 2 ring_step, ..., segments). */
+static int next_ring(const tg_chunk *c, detail d, int r) { return r + d.ring_step < c->segments ? r + d.ring_step : c->segments; }
+
+/* Vertices and triangles chunk i adds to the frame mesh. */
+static void chunk_size(const tg_tube *t, size_t i, const detail *details, size_t *vertices, size_t *triangles)
+{
+    const tg_chunk *c = &t->chunks[i];
+    int first, inner, last, n = t->sides;
+    ring_steps(t, i, details, &first, &inner, &last);
+    *vertices = (size_t)(n / first), *triangles = 0;
+    for (int r = 0; r < c->segments; r = next_ring(c, details[i], r)) {
+        int q = next_ring(c, details[i], r), sa = r == 0 ? first : inner, sb = q == c->segments ? last : inner;
+        *vertices += (size_t)(n / sb);
+        *triangles += (size_t)(n / sa + n / sb);
+    }
+}
+
+/* Copies the used vertices of chunk i into the frame mesh, writes its
+ * triangles there and draws them. */
+static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail *details, frame_mesh *f)
+{
+    const tg_chunk *c = &t->chunks[i];
+    int first, inner, last, n = t->sides;
+    ring_steps(t, i, details, &first, &inner, &last);
+    strip_writer w = {f, n, {0}, {0}};
+    size_t v0 = f->vertices, t0 = f->triangles;
+    for (int r = 0;; r = next_ring(c, details[i], r)) {
+        int step = r == 0 ? first : (r == c->segments ? last : inner);
+        w.base[r] = f->vertices, w.step[r] = step;
+        for (int k = 0; k < n; k += step) {
+            size_t from = c->first_vertex + (size_t)r * (size_t)n + (size_t)k, to = f->vertices++;
+            memcpy(f->positions + 3 * to, f->tube->positions + 3 * from, 3 * sizeof(float));
+            if (f->normals) memcpy(f->normals + 3 * to, f->tube->normals + 3 * from, 3 * sizeof(float));
+            if (f->colors) memcpy(f->colors + 4 * to, f->tube->colors + 4 * from, 4 * sizeof(float));
+        }
+        if (r == c->segments) break;
+    }
+    for (int r = 0; r < c->segments; r = next_ring(c, details[i], r)) {
+        int q = next_ring(c, details[i], r);
+        strip(&w, r, q, r == 0 ? first : inner, q == c->segments ? last : inner);
+    }
+    return tg_draw_mesh_part(ctx, &f->mesh, v0, f->vertices - v0, t0, f->triangles - t0);
+}
+
+/* Room in the frame mesh for every chunk that may be drawn. */
+static int frame_mesh_init(frame_mesh *f, const tg_tube *t, const detail *details, const chunk_order *order, size_t n)
+{
+    size_t vertices = 0, triangles = 0;
+    for (size_t k = 0; k < n; k++) {
+        size_t v, tr;
+        if (!t->chunks[order[k].index].lod_ok) continue;
+        chunk_size(t, order[k].index, details, &v, &tr);
+        vertices += v, triangles += tr;
+    }
+    memset(f, 0, sizeof *f);
+    f->tube = &t->mesh;
+    size_t slots = vertices ? vertices : 1;
+    f->positions = malloc(slots * 3 * sizeof(float));
+    f->normals = t->mesh.normals ? malloc(slots * 3 * sizeof(float)) : NULL;
+    f->colors = t->mesh.colors ? malloc(slots * 4 * sizeof(float)) : NULL;
+    f->indices = malloc((triangles ? triangles : 1) * 3 * sizeof(uint32_t));
+    f->mesh = (tg_mesh){vertices, f->positions, f->normals, f->colors, triangles, f->indices};
+    return f->positions && f->indices && (f->normals || !t->mesh.normals) && (f->colors || !t->mesh.colors) ? 0 : -1;
+}
+
+static void frame_mesh_free(frame_mesh *f)
+{
+    free(f->positions);
+    free(f->normals);
+    free(f->colors);
+    free(f->indices);
+}
+
 
 static int nearer_first(const void *pa, const void *pb)
 {
@@ -171,12 +249,17 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
     size_t slots = t->chunk_count ? t->chunk_count : 1;
     detail *details = malloc(slots * sizeof *details);
     chunk_order *order = malloc(slots * sizeof *order);
-    uint32_t *indices = malloc((size_t)t->sides * 2 * TG_CHUNK_SEGMENTS * 3 * sizeof *indices);
-    int rc = details && order && indices ? 0 : -1;
+    frame_mesh f = {0};
+    int rc = details && order ? 0 : -1;
+    size_t n = 0;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
             details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels) : (detail){1, 1};
-        size_t n = visible_in_order(ctx, t, order), next_refresh = 4;
+        n = visible_in_order(ctx, t, order);
+        if (lod) rc = frame_mesh_init(&f, t, details, order, n);
+    }
+    if (rc == 0) {
+        size_t next_refresh = 4;
         tg_occlusion_begin(ctx);
         tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
@@ -186,12 +269,13 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
                 next_refresh *= 2;
             }
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
-            rc = draw_chunk(ctx, t, order[k].index, details, indices);
+            if (lod && c->lod_ok) rc = draw_chunk(ctx, t, order[k].index, details, &f);
+            else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
-        tg_end_batch(ctx);
+        tg_end_batch(ctx);  /* before the frame mesh goes */
     }
+    frame_mesh_free(&f);
     free(details);
     free(order);
-    free(indices);
     return rc;
 }
