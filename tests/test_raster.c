@@ -404,6 +404,43 @@ static void test_slow_motion_budget_and_rejections(void **state)
     tg_framebuffer_free(&fb);
 }
 
+/* One batch, two meshes with the same vertex numbers: the vertex cache
+ * must not hand the second mesh the first one's vertices (it did, once).
+ * Serial and on 2 threads, the image is that of two separate draws. */
+static void draw_two_meshes(scene *s, int batch)
+{
+    static const float pa[] = {10, 10, 0, 80, 10, 0, 10, 70, 0}, pb[] = {90, 70, 0.5f, 20, 70, 0.5f, 90, 5, 0.5f};
+    static const float ca[] = {1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1}, cb[] = {0, 0, 1, 1, 0, 1, 0, 1, 0, 0, 1, 1};
+    static const uint32_t idx[] = {0, 1, 2};
+    tg_mesh a = {3, pa, NULL, ca, 1, idx}, b = {3, pb, NULL, cb, 1, idx};
+    if (batch) tg_begin_batch(&s->ctx);
+    assert_int_equal(tg_draw_mesh(&s->ctx, &a), 0);
+    assert_int_equal(tg_draw_mesh(&s->ctx, &b), 0);
+    if (batch) tg_end_batch(&s->ctx);
+}
+
+static void serial_run(void *pool, size_t n, tg_task_fn fn, void *data)
+{
+    (void)pool;
+    for (size_t i = n; i-- > 0;) fn(data, i);  /* backwards: order must not matter */
+}
+
+static void test_batch_of_two_meshes(void **state)
+{
+    (void)state;
+    scene plain, batched;
+    pixel_scene(&plain, W, H);
+    draw_two_meshes(&plain, 0);
+    for (int threads = 1; threads <= 2; threads++) {
+        pixel_scene(&batched, W, H);
+        batched.ctx.executor = (tg_executor){serial_run, NULL, threads};
+        draw_two_meshes(&batched, 1);
+        assert_memory_equal(batched.fb.color, plain.fb.color, (size_t)W * H * 4);
+        scene_free(&batched);
+    }
+    scene_free(&plain);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -418,6 +455,7 @@ int main(void)
         cmocka_unit_test(test_lines_and_rectangles),
         cmocka_unit_test(test_culling_and_flat_shading),
         cmocka_unit_test(test_slow_motion_budget_and_rejections),
+        cmocka_unit_test(test_batch_of_two_meshes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
