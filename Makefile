@@ -115,6 +115,8 @@ tsan:
 	$(MAKE) --no-print-directory -s BUILD=build-tsan CC=clang OPT=-O1 CFLAGS="-O1 -g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build-tsan/3dgen build-tsan/tests/test_sdl
 	@set -e; export TSAN_OPTIONS=halt_on_error=1; O=build/test-output/tsan; mkdir -p $$O; \
 	build-tsan/3dgen render data/digestive.txt --view right --threads 4 -o $$O/a.png; \
+	build-tsan/3dgen render data/digestive.txt --threads 2 -o $$O/c.png; \
+	build-tsan/3dgen render data/digestive.txt --at 1366 --lod off --threads 3 -o $$O/d.png; \
 	build-tsan/3dgen render data/model2.txt --at 4 --threads 3 --stage overdraw -o $$O/b.png >/dev/null; \
 	build-tsan/3dgen fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
 	BIN=build-tsan/3dgen build-tsan/tests/test_sdl >/dev/null; echo "tsan: no data races"

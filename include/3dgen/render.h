@@ -154,6 +154,7 @@ typedef struct tg_slow_motion {
 /* Occlusion culling's summary of the depth buffer (occlusion.c). */
 typedef struct tg_occlusion {
     uint32_t *tile_max;      /* farthest stored depth per tile, row-major */
+    uint8_t *dirty;          /* per tile: written since it was summarised (or NULL) */
     int cols, rows;
     size_t capacity;
     int valid;               /* describes this frame's depth buffer (or an older state of it) */

@@ -144,8 +144,8 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
+    if (tg_use_parallel(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end, sparse)) return 0;
     if (!sparse) tg_cache_transform_range(&d, first_vertex, v_end);
-    if (tg_use_parallel(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
         if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||

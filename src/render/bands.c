@@ -1,48 +1,203 @@
 /* Stage 6d: the parallel path, with more than one thread.
  *
- * A batch of triangles is set up in submission order on the caller's thread;
- * the vertex colours it needs are then lit in parallel, each vertex by one
- * task; then the image is cut into bands of rows, one task each, and every
- * band draws the batch's triangles in submission order. A pixel belongs to
- * one band and sees its triangles in the same order as on one thread, so the
- * image is bit-identical for any thread count. A frame's chunks share one
- * batch (tg_begin_batch), so the threads are woken once per batch. */
+ * Draws are collected in a batch (a frame's chunks share one: tg_begin_batch)
+ * as parts of at most PART triangles, and the batch is drawn in phases, each
+ * a set of tasks that write disjoint memory:
+ *
+ *   0. vertices: the parts' vertex ranges, merged, transformed in blocks;
+ *   1. set-up:   each part's triangles set up, in order, into the part's own
+ *                slots, with the colours each needs noted (vertices whose
+ *                triangles cover no pixel are never lit);
+ *   2. (serial)  the notes merged so that each vertex is lit once, and the
+ *                few triangles that need clipping clipped;
+ *   3. lighting: the noted vertices, in blocks;
+ *   4. colours:  each part's triangles take their vertices' colours;
+ *   5. pixels:   the image in stripes of rows, every task drawing all the
+ *                batch's triangles, in submission order, on its own rows.
+ *
+ * A pixel belongs to one task and sees its triangles in the same order as on
+ * one thread, and every number is computed by the same functions from the
+ * same inputs, so the image is bit-identical for any thread count. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "mesh_draw.h"
 
-#define BATCH 4096
-#define BAND_ROWS 16
+#define PART 2048            /* triangles per part: the unit of set-up work */
+#define BATCH (16 * PART)    /* triangle slots per batch */
+#define MAX_PARTS (BATCH / 64 + 64)
+#define STRIPE_ROWS TG_TILE  /* a tile row is one task's (occlusion.c marks tiles) */
+#define VERTEX_BLOCK 2048
 #define LIGHT_BLOCK 256
 
-typedef struct pending {
+enum { SKIP, SET_UP, CLIPPED };
+
+typedef struct item {
     tg_triangle t;
     uint32_t idx[3];
     int order[3], front;
-    int ready;           /* set up in full (a clipped piece), or skipped (-1) */
-} pending;
+    int kind;                /* SKIP, SET_UP (t is ready after phase 4), CLIPPED */
+    size_t piece0, pieces;   /* CLIPPED: its pieces in the batch's piece list */
+} item;
+
+typedef struct part {
+    size_t first_triangle, count;  /* of the batch's mesh */
+    size_t v_first, v_end;         /* the vertex range its indices must lie in */
+    int eager;                     /* transform the whole range in phase 0 */
+    size_t slot;                   /* its first item slot (count slots), and 3 per slot of notes */
+    size_t items, notes;           /* used by phase 1 */
+} part;
+
+typedef struct range { size_t first, end; } range;
 
 typedef struct batch {
-    mesh_draw *d;        /* points at draw below */
-    mesh_draw draw;      /* the draw the batch's triangles come from */
-    tg_mesh mesh;        /* its mesh (a caller's may be gone by the flush) */
-    pending *items;
-    size_t count;
-    uint32_t *to_light;  /* vertices to light for this batch, each once */
-    int *faces;          /* the faces each needs */
+    mesh_draw *d;            /* points at draw below */
+    mesh_draw draw;          /* the draws' common state */
+    tg_mesh mesh;            /* their mesh (a caller's struct may be gone by the flush) */
+    part parts[MAX_PARTS];
+    size_t part_count, slots_used;
+    item *items;             /* BATCH slots */
+    uint32_t *notes;         /* 3 per slot: vertex * 4 + face bits */
+    uint32_t *to_light;      /* vertices to light, each once */
+    int *faces;              /* the faces each needs */
     size_t light_count;
+    tg_triangle *pieces;     /* clipped triangles' pieces */
+    size_t piece_count, piece_capacity;
+    range *blocks;           /* phase 0's tasks */
+    size_t block_count, block_capacity;
+    int stripe_tasks;
 } batch;
 
-static void emit_ready(void *sink, const tg_triangle *t)
+/* ---- phase 0: vertices ---- */
+
+static int by_first(const void *a, const void *b)
 {
-    batch *b = sink;
-    pending *p = &b->items[b->count++];
-    p->t = *t;
-    p->ready = 1;
+    const range *x = a, *y = b;
+    return x->first < y->first ? -1 : (x->first > y->first);
 }
 
-static void queue_light(batch *b, uint32_t v, int faces)
+/* The eager parts' ranges, merged (neighbouring chunks share a ring), cut
+ * into blocks: no vertex is in two blocks. */
+static void vertex_blocks(batch *b)
+{
+    range merged[MAX_PARTS];
+    size_t n = 0;
+    for (size_t i = 0; i < b->part_count; i++)
+        if (b->parts[i].eager) merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
+    qsort(merged, n, sizeof *merged, by_first);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (m && merged[i].first <= merged[m - 1].end) {
+            if (merged[i].end > merged[m - 1].end) merged[m - 1].end = merged[i].end;
+        } else {
+            merged[m++] = merged[i];
+        }
+    }
+    size_t need = 0;
+    for (size_t i = 0; i < m; i++) need += (merged[i].end - merged[i].first + VERTEX_BLOCK - 1) / VERTEX_BLOCK;
+    b->block_count = 0;
+    if (need > b->block_capacity) {
+        range *p = realloc(b->blocks, need * sizeof *p);
+        if (!p) {  /* out of memory: the caller's thread transforms them all */
+            for (size_t i = 0; i < m; i++)
+                for (size_t v = merged[i].first; v < merged[i].end; v++)
+                    if (b->d->cache[v].generation != b->d->generation) tg_cache_transform(b->d, v);
+            return;
+        }
+        b->blocks = p;
+        b->block_capacity = need;
+    }
+    for (size_t i = 0; i < m; i++)
+        for (size_t v = merged[i].first; v < merged[i].end; v += VERTEX_BLOCK)
+            b->blocks[b->block_count++] = (range){v, v + VERTEX_BLOCK < merged[i].end ? v + VERTEX_BLOCK : merged[i].end};
+}
+
+static void transform_block(void *data, size_t task)
+{
+    batch *b = data;
+    mesh_draw *d = b->d;
+    for (size_t v = b->blocks[task].first; v < b->blocks[task].end; v++)
+        if (d->cache[v].generation != d->generation) tg_cache_transform(d, v);
+}
+
+/* ---- phase 1: set-up ---- */
+
+static int in_range(const part *p, const uint32_t idx[3])
+{
+    for (int k = 0; k < 3; k++)
+        if (idx[k] < p->v_first || idx[k] >= p->v_end) return 0;
+    return 1;
+}
+
+static void set_up_part(void *data, size_t task)
+{
+    batch *b = data;
+    mesh_draw *d = b->d;
+    part *p = &b->parts[task];
+    item *out = b->items + p->slot;
+    uint32_t *notes = b->notes + 3 * p->slot;
+    size_t n = 0, m = 0;
+    /* Neighbouring triangles share vertices: a small table of what was
+     * noted lately keeps most repeats out of the serial merge (which would
+     * drop them anyway). */
+    uint32_t recent[64];
+    for (int k = 0; k < 64; k++) recent[k] = UINT32_MAX;
+    for (size_t i = p->first_triangle; i < p->first_triangle + p->count; i++) {
+        const uint32_t *idx = b->mesh.indices + 3 * i;
+        if (!in_range(p, idx)) continue;
+        const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+        if (v[0]->code & v[1]->code & v[2]->code) continue;  /* wholly outside one plane */
+        item *it = &out[n];
+        for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
+        if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 2 */
+            it->kind = CLIPPED;
+            n++;
+            continue;
+        }
+        int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
+        if (!tg_setup_geometry(d->ctx, x, y, &it->t, it->order, &it->front)) continue;
+        it->kind = SET_UP;
+        uint32_t face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
+        for (int k = 0; k < 3; k++) {
+            uint32_t note = idx[k] * 4u | face;
+            if (recent[idx[k] & 63u] == note) continue;
+            recent[idx[k] & 63u] = note;
+            notes[m++] = note;
+        }
+        n++;
+    }
+    p->items = n;
+    p->notes = m;
+}
+
+/* ---- phase 2 (serial): clipping, and each vertex noted once ---- */
+
+static int add_piece(batch *b, const tg_triangle *t)
+{
+    if (b->piece_count == b->piece_capacity) {
+        size_t cap = b->piece_capacity ? 2 * b->piece_capacity : 256;
+        tg_triangle *p = realloc(b->pieces, cap * sizeof *p);
+        if (!p) return -1;
+        b->pieces = p;
+        b->piece_capacity = cap;
+    }
+    b->pieces[b->piece_count++] = *t;
+    return 0;
+}
+
+static void emit_piece(void *sink, const tg_triangle *t) { (void)add_piece(sink, t); }  /* out of memory: a piece is lost */
+
+static void clip_item(batch *b, item *it)
+{
+    mesh_draw *d = b->d;
+    for (int k = 0; k < 3; k++) tg_cache_light(d, it->idx[k], TG_FACE_FRONT | TG_FACE_BACK);
+    tg_clip_vertex tri[3] = {d->cache[it->idx[0]].clip, d->cache[it->idx[1]].clip, d->cache[it->idx[2]].clip};
+    it->piece0 = b->piece_count;
+    tg_clip_and_emit(d->ctx, &d->planes, tri, 3, 2, emit_piece, b);  /* GL_TRIANGLES: the last vertex provokes */
+    it->pieces = b->piece_count - it->piece0;
+}
+
+static void note_light(batch *b, uint32_t v, int faces)
 {
     cached_vertex *c = &b->d->cache[v];
     if (!(faces & ~c->lit)) return;
@@ -55,6 +210,22 @@ static void queue_light(batch *b, uint32_t v, int faces)
     b->faces[b->light_count++] = faces;
 }
 
+static void merge_notes(batch *b)
+{
+    for (size_t i = 0; i < b->part_count; i++) {
+        const part *p = &b->parts[i];
+        for (size_t k = 0; k < p->items; k++)
+            if (b->items[p->slot + k].kind == CLIPPED) clip_item(b, &b->items[p->slot + k]);
+    }
+    for (size_t i = 0; i < b->part_count; i++) {
+        const part *p = &b->parts[i];
+        const uint32_t *notes = b->notes + 3 * p->slot;
+        for (size_t k = 0; k < p->notes; k++) note_light(b, notes[k] >> 2, (int)(notes[k] & 3u));
+    }
+}
+
+/* ---- phase 3: lighting ---- */
+
 static void light_block(void *data, size_t task)
 {
     batch *b = data;
@@ -62,87 +233,90 @@ static void light_block(void *data, size_t task)
     for (size_t i = task * LIGHT_BLOCK; i < end; i++) tg_cache_light(b->d, b->to_light[i], b->faces[i]);
 }
 
-static void raster_band(void *data, size_t task)
+/* ---- phase 4: colours ---- */
+
+static void colour_part(void *data, size_t task)
 {
     batch *b = data;
-    int r0 = (int)task * BAND_ROWS, r1 = r0 + BAND_ROWS - 1;
-    for (size_t i = 0; i < b->count; i++) {
-        const tg_triangle *t = &b->items[i].t;
-        if (b->items[i].ready < 0 || t->max_row < r0 || t->min_row > r1) continue;
-        tg_rasterise_rows(b->d->ctx, t, r0, r1);
-    }
-}
-
-/* Sets up one triangle of the batch (in order), queueing its lighting. */
-static void batch_triangle(batch *b, const uint32_t idx[3])
-{
     mesh_draw *d = b->d;
-    for (int k = 0; k < 3; k++)
-        if (d->cache[idx[k]].generation != d->generation) tg_cache_transform(d, idx[k]);
-    const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
-    if (v[0]->code & v[1]->code & v[2]->code) return;
-    if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped: lit now, as its colours are cut with it */
-        for (int k = 0; k < 3; k++) tg_cache_light(d, idx[k], TG_FACE_FRONT | TG_FACE_BACK);
-        tg_clip_vertex tri[3] = {v[0]->clip, v[1]->clip, v[2]->clip};
-        tg_clip_and_emit(d->ctx, &d->planes, tri, 3, 2, emit_ready, b);
-        return;
-    }
-    pending *p = &b->items[b->count];
-    int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
-    if (!tg_setup_geometry(d->ctx, x, y, &p->t, p->order, &p->front)) return;
-    for (int k = 0; k < 3; k++) p->idx[k] = idx[k];
-    p->ready = 0;
-    b->count++;
-    for (int k = 0; k < 3; k++) queue_light(b, idx[k], p->front ? TG_FACE_FRONT : TG_FACE_BACK);
-}
-
-static void batch_attributes(batch *b)
-{
-    mesh_draw *d = b->d;
-    for (size_t i = 0; i < b->count; i++) {
-        pending *p = &b->items[i];
-        if (p->ready) continue;
-        const cached_vertex *v[3] = {&d->cache[p->idx[0]], &d->cache[p->idx[1]], &d->cache[p->idx[2]]};
-        int face = p->front ? TG_FACE_FRONT : TG_FACE_BACK;
+    const part *p = &b->parts[task];
+    for (size_t k = 0; k < p->items; k++) {
+        item *it = &b->items[p->slot + k];
+        if (it->kind != SET_UP) continue;
+        const cached_vertex *v[3] = {&d->cache[it->idx[0]], &d->cache[it->idx[1]], &d->cache[it->idx[2]]};
+        int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
         if ((v[0]->bad | v[1]->bad | v[2]->bad) & face) {
-            p->ready = -1;
+            it->kind = SKIP;
             continue;
         }
         double z[3] = {v[0]->z, v[1]->z, v[2]->z}, inv_w[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
         const float *colors[3][2];
-        for (int k = 0; k < 3; k++) {
-            colors[k][0] = v[k]->clip.v + TG_FRONT_R;
-            colors[k][1] = v[k]->clip.v + TG_BACK_R;
+        for (int j = 0; j < 3; j++) {
+            colors[j][0] = v[j]->clip.v + TG_FRONT_R;
+            colors[j][1] = v[j]->clip.v + TG_BACK_R;
         }
-        const float *provoking[2] = {colors[2][0], colors[2][1]};
-        tg_setup_attributes(d->ctx, &p->t, p->order, p->front, z, inv_w, colors, provoking);
-        p->ready = 1;
+        const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
+        tg_setup_attributes(d->ctx, &it->t, it->order, it->front, z, inv_w, colors, provoking);
+    }
+}
+
+/* ---- phase 5: pixels ---- */
+
+/* The rows of t in stripes task, task + n, task + 2n, ... */
+static void rasterise_stripes(const tg_context *ctx, const tg_triangle *t, int task, int n)
+{
+    int first = t->min_row / STRIPE_ROWS, last = t->max_row / STRIPE_ROWS;
+    int s = first + ((task - first % n) % n + n) % n;
+    for (; s <= last; s += n) tg_rasterise_rows(ctx, t, s * STRIPE_ROWS, s * STRIPE_ROWS + STRIPE_ROWS - 1);
+}
+
+static void raster_stripes(void *data, size_t task)
+{
+    batch *b = data;
+    const tg_context *ctx = b->d->ctx;
+    for (size_t i = 0; i < b->part_count; i++) {
+        const part *p = &b->parts[i];
+        for (size_t k = 0; k < p->items; k++) {
+            const item *it = &b->items[p->slot + k];
+            if (it->kind == SET_UP) rasterise_stripes(ctx, &it->t, (int)task, b->stripe_tasks);
+            else if (it->kind == CLIPPED)
+                for (size_t j = 0; j < it->pieces; j++)
+                    rasterise_stripes(ctx, &b->pieces[it->piece0 + j], (int)task, b->stripe_tasks);
+        }
     }
 }
 
 static void flush_batch(batch *b)
 {
+    if (!b->part_count) return;
     const tg_context *ctx = b->d->ctx;
+    vertex_blocks(b);
+    tg_run_tasks(ctx, b->block_count, transform_block, b);
+    tg_run_tasks(ctx, b->part_count, set_up_part, b);
+    merge_notes(b);
     tg_run_tasks(ctx, (b->light_count + LIGHT_BLOCK - 1) / LIGHT_BLOCK, light_block, b);
     for (size_t i = 0; i < b->light_count; i++) b->d->cache[b->to_light[i]].queued = 0;
-    batch_attributes(b);
-    tg_run_tasks(ctx, (size_t)(ctx->fb->height + BAND_ROWS - 1) / BAND_ROWS, raster_band, b);
-    b->count = 0;
+    tg_run_tasks(ctx, b->part_count, colour_part, b);
+    int rows = ctx->fb->height, stripes = (rows + STRIPE_ROWS - 1) / STRIPE_ROWS;
+    b->stripe_tasks = ctx->executor.threads * 2 < stripes ? ctx->executor.threads * 2 : stripes;
+    if (b->stripe_tasks < 1) b->stripe_tasks = 1;
+    tg_run_tasks(ctx, (size_t)b->stripe_tasks, raster_stripes, b);
+    b->part_count = 0;
+    b->slots_used = 0;
     b->light_count = 0;
+    b->piece_count = 0;
 }
 
-/* 0 if the parallel path cannot be used (out of memory): draw serially. */
 /* The batch lives in the context's batch scratch, so that a frame's chunks
- * (tg_begin_batch) share it and the threads are woken once per batch. */
+ * (tg_begin_batch) share it and the threads are woken once per phase. */
 static batch *context_batch(tg_context *ctx)
 {
-    /* A clipped triangle can become TG_MAX_POLY - 2 pieces. */
     size_t head = (sizeof(batch) + 15) / 16 * 16;
-    size_t items = (BATCH + TG_MAX_POLY) * sizeof(pending), lights = 3 * (BATCH + 1);
-    size_t need = head + items + lights * (sizeof(uint32_t) + sizeof(int));
+    size_t items = (size_t)BATCH * sizeof(item), notes = (size_t)3 * BATCH * sizeof(uint32_t);
+    size_t lights = (size_t)3 * BATCH * (sizeof(uint32_t) + sizeof(int));
+    size_t need = head + items + notes + lights;
     tg_scratch *s = &ctx->batch_scratch;
     if (s->capacity < need) {
-        if (ctx->batch_open && s->data && ((batch *)s->data)->count) return NULL;  /* cannot move a batch in use */
         void *p = realloc(s->data, need);
         if (!p) return NULL;
         memset(p, 0, head);
@@ -150,29 +324,38 @@ static batch *context_batch(tg_context *ctx)
         s->capacity = need;
     }
     batch *b = s->data;
-    b->items = (pending *)((char *)s->data + head);
-    b->to_light = (uint32_t *)((char *)b->items + items);
-    b->faces = (int *)(b->to_light + lights);
+    b->items = (item *)((char *)s->data + head);
+    b->notes = (uint32_t *)((char *)b->items + items);
+    b->to_light = b->notes + 3 * (size_t)BATCH;
+    b->faces = (int *)(b->to_light + 3 * (size_t)BATCH);
     b->d = &b->draw;
     return b;
 }
 
-/* 0 if the parallel path cannot be used (out of memory): draw serially. */
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end)
+static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end, int eager)
 {
-    batch *b = context_batch(d->ctx);
-    if (!b) return 0;
-    if (b->count && b->mesh.positions != d->mesh->positions) flush_batch(b);  /* another mesh */
+    if (b->part_count == MAX_PARTS || b->slots_used + count > BATCH) flush_batch(b);
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
-        const uint32_t *idx = d->mesh->indices + 3 * t;
-        if (idx[0] < v_first || idx[1] < v_first || idx[2] < v_first || idx[0] >= v_end || idx[1] >= v_end ||
-            idx[2] >= v_end)
-            continue;
-        batch_triangle(b, idx);  /* idx points into the caller's mesh, read now */
-        if (b->count >= BATCH) flush_batch(b);
+    b->parts[b->part_count++] = (part){first, count, v_first, v_end, eager, b->slots_used, 0, 0};
+    b->slots_used += count;
+}
+
+/* 0 if the parallel path cannot be used (out of memory): draw serially. */
+int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end, int sparse)
+{
+    batch *b = context_batch(d->ctx);
+    if (!b) return 0;
+    if (sparse)  /* a few vertices of the range: those the triangles use, now, on this thread */
+        for (size_t t = first_triangle; t < first_triangle + triangle_count; t++)
+            for (int k = 0; k < 3; k++) {
+                uint32_t v = d->mesh->indices[3 * t + (size_t)k];
+                if (v >= v_first && v < v_end && d->cache[v].generation != d->generation) tg_cache_transform(d, v);
+            }
+    for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
+        size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
+        add_part(b, d, t, count, v_first, v_end, !sparse);
     }
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;
@@ -189,7 +372,7 @@ void tg_begin_batch(tg_context *ctx)
 void tg_flush_batch(tg_context *ctx)
 {
     tg_scratch *s = &ctx->batch_scratch;
-    if (!ctx->batch_open || !s->data || !((batch *)s->data)->count) return;
+    if (!s->data || !((batch *)s->data)->part_count) return;
     batch *b = context_batch(ctx);
     if (b) flush_batch(b);
 }
@@ -197,16 +380,23 @@ void tg_flush_batch(tg_context *ctx)
 void tg_end_batch(tg_context *ctx)
 {
     if (!ctx->batch_open) return;
+    tg_flush_batch(ctx);
     ctx->batch_open = 0;
+}
+
+void tg_batch_release(tg_context *ctx)
+{
     tg_scratch *s = &ctx->batch_scratch;
-    if (s->data && ((batch *)s->data)->count) {
-        batch *b = context_batch(ctx);
-        if (b) flush_batch(b);
-    }
+    if (!s->data) return;
+    batch *b = s->data;
+    free(b->pieces);
+    free(b->blocks);
+    free(s->data);
+    s->data = NULL;
+    s->capacity = 0;
 }
 
 int tg_use_parallel(const tg_context *ctx)
 {
     return ctx->executor.run && ctx->executor.threads > 1 && !ctx->probe && !ctx->slow && ctx->polygon_mode == TG_FILL;
 }
-

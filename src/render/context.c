@@ -2,7 +2,7 @@
  * (the library has no globals). Initial values are OpenGL's (GL 1.5 spec,
  * tables 6.5 to 6.11), except GL_NORMALIZE, which is on here because rotated
  * and scaled models should light correctly without the caller asking. */
-#include "3dgen/render.h"
+#include "mesh_draw.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -61,10 +61,9 @@ void tg_context_free(tg_context *ctx)
     free(ctx->scratch.data);
     ctx->scratch.data = NULL;
     ctx->scratch.capacity = 0;
-    free(ctx->batch_scratch.data);
-    ctx->batch_scratch.data = NULL;
-    ctx->batch_scratch.capacity = 0;
+    tg_batch_release(ctx);
     free(ctx->occlusion.tile_max);
+    free(ctx->occlusion.dirty);
     ctx->occlusion = (tg_occlusion){0};
 }
 

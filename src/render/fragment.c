@@ -12,6 +12,7 @@
 #include "pipeline.h"
 
 #include <math.h>
+#include <string.h>
 
 /* Window depth in [0, 1] to the integer depth buffer (spec 2.11.1):
  * round(z * (2^24 - 1)). Truncating a non-negative value is floor. */
@@ -32,7 +33,7 @@ static double interpolate_depth(const tg_triangle *t, const int64_t e[3])
 /* Perspective-correct colour (spec 3.5.1, eq. 3.7): the weights
  * lambda_i / w_i, normalised (lambda_i = E_i / area2, and area2 cancels),
  * in double; the colour sum in float, as the colours are floats. */
-static void interpolate_color(const tg_triangle *t, int64_t e0, int64_t e1, int64_t e2, float rgba[4])
+static inline void interpolate_color(const tg_triangle *t, int64_t e0, int64_t e1, int64_t e2, float rgba[4])
 {
     if (t->flat) {
         for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
@@ -137,6 +138,9 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     }
     uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
     uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
+    const tg_occlusion *o = &ctx->occlusion;
+    if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * (size_t)o->cols + (size_t)(x0 / TG_TILE), 1,
+                        (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
     const int64_t s0 = step[0], s1 = step[1], s2 = step[2];
     for (int x = x0; x <= x1; x++, e0 += s0, e1 += s1, e2 += s2) {
         uint32_t d = depth_to_fixed(t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2]);

@@ -33,7 +33,7 @@ static tg_vec3 direction_to_light(const tg_light *light, tg_vec3 vertex, float *
     }
     tg_vec3 to = tg_v3_sub(tg_v3(p.x / p.w, p.y / p.w, p.z / p.w), vertex);
     *distance = tg_v3_length(to);
-    return tg_v3_normalize(to);
+    return *distance > 0.0f ? tg_v3_scale(to, 1.0f / *distance) : to;  /* tg_v3_normalize, its length known */
 }
 
 static float attenuation(const tg_light *light, float distance)
@@ -41,7 +41,7 @@ static float attenuation(const tg_light *light, float distance)
     if (light->position.w == 0.0f) return 1.0f;
     float k = light->constant_attenuation + light->linear_attenuation * distance +
               light->quadratic_attenuation * distance * distance;
-    return 1.0f / k;
+    return k == 1.0f ? 1.0f : 1.0f / k;  /* GL's default, no attenuation: no division */
 }
 
 static float spot_factor(const tg_light *light, tg_vec3 to_light)

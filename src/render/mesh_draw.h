@@ -44,6 +44,11 @@ int tg_is_finite_vertex(const tg_clip_vertex *v);
 
 /* bands.c: 0 if the parallel path is not to be used here. */
 int tg_use_parallel(const tg_context *ctx);
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end);
+/* Adds the triangles to the context's batch (drawn now unless a batch is
+ * open); sparse: only the vertices they use are transformed. 0 if the
+ * parallel path cannot be used here (out of memory). */
+int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end, int sparse);
+/* Frees the batch and what it holds (tg_context_free). */
+void tg_batch_release(tg_context *ctx);
 
 #endif

@@ -5,7 +5,8 @@
  * a chunk whose every fragment would fail the depth test can be skipped:
  *
  *   1. the depth buffer is summarised as the FARTHEST depth stored in each
- *      16x16 tile (tg_occlusion_refresh, at a few points of the frame);
+ *      16x16 tile (tg_occlusion_refresh, at a few points of the frame;
+ *      only the tiles the fragment stage marked as written are read again);
  *   2. a chunk's bounding cube is projected: its window rectangle and its
  *      NEAREST window depth, from the cube's 8 corners (a projective map
  *      sends the cube to a convex solid whose extremes are corner images,
@@ -22,8 +23,9 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
-#define TILE 16
+#define TILE TG_TILE
 #define RECT_MARGIN 2        /* pixels */
 #define DEPTH_MARGIN 16u     /* depth buffer units */
 
@@ -32,15 +34,15 @@ static int usable(const tg_context *ctx)
     return ctx->depth_test && ctx->polygon_mode == TG_FILL && !ctx->fb->overdraw && !ctx->probe && !ctx->slow;
 }
 
-void tg_occlusion_begin(tg_context *ctx) { ctx->occlusion.valid = 0; }
-
 static int reserve_tiles(tg_occlusion *o, int cols, int rows)
 {
     size_t need = (size_t)cols * (size_t)rows;
     if (need > o->capacity) {
         uint32_t *p = realloc(o->tile_max, need * sizeof *p);
-        if (!p) return -1;
-        o->tile_max = p;
+        if (p) o->tile_max = p;
+        uint8_t *q = realloc(o->dirty, need);
+        if (q) o->dirty = q;
+        if (!p || !q) return -1;
         o->capacity = need;
     }
     o->cols = cols;
@@ -48,24 +50,41 @@ static int reserve_tiles(tg_occlusion *o, int cols, int rows)
     return 0;
 }
 
+/* A new frame: nothing summarised, every tile to be read. The fragment
+ * stage marks the tiles it writes from here on, so that a refresh reads
+ * only those. */
+void tg_occlusion_begin(tg_context *ctx)
+{
+    tg_occlusion *o = &ctx->occlusion;
+    o->valid = 0;
+    const tg_framebuffer *fb = ctx->fb;
+    if (!usable(ctx) || reserve_tiles(o, (fb->width + TILE - 1) / TILE, (fb->height + TILE - 1) / TILE) != 0) {
+        o->cols = o->rows = 0;  /* no marks: the fragment stage leaves dirty alone */
+        return;
+    }
+    memset(o->dirty, 1, (size_t)o->cols * (size_t)o->rows);
+}
+
 typedef struct { const tg_framebuffer *fb; tg_occlusion *o; } tile_job;
 
-/* One row of tiles: the largest depth under each. */
+/* One row of tiles: the largest depth under each tile written since. */
 static void summarise_tile_row(void *data, size_t task)
 {
     const tile_job *job = data;
     const tg_framebuffer *fb = job->fb;
     uint32_t *out = job->o->tile_max + task * (size_t)job->o->cols;
+    uint8_t *dirty = job->o->dirty + task * (size_t)job->o->cols;
     int r0 = (int)task * TILE, r1 = r0 + TILE < fb->height ? r0 + TILE : fb->height;
-    for (int c = 0; c < job->o->cols; c++) out[c] = 0;
-    for (int row = r0; row < r1; row++) {
-        const uint32_t *d = fb->depth + (size_t)row * (size_t)fb->width;
-        for (int c = 0; c < job->o->cols; c++) {
-            int x0 = c * TILE, x1 = x0 + TILE < fb->width ? x0 + TILE : fb->width;
-            uint32_t m = out[c];
+    for (int c = 0; c < job->o->cols; c++) {
+        if (!dirty[c]) continue;
+        dirty[c] = 0;
+        int x0 = c * TILE, x1 = x0 + TILE < fb->width ? x0 + TILE : fb->width;
+        uint32_t m = 0;
+        for (int row = r0; row < r1; row++) {
+            const uint32_t *d = fb->depth + (size_t)row * (size_t)fb->width;
             for (int x = x0; x < x1; x++) m = d[x] > m ? d[x] : m;
-            out[c] = m;
         }
+        out[c] = m;
     }
 }
 
@@ -75,10 +94,7 @@ void tg_occlusion_refresh(tg_context *ctx)
     tg_flush_batch(ctx);  /* what is pending must be in the depth buffer */
     tg_occlusion *o = &ctx->occlusion;
     const tg_framebuffer *fb = ctx->fb;
-    if (reserve_tiles(o, (fb->width + TILE - 1) / TILE, (fb->height + TILE - 1) / TILE) != 0) {
-        o->valid = 0;
-        return;
-    }
+    if (!o->cols || o->cols != (fb->width + TILE - 1) / TILE || o->rows != (fb->height + TILE - 1) / TILE) return;
     tile_job job = {fb, o};
     tg_run_tasks(ctx, (size_t)o->rows, summarise_tile_row, &job);
     o->valid = 1;

@@ -21,6 +21,10 @@
 
 #include "3dgen/render.h"
 
+/* Occlusion tiles and the parallel path's stripes are both this many rows,
+ * so that a tile's rows are drawn by one task. */
+#define TG_TILE 16
+
 /* Sub-pixel precision of snapped window coordinates (issue: at least 8 bits). */
 #define TG_SUBPIXEL_BITS 8
 #define TG_SUBPIXEL_ONE (1 << TG_SUBPIXEL_BITS)
