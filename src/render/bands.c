@@ -12,8 +12,9 @@
  *                few triangles that need clipping clipped;
  *   3. lighting: the noted vertices, in blocks;
  *   4. colours:  each part's triangles take their vertices' colours;
- *   5. pixels:   the image in stripes of rows, every task drawing all the
- *                batch's triangles, in submission order, on its own rows.
+ *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
+ *                each stripe drawn by one task, so that its part of the
+ *                depth and colour buffers stays in the core's cache.
  *
  * A pixel belongs to one task and sees its triangles in the same order as on
  * one thread, and every number is computed by the same functions from the
@@ -65,7 +66,8 @@ typedef struct batch {
     size_t piece_count, piece_capacity;
     range *blocks;           /* phase 0's tasks */
     size_t block_count, block_capacity;
-    int stripe_tasks;
+    const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
+    size_t *bin, bin_slots, binned_capacity;
 } batch;
 
 /* ---- phase 0: vertices ---- */
@@ -262,29 +264,70 @@ static void colour_part(void *data, size_t task)
 
 /* ---- phase 5: pixels ---- */
 
-/* The rows of t in stripes task, task + n, task + 2n, ... */
-static void rasterise_stripes(const tg_context *ctx, const tg_triangle *t, int task, int n)
+/* Calls fn for every triangle to draw, in submission order. */
+static void each_triangle(batch *b, void (*fn)(batch *, const tg_triangle *, int), int pass)
 {
-    int first = t->min_row / STRIPE_ROWS, last = t->max_row / STRIPE_ROWS;
-    int s = first + ((task - first % n) % n + n) % n;
-    for (; s <= last; s += n) tg_rasterise_rows(ctx, t, s * STRIPE_ROWS, s * STRIPE_ROWS + STRIPE_ROWS - 1);
-}
-
-static void raster_stripes(void *data, size_t task)
-{
-    batch *b = data;
-    const tg_context *ctx = b->d->ctx;
     for (size_t i = 0; i < b->part_count; i++) {
         const part *p = &b->parts[i];
         for (size_t k = 0; k < p->items; k++) {
             const item *it = &b->items[p->slot + k];
-            if (it->kind == SET_UP) rasterise_stripes(ctx, &it->t, (int)task, b->stripe_tasks);
+            if (it->kind == SET_UP) fn(b, &it->t, pass);
             else if (it->kind == CLIPPED)
-                for (size_t j = 0; j < it->pieces; j++)
-                    rasterise_stripes(ctx, &b->pieces[it->piece0 + j], (int)task, b->stripe_tasks);
+                for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], pass);
         }
     }
 }
+
+/* pass 0 counts the triangles of each stripe, pass 1 files them. */
+static void bin_triangle(batch *b, const tg_triangle *t, int pass)
+{
+    for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) {
+        if (pass == 0) b->bin[s + 1]++;
+        else b->binned[b->bin[s]++] = t;
+    }
+}
+
+/* 0, or -1 out of memory. */
+static int bin_stripes(batch *b, int stripes)
+{
+    if ((size_t)stripes + 1 > b->bin_slots) {
+        size_t *p = realloc(b->bin, ((size_t)stripes + 1) * sizeof *p);
+        if (!p) return -1;
+        b->bin = p;
+        b->bin_slots = (size_t)stripes + 1;
+    }
+    memset(b->bin, 0, ((size_t)stripes + 1) * sizeof *b->bin);
+    each_triangle(b, bin_triangle, 0);
+    for (int s = 0; s < stripes; s++) b->bin[s + 1] += b->bin[s];
+    size_t total = b->bin[stripes];
+    if (total > b->binned_capacity) {
+        const tg_triangle **p = realloc(b->binned, total * sizeof *p);
+        if (!p) return -1;
+        b->binned = p;
+        b->binned_capacity = total;
+    }
+    each_triangle(b, bin_triangle, 1);  /* moves bin[s] to the end of stripe s, which is where s + 1 begins */
+    for (int s = stripes; s > 0; s--) b->bin[s] = b->bin[s - 1];
+    b->bin[0] = 0;
+    return 0;
+}
+
+static void raster_stripe(void *data, size_t task)
+{
+    batch *b = data;
+    const tg_context *ctx = b->d->ctx;
+    int r0 = (int)task * STRIPE_ROWS;
+    for (size_t i = b->bin[task]; i < b->bin[task + 1]; i++) tg_rasterise_rows(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
+}
+
+/* Without memory for the bins: every stripe task walks all triangles. */
+static void draw_all_in_stripe(batch *b, const tg_triangle *t, int stripe)
+{
+    if (t->max_row >= stripe * STRIPE_ROWS && t->min_row < (stripe + 1) * STRIPE_ROWS)
+        tg_rasterise_rows(b->d->ctx, t, stripe * STRIPE_ROWS, stripe * STRIPE_ROWS + STRIPE_ROWS - 1);
+}
+
+static void raster_stripe_unbinned(void *data, size_t task) { each_triangle(data, draw_all_in_stripe, (int)task); }
 
 static void flush_batch(batch *b)
 {
@@ -297,10 +340,8 @@ static void flush_batch(batch *b)
     tg_run_tasks(ctx, (b->light_count + LIGHT_BLOCK - 1) / LIGHT_BLOCK, light_block, b);
     for (size_t i = 0; i < b->light_count; i++) b->d->cache[b->to_light[i]].queued = 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
-    int rows = ctx->fb->height, stripes = (rows + STRIPE_ROWS - 1) / STRIPE_ROWS;
-    b->stripe_tasks = ctx->executor.threads * 2 < stripes ? ctx->executor.threads * 2 : stripes;
-    if (b->stripe_tasks < 1) b->stripe_tasks = 1;
-    tg_run_tasks(ctx, (size_t)b->stripe_tasks, raster_stripes, b);
+    int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
+    tg_run_tasks(ctx, (size_t)stripes, bin_stripes(b, stripes) == 0 ? raster_stripe : raster_stripe_unbinned, b);
     b->part_count = 0;
     b->slots_used = 0;
     b->light_count = 0;
@@ -391,12 +432,18 @@ void tg_batch_release(tg_context *ctx)
     batch *b = s->data;
     free(b->pieces);
     free(b->blocks);
+    free(b->bin);
+    free(b->binned);
     free(s->data);
     s->data = NULL;
     s->capacity = 0;
 }
 
-int tg_use_parallel(const tg_context *ctx)
+/* The batched path runs on one thread too (its tasks then run in order on
+ * the caller's thread): drawing stripe by stripe keeps the buffers in the
+ * cache. Triangle by triangle is for watching fragments one at a time
+ * (explain, slow motion) and for outlines. */
+int tg_use_batches(const tg_context *ctx)
 {
-    return ctx->executor.run && ctx->executor.threads > 1 && !ctx->probe && !ctx->slow && ctx->polygon_mode == TG_FILL;
+    return !ctx->probe && !ctx->slow && ctx->polygon_mode == TG_FILL;
 }

@@ -30,19 +30,59 @@ static double interpolate_depth(const tg_triangle *t, const int64_t e[3])
     return t->z[0] + (double)e[1] * t->dz[1] + (double)e[2] * t->dz[2];
 }
 
-/* Perspective-correct colour (spec 3.5.1, eq. 3.7): the weights
- * lambda_i / w_i, normalised (lambda_i = E_i / area2, and area2 cancels),
- * in double; the colour sum in float, as the colours are floats. */
-static inline void interpolate_color(const tg_triangle *t, int64_t e0, int64_t e1, int64_t e2, float rgba[4])
+/* Perspective-correct colour at one pixel (spec 3.5.1, eq. 3.7): the
+ * weights lambda_i / w_i, normalised (lambda_i = E_i / area2, and area2
+ * cancels), in double; the colour sum in float, as the colours are floats. */
+static inline void exact_color(const tg_triangle *t, int64_t e0, int64_t e1, int64_t e2, float rgba[4])
+{
+    double a0 = (double)e0 * t->inv_w[0], a1 = (double)e1 * t->inv_w[1], a2 = (double)e2 * t->inv_w[2];
+    double inv_sum = 1.0 / (a0 + a1 + a2);
+    float w0 = (float)(a0 * inv_sum), w1 = (float)(a1 * inv_sum), w2 = (float)(a2 * inv_sum);
+    for (int k = 0; k < 4; k++) rgba[k] = w0 * t->color[0][k] + w1 * t->color[1][k] + w2 * t->color[2][k];
+}
+
+/* The colour along a row's span [x0, x1] is exact (above) at the ends of
+ * runs of TG_RUN pixels, the runs aligned to multiples of TG_RUN in x and
+ * cut at the span's ends, and linear in between: one division per run
+ * instead of one per pixel. GL allows colours to be interpolated linearly
+ * in screen space (GL 1.5 spec 3.5.1, and GL_PERSPECTIVE_CORRECTION_HINT,
+ * 5.6); this stays within a fraction of a level of the exact value. A
+ * pixel's colour depends only on its triangle, row and x, so every path
+ * (the span loop below, one fragment for explain) computes the same bits. */
+#define TG_RUN 8
+
+typedef struct run {
+    int first, last;          /* its pixels */
+    float at_first[4];        /* exact colour at first */
+    float per_pixel[4];       /* (exact colour at the next run's first pixel - at_first) / its distance */
+} run;
+
+/* The run of span [x0, x1] that holds pixel x; e: edge functions at x. */
+static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[3], const int64_t step[3], run *r)
+{
+    int start = x / TG_RUN * TG_RUN;  /* x >= 0: pixels are inside the framebuffer */
+    r->first = start > x0 ? start : x0;
+    r->last = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
+    int end = start + TG_RUN <= x1 ? start + TG_RUN : x1;  /* where the next exact value is taken */
+    int64_t d0 = r->first - x, d1 = end - x;
+    exact_color(t, e[0] + d0 * step[0], e[1] + d0 * step[1], e[2] + d0 * step[2], r->at_first);
+    if (end == r->first) {
+        for (int k = 0; k < 4; k++) r->per_pixel[k] = 0.0f;
+        return;
+    }
+    float at_end[4], inv = 1.0f / (float)(end - r->first);
+    exact_color(t, e[0] + d1 * step[0], e[1] + d1 * step[1], e[2] + d1 * step[2], at_end);
+    for (int k = 0; k < 4; k++) r->per_pixel[k] = (at_end[k] - r->at_first[k]) * inv;
+}
+
+static inline void run_color(const tg_triangle *t, const run *r, int x, float rgba[4])
 {
     if (t->flat) {
         for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
         return;
     }
-    double a0 = (double)e0 * t->inv_w[0], a1 = (double)e1 * t->inv_w[1], a2 = (double)e2 * t->inv_w[2];
-    double inv_sum = 1.0 / (a0 + a1 + a2);
-    float w0 = (float)(a0 * inv_sum), w1 = (float)(a1 * inv_sum), w2 = (float)(a2 * inv_sum);
-    for (int k = 0; k < 4; k++) rgba[k] = w0 * t->color[0][k] + w1 * t->color[1][k] + w2 * t->color[2][k];
+    float k_pixels = (float)(x - r->first);
+    for (int k = 0; k < 4; k++) rgba[k] = r->at_first[k] + r->per_pixel[k] * k_pixels;
 }
 
 /* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
@@ -105,15 +145,17 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
     return r;
 }
 
-void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
-                          const int64_t e[3])
+void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row, const int64_t e[3], int x0, int x1,
+                          const int64_t step[3])
 {
     double z = interpolate_depth(t, e);
     tg_fragment_record *record = NULL;
     if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
     if (!depth_stage(ctx, x, row, z)) return;
     float rgba[4];
-    interpolate_color(t, e[0], e[1], e[2], rgba);
+    run r;
+    if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
+    run_color(t, &r, x, rgba);
     if (record) {
         record->passed = 1;
         for (int k = 0; k < 4; k++) record->color[k] = rgba[k];
@@ -124,7 +166,7 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
 /* A row's span. When nobody watches single fragments (explain, slow
  * motion, the overdraw count) this is the hot loop of the renderer: the
  * same numbers as tg_triangle_fragment, with the buffers' row pointers and
- * the state tests hoisted out. */
+ * the state tests hoisted out, and each run's colours computed once. */
 void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,
                       int64_t e2, const int64_t step[3])
 {
@@ -132,7 +174,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     if (ctx->probe || ctx->slow || fb->overdraw || !ctx->depth_test || !ctx->depth_write) {
         for (int x = x0; x <= x1; x++, e0 += step[0], e1 += step[1], e2 += step[2]) {
             int64_t e[3] = {e0, e1, e2};
-            tg_triangle_fragment(ctx, t, x, row, e);
+            tg_triangle_fragment(ctx, t, x, row, e, x0, x1, step);
         }
         return;
     }
@@ -142,12 +184,17 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * (size_t)o->cols + (size_t)(x0 / TG_TILE), 1,
                         (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
     const int64_t s0 = step[0], s1 = step[1], s2 = step[2];
+    run r = {0, -1, {0}, {0}};
     for (int x = x0; x <= x1; x++, e0 += s0, e1 += s1, e2 += s2) {
         uint32_t d = depth_to_fixed(t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2]);
         if (!depth_test_passes(d, depth[x])) continue;
         depth[x] = d;
+        if (x > r.last && !t->flat) {
+            int64_t e[3] = {e0, e1, e2};
+            run_at(t, x, x0, x1, e, step, &r);
+        }
         float rgba[4];
-        interpolate_color(t, e0, e1, e2, rgba);
+        run_color(t, &r, x, rgba);
         for (int k = 0; k < 4; k++) color[4 * x + k] = tg_unit_to_byte(rgba[k]);
     }
 }

@@ -43,7 +43,7 @@ void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data);
 int tg_is_finite_vertex(const tg_clip_vertex *v);
 
 /* bands.c: 0 if the parallel path is not to be used here. */
-int tg_use_parallel(const tg_context *ctx);
+int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
  * open); sparse: only the vertices they use are transformed. 0 if the
  * parallel path cannot be used here (out of memory). */

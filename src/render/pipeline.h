@@ -128,10 +128,11 @@ int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg
 #define TG_SNAP_LIMIT ((double)(1 << 24))
 static inline int64_t tg_snap(double coordinate)
 {
-    double s = floor(coordinate * TG_SUBPIXEL_ONE + 0.5);
+    double s = coordinate * TG_SUBPIXEL_ONE + 0.5;
     if (!(s > -TG_SNAP_LIMIT)) s = -TG_SNAP_LIMIT;  /* also catches NaN */
     if (s > TG_SNAP_LIMIT) s = TG_SNAP_LIMIT;
-    return (int64_t)s;
+    int64_t t = (int64_t)s;                          /* towards zero... */
+    return (double)t > s ? t - 1 : t;                /* ...so this is floor(s), without a call */
 }
 /* raster.c; _rows draws only rows [first_row, last_row] (a band of a
  * parallel draw: each band belongs to one thread). */
@@ -141,8 +142,10 @@ void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_ro
 /* The covered pixels [x0, x1] of one row, e the edge functions at x0. */
 void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,
                       int64_t e2, const int64_t step[3]);
-void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row,
-                          const int64_t e[3]);
+/* One fragment of the span [x0, x1] of its row (its colour depends on where
+ * it lies in the span); e: the edge functions at x, step: per pixel right. */
+void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row, const int64_t e[3], int x0, int x1,
+                          const int64_t step[3]);
 void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4]);
 /* line.c */
 void tg_rasterise_line(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b);
