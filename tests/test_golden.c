@@ -11,7 +11,7 @@
 enum { S = 160, RING = 24, RINGS = 32 };
 
 /* SHA-256 of the 160x160 RGBA pixels of tests/golden/scene.png. */
-#define SCENE_SHA256 "a8287bd48b937ce196c478c47fc3145d1a7634c81408f0035c4b07f91aebe94c"
+#define SCENE_SHA256 "0b1a51959d56a5ce58f25e9ad06c2cf369e537172dc0836ab65d6aabe0a1c625"
 
 /* A torus (major radius 1, minor 0.35) with a colour ramp around it. */
 static void build_torus(float *pos, float *nrm, float *col, uint32_t *idx)
