@@ -66,7 +66,7 @@ void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_cl
  * triangle unchanged). */
 static void draw_inside(mesh_draw *d, const uint32_t idx[3])
 {
-    const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+    const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
     int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
     tg_triangle t;
     int order[3], front;
@@ -74,22 +74,15 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
     int face = front ? TG_FACE_FRONT : TG_FACE_BACK;  /* only the colour that shows */
     for (int k = 0; k < 3; k++)
         if (!tg_cache_light(d, idx[k], face)) return;
-    double z[3] = {v[0]->z, v[1]->z, v[2]->z}, inv_w[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
-    const float *colors[3][2];
-    for (int k = 0; k < 3; k++) {
-        colors[k][0] = v[k]->clip.v + TG_FRONT_R;
-        colors[k][1] = v[k]->clip.v + TG_BACK_R;
-    }
-    const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
-    tg_setup_attributes(d->ctx, &t, order, front, z, inv_w, colors, provoking);
+    tg_set_up_colors(d, &t, idx, order, front);
     tg_rasterise_triangle(d->ctx, &t);
 }
 
 static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
 {
     for (int k = 0; k < 3; k++)
-        if (d->cache[idx[k]].generation != d->generation) tg_cache_transform(d, idx[k]);
-    const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+        if (!tg_cache_has(d, idx[k])) tg_cache_transform(d, idx[k]);
+    const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
     if (d->ctx->probe) {
         d->ctx->probe->primitive = (size_t)(idx - d->mesh->indices) / 3;
         d->ctx->probe->clipping = (v[0]->code | v[1]->code | v[2]->code) != 0;
@@ -99,8 +92,8 @@ static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
         draw_inside(d, idx);
         return;
     }
-    for (int k = 0; k < 3; k++) tg_cache_light(d, idx[k], TG_FACE_FRONT | TG_FACE_BACK);
-    tg_clip_vertex tri[3] = {v[0]->clip, v[1]->clip, v[2]->clip};
+    tg_clip_vertex tri[3];
+    for (int k = 0; k < 3; k++) tg_cache_clip_vertex(d, idx[k], &tri[k]);
     tg_draw_clip_polygon(d->ctx, &d->planes, tri, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
 }
 
@@ -192,9 +185,11 @@ int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t
     if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
     for (size_t i = 0; i < mesh->vertex_count; i++) {
         tg_cache_transform(&d, i);
-        for (int k = 0; k < 4; k++) clip[4 * i + (size_t)k] = d.cache[i].clip.v[k];
-        snapped[2 * i] = d.cache[i].code ? INT32_MIN : d.cache[i].sx;
-        snapped[2 * i + 1] = d.cache[i].code ? INT32_MIN : d.cache[i].sy;
+        tg_clip_vertex c;
+        tg_cache_position(&d, i, &c);
+        for (int k = 0; k < 4; k++) clip[4 * i + (size_t)k] = c.v[k];
+        snapped[2 * i] = d.screen[i].code ? INT32_MIN : d.screen[i].sx;
+        snapped[2 * i + 1] = d.screen[i].code ? INT32_MIN : d.screen[i].sy;
     }
     return 0;
 }

@@ -103,7 +103,7 @@ static void vertex_blocks(batch *b)
         if (!p) {  /* out of memory: the caller's thread transforms them all */
             for (size_t i = 0; i < m; i++)
                 for (size_t v = merged[i].first; v < merged[i].end; v++)
-                    if (b->d->cache[v].generation != b->d->generation) tg_cache_transform(b->d, v);
+                    if (!tg_cache_has(b->d, v)) tg_cache_transform(b->d, v);
             return;
         }
         b->blocks = p;
@@ -119,7 +119,7 @@ static void transform_block(void *data, size_t task)
     batch *b = data;
     mesh_draw *d = b->d;
     for (size_t v = b->blocks[task].first; v < b->blocks[task].end; v++)
-        if (d->cache[v].generation != d->generation) tg_cache_transform(d, v);
+        if (!tg_cache_has(d, v)) tg_cache_transform(d, v);
 }
 
 /* ---- phase 1: set-up ---- */
@@ -147,7 +147,7 @@ static void set_up_part(void *data, size_t task)
     for (size_t i = p->first_triangle; i < p->first_triangle + p->count; i++) {
         const uint32_t *idx = b->mesh.indices + 3 * i;
         if (!in_range(p, idx)) continue;
-        const cached_vertex *v[3] = {&d->cache[idx[0]], &d->cache[idx[1]], &d->cache[idx[2]]};
+        const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
         if (v[0]->code & v[1]->code & v[2]->code) continue;  /* wholly outside one plane */
         item *it = &out[n];
         for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
@@ -192,8 +192,8 @@ static void emit_piece(void *sink, const tg_triangle *t) { (void)add_piece(sink,
 static void clip_item(batch *b, item *it)
 {
     mesh_draw *d = b->d;
-    for (int k = 0; k < 3; k++) tg_cache_light(d, it->idx[k], TG_FACE_FRONT | TG_FACE_BACK);
-    tg_clip_vertex tri[3] = {d->cache[it->idx[0]].clip, d->cache[it->idx[1]].clip, d->cache[it->idx[2]].clip};
+    tg_clip_vertex tri[3];
+    for (int k = 0; k < 3; k++) tg_cache_clip_vertex(d, it->idx[k], &tri[k]);
     it->piece0 = b->piece_count;
     tg_clip_and_emit(d->ctx, &d->planes, tri, 3, 2, emit_piece, b);  /* GL_TRIANGLES: the last vertex provokes */
     it->pieces = b->piece_count - it->piece0;
@@ -201,7 +201,7 @@ static void clip_item(batch *b, item *it)
 
 static void note_light(batch *b, uint32_t v, int faces)
 {
-    cached_vertex *c = &b->d->cache[v];
+    lit_vertex *c = tg_cache_lit(b->d, v);
     if (!(faces & ~c->lit)) return;
     if (c->queued) {  /* its place in to_light, plus one */
         b->faces[c->queued - 1] |= faces;
@@ -245,20 +245,13 @@ static void colour_part(void *data, size_t task)
     for (size_t k = 0; k < p->items; k++) {
         item *it = &b->items[p->slot + k];
         if (it->kind != SET_UP) continue;
-        const cached_vertex *v[3] = {&d->cache[it->idx[0]], &d->cache[it->idx[1]], &d->cache[it->idx[2]]};
+        const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
         if ((v[0]->bad | v[1]->bad | v[2]->bad) & face) {
             it->kind = SKIP;
             continue;
         }
-        double z[3] = {v[0]->z, v[1]->z, v[2]->z}, inv_w[3] = {v[0]->inv_w, v[1]->inv_w, v[2]->inv_w};
-        const float *colors[3][2];
-        for (int j = 0; j < 3; j++) {
-            colors[j][0] = v[j]->clip.v + TG_FRONT_R;
-            colors[j][1] = v[j]->clip.v + TG_BACK_R;
-        }
-        const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
-        tg_setup_attributes(d->ctx, &it->t, it->order, it->front, z, inv_w, colors, provoking);
+        tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);
     }
 }
 
@@ -338,7 +331,7 @@ static void flush_batch(batch *b)
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
     merge_notes(b);
     tg_run_tasks(ctx, (b->light_count + LIGHT_BLOCK - 1) / LIGHT_BLOCK, light_block, b);
-    for (size_t i = 0; i < b->light_count; i++) b->d->cache[b->to_light[i]].queued = 0;
+    for (size_t i = 0; i < b->light_count; i++) b->d->lit[b->to_light[i]].queued = 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
     tg_run_tasks(ctx, (size_t)stripes, bin_stripes(b, stripes) == 0 ? raster_stripe : raster_stripe_unbinned, b);
@@ -392,7 +385,7 @@ int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count,
         for (size_t t = first_triangle; t < first_triangle + triangle_count; t++)
             for (int k = 0; k < 3; k++) {
                 uint32_t v = d->mesh->indices[3 * t + (size_t)k];
-                if (v >= v_first && v < v_end && d->cache[v].generation != d->generation) tg_cache_transform(d, v);
+                if (v >= v_first && v < v_end && !tg_cache_has(d, v)) tg_cache_transform(d, v);
             }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;

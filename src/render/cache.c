@@ -6,19 +6,30 @@
 
 #include "mesh_draw.h"
 
+/* One block of scratch for the three arrays, n entries each. */
+static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(depth_vertex) + sizeof(lit_vertex); }
+
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
-    if (vertices > (size_t)-1 / sizeof(cached_vertex)) return -1;
-    size_t need = vertices * sizeof(cached_vertex);
+    if (vertices > (size_t)-1 / entry_bytes()) return -1;
+    size_t need = vertices * entry_bytes();
     if (need <= ctx->scratch.capacity) return 0;
-    tg_flush_batch(ctx);  /* a pending batch points into the cache about to move */
+    tg_flush_batch(ctx);  /* a pending batch points into the arrays about to move */
     void *p = realloc(ctx->scratch.data, need);
     if (!p) return -1;
-    /* New entries belong to no draw yet. */
-    memset((char *)p + ctx->scratch.capacity, 0, need - ctx->scratch.capacity);
+    memset(p, 0, need);  /* generation 0: no entry belongs to a draw yet */
     ctx->scratch.data = p;
     ctx->scratch.capacity = need;
     return 0;
+}
+
+/* The arrays, laid out for the scratch's capacity. */
+static void point_at_scratch(mesh_draw *d)
+{
+    size_t n = d->ctx->scratch.capacity / entry_bytes();
+    d->screen = d->ctx->scratch.data;
+    d->depth = (depth_vertex *)(d->screen + n);
+    d->lit = (lit_vertex *)(d->depth + n);
 }
 
 static tg_vec3 read3(const float *a, size_t i, tg_vec3 fallback)
@@ -36,19 +47,16 @@ static tg_color read_color(const float *a, size_t i)
 
 void tg_cache_transform(mesh_draw *d, size_t i)
 {
-    cached_vertex *c = &d->cache[i];
-    c->generation = d->generation;
-    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &c->clip);
-    c->code = tg_outcode(&d->planes, &c->clip);
-    c->lit = 0;
-    c->bad = 0;
-    c->queued = 0;
-    if (c->code) return;
-    tg_window_vertex w = tg_to_window(d->ctx, &c->clip);
-    c->sx = (int32_t)tg_snap(w.x);
-    c->sy = (int32_t)tg_snap(w.y);
-    c->z = w.z;
-    c->inv_w = w.inv_w;
+    screen_vertex *s = &d->screen[i];
+    tg_clip_vertex clip;
+    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &clip);
+    s->generation = d->generation;
+    s->code = tg_outcode(&d->planes, &clip);
+    if (s->code) return;
+    tg_window_vertex w = tg_to_window(d->ctx, &clip);
+    s->sx = (int32_t)tg_snap(w.x);
+    s->sy = (int32_t)tg_snap(w.y);
+    d->depth[i] = (depth_vertex){w.z, w.inv_w};
 }
 
 static int finite4(const float *v)
@@ -58,19 +66,47 @@ static int finite4(const float *v)
     return 1;
 }
 
+lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t i)
+{
+    lit_vertex *l = &d->lit[i];
+    if (l->generation != d->generation) {
+        l->generation = d->generation;
+        l->lit = l->bad = l->queued = 0;
+    }
+    return l;
+}
+
 /* Lights the faces of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
 {
-    cached_vertex *c = &d->cache[i];
-    int missing = faces & ~c->lit;
+    lit_vertex *l = tg_cache_lit(d, i);
+    int missing = faces & ~l->lit;
     if (missing) {
+        tg_clip_vertex out;
         tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
-                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &c->clip);
-        if ((missing & TG_FACE_FRONT) && !finite4(c->clip.v + TG_FRONT_R)) c->bad |= TG_FACE_FRONT;
-        if ((missing & TG_FACE_BACK) && !finite4(c->clip.v + TG_BACK_R)) c->bad |= TG_FACE_BACK;
-        c->lit |= missing;
+                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &out);
+        for (int f = 0; f < 2; f++) {
+            if (!(missing & (f ? TG_FACE_BACK : TG_FACE_FRONT))) continue;
+            const float *c = out.v + (f ? TG_BACK_R : TG_FRONT_R);
+            for (int k = 0; k < 4; k++) l->color[f][k] = c[k];
+            if (!finite4(c)) l->bad |= f ? TG_FACE_BACK : TG_FACE_FRONT;
+        }
+        l->lit |= missing;
     }
-    return !(c->bad & faces);
+    return !(l->bad & faces);
+}
+
+void tg_cache_position(const mesh_draw *d, size_t i, tg_clip_vertex *out)
+{
+    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), out);
+}
+
+void tg_cache_clip_vertex(mesh_draw *d, uint32_t i, tg_clip_vertex *out)
+{
+    tg_cache_light(d, i, TG_FACE_FRONT | TG_FACE_BACK);
+    tg_cache_position(d, i, out);
+    const lit_vertex *l = &d->lit[i];
+    for (int k = 0; k < 4; k++) out->v[TG_FRONT_R + k] = l->color[0][k], out->v[TG_BACK_R + k] = l->color[1][k];
 }
 
 /* The vertex stage in blocks of vertices, one task each. */
@@ -82,7 +118,7 @@ static void transform_block(void *data, size_t task)
     vertex_job *job = data;
     size_t begin = job->first + task * VERTEX_BLOCK, end = begin + VERTEX_BLOCK < job->end ? begin + VERTEX_BLOCK : job->end;
     for (size_t i = begin; i < end; i++)
-        if (job->d->cache[i].generation != job->d->generation) tg_cache_transform(job->d, i);
+        if (!tg_cache_has(job->d, i)) tg_cache_transform(job->d, i);
 }
 
 /* A fresh draw number; when the counter wraps, every old number is forgotten. */
@@ -111,7 +147,7 @@ int tg_begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh)
     d->ctx = ctx;
     d->mesh = mesh;
     d->xf = tg_transform_for(ctx);
-    d->cache = ctx->scratch.data;
+    point_at_scratch(d);
     d->generation = 0;
     tg_clip_planes_for(ctx, &d->planes);
     return 0;
@@ -122,4 +158,19 @@ void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end)
 {
     vertex_job job = {d, first, end};
     tg_run_tasks(d->ctx, (end - first + VERTEX_BLOCK - 1) / VERTEX_BLOCK, transform_block, &job);
+}
+
+/* A set-up triangle takes its vertices' depth, 1/w and lit colours. */
+void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const int order[3], int front)
+{
+    double z[3], inv_w[3];
+    const float *colors[3][2];
+    for (int k = 0; k < 3; k++) {
+        z[k] = d->depth[idx[k]].z;
+        inv_w[k] = d->depth[idx[k]].inv_w;
+        colors[k][0] = d->lit[idx[k]].color[0];
+        colors[k][1] = d->lit[idx[k]].color[1];
+    }
+    const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
+    tg_setup_attributes(d->ctx, t, order, front, z, inv_w, colors, provoking);
 }

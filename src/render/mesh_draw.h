@@ -5,29 +5,48 @@
 
 #include "pipeline.h"
 
-/* The vertex stage's results for an indexed mesh, one per vertex. Colours
- * are lit only when a triangle that uses the vertex covers a pixel or must
- * be clipped: from outside, most of a 2-million-triangle tube covers no
- * pixel centre at all. The result does not depend on when it is computed. */
-typedef struct cached_vertex {
-    unsigned generation;   /* sparse draws: transformed in the draw with this number */
-    unsigned code;         /* outcode against the clip planes */
+/* The vertex stage's results for an indexed mesh, in three arrays by what
+ * reads them. At full detail a tube has a million vertices and most of its
+ * two million triangles cover no pixel centre: set-up then streams through
+ * 16 bytes per vertex, not a whole cache line.
+ *
+ *   screen: what set-up reads, for every triangle;
+ *   depth:  depth and 1/w, for the triangles that cover pixels;
+ *   lit:    the lit colours, only for vertices of triangles that cover
+ *           pixels (from outside, most of the tube is never lit).
+ *
+ * The clip-space position is not kept: the rare triangle that must be
+ * clipped recomputes it, by the same function, so the bits are the same.
+ * Each entry is valid for the draw whose number it holds. */
+typedef struct screen_vertex {
     int32_t sx, sy;        /* snapped window position, when code == 0 */
-    double z, inv_w;       /* window depth and 1/w, when code == 0 */
+    unsigned code;         /* outcode against the clip planes */
+    unsigned generation;   /* transformed in the draw with this number */
+} screen_vertex;
+
+typedef struct depth_vertex { double z, inv_w; } depth_vertex;
+
+typedef struct lit_vertex {
+    float color[2][4];     /* front and back rgba, once lit */
+    unsigned generation;   /* lit, bad and queued belong to this draw */
     int lit;               /* TG_FACE_* bits of the colours computed */
     int bad;               /* TG_FACE_* bits of colours that are not finite */
-    int queued;            /* the parallel path: waiting in a batch to be lit */
-    tg_clip_vertex clip;   /* position, and colours once lit */
-} cached_vertex;           /* what a triangle's setup reads comes first, in one cache line */
+    int queued;            /* the batch: waiting to be lit (its place in the list, plus one) */
+} lit_vertex;
 
 typedef struct mesh_draw {
     tg_context *ctx;
     const tg_mesh *mesh;
     tg_transform xf;
     tg_clip_planes planes;
-    cached_vertex *cache;
-    unsigned generation;   /* nonzero: transform vertices when first used */
+    screen_vertex *screen;
+    depth_vertex *depth;
+    lit_vertex *lit;
+    unsigned generation;   /* this draw's (or batch's) number */
 } mesh_draw;
+
+/* Has vertex i gone through the vertex stage in this draw? */
+static inline int tg_cache_has(const mesh_draw *d, size_t i) { return d->screen[i].generation == d->generation; }
 
 
 
@@ -37,6 +56,14 @@ unsigned tg_next_generation(tg_context *ctx);
 void tg_cache_transform(mesh_draw *d, size_t vertex);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
+/* The vertex's lighting record, reset if it belongs to an earlier draw. */
+lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t vertex);
+/* Clip coordinates and colours of a vertex (lit for both faces), for clipping. */
+void tg_cache_clip_vertex(mesh_draw *d, uint32_t vertex, tg_clip_vertex *out);
+/* Depth, 1/w and colours of a set-up triangle from its (lit) vertices. */
+void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const int order[3], int front);
+/* Its clip coordinates alone (the vertex stage's own numbers, again). */
+void tg_cache_position(const mesh_draw *d, size_t vertex, tg_clip_vertex *out);
 /* The vertex stage over [first, end), in parallel blocks. */
 void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end);
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data);
