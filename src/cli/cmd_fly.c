@@ -12,6 +12,10 @@
 #include "3dgen/image.h"
 #include "cli.h"
 
+/* zlib level 1 without row filters (src/io/png.c): the fastest writing that
+ * still compresses a frame about ten times. */
+#define PNG_LEVEL 1
+
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --preset --sides --geometry --normals --two-sided --marks "
     "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
@@ -78,6 +82,8 @@ int cmd_fly(int argc, char **argv)
     tg_context_init(&ctx, &fb);
     tg_pool *pool = cli_pool(&o);
     ctx.executor = tg_pool_executor(pool);
+    /* Each frame is encoded on a writer thread while the next is drawn. */
+    tg_png_queue *queue = tg_png_queue_create(fb.width, fb.height, PNG_LEVEL);
     long written = 0, wanted = (last - first) / o.every + 1;
     for (long f = first; f <= last && rc == EXIT_OK; f += o.every) {
         view.at = (double)(f - 1) / o.per_row;
@@ -89,7 +95,9 @@ int cmd_fly(int argc, char **argv)
         }
         char name[4200], err[600];
         snprintf(name, sizeof name, "%s/frame-%05ld.png", o.output, f);
-        if (tg_png_write(name, fb.color, fb.width, fb.height, 1, err, sizeof err) != 0) {
+        int w = queue ? tg_png_queue_put(queue, name, fb.color, err, sizeof err)
+                      : tg_png_write(name, fb.color, fb.width, fb.height, PNG_LEVEL, err, sizeof err);
+        if (w != 0) {
             fprintf(stderr, "\n3dgen fly: %s\n", err);
             rc = EXIT_INPUT;
             break;
@@ -97,6 +105,14 @@ int cmd_fly(int argc, char **argv)
         written++;
         if (written == wanted || written % (wanted / 100 + 1) == 0)  /* a hundred updates at most */
             fprintf(stderr, "\r3dgen fly: frame %ld (%ld of %ld)", f, written, wanted);
+    }
+    if (queue) {
+        char err[600];
+        if (tg_png_queue_finish(queue, err, sizeof err) != 0 && rc == EXIT_OK) {
+            fprintf(stderr, "\n3dgen fly: %s\n", err);
+            rc = EXIT_INPUT;
+            written--;  /* the last frame handed over was not written */
+        }
     }
     if (rc == EXIT_OK) fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s\n", written, o.output);
     tg_context_free(&ctx);

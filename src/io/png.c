@@ -47,6 +47,12 @@ static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int leve
     }
     png_init_io(png, f);
     png_set_compression_level(png, level);
+    /* At the fast levels (3dgen fly), no row filter: libpng's adaptive
+     * choice tries all five on every row and costs two thirds of the time,
+     * and our smooth images, with their long exact repeats, compress better
+     * unfiltered anyway (a 500x500 frame inside the tract: 3.6 ms and
+     * 100 kB, against 10 ms and 148 kB with the filters). */
+    if (level <= 1) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     for (int y = 0; y < h; y++) rows[y] = (png_bytep)(rgba + (size_t)y * (size_t)w * 4u);

@@ -31,7 +31,8 @@ static tg_vec3 direction_to_light(const tg_light *light, tg_vec3 vertex, float *
         *distance = 0.0f;
         return tg_v3_normalize(tg_v3(p.x, p.y, p.z));
     }
-    tg_vec3 to = tg_v3_sub(tg_v3(p.x / p.w, p.y / p.w, p.z / p.w), vertex);
+    tg_vec3 at = p.w == 1.0f ? tg_v3(p.x, p.y, p.z) : tg_v3(p.x / p.w, p.y / p.w, p.z / p.w);  /* x / 1 is x */
+    tg_vec3 to = tg_v3_sub(at, vertex);
     *distance = tg_v3_length(to);
     return *distance > 0.0f ? tg_v3_scale(to, 1.0f / *distance) : to;  /* tg_v3_normalize, its length known */
 }
