@@ -197,6 +197,17 @@ static void test_fly_frames(void **state)
     assert_true(exists(OUT "/part/frame-00004.png") && exists(OUT "/part/frame-00006.png") && exists(OUT "/part/frame-00008.png"));
     assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
     expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames 20:30: expected frames from 1 to 25");
+    /* Frames are written on another thread: a frame that cannot be written
+     * still stops the flythrough with its message and a failing status. */
+    assert_int_equal(system("rm -rf " OUT "/blocked && mkdir -p " OUT "/blocked/frame-00003.png"), 0);
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48", NULL, 0), 1);
+    char *err = tg_read_text(OUT "/stderr.txt", NULL);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
+    assert_non_null(strstr(err, " to " OUT "/blocked/frame-00003.png: Is a directory"));
+    free(err);
+    assert_true(exists(OUT "/blocked/frame-00001.png") && exists(OUT "/blocked/frame-00002.png"));
+    assert_false(exists(OUT "/blocked/frame-00005.png"));
 }
 
 static void check_export(const char *ext, size_t vertices, size_t triangles, const tg_tube *t)
