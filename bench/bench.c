@@ -32,6 +32,8 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         exit(1);
     }
     tg_tube_options topt = tg_tube_defaults(&line);
+    tg_pool *build_pool = tg_pool_create(0);  /* the mesh is built on every core */
+    topt.executor = tg_pool_executor(build_pool);
     double builds[7];
     tg_tube tube;
     for (int i = 0; i < 7; i++) {
@@ -41,6 +43,7 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         if (i < 6) tg_tube_free(&tube);
     }
     double build_ms = bench_percentile(builds, 7, 0.5) * 1e3;
+    tg_pool_destroy(build_pool);
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     bench_view views[8];

@@ -74,6 +74,7 @@ typedef struct tg_tube_options {
     int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
+    tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
 } tg_tube_options;
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise;

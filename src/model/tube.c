@@ -36,6 +36,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
     o.ring_colors = 1;
     o.marks = 1;
     o.sharp_bend = 120.0;
+    o.executor = (tg_executor){NULL, NULL, 1};
     return o;
 }
 
@@ -115,27 +116,81 @@ static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
     for (int k = 0; k < b->n; k++) out[k] = ring_vertex(b, r, k);
 }
 
-/* Smooth normals, ring colours: one shared vertex per ring side. */
-static void build_shared(builder *b, const tg_ring *rings, size_t m)
+static void store_vertex(tg_tube *t, size_t i, dvec3 p, dvec3 n, const float rgb[3])
 {
-    size_t base = b->v;
-    /* Each ring's points are computed once and kept while its neighbours need them. */
-    dvec3 *lo = b->points[0], *here = b->points[1], *hi = b->points[2];
-    ring_points(b, &rings[0], here);
-    for (size_t i = 0; i < m; i++) {
-        if (i + 1 < m) ring_points(b, &rings[i + 1], hi);
-        const dvec3 *prev = i > 0 ? lo : here, *next = i + 1 < m ? hi : here;
+    t->positions[3 * i] = (float)p.x, t->positions[3 * i + 1] = (float)p.y, t->positions[3 * i + 2] = (float)p.z;
+    t->normals[3 * i] = (float)n.x, t->normals[3 * i + 1] = (float)n.y, t->normals[3 * i + 2] = (float)n.z;
+    t->colors[4 * i] = rgb[0], t->colors[4 * i + 1] = rgb[1], t->colors[4 * i + 2] = rgb[2];
+    t->colors[4 * i + 3] = 1.0f;
+}
+
+static void store_quad(tg_tube *t, size_t tri, size_t a, size_t bb, size_t c, size_t d)
+{
+    uint32_t *idx = t->indices + 3 * tri;
+    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
+    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
+}
+
+/* Smooth normals, ring colours: one shared vertex per ring side. Ring i's
+ * vertices and the quads to ring i+1 depend only on rings i-1, i and i+1,
+ * so blocks of rings are built as separate tasks (on the caller's executor,
+ * if it has one), each with its own three rings of points: the same numbers
+ * in the same places for any number of threads. */
+#define RING_BLOCK 32
+typedef struct {
+    const builder *b;
+    const tg_ring *rings;
+    size_t m, v_base, t_base;
+    int failed;  /* a task could not get memory (set by that task only; read after all are done) */
+    int *task_failed;
+} shared_job;
+
+static void build_ring_block(void *data, size_t task)
+{
+    const shared_job *job = data;
+    const builder *b = job->b;
+    size_t n = (size_t)b->n, first = task * RING_BLOCK, end = first + RING_BLOCK < job->m ? first + RING_BLOCK : job->m;
+    dvec3 *buf = malloc(3 * n * sizeof *buf);
+    if (!buf) {
+        job->task_failed[task] = 1;
+        return;
+    }
+    dvec3 *lo = buf, *here = buf + n, *hi = buf + 2 * n;
+    if (first > 0) ring_points(b, &job->rings[first - 1], lo);
+    ring_points(b, &job->rings[first], here);
+    for (size_t i = first; i < end; i++) {
+        if (i + 1 < job->m) ring_points(b, &job->rings[i + 1], hi);
+        const dvec3 *prev = i > 0 ? lo : here, *next = i + 1 < job->m ? hi : here;
         for (int k = 0; k < b->n; k++)
-            emit_vertex(b, here[k], smooth_normal_at(b, &rings[i], k, prev[k], here[k], next[k]), rings[i].rgb);
+            store_vertex(b->t, job->v_base + i * n + (size_t)k,
+                         here[k], smooth_normal_at(b, &job->rings[i], k, prev[k], here[k], next[k]), job->rings[i].rgb);
+        if (i + 1 < job->m)
+            for (size_t k = 0; k < n; k++) {
+                size_t k1 = (k + 1) % n, a = job->v_base + i * n + k, bb = job->v_base + i * n + k1;
+                store_quad(b->t, job->t_base + 2 * (i * n + k), a, bb, bb + n, a + n);
+            }
         dvec3 *t = lo;
         lo = here, here = hi, hi = t;
     }
-    for (size_t i = 0; i + 1 < m; i++)
-        for (int k = 0; k < b->n; k++) {
-            size_t k1 = (size_t)(k + 1) % (size_t)b->n;
-            size_t a = base + i * b->n + k, bb = base + i * b->n + k1;
-            emit_quad(b, a, bb, bb + b->n, a + b->n);
-        }
+    free(buf);
+}
+
+static int build_shared(builder *b, const tg_ring *rings, size_t m)
+{
+    size_t tasks = (m + RING_BLOCK - 1) / RING_BLOCK;
+    int *failed = calloc(tasks ? tasks : 1, sizeof *failed);
+    if (!failed) return -1;
+    shared_job job = {b, rings, m, b->v, b->tri, 0, failed};
+    const tg_executor *ex = &b->opt->executor;
+    if (ex->run && tasks > 1) ex->run(ex->pool, tasks, build_ring_block, &job);
+    else
+        for (size_t i = 0; i < tasks; i++) build_ring_block(&job, i);
+    int rc = 0;
+    for (size_t i = 0; i < tasks; i++) rc |= failed[i];
+    free(failed);
+    b->v += m * (size_t)b->n;
+    b->tri += (m ? m - 1 : 0) * 2 * (size_t)b->n;
+    return rc ? -1 : 0;
 }
 
 static void seed_face_normals(const builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 *face)
@@ -313,11 +368,12 @@ static void add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
     c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
 }
 
-static void build_path(builder *b, const tg_ring *rings, size_t m)
+static int build_path(builder *b, const tg_ring *rings, size_t m)
 {
     size_t v_start = b->v, t_start = b->tri, n = (size_t)b->n;
-    if (shared_vertices(b->opt)) build_shared(b, rings, m);
-    else
+    if (shared_vertices(b->opt)) {
+        if (build_shared(b, rings, m) != 0) return -1;
+    } else
         for (size_t i = 0; i + 1 < m; i++) build_segment(b, rings, m, i, i == 0);
     size_t per_segment_vertices = b->opt->normals == TG_NORMALS_SEED ? 4 * n : 2 * n;
     for (size_t s = 0; s + 1 < m; s += TG_CHUNK_SEGMENTS) {
@@ -346,6 +402,7 @@ static void build_path(builder *b, const tg_ring *rings, size_t m)
         }
         c->ring_spacing = (float)gap;
     }
+    return 0;
 }
 
 /* Marks after the wall, so the wall is triangles [0, wall_triangles). Seed
@@ -408,7 +465,13 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     t->sides = o->sides;
     for (size_t p = 0; p < rings.path_total; p++) {
         t->path_triangles[p] = b.tri;
-        build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+        if (build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]) != 0) {
+            snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+            free_builder(&b);
+            tg_rings_free(&rings);
+            tg_tube_free(t);
+            return -1;
+        }
     }
     t->path_triangles[rings.path_total] = b.tri;
     t->wall_triangles = b.tri;
