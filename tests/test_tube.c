@@ -341,6 +341,36 @@ static void test_culling_chunks_cover_the_mesh(void **state)
     }
 }
 
+/* Rings are built in blocks as tasks: run in any order (here backwards),
+ * they give the same mesh as one thread. */
+static void backwards(void *pool, size_t n, tg_task_fn fn, void *data)
+{
+    (void)pool;
+    for (size_t i = n; i-- > 0;) fn(data, i);
+}
+
+static void test_mesh_is_the_same_built_in_tasks(void **state)
+{
+    (void)state;
+    tg_centreline c;
+    tg_error err;
+    assert_int_equal(tg_centreline_load("data/digestive-3d.txt", &c, &err), 0);
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.sides = 36;
+    tg_tube serial = build(&c, o);
+    o.executor = (tg_executor){backwards, NULL, 2};
+    tg_tube tasks = build(&c, o);
+    assert_int_equal(serial.vertex_count, tasks.vertex_count);
+    assert_int_equal(serial.triangle_count, tasks.triangle_count);
+    assert_memory_equal(serial.positions, tasks.positions, serial.vertex_count * 3 * sizeof(float));
+    assert_memory_equal(serial.normals, tasks.normals, serial.vertex_count * 3 * sizeof(float));
+    assert_memory_equal(serial.colors, tasks.colors, serial.vertex_count * 4 * sizeof(float));
+    assert_memory_equal(serial.indices, tasks.indices, serial.triangle_count * 3 * sizeof(uint32_t));
+    tg_tube_free(&serial);
+    tg_tube_free(&tasks);
+    tg_centreline_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -352,6 +382,7 @@ int main(void)
         cmocka_unit_test(test_straight_tube_has_no_twist_and_3d_paths_work),
         cmocka_unit_test(test_sharp_bend_gets_a_rounded_corner),
         cmocka_unit_test(test_culling_chunks_cover_the_mesh),
+        cmocka_unit_test(test_mesh_is_the_same_built_in_tasks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
