@@ -74,6 +74,7 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         for (int k = 0; k < nv; k++) {
             if (bo->view && strcmp(bo->view, views[k].name)) continue;
             double *t = malloc((size_t)bo->frames * sizeof *t);
+            tg_frame_stats total = {0, 0, 0};
             tg_view view = views[k].view;
             tg_render_main(&ctx, &scene, &view, &style);  /* warm up */
             for (int f = 0; f < bo->frames; f++) {
@@ -81,7 +82,10 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
                 double t0 = bench_now();
                 tg_render_main(&ctx, &scene, &view, &style);
                 t[f] = bench_now() - t0;
+                total.submitted += ctx.stats.submitted, total.drawn += ctx.stats.drawn, total.fragments += ctx.stats.fragments;
             }
+            double seconds = 0;
+            for (int f = 0; f < bo->frames; f++) seconds += t[f];
             double p95 = bench_percentile(t, bo->frames, 0.95) * 1e3, med = bench_percentile(t, bo->frames, 0.5) * 1e3;
             /* How far the level of detail moves the image from full detail:
              * % of pixels differing by more than 2 levels. */
@@ -103,21 +107,27 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
             }
             struct rusage ru;
             getrusage(RUSAGE_SELF, &ru);
-            double tris = (double)tube.triangle_count;
+            /* Per second of frame time, averaged over the frames: triangles
+             * submitted (after culling and level of detail), drawn (covering
+             * a pixel centre), fragments (covered pixels). */
+            double per_frame = (double)bo->frames;
+            double sub = total.submitted / seconds / 1e6, drawn = total.drawn / seconds / 1e6, frags = total.fragments / seconds / 1e6;
             if (bo->json) {
                 printf("%s{\"model\":\"%s\",\"build_ms\":%.2f,\"size\":\"%dx%d\",\"view\":\"%s\",\"lod\":%s,\"lod_differs_pct\":%.3f,\"threads\":%d,"
-                       "\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.1f,\"triangles\":%zu,\"mtris_per_s\":%.1f,"
-                       "\"peak_mb\":%.1f}",
+                       "\"median_ms\":%.3f,\"p95_ms\":%.3f,\"fps\":%.1f,\"mesh_triangles\":%zu,\"submitted_per_frame\":%.0f,"
+                       "\"drawn_per_frame\":%.0f,\"fragments_per_frame\":%.0f,\"msubmitted_per_s\":%.2f,\"mdrawn_per_s\":%.2f,"
+                       "\"mfragments_per_s\":%.2f,\"peak_mb\":%.1f}",
                        *first_row ? "" : ",\n", path, build_ms, fb.width, fb.height, views[k].name, lod ? "true" : "false", differ,
-                       thread_counts[th], med, p95, 1e3 / med,
-                       tube.triangle_count, tris / med / 1e3, ru.ru_maxrss / 1024.0);
+                       thread_counts[th], med, p95, 1e3 / med, tube.triangle_count, total.submitted / per_frame,
+                       total.drawn / per_frame, total.fragments / per_frame, sub, drawn, frags, ru.ru_maxrss / 1024.0);
             } else {
-                if (*first_row) printf("%-22s %8s %9s %-9s %4s %7s %7s %9s %9s %8s %10s %9s %8s\n", "model", "build ms", "size", "view",
-                                       "lod", "differs", "threads", "median ms", "p95 ms", "fps", "triangles", "Mtri/s", "peak MB");
-                printf("%-22s %8.1f %9s %-9s %4s %6.2f%% %7d %9.2f %9.2f %8.1f %10zu %9.1f %8.1f\n", path, build_ms,
+                if (*first_row)
+                    printf("%-22s %8s %9s %-8s %4s %7s %3s %9s %8s %7s %10s %9s %9s %9s %9s %7s\n", "model", "build ms", "size", "view",
+                           "lod", "differs", "thr", "median ms", "p95 ms", "fps", "submitted", "Msub/s", "Mdrawn/s", "Mfrag/s", "frag/frame",
+                           "peak MB");
+                printf("%-22s %8.1f %9s %-8s %4s %6.2f%% %3d %9.2f %8.2f %7.1f %10.0f %9.1f %9.2f %9.1f %10.0f %7.1f\n", path, build_ms,
                        s ? "1920x1080" : "500x500", views[k].name, lod ? "on" : "off", differ, thread_counts[th], med, p95, 1e3 / med,
-                       tube.triangle_count,
-                       tris / med / 1e3, ru.ru_maxrss / 1024.0);
+                       total.submitted / per_frame, sub, drawn, frags, total.fragments / per_frame, ru.ru_maxrss / 1024.0);
             }
             *first_row = 0;
             fflush(stdout);

@@ -160,6 +160,12 @@ typedef struct tg_occlusion {
     int valid;               /* describes this frame's depth buffer (or an older state of it) */
 } tg_occlusion;
 
+/* What a frame cost, for make bench: triangles handed to the draws,
+ * triangles that covered a pixel centre and were rasterised (clipped
+ * pieces counted each), and fragments (covered pixels, before the depth
+ * test). The caller zeroes it; the draws add to it. */
+typedef struct tg_frame_stats { size_t submitted, drawn, fragments; } tg_frame_stats;
+
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -185,6 +191,7 @@ typedef struct tg_context {
     unsigned batch_generation;
     const float *batch_positions;/* the mesh the batch's vertex cache holds */
     tg_occlusion occlusion;
+    tg_frame_stats stats;
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */

@@ -136,6 +136,7 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     mesh_draw d;
     if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
+    ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
     if (tg_use_batches(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end, sparse)) return 0;
     if (!sparse) tg_cache_transform_range(&d, first_vertex, v_end);

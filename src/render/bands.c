@@ -68,6 +68,8 @@ typedef struct batch {
     size_t block_count, block_capacity;
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
     size_t *bin, bin_slots, binned_capacity;
+    size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
+    size_t drawn;                /* triangles to rasterise */
 } batch;
 
 /* ---- phase 0: vertices ---- */
@@ -274,6 +276,7 @@ static void each_triangle(batch *b, void (*fn)(batch *, const tg_triangle *, int
 /* pass 0 counts the triangles of each stripe, pass 1 files them. */
 static void bin_triangle(batch *b, const tg_triangle *t, int pass)
 {
+    if (pass == 0) b->drawn++;
     for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) {
         if (pass == 0) b->bin[s + 1]++;
         else b->binned[b->bin[s]++] = t;
@@ -285,8 +288,10 @@ static int bin_stripes(batch *b, int stripes)
 {
     if ((size_t)stripes + 1 > b->bin_slots) {
         size_t *p = realloc(b->bin, ((size_t)stripes + 1) * sizeof *p);
-        if (!p) return -1;
-        b->bin = p;
+        if (p) b->bin = p;
+        size_t *q = realloc(b->fragments, ((size_t)stripes + 1) * sizeof *q);
+        if (q) b->fragments = q;
+        if (!p || !q) return -1;
         b->bin_slots = (size_t)stripes + 1;
     }
     memset(b->bin, 0, ((size_t)stripes + 1) * sizeof *b->bin);
@@ -310,7 +315,10 @@ static void raster_stripe(void *data, size_t task)
     batch *b = data;
     const tg_context *ctx = b->d->ctx;
     int r0 = (int)task * STRIPE_ROWS;
-    for (size_t i = b->bin[task]; i < b->bin[task + 1]; i++) tg_rasterise_rows(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
+    size_t fragments = 0;
+    for (size_t i = b->bin[task]; i < b->bin[task + 1]; i++)
+        fragments += tg_rasterise_rows(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
+    b->fragments[task] = fragments;
 }
 
 /* Without memory for the bins: every stripe task walks all triangles. */
@@ -334,7 +342,15 @@ static void flush_batch(batch *b)
     for (size_t i = 0; i < b->light_count; i++) b->d->lit[b->to_light[i]].queued = 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
-    tg_run_tasks(ctx, (size_t)stripes, bin_stripes(b, stripes) == 0 ? raster_stripe : raster_stripe_unbinned, b);
+    b->drawn = 0;
+    if (bin_stripes(b, stripes) == 0) {
+        tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
+        tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
+        stats_owner->stats.drawn += b->drawn;
+        for (int s = 0; s < stripes; s++) stats_owner->stats.fragments += b->fragments[s];
+    } else {
+        tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
+    }
     b->part_count = 0;
     b->slots_used = 0;
     b->light_count = 0;
@@ -426,6 +442,7 @@ void tg_batch_release(tg_context *ctx)
     free(b->pieces);
     free(b->blocks);
     free(b->bin);
+    free(b->fragments);
     free(b->binned);
     free(s->data);
     s->data = NULL;

@@ -136,8 +136,9 @@ static inline int64_t tg_snap(double coordinate)
 }
 /* raster.c; _rows draws only rows [first_row, last_row] (a band of a
  * parallel draw: each band belongs to one thread). */
-void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t);
-void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
+void tg_rasterise_triangle(tg_context *ctx, const tg_triangle *t);
+/* Returns the number of fragments (covered pixels). */
+size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
 /* fragment.c: e[i] are the edge functions at the pixel centre (unbiased). */
 /* The covered pixels [x0, x1] of one row, e the edge functions at x0. */
 void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,

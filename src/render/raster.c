@@ -55,20 +55,22 @@ static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
     }
 }
 
-void tg_rasterise_triangle(const tg_context *ctx, const tg_triangle *t)
+void tg_rasterise_triangle(tg_context *ctx, const tg_triangle *t)
 {
     if (ctx->slow) {  /* slow motion: the frame so far */
         if (ctx->slow->budget && ctx->slow->count >= ctx->slow->budget) return;
         ctx->slow->count++;
     }
-    tg_rasterise_rows(ctx, t, t->min_row, t->max_row);
+    ctx->stats.drawn++;
+    ctx->stats.fragments += tg_rasterise_rows(ctx, t, t->min_row, t->max_row);
 }
 
-void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
+size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
 {
     if (first_row < t->min_row) first_row = t->min_row;
     if (last_row > t->max_row) last_row = t->max_row;
-    if (first_row > last_row) return;
+    if (first_row > last_row) return 0;
+    size_t fragments = 0;
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
     int64_t step[3], down[3], e[3];  /* E_i: one pixel right, one row down, at the first row's min_x */
     for (int i = 0; i < 3; i++) {
@@ -91,7 +93,9 @@ void tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_ro
             for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
         }
         if (lo > hi) continue;
+        fragments += (size_t)(hi - lo + 1);
         tg_triangle_span(ctx, t, row, t->min_x + (int)lo, t->min_x + (int)hi, e[0] + step[0] * lo,
                          e[1] + step[1] * lo, e[2] + step[2] * lo, step);
     }
+    return fragments;
 }
