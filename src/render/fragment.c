@@ -5,9 +5,12 @@
  *   2. the depth test, GL_LESS
  *   3. write depth and colour
  *
- * Every value is computed from the pixel's own exact edge functions, never
- * stepped from a neighbour, so a pixel's result does not depend on the
- * order in which pixels or tiles are visited.
+ * A pixel's numbers depend only on its triangle, its row and its place in
+ * the row's span: depth is stepped along the span in exact integers from
+ * its value at the span's first pixel, colours are exact at the ends of
+ * 8-pixel runs and stepped, again in integers, between them. So stepping
+ * and computing one fragment alone (explain) give the same bits, and the
+ * order in which rows or stripes are drawn never matters.
  */
 #include "pipeline.h"
 
@@ -24,10 +27,24 @@ static uint32_t depth_to_fixed(double z)
     return (uint32_t)d;
 }
 
-/* Depth at a pixel from its edge functions: linear in window space. */
-static double interpolate_depth(const tg_triangle *t, const int64_t e[3])
+/* Depth in fixed point (TG_DEPTH_FRACTION bits below a buffer unit) at a
+ * span's first pixel, from its edge functions; see setup.c. */
+static int64_t span_depth(const tg_triangle *t, int64_t e1, int64_t e2)
 {
-    return t->z[0] + (double)e[1] * t->dz[1] + (double)e[2] * t->dz[2];
+    double z = t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2];
+    double v = z * ((double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION));
+    const double limit = 4.0 * TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
+    if (!(v > -limit)) v = -limit;  /* also NaN */
+    if (v > limit) v = limit;
+    return tg_floor_to_int64(v);
+}
+
+/* The buffer's 24-bit value: rounded, clamped to [0, 2^24 - 1]. */
+static uint32_t depth_from_fixed(int64_t z)
+{
+    if (z <= 0) return 0;
+    int64_t d = (z + ((int64_t)1 << (TG_DEPTH_FRACTION - 1))) >> TG_DEPTH_FRACTION;
+    return d >= TG_DEPTH_MAX ? TG_DEPTH_MAX : (uint32_t)d;
 }
 
 /* Perspective-correct colour at one pixel (spec 3.5.1, eq. 3.7): the
@@ -51,11 +68,22 @@ static inline void exact_color(const tg_triangle *t, int64_t e0, int64_t e1, int
  * (the span loop below, one fragment for explain) computes the same bits. */
 #define TG_RUN 8
 
+/* Colours between the run ends in 16.16 fixed point of the 0..255 scale,
+ * stepped by integer additions. */
+#define COLOR_ONE 65536
 typedef struct run {
     int first, last;          /* its pixels */
-    float at_first[4];        /* exact colour at first */
-    float per_pixel[4];       /* (exact colour at the next run's first pixel - at_first) / its distance */
+    int32_t at_first[4];      /* exact colour at first, clamped, 16.16 */
+    int32_t per_pixel[4];     /* (exact colour where the next run begins - at_first) / distance, truncated */
 } run;
+
+static int32_t color_fixed(float c)
+{
+    float v = c * (255.0f * COLOR_ONE) + 0.5f;
+    if (!(v >= 0.0f)) return 0;
+    if (v >= 255.0f * COLOR_ONE) return 255 * COLOR_ONE;
+    return (int32_t)v;
+}
 
 /* The run of span [x0, x1] that holds pixel x; e: edge functions at x. */
 static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[3], const int64_t step[3], run *r)
@@ -65,24 +93,23 @@ static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[
     r->last = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
     int end = start + TG_RUN <= x1 ? start + TG_RUN : x1;  /* where the next exact value is taken */
     int64_t d0 = r->first - x, d1 = end - x;
-    exact_color(t, e[0] + d0 * step[0], e[1] + d0 * step[1], e[2] + d0 * step[2], r->at_first);
-    if (end == r->first) {
-        for (int k = 0; k < 4; k++) r->per_pixel[k] = 0.0f;
-        return;
-    }
-    float at_end[4], inv = 1.0f / (float)(end - r->first);
-    exact_color(t, e[0] + d1 * step[0], e[1] + d1 * step[1], e[2] + d1 * step[2], at_end);
-    for (int k = 0; k < 4; k++) r->per_pixel[k] = (at_end[k] - r->at_first[k]) * inv;
+    float c[4];
+    exact_color(t, e[0] + d0 * step[0], e[1] + d0 * step[1], e[2] + d0 * step[2], c);
+    for (int k = 0; k < 4; k++) r->at_first[k] = color_fixed(c[k]), r->per_pixel[k] = 0;
+    if (end == r->first) return;
+    exact_color(t, e[0] + d1 * step[0], e[1] + d1 * step[1], e[2] + d1 * step[2], c);
+    for (int k = 0; k < 4; k++) r->per_pixel[k] = (color_fixed(c[k]) - r->at_first[k]) / (end - r->first);
 }
 
-static inline void run_color(const tg_triangle *t, const run *r, int x, float rgba[4])
+/* Pixel x's colour as bytes; between the clamped ends, so in 0..255. */
+static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t out[4])
 {
     if (t->flat) {
-        for (int k = 0; k < 4; k++) rgba[k] = t->color[0][k];
+        for (int k = 0; k < 4; k++) out[k] = tg_unit_to_byte(t->color[0][k]);
         return;
     }
-    float k_pixels = (float)(x - r->first);
-    for (int k = 0; k < 4; k++) rgba[k] = r->at_first[k] + r->per_pixel[k] * k_pixels;
+    int32_t n = x - r->first;
+    for (int k = 0; k < 4; k++) out[k] = (uint8_t)((r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) / COLOR_ONE);
 }
 
 /* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
@@ -93,13 +120,12 @@ static int depth_test_passes(uint32_t fragment_depth, uint32_t stored_depth)
 
 /* Runs the depth test for a fragment and updates the depth buffer; 1 if the
  * colour is to be written. Counts the fragment for the overdraw view. */
-static int depth_stage(const tg_context *ctx, int x, int row, double z)
+static int depth_stage(const tg_context *ctx, int x, int row, uint32_t d)
 {
     tg_framebuffer *fb = ctx->fb;
     size_t i = (size_t)row * (size_t)fb->width + (size_t)x;
     if (fb->overdraw) fb->overdraw[i]++;
     if (!ctx->depth_test) return 1;
-    uint32_t d = depth_to_fixed(z);
     if (!depth_test_passes(d, fb->depth[i])) {
         const tg_slow_motion *slow = ctx->slow;
         if (slow && slow->rejected && slow->count > slow->mark_from) slow->rejected[i] = 1;  /* shown flashing */
@@ -109,19 +135,20 @@ static int depth_stage(const tg_context *ctx, int x, int row, double z)
     return 1;
 }
 
-static void write_color(const tg_context *ctx, int x, int row, const float rgba[4])
+static uint8_t *pixel(const tg_context *ctx, int x, int row)
 {
-    uint8_t *p = ctx->fb->color + ((size_t)row * (size_t)ctx->fb->width + (size_t)x) * 4u;
-    for (int k = 0; k < 4; k++) p[k] = tg_unit_to_byte(rgba[k]);
+    return ctx->fb->color + ((size_t)row * (size_t)ctx->fb->width + (size_t)x) * 4u;
 }
 
 void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4])
 {
-    if (depth_stage(ctx, x, row, z)) write_color(ctx, x, row, rgba);
+    if (!depth_stage(ctx, x, row, depth_to_fixed(z))) return;
+    uint8_t *p = pixel(ctx, x, row);
+    for (int k = 0; k < 4; k++) p[k] = tg_unit_to_byte(rgba[k]);
 }
 
 /* 3dgen explain: the numbers of this fragment, as used. */
-static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle *t, const int64_t e[3], double z)
+static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle *t, const int64_t e[3], int64_t z)
 {
     tg_probe *p = ctx->probe;
     p->total++;
@@ -136,8 +163,8 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
         for (int k = 0; k < 4; k++) r->vertex_color[i][k] = t->color[i][k];
     }
     r->area2 = t->area2;
-    r->z = z;
-    r->depth = depth_to_fixed(z);
+    r->z = (double)z / ((double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION));
+    r->depth = depth_from_fixed(z);
     r->depth_before = ctx->fb->depth[(size_t)p->row * (size_t)ctx->fb->width + (size_t)p->x];
     r->flat = t->flat;
     r->front = t->front;
@@ -148,19 +175,19 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row, const int64_t e[3], int x0, int x1,
                           const int64_t step[3])
 {
-    double z = interpolate_depth(t, e);
+    int64_t back = x - x0;  /* to the span's first pixel */
+    int64_t z = span_depth(t, e[1] - back * step[1], e[2] - back * step[2]) + back * t->depth_dx;
     tg_fragment_record *record = NULL;
     if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
-    if (!depth_stage(ctx, x, row, z)) return;
-    float rgba[4];
+    if (!depth_stage(ctx, x, row, depth_from_fixed(z))) return;
     run r;
     if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
-    run_color(t, &r, x, rgba);
+    uint8_t *p = pixel(ctx, x, row);
+    run_bytes(t, &r, x, p);
     if (record) {
         record->passed = 1;
-        for (int k = 0; k < 4; k++) record->color[k] = rgba[k];
+        for (int k = 0; k < 4; k++) record->color[k] = p[k] / 255.0f;
     }
-    write_color(ctx, x, row, rgba);
 }
 
 /* A row's span. When nobody watches single fragments (explain, slow
@@ -183,18 +210,17 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     const tg_occlusion *o = &ctx->occlusion;
     if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * (size_t)o->cols + (size_t)(x0 / TG_TILE), 1,
                         (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
-    const int64_t s0 = step[0], s1 = step[1], s2 = step[2];
+    int64_t z = span_depth(t, e1, e2);
+    const int64_t dz = t->depth_dx;
     run r = {0, -1, {0}, {0}};
-    for (int x = x0; x <= x1; x++, e0 += s0, e1 += s1, e2 += s2) {
-        uint32_t d = depth_to_fixed(t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2]);
+    for (int x = x0; x <= x1; x++, z += dz) {
+        uint32_t d = depth_from_fixed(z);
         if (!depth_test_passes(d, depth[x])) continue;
         depth[x] = d;
         if (x > r.last && !t->flat) {
-            int64_t e[3] = {e0, e1, e2};
+            int64_t k = x - x0, e[3] = {e0 + k * step[0], e1 + k * step[1], e2 + k * step[2]};
             run_at(t, x, x0, x1, e, step, &r);
         }
-        float rgba[4];
-        run_color(t, &r, x, rgba);
-        for (int k = 0; k < 4; k++) color[4 * x + k] = tg_unit_to_byte(rgba[k]);
+        run_bytes(t, &r, x, color + 4 * x);
     }
 }

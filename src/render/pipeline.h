@@ -25,6 +25,8 @@
  * so that a tile's rows are drawn by one task. */
 #define TG_TILE 16
 
+#define TG_DEPTH_FRACTION 20
+
 /* Sub-pixel precision of snapped window coordinates (issue: at least 8 bits). */
 #define TG_SUBPIXEL_BITS 8
 #define TG_SUBPIXEL_ONE (1 << TG_SUBPIXEL_BITS)
@@ -65,12 +67,24 @@ typedef struct tg_triangle {
     int64_t area2;             /* twice the area, > 0 */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
     double z[3], inv_w[3];
-    double dz[3];              /* (z_i - z_0) / area2: depth is z_0 + E_1 dz_1 + E_2 dz_2 */
+    /* Depth is linear in window space: z = z_0 + E_1 dz_1 + E_2 dz_2. A
+     * span takes it at its first pixel, in fixed point TG_DEPTH_FRACTION
+     * bits below the 24-bit buffer's unit, and adds depth_dx per pixel:
+     * exact integers, so a pixel's depth is the same stepped or computed. */
+    double dz[3];
+    int64_t depth_dx;
     float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
     int front;                 /* front-facing */
     int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
 } tg_triangle;
+
+/* floor(v) for |v| < 2^62, without a library call. */
+static inline int64_t tg_floor_to_int64(double v)
+{
+    int64_t i = (int64_t)v;
+    return (double)i > v ? i - 1 : i;
+}
 
 /* Floor division for a positive divisor (C's / truncates towards zero). */
 static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }

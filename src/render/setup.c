@@ -96,6 +96,26 @@ int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y
     return bounding_box(ctx, t);
 }
 
+/* Window depth is linear in window space (GL 1.5 spec 3.5.1): z = z0 +
+ * (E1 (z1 - z0) + E2 (z2 - z0)) / area2, E_i the edge functions. The
+ * step per pixel to the right, in fixed point, is rounded once here. Inside
+ * a triangle z stays in [0, 1], so two pixels of one span differ by less
+ * than the whole range: a larger step belongs to a sliver whose spans are
+ * single pixels, and is clamped so that no product can overflow. */
+static void depth_plane(tg_triangle *t)
+{
+    double inv_area = 1.0 / (double)t->area2;
+    t->dz[0] = 0.0;
+    t->dz[1] = (t->z[1] - t->z[0]) * inv_area;
+    t->dz[2] = (t->z[2] - t->z[0]) * inv_area;
+    const double one = TG_SUBPIXEL_ONE, unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
+    double right = (-(double)(t->y[0] - t->y[2]) * one * t->dz[1] - (double)(t->y[1] - t->y[0]) * one * t->dz[2]) * unit;
+    const double limit = 2.0 * unit;
+    if (!(right > -limit)) right = -limit;
+    if (right > limit) right = limit;
+    t->depth_dx = tg_floor_to_int64(right + 0.5);
+}
+
 void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[3], int front, const double z[3],
                          const double inv_w[3], const float *colors[][2], const float *const provoking[2])
 {
@@ -104,12 +124,7 @@ void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[
         t->inv_w[i] = inv_w[order[i]];
         copy4(t->color[i], colors[order[i]][front ? 0 : 1]);
     }
-    /* Depth is linear in window space: precomputed so that a fragment pays
-     * two products, not two divisions. */
-    double inv_area = 1.0 / (double)t->area2;
-    t->dz[0] = 0.0;
-    t->dz[1] = (t->z[1] - t->z[0]) * inv_area;
-    t->dz[2] = (t->z[2] - t->z[0]) * inv_area;
+    depth_plane(t);
     t->flat = ctx->shade == TG_SHADE_FLAT;
     t->front = front;
     if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
