@@ -89,8 +89,9 @@ typedef struct tg_chunk {
     float radius;
     /* Level of detail: where the chunk's rings share vertices (smooth
      * normals, ring colours), it is `segments` segments between rings of
-     * `sides` vertices from first_vertex on, and its ring radius is at most
-     * tube_radius; lod_ok is 0 elsewhere (and for the marks). */
+     * `sides` vertices from first_vertex on, all vertices of a ring have the
+     * ring's colour, and its ring radius is at most tube_radius; lod_ok is 0
+     * elsewhere (and for the marks). */
     int lod_ok;
     int segments;
     int first_of_path, last_of_path;

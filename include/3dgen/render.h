@@ -192,6 +192,7 @@ typedef struct tg_context {
     const float *batch_positions;/* the mesh the batch's vertex cache holds */
     tg_occlusion occlusion;
     tg_frame_stats stats;
+    tg_scratch caller_scratch;   /* kept from frame to frame for the caller (the scene's frame mesh); freed with the context */
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */

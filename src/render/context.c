@@ -62,6 +62,8 @@ void tg_context_free(tg_context *ctx)
     ctx->scratch.data = NULL;
     ctx->scratch.capacity = 0;
     tg_batch_release(ctx);
+    free(ctx->caller_scratch.data);
+    ctx->caller_scratch = (tg_scratch){NULL, 0};
     free(ctx->occlusion.tile_max);
     free(ctx->occlusion.dirty);
     ctx->occlusion = (tg_occlusion){0};

@@ -174,11 +174,13 @@ static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail 
     for (int r = 0;; r = next_ring(c, details[i], r)) {
         int step = r == 0 ? first : (r == c->segments ? last : inner);
         w.base[r] = f->vertices, w.step[r] = step;
+        /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
+        const float *ring_color = f->colors ? f->tube->colors + 4 * (c->first_vertex + (size_t)r * (size_t)n) : NULL;
         for (int k = 0; k < n; k += step) {
             size_t from = c->first_vertex + (size_t)r * (size_t)n + (size_t)k, to = f->vertices++;
             memcpy(f->positions + 3 * to, f->tube->positions + 3 * from, 3 * sizeof(float));
             if (f->normals) memcpy(f->normals + 3 * to, f->tube->normals + 3 * from, 3 * sizeof(float));
-            if (f->colors) memcpy(f->colors + 4 * to, f->tube->colors + 4 * from, 4 * sizeof(float));
+            if (ring_color) memcpy(f->colors + 4 * to, ring_color, 4 * sizeof(float));
         }
         if (r == c->segments) break;
     }
@@ -189,8 +191,11 @@ static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail 
     return tg_draw_mesh_part(ctx, &f->mesh, v0, f->vertices - v0, t0, f->triangles - t0);
 }
 
-/* Room in the frame mesh for every chunk that may be drawn. */
-static int frame_mesh_init(frame_mesh *f, const tg_tube *t, const detail *details, const chunk_order *order, size_t n)
+/* Room in the frame mesh for every chunk that may be drawn, in the
+ * context's caller scratch: kept from frame to frame, so that a frame does
+ * not pay for fresh pages. */
+static int frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const detail *details, const chunk_order *order,
+                           size_t n)
 {
     size_t vertices = 0, triangles = 0;
     for (size_t k = 0; k < n; k++) {
@@ -201,21 +206,22 @@ static int frame_mesh_init(frame_mesh *f, const tg_tube *t, const detail *detail
     }
     memset(f, 0, sizeof *f);
     f->tube = &t->mesh;
-    size_t slots = vertices ? vertices : 1;
-    f->positions = malloc(slots * 3 * sizeof(float));
-    f->normals = t->mesh.normals ? malloc(slots * 3 * sizeof(float)) : NULL;
-    f->colors = t->mesh.colors ? malloc(slots * 4 * sizeof(float)) : NULL;
-    f->indices = malloc((triangles ? triangles : 1) * 3 * sizeof(uint32_t));
+    size_t per_vertex = (3 + (t->mesh.normals ? 3 : 0) + (t->mesh.colors ? 4 : 0)) * sizeof(float);
+    size_t need = vertices * per_vertex + triangles * 3 * sizeof(uint32_t) + 1;
+    tg_scratch *s = &ctx->caller_scratch;
+    if (need > s->capacity) {
+        void *p = realloc(s->data, need);
+        if (!p) return -1;
+        s->data = p;
+        s->capacity = need;
+    }
+    float *next = s->data;
+    f->positions = next, next += 3 * vertices;
+    if (t->mesh.normals) f->normals = next, next += 3 * vertices;
+    if (t->mesh.colors) f->colors = next, next += 4 * vertices;
+    f->indices = (uint32_t *)next;  /* floats and uint32_t are both 4 bytes, 4-aligned */
     f->mesh = (tg_mesh){vertices, f->positions, f->normals, f->colors, triangles, f->indices};
-    return f->positions && f->indices && (f->normals || !t->mesh.normals) && (f->colors || !t->mesh.colors) ? 0 : -1;
-}
-
-static void frame_mesh_free(frame_mesh *f)
-{
-    free(f->positions);
-    free(f->normals);
-    free(f->colors);
-    free(f->indices);
+    return 0;
 }
 
 
@@ -256,7 +262,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
         for (size_t i = 0; i < t->chunk_count; i++)
             details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels) : (detail){1, 1};
         n = visible_in_order(ctx, t, order);
-        if (lod) rc = frame_mesh_init(&f, t, details, order, n);
+        if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
     if (rc == 0) {
         size_t next_refresh = 4;
@@ -274,7 +280,6 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
         }
         tg_end_batch(ctx);  /* before the frame mesh goes */
     }
-    frame_mesh_free(&f);
     free(details);
     free(order);
     return rc;
