@@ -112,6 +112,31 @@ static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t 
     for (int k = 0; k < 4; k++) out[k] = (uint8_t)((r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) / COLOR_ONE);
 }
 
+/* Affine colours (setup.c, color_plane): the value at a span's first pixel
+ * in 1/65536 of a level, and the bytes at n pixels further on. */
+static void span_color(const tg_triangle *t, int64_t e1, int64_t e2, int64_t c[4])
+{
+    const double unit = 255.0 * COLOR_ONE, limit = 4.0 * unit;
+    for (int k = 0; k < 4; k++) {
+        double v = (double)t->color[0][k] * unit + (double)e1 * t->dc[0][k] + (double)e2 * t->dc[1][k];
+        if (!(v > -limit)) v = -limit;
+        if (v > limit) v = limit;
+        c[k] = tg_floor_to_int64(v + 0.5);
+    }
+}
+
+static inline uint8_t level_byte(int64_t c)
+{
+    if (c <= 0) return 0;
+    if (c >= 255 * COLOR_ONE) return 255;
+    return (uint8_t)((c + COLOR_ONE / 2) / COLOR_ONE);
+}
+
+static inline void affine_bytes(const tg_triangle *t, const int64_t c[4], int64_t n, uint8_t out[4])
+{
+    for (int k = 0; k < 4; k++) out[k] = level_byte(c[k] + n * t->color_dx[k]);
+}
+
 /* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
 static int depth_test_passes(uint32_t fragment_depth, uint32_t stored_depth)
 {
@@ -180,10 +205,16 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
     tg_fragment_record *record = NULL;
     if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
     if (!depth_stage(ctx, x, row, depth_from_fixed(z))) return;
-    run r;
-    if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
     uint8_t *p = pixel(ctx, x, row);
-    run_bytes(t, &r, x, p);
+    if (t->affine) {
+        int64_t c[4];
+        span_color(t, e[1] - back * step[1], e[2] - back * step[2], c);
+        affine_bytes(t, c, back, p);
+    } else {
+        run r;
+        if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
+        run_bytes(t, &r, x, p);
+    }
     if (record) {
         record->passed = 1;
         for (int k = 0; k < 4; k++) record->color[k] = p[k] / 255.0f;
@@ -212,6 +243,17 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
                         (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
     int64_t z = span_depth(t, e1, e2);
     const int64_t dz = t->depth_dx;
+    if (t->affine) {  /* small triangles, most of them: no division at all */
+        int64_t c[4];
+        span_color(t, e1, e2, c);
+        for (int x = x0; x <= x1; x++, z += dz) {
+            uint32_t d = depth_from_fixed(z);
+            if (!depth_test_passes(d, depth[x])) continue;
+            depth[x] = d;
+            affine_bytes(t, c, x - x0, color + 4 * x);
+        }
+        return;
+    }
     run r = {0, -1, {0}, {0}};
     for (int x = x0; x <= x1; x++, z += dz) {
         uint32_t d = depth_from_fixed(z);

@@ -73,6 +73,13 @@ typedef struct tg_triangle {
      * exact integers, so a pixel's depth is the same stepped or computed. */
     double dz[3];
     int64_t depth_dx;
+    /* Colours linear in screen space (when 1/w is the same within 1% over
+     * the triangle, perspective correction changes no level): per channel
+     * c_0 + E_1 dc[0][k] + E_2 dc[1][k], in units of 1/65536 of a level,
+     * and color_dx[k] per pixel, stepped in integers like depth. */
+    int affine;
+    double dc[2][4];
+    int64_t color_dx[4];
     float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
     int front;                 /* front-facing */

@@ -116,6 +116,43 @@ static void depth_plane(tg_triangle *t)
     t->depth_dx = tg_floor_to_int64(right + 0.5);
 }
 
+/* Most triangles of a tube are a few pixels big, with colours a few levels
+ * apart. Linear interpolation in screen space (GL 1.5 spec 3.5.1 allows it
+ * for colours) then differs from the perspective-correct value by at most
+ * about (w_max / w_min - 1) / 4 of the colours' spread; when that is under
+ * half a level the triangle takes the linear colours, without a division
+ * per run of pixels. */
+static void color_plane(tg_triangle *t)
+{
+    double lo = t->inv_w[0], hi = t->inv_w[0];
+    float spread = 0.0f;
+    for (int i = 1; i < 3; i++) {
+        lo = t->inv_w[i] < lo ? t->inv_w[i] : lo;
+        hi = t->inv_w[i] > hi ? t->inv_w[i] : hi;
+    }
+    for (int k = 0; k < 4; k++) {
+        float cl = t->color[0][k], ch = t->color[0][k];
+        for (int i = 1; i < 3; i++) {
+            cl = t->color[i][k] < cl ? t->color[i][k] : cl;
+            ch = t->color[i][k] > ch ? t->color[i][k] : ch;
+        }
+        spread = ch - cl > spread ? ch - cl : spread;
+    }
+    /* (hi / lo - 1) / 4 * spread * 255 <= 0.5, without dividing */
+    t->affine = !t->flat && lo > 0.0 && (hi - lo) * (double)spread * 255.0 <= 2.0 * lo;
+    if (!t->affine) return;
+    const double one = TG_SUBPIXEL_ONE, unit = 255.0 * 65536.0, inv_area = 1.0 / (double)t->area2;
+    double right1 = -(double)(t->y[0] - t->y[2]) * one, right2 = -(double)(t->y[1] - t->y[0]) * one;
+    for (int k = 0; k < 4; k++) {
+        t->dc[0][k] = ((double)t->color[1][k] - t->color[0][k]) * inv_area * unit;
+        t->dc[1][k] = ((double)t->color[2][k] - t->color[0][k]) * inv_area * unit;
+        double right = right1 * t->dc[0][k] + right2 * t->dc[1][k];  /* as depth: clamped so that nothing overflows */
+        if (!(right > -2.0 * unit)) right = -2.0 * unit;
+        if (right > 2.0 * unit) right = 2.0 * unit;
+        t->color_dx[k] = tg_floor_to_int64(right + 0.5);
+    }
+}
+
 void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[3], int front, const double z[3],
                          const double inv_w[3], const float *colors[][2], const float *const provoking[2])
 {
@@ -128,6 +165,7 @@ void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[
     t->flat = ctx->shade == TG_SHADE_FLAT;
     t->front = front;
     if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
+    color_plane(t);
 }
 
 int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
