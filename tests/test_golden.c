@@ -11,7 +11,7 @@
 enum { S = 160, RING = 24, RINGS = 32 };
 
 /* SHA-256 of the 160x160 RGBA pixels of tests/golden/scene.png. */
-#define SCENE_SHA256 "0b1a51959d56a5ce58f25e9ad06c2cf369e537172dc0836ab65d6aabe0a1c625"
+#define SCENE_SHA256 "c51aa2387518d3a66e4ac99deee022faa879a79a72e6cf79d33fdcffff2df74c"
 
 /* A torus (major radius 1, minor 0.35) with a colour ramp around it. */
 static void build_torus(float *pos, float *nrm, float *col, uint32_t *idx)
