@@ -1,11 +1,19 @@
 /* A fixed pool of worker threads. run() hands out task numbers from a shared
  * counter under a mutex; the caller's thread works too. Which thread runs a
- * task never matters: tasks write disjoint memory. */
+ * task never matters: tasks write disjoint memory.
+ *
+ * A frame runs the pool a few dozen times, a millisecond or less apart, and
+ * a sleeping thread takes some 80 microseconds to wake (measured on the
+ * 2-core machine of make bench): so after a run a worker first watches for
+ * the next one for up to SPIN_NS, yielding the core, and only then sleeps. */
 #define _POSIX_C_SOURCE 200809L
 #include "3dgen/pool.h"
 
 #include <pthread.h>
+#include <sched.h>
+#include <stdatomic.h>
 #include <stdlib.h>
+#include <time.h>
 #ifdef _WIN32
 #include <windows.h>
 #else
@@ -20,8 +28,8 @@ struct tg_pool {
     tg_task_fn fn;
     void *data;
     size_t next, total, finished;
-    unsigned long generation;
-    int quit;
+    atomic_ulong generation;  /* written under the lock; read without it while spinning */
+    atomic_int quit;
 };
 
 int tg_cpu_count(void)
@@ -48,12 +56,35 @@ static void work(tg_pool *p)
     }
 }
 
+#define SPIN_NS 1000000L
+
+static long elapsed_ns(const struct timespec *since)
+{
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return (now.tv_sec - since->tv_sec) * 1000000000L + (now.tv_nsec - since->tv_nsec);
+}
+
+/* Watches for a new run for up to SPIN_NS; called without the lock. */
+static void spin_for_work(tg_pool *p, unsigned long seen)
+{
+    struct timespec start;
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    for (int i = 0; atomic_load(&p->generation) == seen && !atomic_load(&p->quit); i++) {
+        if ((i & 15) == 15 && elapsed_ns(&start) > SPIN_NS) return;
+        sched_yield();
+    }
+}
+
 static void *worker(void *arg)
 {
     tg_pool *p = arg;
     unsigned long seen = 0;
     pthread_mutex_lock(&p->lock);
     for (;;) {
+        pthread_mutex_unlock(&p->lock);
+        spin_for_work(p, seen);
+        pthread_mutex_lock(&p->lock);
         while (!p->quit && p->generation == seen) pthread_cond_wait(&p->wake, &p->lock);
         if (p->quit) break;
         seen = p->generation;
