@@ -7,7 +7,7 @@
 #include "mesh_draw.h"
 
 /* One block of scratch for the three arrays, n entries each. */
-static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(depth_vertex) + sizeof(lit_vertex); }
+static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex); }
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
@@ -28,8 +28,7 @@ static void point_at_scratch(mesh_draw *d)
 {
     size_t n = d->ctx->scratch.capacity / entry_bytes();
     d->screen = d->ctx->scratch.data;
-    d->depth = (depth_vertex *)(d->screen + n);
-    d->lit = (lit_vertex *)(d->depth + n);
+    d->lit = (lit_vertex *)(d->screen + n);
 }
 
 static tg_vec3 read3(const float *a, size_t i, tg_vec3 fallback)
@@ -56,7 +55,6 @@ void tg_cache_transform(mesh_draw *d, size_t i)
     tg_window_vertex w = tg_to_window(d->ctx, &clip);
     s->sx = (int32_t)tg_snap(w.x);
     s->sy = (int32_t)tg_snap(w.y);
-    d->depth[i] = (depth_vertex){w.z, w.inv_w};
 }
 
 static int finite4(const float *v)
@@ -83,6 +81,12 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
     int missing = faces & ~l->lit;
     if (missing) {
         tg_clip_vertex out;
+        if (!l->lit && d->screen[i].code == 0) {  /* first light: its depth and 1/w too, by the vertex stage's own functions */
+            tg_clip_vertex clip;
+            tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &clip);
+            tg_window_vertex w = tg_to_window(d->ctx, &clip);
+            l->z = w.z, l->inv_w = w.inv_w;
+        }
         tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
                          read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &out);
         for (int f = 0; f < 2; f++) {
@@ -166,8 +170,8 @@ void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const
     double z[3], inv_w[3];
     const float *colors[3][2];
     for (int k = 0; k < 3; k++) {
-        z[k] = d->depth[idx[k]].z;
-        inv_w[k] = d->depth[idx[k]].inv_w;
+        z[k] = d->lit[idx[k]].z;
+        inv_w[k] = d->lit[idx[k]].inv_w;
         colors[k][0] = d->lit[idx[k]].color[0];
         colors[k][1] = d->lit[idx[k]].color[1];
     }

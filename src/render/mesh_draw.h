@@ -11,9 +11,11 @@
  * 16 bytes per vertex, not a whole cache line.
  *
  *   screen: what set-up reads, for every triangle;
- *   depth:  depth and 1/w, for the triangles that cover pixels;
- *   lit:    the lit colours, only for vertices of triangles that cover
- *           pixels (from outside, most of the tube is never lit).
+ *   lit:    depth, 1/w and the lit colours, only for vertices of triangles
+ *           that cover pixels (from outside, most of the tube never is).
+ *
+ * The vertex stage is bound by memory traffic at full detail (a million
+ * vertices a frame), so it writes 16 bytes a vertex and no more.
  *
  * The clip-space position is not kept: the rare triangle that must be
  * clipped recomputes it, by the same function, so the bits are the same.
@@ -24,9 +26,8 @@ typedef struct screen_vertex {
     unsigned generation;   /* transformed in the draw with this number */
 } screen_vertex;
 
-typedef struct depth_vertex { double z, inv_w; } depth_vertex;
-
 typedef struct lit_vertex {
+    double z, inv_w;       /* window depth and 1/w (when code == 0), with the first colour */
     float color[2][4];     /* front and back rgba, once lit */
     unsigned generation;   /* lit, bad and queued belong to this draw */
     int lit;               /* TG_FACE_* bits of the colours computed */
@@ -40,7 +41,6 @@ typedef struct mesh_draw {
     tg_transform xf;
     tg_clip_planes planes;
     screen_vertex *screen;
-    depth_vertex *depth;
     lit_vertex *lit;
     unsigned generation;   /* this draw's (or batch's) number */
 } mesh_draw;
