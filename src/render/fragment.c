@@ -109,7 +109,8 @@ static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t 
         return;
     }
     int32_t n = x - r->first;
-    for (int k = 0; k < 4; k++) out[k] = (uint8_t)((r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) / COLOR_ONE);
+    for (int k = 0; k < 4; k++)  /* between the clamped ends: never negative */
+        out[k] = (uint8_t)((uint32_t)(r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) >> 16);
 }
 
 /* Affine colours (setup.c, color_plane): the value at a span's first pixel
@@ -129,7 +130,7 @@ static inline uint8_t level_byte(int64_t c)
 {
     if (c <= 0) return 0;
     if (c >= 255 * COLOR_ONE) return 255;
-    return (uint8_t)((c + COLOR_ONE / 2) / COLOR_ONE);
+    return (uint8_t)((uint64_t)(c + COLOR_ONE / 2) >> 16);  /* COLOR_ONE is 2^16 */
 }
 
 static inline void affine_bytes(const tg_triangle *t, const int64_t c[4], int64_t n, uint8_t out[4])
@@ -244,13 +245,15 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     int64_t z = span_depth(t, e1, e2);
     const int64_t dz = t->depth_dx;
     if (t->affine) {  /* small triangles, most of them: no division at all */
-        int64_t c[4];
+        int64_t c[4];  /* at x, stepped: exact integers, the same as c(x0) + (x - x0) dx */
         span_color(t, e1, e2, c);
-        for (int x = x0; x <= x1; x++, z += dz) {
+        const int64_t *dc = t->color_dx;
+        for (int x = x0; x <= x1; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
             uint32_t d = depth_from_fixed(z);
             if (!depth_test_passes(d, depth[x])) continue;
             depth[x] = d;
-            affine_bytes(t, c, x - x0, color + 4 * x);
+            uint8_t *p = color + 4 * x;
+            for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
         }
         return;
     }
