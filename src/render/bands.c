@@ -70,6 +70,9 @@ typedef struct batch {
     size_t *bin, bin_slots, binned_capacity;
     size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
     size_t drawn;                /* triangles to rasterise */
+    size_t *cells;               /* per part and stripe: its triangles there, then where they go in binned */
+    size_t cell_capacity;
+    int stripes;                 /* of the image; 0 when the bins could not be had */
 } batch;
 
 /* ---- phase 0: vertices ---- */
@@ -239,6 +242,8 @@ static void light_block(void *data, size_t task)
 
 /* ---- phase 4: colours ---- */
 
+static void count_part(batch *b, size_t part_index);  /* phase 5's binning, below */
+
 static void colour_part(void *data, size_t task)
 {
     batch *b = data;
@@ -255,37 +260,62 @@ static void colour_part(void *data, size_t task)
         }
         tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);
     }
+    if (b->stripes) count_part(b, task);
 }
 
 /* ---- phase 5: pixels ---- */
 
-/* Calls fn for every triangle to draw, in submission order. */
-static void each_triangle(batch *b, void (*fn)(batch *, const tg_triangle *, int), int pass)
+/* Calls fn(b, triangle, part) for every triangle of a part to draw, in order. */
+static void each_triangle_of(batch *b, size_t part_index, void (*fn)(batch *, const tg_triangle *, size_t))
 {
-    for (size_t i = 0; i < b->part_count; i++) {
-        const part *p = &b->parts[i];
-        for (size_t k = 0; k < p->items; k++) {
-            const item *it = &b->items[p->slot + k];
-            if (it->kind == SET_UP) fn(b, &it->t, pass);
-            else if (it->kind == CLIPPED)
-                for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], pass);
-        }
+    const part *p = &b->parts[part_index];
+    for (size_t k = 0; k < p->items; k++) {
+        const item *it = &b->items[p->slot + k];
+        if (it->kind == SET_UP) fn(b, &it->t, part_index);
+        else if (it->kind == CLIPPED)
+            for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], part_index);
     }
 }
 
-/* pass 0 counts the triangles of each stripe, pass 1 files them. */
-static void bin_triangle(batch *b, const tg_triangle *t, int pass)
+static void each_triangle(batch *b, void (*fn)(batch *, const tg_triangle *, size_t))
 {
-    if (pass == 0) b->drawn++;
-    for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) {
-        if (pass == 0) b->bin[s + 1]++;
-        else b->binned[b->bin[s]++] = t;
-    }
+    for (size_t i = 0; i < b->part_count; i++) each_triangle_of(b, i, fn);
 }
 
-/* 0, or -1 out of memory. */
-static int bin_stripes(batch *b, int stripes)
+/* Binning, in three steps: each part counts its triangles per stripe (in
+ * phase 4, in parallel), the counts become places in the stripes' lists
+ * (here, in order: stripe by stripe, part by part), and each part files its
+ * triangles there (in parallel). A stripe's list is thus in submission order. */
+static void count_triangle(batch *b, const tg_triangle *t, size_t part_index)
 {
+    size_t *row = b->cells + part_index * (size_t)b->stripes;
+    for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) row[s]++;
+}
+
+static void count_part(batch *b, size_t part_index)
+{
+    memset(b->cells + part_index * (size_t)b->stripes, 0, (size_t)b->stripes * sizeof *b->cells);
+    each_triangle_of(b, part_index, count_triangle);
+}
+
+static void file_triangle(batch *b, const tg_triangle *t, size_t part_index)
+{
+    size_t *row = b->cells + part_index * (size_t)b->stripes;
+    for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) b->binned[row[s]++] = t;
+}
+
+static void file_part(void *data, size_t task) { each_triangle_of(data, task, file_triangle); }
+
+static void count_drawn(batch *b, const tg_triangle *t, size_t part_index)
+{
+    (void)t, (void)part_index;
+    b->drawn++;
+}
+
+/* Room for the counts of phase 4: 0, or -1 out of memory (then no bins). */
+static int prepare_bins(batch *b, int stripes)
+{
+    size_t cells = b->part_count * (size_t)stripes;
     if ((size_t)stripes + 1 > b->bin_slots) {
         size_t *p = realloc(b->bin, ((size_t)stripes + 1) * sizeof *p);
         if (p) b->bin = p;
@@ -294,19 +324,35 @@ static int bin_stripes(batch *b, int stripes)
         if (!p || !q) return -1;
         b->bin_slots = (size_t)stripes + 1;
     }
-    memset(b->bin, 0, ((size_t)stripes + 1) * sizeof *b->bin);
-    each_triangle(b, bin_triangle, 0);
-    for (int s = 0; s < stripes; s++) b->bin[s + 1] += b->bin[s];
-    size_t total = b->bin[stripes];
-    if (total > b->binned_capacity) {
-        const tg_triangle **p = realloc(b->binned, total * sizeof *p);
+    if (cells > b->cell_capacity) {
+        size_t *p = realloc(b->cells, cells * sizeof *p);
+        if (!p) return -1;
+        b->cells = p;
+        b->cell_capacity = cells;
+    }
+    return 0;
+}
+
+/* After phase 4: the places, then the filing. 0, or -1 out of memory. */
+static int bin_stripes(batch *b)
+{
+    size_t running = 0, S = (size_t)b->stripes;
+    for (size_t s = 0; s < S; s++) {
+        b->bin[s] = running;
+        for (size_t p = 0; p < b->part_count; p++) {
+            size_t n = b->cells[p * S + s];
+            b->cells[p * S + s] = running;
+            running += n;
+        }
+    }
+    b->bin[S] = running;
+    if (running > b->binned_capacity) {
+        const tg_triangle **p = realloc(b->binned, running * sizeof *p);
         if (!p) return -1;
         b->binned = p;
-        b->binned_capacity = total;
+        b->binned_capacity = running;
     }
-    each_triangle(b, bin_triangle, 1);  /* moves bin[s] to the end of stripe s, which is where s + 1 begins */
-    for (int s = stripes; s > 0; s--) b->bin[s] = b->bin[s - 1];
-    b->bin[0] = 0;
+    tg_run_tasks(b->d->ctx, b->part_count, file_part, b);
     return 0;
 }
 
@@ -322,13 +368,22 @@ static void raster_stripe(void *data, size_t task)
 }
 
 /* Without memory for the bins: every stripe task walks all triangles. */
-static void draw_all_in_stripe(batch *b, const tg_triangle *t, int stripe)
+static void raster_stripe_unbinned(void *data, size_t task)
 {
-    if (t->max_row >= stripe * STRIPE_ROWS && t->min_row < (stripe + 1) * STRIPE_ROWS)
-        tg_rasterise_rows(b->d->ctx, t, stripe * STRIPE_ROWS, stripe * STRIPE_ROWS + STRIPE_ROWS - 1);
+    batch *b = data;
+    int r0 = (int)task * STRIPE_ROWS;
+    for (size_t i = 0; i < b->part_count; i++) {
+        const part *p = &b->parts[i];
+        for (size_t k = 0; k < p->items; k++) {
+            const item *it = &b->items[p->slot + k];
+            size_t n = it->kind == SET_UP ? 1 : (it->kind == CLIPPED ? it->pieces : 0);
+            for (size_t j = 0; j < n; j++) {
+                const tg_triangle *t = it->kind == SET_UP ? &it->t : &b->pieces[it->piece0 + j];
+                if (t->max_row >= r0 && t->min_row <= r0 + STRIPE_ROWS - 1) tg_rasterise_rows(b->d->ctx, t, r0, r0 + STRIPE_ROWS - 1);
+            }
+        }
+    }
 }
-
-static void raster_stripe_unbinned(void *data, size_t task) { each_triangle(data, draw_all_in_stripe, (int)task); }
 
 static void flush_batch(batch *b)
 {
@@ -340,10 +395,12 @@ static void flush_batch(batch *b)
     merge_notes(b);
     tg_run_tasks(ctx, (b->light_count + LIGHT_BLOCK - 1) / LIGHT_BLOCK, light_block, b);
     for (size_t i = 0; i < b->light_count; i++) b->d->lit[b->to_light[i]].queued = 0;
-    tg_run_tasks(ctx, b->part_count, colour_part, b);
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
+    b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
+    tg_run_tasks(ctx, b->part_count, colour_part, b);
     b->drawn = 0;
-    if (bin_stripes(b, stripes) == 0) {
+    each_triangle(b, count_drawn);
+    if (b->stripes && bin_stripes(b) == 0) {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
         tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
         stats_owner->stats.drawn += b->drawn;
@@ -443,6 +500,7 @@ void tg_batch_release(tg_context *ctx)
     free(b->blocks);
     free(b->bin);
     free(b->fragments);
+    free(b->cells);
     free(b->binned);
     free(s->data);
     s->data = NULL;
