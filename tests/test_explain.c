@@ -110,7 +110,7 @@ static void test_text_report_names_every_stage(void **state)
     const char *text = run("explain data/model2.txt --at 4 --pixel 250,250");
     const char *stages[] = {"triangle 5219 of the mesh: path 1, segment 8", "object", "eye", "clip", "ndc", "window", "snapped",
                             "lighting (front face)", "clipping:", "edge functions at the pixel centre", "barycentric weights",
-                            "depth: z =", "(GL_LESS)", "perspective-correct Gouraud", "final RGBA written: 245 161 188 255"};
+                            "depth: z =", "(GL_LESS)", "Gouraud interpolation", "final RGBA written: 245 161 188 255"};
     for (size_t i = 0; i < sizeof stages / sizeof stages[0]; i++)
         if (!strstr(text, stages[i])) fail_msg("the report lacks '%s'", stages[i]);
 }

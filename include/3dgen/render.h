@@ -129,6 +129,7 @@ typedef struct tg_fragment_record {
     float vertex_color[3][4];/* the colours at its three vertices */
     double vertex_z[3], vertex_inv_w[3];
     int flat;
+    int linear;              /* colours linear in screen space (1/w varies too little to matter) */
 } tg_fragment_record;
 
 typedef struct tg_probe {

@@ -193,6 +193,7 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
     r->depth = depth_from_fixed(z);
     r->depth_before = ctx->fb->depth[(size_t)p->row * (size_t)ctx->fb->width + (size_t)p->x];
     r->flat = t->flat;
+    r->linear = t->affine;
     r->front = t->front;
     r->passed = 0;
     return r;

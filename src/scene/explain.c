@@ -228,7 +228,10 @@ int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, in
                     fprintf(out, "  fragment %d of triangle %zu: depth %u, %s\n", i + 1, probe->record[i].primitive,
                             probe->record[i].depth, probe->record[i].passed ? "passed, later overwritten" : "lost the depth test");
             fprintf(out, "colour: %s of the %s-face vertex colours (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f)\n",
-                    r->flat ? "flat, the provoking vertex's" : "perspective-correct Gouraud interpolation", r->front ? "front" : "back",
+                    r->flat     ? "flat, the provoking vertex's"
+                    : r->linear ? "Gouraud interpolation linear in screen space (1/w varies too little over this triangle for perspective to move a level)"
+                                : "perspective-correct Gouraud interpolation (exact at the ends of 8-pixel runs, linear between)",
+                    r->front ? "front" : "back",
                     r->vertex_color[0][0], r->vertex_color[0][1], r->vertex_color[0][2], r->vertex_color[1][0],
                     r->vertex_color[1][1], r->vertex_color[1][2], r->vertex_color[2][0], r->vertex_color[2][1], r->vertex_color[2][2]);
             fprintf(out, "  = (%.6f %.6f %.6f %.6f)\n", r->color[0], r->color[1], r->color[2], r->color[3]);
