@@ -25,7 +25,7 @@
 #include "mesh_draw.h"
 
 #define PART 2048            /* triangles per part: the unit of set-up work */
-#define BATCH (8 * PART)     /* triangle slots per batch (3 MB of them) */
+#define BATCH (16 * PART)    /* triangle slots per batch (6 MB of them) */
 #define MAX_PARTS (BATCH / 64 + 64)
 #define STRIPE_ROWS TG_TILE  /* a tile row is one task's (occlusion.c marks tiles) */
 #define VERTEX_BLOCK 2048
