@@ -97,6 +97,7 @@ typedef struct tg_chunk {
     int first_of_path, last_of_path;
     float tube_radius;
     float ring_spacing;      /* the largest distance between its consecutive ring centres */
+    tg_vec3 axis;            /* unit vector from its first ring centre to its last (0 if they meet) */
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

@@ -62,8 +62,10 @@ tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
  * allocated here for the overdraw stage. Returns 0, or -1 out of memory. */
 int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);
 /* Draws the tube's chunks that can be seen, at their level of detail when
- * lod is set (src/scene/lod.c). 0, or -1 out of memory. */
-int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod);
+ * lod is set (src/scene/lod.c); inside: the eye is known to be inside the
+ * tube (the wall then has no silhouette, and coarser rings do). 0, or -1
+ * out of memory. */
+int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod, int inside);
 /* The layout window: centreline in white, a yellow square at the camera. */
 void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
 /* Row index (0-based, global) of the internal eye, rounded down. */

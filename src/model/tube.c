@@ -401,6 +401,10 @@ static int build_path(builder *b, const tg_ring *rings, size_t m)
             if (len > gap) gap = len;
         }
         c->ring_spacing = (float)gap;
+        dvec3 along = {rings[e].centre.x - rings[s].centre.x, rings[e].centre.y - rings[s].centre.y,
+                       rings[e].centre.z - rings[s].centre.z};
+        double len = sqrt(dv_dot(along, along));
+        c->axis = len > 0 ? tg_v3((float)(along.x / len), (float)(along.y / len), (float)(along.z / len)) : tg_v3(0, 0, 0);
     }
     return 0;
 }

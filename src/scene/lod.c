@@ -1,7 +1,10 @@
 /* Level of detail (thesis 6.2, future work): each chunk of the tube is drawn
  * with as many ring sides as its size on screen needs, about one side per
  * LOD_PIXELS pixels of circumference, from the full count down to a floor,
- * and as many of its rings as keep them about RING_PIXELS apart on screen
+ * (LOD_PIXELS_INSIDE when the eye is inside the tube: there the wall has no
+ * silhouette, and the bench finds no pixel more than 2 levels off even at
+ * one side per 8 pixels), and as many of its rings as keep them about
+ * RING_PIXELS apart on screen
  * (from outside, the digestive model's 2733 rings are much closer than a
  * pixel). The bench measures what this costs: under 1% of pixels differ
  * from full detail by more than 2 levels.
@@ -21,7 +24,8 @@
 #include "3dgen/scene.h"
 
 #define LOD_FLOOR 12
-#define LOD_PIXELS 1.0   /* screen pixels per ring side */
+#define LOD_PIXELS 1.0         /* screen pixels per ring side */
+#define LOD_PIXELS_INSIDE 4.0  /* the same with the eye inside the tube */
 #define RING_PIXELS 2.0  /* screen pixels between the rings drawn */
 
 /* The chain of side counts for n sides, finest first; returns its length. */
@@ -45,28 +49,40 @@ static int chain(int n, int levels[8])
 typedef struct { int side_step, ring_step; } detail;
 
 /* Screen pixels per unit of length at the chunk's nearest point; 0 when
- * the eye is in or at the chunk (full detail). */
-static double pixels_per_unit(const tg_context *ctx, const tg_chunk *c)
+ * the eye is in or at the chunk (full detail). *across: how much of a step
+ * along the chunk's axis shows on screen at most (the sine of the angle
+ * between the axis and a line of sight to the wall): looking down a
+ * straight tube from inside, rings far ahead crowd together. */
+static double pixels_per_unit(const tg_context *ctx, const tg_chunk *c, double *across)
 {
     tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
-    double d = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius;
+    double r = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z), d = r - c->radius;
+    *across = 1.0;
     if (d <= 1e-6) return 0;
+    tg_vec4 a4 = tg_mat4_apply(&ctx->modelview, (tg_vec4){c->axis.x, c->axis.y, c->axis.z, 0.0f});
+    double ax = a4.x, ay = a4.y, az = a4.z, alen = sqrt(ax * ax + ay * ay + az * az);
+    if (alen > 0) {  /* |ray x axis| / (|ray| |axis|), plus the wall's offset from the axis as seen from d */
+        double cx = e.y * az - e.z * ay, cy = e.z * ax - e.x * az, cz = e.x * ay - e.y * ax;
+        double s = sqrt(cx * cx + cy * cy + cz * cz) / (r * alen) + (c->tube_radius + c->radius) / d;
+        *across = s < 1.0 ? s : 1.0;
+    }
     return ctx->viewport.height * 0.5 * fabs(ctx->projection.m[5]) / d;
 }
 
-static detail chunk_detail(const tg_context *ctx, const tg_chunk *c, int sides, const int *levels, int nlevels)
+static detail chunk_detail(const tg_context *ctx, const tg_chunk *c, int sides, const int *levels, int nlevels, double side_pixels)
 {
     detail full = {1, 1};
     if (!c->lod_ok) return full;
-    double px = pixels_per_unit(ctx, c);
+    double across;
+    double px = pixels_per_unit(ctx, c, &across);
     if (px == 0) return full;
-    double need = 2.0 * TG_PI * c->tube_radius * px / LOD_PIXELS;
+    double need = 2.0 * TG_PI * c->tube_radius * px / side_pixels;
     int level = levels[0];
     for (int i = 0; i < nlevels; i++)
         if (levels[i] >= need) level = levels[i];
     detail d = {sides / level, 1};
     /* Along the path: skip rings while they stay within RING_PIXELS. */
-    while (2 * d.ring_step <= c->segments && 2 * d.ring_step * c->ring_spacing * px <= RING_PIXELS) d.ring_step *= 2;
+    while (2 * d.ring_step <= c->segments && 2 * d.ring_step * c->ring_spacing * px * across <= RING_PIXELS) d.ring_step *= 2;
     return d;
 }
 
@@ -249,8 +265,9 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
     return n;
 }
 
-int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
+int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside)
 {
+    double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
     int levels[8], nlevels = chain(t->sides, levels);
     size_t slots = t->chunk_count ? t->chunk_count : 1;
     detail *details = malloc(slots * sizeof *details);
@@ -260,7 +277,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod)
     size_t n = 0;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
-            details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels) : (detail){1, 1};
+            details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels, side_pixels) : (detail){1, 1};
         n = visible_in_order(ctx, t, order);
         if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
