@@ -113,11 +113,64 @@ static void test_inside_view_culls_hidden_chunks(void **state)
     tg_centreline_free(&line);
 }
 
+/* The level of detail keeps the image: in the digestive model, seen from
+ * inside and from outside, under 1% of pixels differ from full detail by
+ * more than 2 levels at 500x500 (issue 6; the bench prints the same
+ * measure). Smaller images show the tube thinner, with relatively more
+ * edge pixels: at 300x300 the side views differ in about 1.3%. */
+static void test_level_of_detail_keeps_the_image(void **state)
+{
+    (void)state;
+    tg_centreline line;
+    tg_error err;
+    assert_int_equal(tg_centreline_load("data/digestive.txt", &line, &err), 0);
+    tg_tube_options opt = tg_tube_defaults(&line);
+    tg_tube tube;
+    assert_int_equal(tg_tube_build(&line, &opt, &tube, &err), 0);
+    tg_scene scene = tg_scene_make(&line, &tube);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 500, 500), 0);  /* the size the issue sets the 1% at */
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    size_t n = (size_t)fb.width * fb.height;
+    uint8_t *lod = malloc(n * 4);
+    assert_non_null(lod);
+    for (int k = 0; k < 4; k++) {
+        tg_view view = tg_view_start();
+        if (k == 1) view.at = 1250;
+        if (k == 2) view.kind = TG_VIEW_LEFT;
+        if (k == 3) view.kind = TG_VIEW_FRONT;
+        style.lod = 1;
+        assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+        size_t submitted = ctx.stats.submitted;
+        memcpy(lod, fb.color, n * 4);
+        style.lod = 0;
+        assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+        assert_true(submitted * 2 < ctx.stats.submitted);  /* it does draw less */
+        size_t off = 0;
+        for (size_t i = 0; i < n; i++) {
+            int far = 0;
+            for (int c = 0; c < 3; c++) far |= abs(lod[4 * i + c] - fb.color[4 * i + c]) > 2;
+            off += (size_t)far;
+        }
+        print_message("view %d: %zu of %zu pixels more than 2 levels off, %zu of %zu triangles\n", k, off, n, submitted,
+                      ctx.stats.submitted);
+        assert_true(off * 100 < n);
+    }
+    free(lod);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    tg_tube_free(&tube);
+    tg_centreline_free(&line);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_occluded_spheres_change_nothing),
         cmocka_unit_test(test_inside_view_culls_hidden_chunks),
+        cmocka_unit_test(test_level_of_detail_keeps_the_image),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -10,7 +10,7 @@
  * from full detail by more than 2 levels.
  *
  * No cracks: the side counts form a chain N, N/2, ... in which each divides
- * the one before (360, 180, 90, 45, 15), so a coarse ring's vertices are some
+ * the one before (360, 180, 90, 45), so a coarse ring's vertices are some
  * of the fine ring's, the mesh's own vertices and normals are used as they
  * are, and a ring shared by two chunks takes the coarser of their counts,
  * the finer chunk stitching its first (or last) strip to it. Rings skipped
@@ -23,7 +23,7 @@
 
 #include "3dgen/scene.h"
 
-#define LOD_FLOOR 12
+#define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
 #define LOD_PIXELS_INSIDE 4.0  /* the same with the eye inside the tube */
 #define RING_PIXELS 2.0  /* screen pixels between the rings drawn */
