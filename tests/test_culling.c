@@ -73,26 +73,43 @@ static void test_occluded_spheres_change_nothing(void **state)
     tg_framebuffer_free(&fb);
 }
 
+/* The digestive model's tube and scene, for the tests below. */
+typedef struct digestive {
+    tg_centreline line;
+    tg_tube tube;
+    tg_scene scene;
+} digestive;
+
+static void digestive_load(digestive *d)
+{
+    tg_error err;
+    assert_int_equal(tg_centreline_load("data/digestive.txt", &d->line, &err), 0);
+    tg_tube_options opt = tg_tube_defaults(&d->line);
+    assert_int_equal(tg_tube_build(&d->line, &opt, &d->tube, &err), 0);
+    d->scene = tg_scene_make(&d->line, &d->tube);
+}
+
+static void digestive_free(digestive *d)
+{
+    tg_tube_free(&d->tube);
+    tg_centreline_free(&d->line);
+}
+
 /* Inside the digestive tract most of the tube is behind the first bend:
  * the culled frame is the same image as the frame drawn in full (counting
  * overdraw turns culling off), and most chunks are found hidden. */
 static void test_inside_view_culls_hidden_chunks(void **state)
 {
     (void)state;
-    tg_centreline line;
-    tg_error err;
-    assert_int_equal(tg_centreline_load("data/digestive.txt", &line, &err), 0);
-    tg_tube_options opt = tg_tube_defaults(&line);
-    tg_tube tube;
-    assert_int_equal(tg_tube_build(&line, &opt, &tube, &err), 0);
-    tg_scene scene = tg_scene_make(&line, &tube);
+    digestive d;
+    digestive_load(&d);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     tg_view view = tg_view_start();
     tg_framebuffer fb;
     assert_int_equal(tg_framebuffer_init(&fb, 200, 200), 0);
     tg_context ctx;
     tg_context_init(&ctx, &fb);
-    assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+    assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
     size_t n = (size_t)fb.width * fb.height * 4;
     uint8_t *culled = malloc(n);
     assert_non_null(culled);
@@ -100,17 +117,16 @@ static void test_inside_view_culls_hidden_chunks(void **state)
 
     tg_occlusion_refresh(&ctx);
     size_t hidden = 0;
-    for (size_t i = 0; i < tube.chunk_count; i++) hidden += (size_t)tg_sphere_occluded(&ctx, tube.chunks[i].centre, tube.chunks[i].radius);
-    assert_true(hidden * 2 > tube.chunk_count);
+    for (size_t i = 0; i < d.tube.chunk_count; i++) hidden += (size_t)tg_sphere_occluded(&ctx, d.tube.chunks[i].centre, d.tube.chunks[i].radius);
+    assert_true(hidden * 2 > d.tube.chunk_count);
 
     assert_int_equal(tg_framebuffer_count_overdraw(&fb), 0);
-    assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+    assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
     assert_memory_equal(fb.color, culled, n);
     free(culled);
     tg_context_free(&ctx);
     tg_framebuffer_free(&fb);
-    tg_tube_free(&tube);
-    tg_centreline_free(&line);
+    digestive_free(&d);
 }
 
 /* The level of detail keeps the image: in the digestive model, seen from
@@ -121,13 +137,8 @@ static void test_inside_view_culls_hidden_chunks(void **state)
 static void test_level_of_detail_keeps_the_image(void **state)
 {
     (void)state;
-    tg_centreline line;
-    tg_error err;
-    assert_int_equal(tg_centreline_load("data/digestive.txt", &line, &err), 0);
-    tg_tube_options opt = tg_tube_defaults(&line);
-    tg_tube tube;
-    assert_int_equal(tg_tube_build(&line, &opt, &tube, &err), 0);
-    tg_scene scene = tg_scene_make(&line, &tube);
+    digestive d;
+    digestive_load(&d);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     tg_framebuffer fb;
     assert_int_equal(tg_framebuffer_init(&fb, 500, 500), 0);  /* the size the issue sets the 1% at */
@@ -142,11 +153,11 @@ static void test_level_of_detail_keeps_the_image(void **state)
         if (k == 2) view.kind = TG_VIEW_LEFT;
         if (k == 3) view.kind = TG_VIEW_FRONT;
         style.lod = 1;
-        assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
         size_t submitted = ctx.stats.submitted;
         memcpy(lod, fb.color, n * 4);
         style.lod = 0;
-        assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
         assert_true(submitted * 2 < ctx.stats.submitted);  /* it does draw less */
         size_t off = 0;
         for (size_t i = 0; i < n; i++) {
@@ -161,8 +172,7 @@ static void test_level_of_detail_keeps_the_image(void **state)
     free(lod);
     tg_context_free(&ctx);
     tg_framebuffer_free(&fb);
-    tg_tube_free(&tube);
-    tg_centreline_free(&line);
+    digestive_free(&d);
 }
 
 int main(void)
