@@ -1,5 +1,5 @@
 /* The vertex cache of a mesh draw, shared by assembly (assemble.c), the
- * cache itself (cache.c) and the parallel path (bands.c). Internal. */
+ * cache itself (cache.c) and the batched path (bands.c). Internal. */
 #ifndef TG_MESH_DRAW_H
 #define TG_MESH_DRAW_H
 
@@ -69,7 +69,7 @@ void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end);
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data);
 int tg_is_finite_vertex(const tg_clip_vertex *v);
 
-/* bands.c: 0 if the parallel path is not to be used here. */
+/* bands.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
  * open); sparse: only the vertices they use are transformed. 0 if the

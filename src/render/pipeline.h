@@ -10,7 +10,7 @@
  *   raster.c     top-left rule coverage of pixel centres           -> fragments
  *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
  *   line.c       lines (wireframe stage, layout window)
- *   bands.c      the same on several threads, in bands of rows
+ *   bands.c      batches of draws in phases, then stripes of 16 rows (any thread count)
  *   occlusion.c  skipping chunks hidden behind what is already drawn
  */
 #ifndef TG_PIPELINE_H
@@ -155,8 +155,8 @@ static inline int64_t tg_snap(double coordinate)
     int64_t t = (int64_t)s;                          /* towards zero... */
     return (double)t > s ? t - 1 : t;                /* ...so this is floor(s), without a call */
 }
-/* raster.c; _rows draws only rows [first_row, last_row] (a band of a
- * parallel draw: each band belongs to one thread). */
+/* raster.c; _rows draws only rows [first_row, last_row] (a stripe of a
+ * batch: each stripe is one task's). */
 void tg_rasterise_triangle(tg_context *ctx, const tg_triangle *t);
 /* Returns the number of fragments (covered pixels). */
 size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
