@@ -47,7 +47,6 @@ typedef struct builder {
     tg_tube *t;
     size_t v, tri;            /* next vertex, next triangle */
     dvec3 *face_prev, *face_cur;  /* seed normals of the previous and this segment */
-    dvec3 *points[3];             /* three rings' points, for the smooth normals */
 } builder;
 
 static dvec3 ring_point(const tg_ring *r, double c, double s)
@@ -61,22 +60,32 @@ static dvec3 ring_vertex(const builder *b, const tg_ring *r, int k)
     return ring_point(r, b->cosines[k], b->sines[k]);
 }
 
-static size_t emit_vertex(builder *b, dvec3 p, dvec3 n, const float rgb[3])
+static void store_vertex(tg_tube *t, size_t i, dvec3 p, dvec3 n, const float rgb[3])
 {
-    tg_tube *t = b->t;
-    size_t i = b->v++;
     t->positions[3 * i] = (float)p.x, t->positions[3 * i + 1] = (float)p.y, t->positions[3 * i + 2] = (float)p.z;
     t->normals[3 * i] = (float)n.x, t->normals[3 * i + 1] = (float)n.y, t->normals[3 * i + 2] = (float)n.z;
     t->colors[4 * i] = rgb[0], t->colors[4 * i + 1] = rgb[1], t->colors[4 * i + 2] = rgb[2];
     t->colors[4 * i + 3] = 1.0f;
+}
+
+static void store_quad(tg_tube *t, size_t tri, size_t a, size_t bb, size_t c, size_t d)
+{
+    uint32_t *idx = t->indices + 3 * tri;
+    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
+    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
+}
+
+/* The same, at the builder's next vertex and triangle (the layouts built in order). */
+static size_t emit_vertex(builder *b, dvec3 p, dvec3 n, const float rgb[3])
+{
+    size_t i = b->v++;
+    store_vertex(b->t, i, p, n, rgb);
     return i;
 }
 
 static void emit_quad(builder *b, size_t a, size_t bb, size_t c, size_t d)
 {
-    uint32_t *idx = b->t->indices + 3 * b->tri;
-    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
-    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
+    store_quad(b->t, b->tri, a, bb, c, d);
     b->tri += 2;
 }
 
@@ -116,21 +125,6 @@ static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
     for (int k = 0; k < b->n; k++) out[k] = ring_vertex(b, r, k);
 }
 
-static void store_vertex(tg_tube *t, size_t i, dvec3 p, dvec3 n, const float rgb[3])
-{
-    t->positions[3 * i] = (float)p.x, t->positions[3 * i + 1] = (float)p.y, t->positions[3 * i + 2] = (float)p.z;
-    t->normals[3 * i] = (float)n.x, t->normals[3 * i + 1] = (float)n.y, t->normals[3 * i + 2] = (float)n.z;
-    t->colors[4 * i] = rgb[0], t->colors[4 * i + 1] = rgb[1], t->colors[4 * i + 2] = rgb[2];
-    t->colors[4 * i + 3] = 1.0f;
-}
-
-static void store_quad(tg_tube *t, size_t tri, size_t a, size_t bb, size_t c, size_t d)
-{
-    uint32_t *idx = t->indices + 3 * tri;
-    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
-    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
-}
-
 /* Smooth normals, ring colours: one shared vertex per ring side. Ring i's
  * vertices and the quads to ring i+1 depend only on rings i-1, i and i+1,
  * so blocks of rings are built as separate tasks (on the caller's executor,
@@ -141,8 +135,7 @@ typedef struct {
     const builder *b;
     const tg_ring *rings;
     size_t m, v_base, t_base;
-    int failed;  /* a task could not get memory (set by that task only; read after all are done) */
-    int *task_failed;
+    int *task_failed;  /* a task that could not get memory sets its own flag, read after all are done */
 } shared_job;
 
 static void build_ring_block(void *data, size_t task)
@@ -180,7 +173,7 @@ static int build_shared(builder *b, const tg_ring *rings, size_t m)
     size_t tasks = (m + RING_BLOCK - 1) / RING_BLOCK;
     int *failed = calloc(tasks ? tasks : 1, sizeof *failed);
     if (!failed) return -1;
-    shared_job job = {b, rings, m, b->v, b->tri, 0, failed};
+    shared_job job = {b, rings, m, b->v, b->tri, failed};
     const tg_executor *ex = &b->opt->executor;
     if (ex->run && tasks > 1) ex->run(ex->pool, tasks, build_ring_block, &job);
     else
@@ -323,8 +316,7 @@ static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
     b->sines = malloc((size_t)b->n * sizeof(double));
     b->face_prev = malloc((size_t)b->n * sizeof(dvec3));
     b->face_cur = malloc((size_t)b->n * sizeof(dvec3));
-    for (int i = 0; i < 3; i++) b->points[i] = malloc((size_t)b->n * sizeof(dvec3));
-    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur || !b->points[0] || !b->points[1] || !b->points[2])
+    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur)
         return -1;
     for (int k = 0; k < b->n; k++) {
         b->cosines[k] = tg_cos_deg(360.0 * k / b->n);
@@ -339,7 +331,6 @@ static void free_builder(builder *b)
     free(b->sines);
     free(b->face_prev);
     free(b->face_cur);
-    for (int i = 0; i < 3; i++) free(b->points[i]);
 }
 
 /* Chunks: TG_CHUNK_SEGMENTS segments of a path each; the ranges follow
