@@ -32,11 +32,8 @@ static uint32_t depth_to_fixed(double z)
 static int64_t span_depth(const tg_triangle *t, int64_t e1, int64_t e2)
 {
     double z = t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2];
-    double v = z * ((double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION));
-    const double limit = 4.0 * TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
-    if (!(v > -limit)) v = -limit;  /* also NaN */
-    if (v > limit) v = limit;
-    return tg_floor_to_int64(v);
+    double unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
+    return tg_floor_to_int64(tg_clamp_abs(z * unit, 4.0 * unit));
 }
 
 /* The buffer's 24-bit value: rounded, clamped to [0, 2^24 - 1]. */
@@ -120,9 +117,7 @@ static void span_color(const tg_triangle *t, int64_t e1, int64_t e2, int64_t c[4
     const double unit = 255.0 * COLOR_ONE, limit = 4.0 * unit;
     for (int k = 0; k < 4; k++) {
         double v = (double)t->color[0][k] * unit + (double)e1 * t->dc[0][k] + (double)e2 * t->dc[1][k];
-        if (!(v > -limit)) v = -limit;
-        if (v > limit) v = limit;
-        c[k] = tg_floor_to_int64(v + 0.5);
+        c[k] = tg_floor_to_int64(tg_clamp_abs(v, limit) + 0.5);
     }
 }
 

@@ -86,6 +86,14 @@ typedef struct tg_triangle {
     int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
 } tg_triangle;
 
+/* v clamped to [-limit, limit], NaN to -limit: keeps fixed-point values
+ * and their products inside int64_t. */
+static inline double tg_clamp_abs(double v, double limit)
+{
+    if (!(v > -limit)) return -limit;
+    return v > limit ? limit : v;
+}
+
 /* floor(v) for |v| < 2^62, without a library call. */
 static inline int64_t tg_floor_to_int64(double v)
 {

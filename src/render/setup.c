@@ -96,24 +96,31 @@ int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y
     return bounding_box(ctx, t);
 }
 
+/* What the planes below share: 1 / area2, and the change of E_1 and E_2
+ * one pixel to the right (raster.c's step). */
+typedef struct plane_basis { double inv_area, right1, right2; } plane_basis;
+
+static plane_basis basis_of(const tg_triangle *t)
+{
+    const double one = TG_SUBPIXEL_ONE;
+    plane_basis p = {1.0 / (double)t->area2, -(double)(t->y[0] - t->y[2]) * one, -(double)(t->y[1] - t->y[0]) * one};
+    return p;
+}
+
 /* Window depth is linear in window space (GL 1.5 spec 3.5.1): z = z0 +
  * (E1 (z1 - z0) + E2 (z2 - z0)) / area2, E_i the edge functions. The
  * step per pixel to the right, in fixed point, is rounded once here. Inside
  * a triangle z stays in [0, 1], so two pixels of one span differ by less
  * than the whole range: a larger step belongs to a sliver whose spans are
  * single pixels, and is clamped so that no product can overflow. */
-static void depth_plane(tg_triangle *t)
+static void depth_plane(tg_triangle *t, const plane_basis *p)
 {
-    double inv_area = 1.0 / (double)t->area2;
     t->dz[0] = 0.0;
-    t->dz[1] = (t->z[1] - t->z[0]) * inv_area;
-    t->dz[2] = (t->z[2] - t->z[0]) * inv_area;
-    const double one = TG_SUBPIXEL_ONE, unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
-    double right = (-(double)(t->y[0] - t->y[2]) * one * t->dz[1] - (double)(t->y[1] - t->y[0]) * one * t->dz[2]) * unit;
-    const double limit = 2.0 * unit;
-    if (!(right > -limit)) right = -limit;
-    if (right > limit) right = limit;
-    t->depth_dx = tg_floor_to_int64(right + 0.5);
+    t->dz[1] = (t->z[1] - t->z[0]) * p->inv_area;
+    t->dz[2] = (t->z[2] - t->z[0]) * p->inv_area;
+    const double unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
+    double right = (p->right1 * t->dz[1] + p->right2 * t->dz[2]) * unit;
+    t->depth_dx = tg_floor_to_int64(tg_clamp_abs(right, 2.0 * unit) + 0.5);
 }
 
 /* Most triangles of a tube are a few pixels big, with colours a few levels
@@ -122,7 +129,7 @@ static void depth_plane(tg_triangle *t)
  * about (w_max / w_min - 1) / 4 of the colours' spread; when that is under
  * half a level the triangle takes the linear colours, without a division
  * per run of pixels. */
-static void color_plane(tg_triangle *t)
+static void color_plane(tg_triangle *t, const plane_basis *p)
 {
     double lo = t->inv_w[0], hi = t->inv_w[0];
     float spread = 0.0f;
@@ -141,15 +148,12 @@ static void color_plane(tg_triangle *t)
     /* (hi / lo - 1) / 4 * spread * 255 <= 0.5, without dividing */
     t->affine = !t->flat && lo > 0.0 && (hi - lo) * (double)spread * 255.0 <= 2.0 * lo;
     if (!t->affine) return;
-    const double one = TG_SUBPIXEL_ONE, unit = 255.0 * 65536.0, inv_area = 1.0 / (double)t->area2;
-    double right1 = -(double)(t->y[0] - t->y[2]) * one, right2 = -(double)(t->y[1] - t->y[0]) * one;
+    const double unit = 255.0 * 65536.0;
     for (int k = 0; k < 4; k++) {
-        t->dc[0][k] = ((double)t->color[1][k] - t->color[0][k]) * inv_area * unit;
-        t->dc[1][k] = ((double)t->color[2][k] - t->color[0][k]) * inv_area * unit;
-        double right = right1 * t->dc[0][k] + right2 * t->dc[1][k];  /* as depth: clamped so that nothing overflows */
-        if (!(right > -2.0 * unit)) right = -2.0 * unit;
-        if (right > 2.0 * unit) right = 2.0 * unit;
-        t->color_dx[k] = tg_floor_to_int64(right + 0.5);
+        t->dc[0][k] = ((double)t->color[1][k] - t->color[0][k]) * p->inv_area * unit;
+        t->dc[1][k] = ((double)t->color[2][k] - t->color[0][k]) * p->inv_area * unit;
+        double right = p->right1 * t->dc[0][k] + p->right2 * t->dc[1][k];  /* as depth: clamped so that nothing overflows */
+        t->color_dx[k] = tg_floor_to_int64(tg_clamp_abs(right, 2.0 * unit) + 0.5);
     }
 }
 
@@ -161,11 +165,12 @@ void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[
         t->inv_w[i] = inv_w[order[i]];
         copy4(t->color[i], colors[order[i]][front ? 0 : 1]);
     }
-    depth_plane(t);
+    plane_basis basis = basis_of(t);
+    depth_plane(t, &basis);
     t->flat = ctx->shade == TG_SHADE_FLAT;
     t->front = front;
     if (t->flat) copy4(t->color[0], provoking[front ? 0 : 1]);
-    color_plane(t);
+    color_plane(t, &basis);
 }
 
 int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b,
