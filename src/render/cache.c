@@ -48,7 +48,7 @@ void tg_cache_transform(mesh_draw *d, size_t i)
 {
     screen_vertex *s = &d->screen[i];
     tg_clip_vertex clip;
-    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &clip);
+    tg_cache_position(d, i, &clip);
     s->generation = d->generation;
     s->code = tg_outcode(&d->planes, &clip);
     if (s->code) return;
@@ -62,6 +62,11 @@ static int finite4(const float *v)
     for (int k = 0; k < 4; k++)
         if (v[k] - v[k] != 0.0f) return 0;
     return 1;
+}
+
+void tg_cache_position(const mesh_draw *d, size_t i, tg_clip_vertex *out)
+{
+    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), out);
 }
 
 lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t i)
@@ -83,7 +88,7 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
         tg_clip_vertex out;
         if (!l->lit && d->screen[i].code == 0) {  /* first light: its depth and 1/w too, by the vertex stage's own functions */
             tg_clip_vertex clip;
-            tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), &clip);
+            tg_cache_position(d, i, &clip);
             tg_window_vertex w = tg_to_window(d->ctx, &clip);
             l->z = w.z, l->inv_w = w.inv_w;
         }
@@ -98,11 +103,6 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
         l->lit |= missing;
     }
     return !(l->bad & faces);
-}
-
-void tg_cache_position(const mesh_draw *d, size_t i, tg_clip_vertex *out)
-{
-    tg_vertex_position(&d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)), out);
 }
 
 void tg_cache_clip_vertex(mesh_draw *d, uint32_t i, tg_clip_vertex *out)
