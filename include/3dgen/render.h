@@ -227,10 +227,6 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
  * position (2 int32, both INT32_MIN when the vertex needs clipping), by the
  * very code tg_draw_mesh uses. 0, or -1 out of memory. */
 int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped);
-/* The same, transforming only the vertices the triangles use, when they
- * use few of the range (level of detail). The image is the same. */
-int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                        size_t first_triangle, size_t triangle_count);
 /* Many draws of parts of one mesh with the same state (the chunks of a
  * frame): the parallel path then sets up their triangles in one batch and
  * wakes the threads once per batch. tg_end_batch draws what is left. The

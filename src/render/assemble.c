@@ -102,26 +102,10 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh)
     return tg_draw_mesh_part(ctx, mesh, 0, mesh->vertex_count, 0, mesh->triangle_count);
 }
 
-/* Eager: the vertex stage over the whole range first, in parallel blocks.
- * Sparse: each vertex when a triangle first uses it, for index lists that
- * use a few of the vertices (the level of detail). Same numbers either way. */
-static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, int sparse);
-
+/* The vertex stage runs over the whole vertex range first, in blocks (in
+ * the batch's phase 0, or here), then the triangles are drawn. */
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count)
-{
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, 0);
-}
-
-int tg_draw_mesh_sparse(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                        size_t first_triangle, size_t triangle_count)
-{
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, 1);
-}
-
-static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, int sparse)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -138,8 +122,8 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    if (tg_use_batches(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end, sparse)) return 0;
-    if (!sparse) tg_cache_transform_range(&d, first_vertex, v_end);
+    if (tg_use_batches(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;
+    tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
         if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||

@@ -44,9 +44,9 @@ typedef struct item {
 typedef struct part {
     size_t first_triangle, count;  /* of the batch's mesh */
     size_t v_first, v_end;         /* the vertex range its indices must lie in */
-    int eager;                     /* transform the whole range in phase 0 */
     size_t slot;                   /* its first item slot (count slots), and 3 per slot of notes */
     size_t items, notes;           /* used by phase 1 */
+    size_t drawn;                  /* phase 4: its triangles to rasterise, clipped pieces each */
 } part;
 
 typedef struct range { size_t first, end; } range;
@@ -69,7 +69,6 @@ typedef struct batch {
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
     size_t *bin, bin_slots, binned_capacity;
     size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
-    size_t drawn;                /* triangles to rasterise */
     size_t *cells;               /* per part and stripe: its triangles there, then where they go in binned */
     size_t cell_capacity;
     int stripes;                 /* of the image; 0 when the bins could not be had */
@@ -83,14 +82,14 @@ static int by_first(const void *a, const void *b)
     return x->first < y->first ? -1 : (x->first > y->first);
 }
 
-/* The eager parts' ranges, merged (neighbouring chunks share a ring), cut
+/* The parts' vertex ranges, merged (neighbouring chunks share a ring), cut
  * into blocks: no vertex is in two blocks. */
 static void vertex_blocks(batch *b)
 {
     range merged[MAX_PARTS];
     size_t n = 0;
     for (size_t i = 0; i < b->part_count; i++)
-        if (b->parts[i].eager) merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
+        merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
     qsort(merged, n, sizeof *merged, by_first);
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
@@ -248,9 +247,11 @@ static void colour_part(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    const part *p = &b->parts[task];
+    part *p = &b->parts[task];
+    p->drawn = 0;
     for (size_t k = 0; k < p->items; k++) {
         item *it = &b->items[p->slot + k];
+        if (it->kind == CLIPPED) p->drawn += it->pieces;
         if (it->kind != SET_UP) continue;
         const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
@@ -259,6 +260,7 @@ static void colour_part(void *data, size_t task)
             continue;
         }
         tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);
+        p->drawn++;
     }
     if (b->stripes) count_part(b, task);
 }
@@ -275,11 +277,6 @@ static void each_triangle_of(batch *b, size_t part_index, void (*fn)(batch *, co
         else if (it->kind == CLIPPED)
             for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], part_index);
     }
-}
-
-static void each_triangle(batch *b, void (*fn)(batch *, const tg_triangle *, size_t))
-{
-    for (size_t i = 0; i < b->part_count; i++) each_triangle_of(b, i, fn);
 }
 
 /* Binning, in three steps: each part counts its triangles per stripe (in
@@ -305,12 +302,6 @@ static void file_triangle(batch *b, const tg_triangle *t, size_t part_index)
 }
 
 static void file_part(void *data, size_t task) { each_triangle_of(data, task, file_triangle); }
-
-static void count_drawn(batch *b, const tg_triangle *t, size_t part_index)
-{
-    (void)t, (void)part_index;
-    b->drawn++;
-}
 
 /* Room for the counts of phase 4: 0, or -1 out of memory (then no bins). */
 static int prepare_bins(batch *b, int stripes)
@@ -398,12 +389,10 @@ static void flush_batch(batch *b)
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
     b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
-    b->drawn = 0;
-    each_triangle(b, count_drawn);
     if (b->stripes && bin_stripes(b) == 0) {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
         tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
-        stats_owner->stats.drawn += b->drawn;
+        for (size_t i = 0; i < b->part_count; i++) stats_owner->stats.drawn += b->parts[i].drawn;
         for (int s = 0; s < stripes; s++) stats_owner->stats.fragments += b->fragments[s];
     } else {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
@@ -439,30 +428,24 @@ static batch *context_batch(tg_context *ctx)
     return b;
 }
 
-static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end, int eager)
+static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end)
 {
     if (b->part_count == MAX_PARTS || b->slots_used + count > BATCH) flush_batch(b);
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    b->parts[b->part_count++] = (part){first, count, v_first, v_end, eager, b->slots_used, 0, 0};
+    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, 0};
     b->slots_used += count;
 }
 
 /* 0 if the parallel path cannot be used (out of memory): draw serially. */
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end, int sparse)
+int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
-    if (sparse)  /* a few vertices of the range: those the triangles use, now, on this thread */
-        for (size_t t = first_triangle; t < first_triangle + triangle_count; t++)
-            for (int k = 0; k < 3; k++) {
-                uint32_t v = d->mesh->indices[3 * t + (size_t)k];
-                if (v >= v_first && v < v_end && !tg_cache_has(d, v)) tg_cache_transform(d, v);
-            }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
-        add_part(b, d, t, count, v_first, v_end, !sparse);
+        add_part(b, d, t, count, v_first, v_end);
     }
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;

@@ -72,9 +72,9 @@ int tg_is_finite_vertex(const tg_clip_vertex *v);
 /* bands.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
- * open); sparse: only the vertices they use are transformed. 0 if the
+ * open). 0 if the
  * parallel path cannot be used here (out of memory). */
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end, int sparse);
+int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 
