@@ -153,13 +153,19 @@ typedef struct { double distance; size_t index; } chunk_order;
 
 /* The side steps of a chunk's first ring, its inner rings and its last
  * ring: the ends take the coarser of their own and the neighbour's. */
-static void ring_steps(const tg_tube *t, size_t i, const detail *details, int *first, int *inner, int *last)
+typedef struct { int first, inner, last, segments; } ring_steps;
+
+static ring_steps steps_of(const tg_tube *t, size_t i, const detail *details)
 {
     const tg_chunk *c = &t->chunks[i];
-    *inner = details[i].side_step;
-    *first = c->first_of_path || i == 0 ? *inner : max_int(*inner, details[i - 1].side_step);
-    *last = c->last_of_path || i + 1 == t->chunk_count ? *inner : max_int(*inner, details[i + 1].side_step);
+    int inner = details[i].side_step;
+    ring_steps s = {c->first_of_path || i == 0 ? inner : max_int(inner, details[i - 1].side_step), inner,
+                    c->last_of_path || i + 1 == t->chunk_count ? inner : max_int(inner, details[i + 1].side_step), c->segments};
+    return s;
 }
+
+/* The side step of local ring r. */
+static int step_at(const ring_steps *s, int r) { return r == 0 ? s->first : (r == s->segments ? s->last : s->inner); }
 
 /* The local rings drawn (0, ring_step, 2 ring_step, ..., segments). */
 static int next_ring(const tg_chunk *c, detail d, int r) { return r + d.ring_step < c->segments ? r + d.ring_step : c->segments; }
@@ -168,13 +174,13 @@ static int next_ring(const tg_chunk *c, detail d, int r) { return r + d.ring_ste
 static void chunk_size(const tg_tube *t, size_t i, const detail *details, size_t *vertices, size_t *triangles)
 {
     const tg_chunk *c = &t->chunks[i];
-    int first, inner, last, n = t->sides;
-    ring_steps(t, i, details, &first, &inner, &last);
-    *vertices = (size_t)(n / first), *triangles = 0;
+    int n = t->sides;
+    ring_steps s = steps_of(t, i, details);
+    *vertices = (size_t)(n / s.first), *triangles = 0;
     for (int r = 0; r < c->segments; r = next_ring(c, details[i], r)) {
-        int q = next_ring(c, details[i], r), sa = r == 0 ? first : inner, sb = q == c->segments ? last : inner;
-        *vertices += (size_t)(n / sb);
-        *triangles += (size_t)(n / sa + n / sb);
+        int q = next_ring(c, details[i], r);
+        *vertices += (size_t)(n / step_at(&s, q));
+        *triangles += (size_t)(n / step_at(&s, r) + n / step_at(&s, q));
     }
 }
 
@@ -183,12 +189,12 @@ static void chunk_size(const tg_tube *t, size_t i, const detail *details, size_t
 static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail *details, frame_mesh *f)
 {
     const tg_chunk *c = &t->chunks[i];
-    int first, inner, last, n = t->sides;
-    ring_steps(t, i, details, &first, &inner, &last);
+    int n = t->sides;
+    ring_steps s = steps_of(t, i, details);
     strip_writer w = {f, n, {0}, {0}};
     size_t v0 = f->vertices, t0 = f->triangles;
     for (int r = 0;; r = next_ring(c, details[i], r)) {
-        int step = r == 0 ? first : (r == c->segments ? last : inner);
+        int step = step_at(&s, r);
         w.base[r] = f->vertices, w.step[r] = step;
         /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
         const float *ring_color = f->colors ? f->tube->colors + 4 * (c->first_vertex + (size_t)r * (size_t)n) : NULL;
@@ -202,7 +208,7 @@ static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail 
     }
     for (int r = 0; r < c->segments; r = next_ring(c, details[i], r)) {
         int q = next_ring(c, details[i], r);
-        strip(&w, r, q, r == 0 ? first : inner, q == c->segments ? last : inner);
+        strip(&w, r, q, step_at(&s, r), step_at(&s, q));
     }
     return tg_draw_mesh_part(ctx, &f->mesh, v0, f->vertices - v0, t0, f->triangles - t0);
 }
