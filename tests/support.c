@@ -86,3 +86,9 @@ void tg_assert_golden(const char *name, const uint8_t *rgba, int w, int h)
     }
     tg_image_free(&golden);
 }
+
+void tg_run_backwards(void *pool, size_t n, tg_task_fn fn, void *data)
+{
+    (void)pool;
+    for (size_t i = n; i-- > 0;) fn(data, i);
+}

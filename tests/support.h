@@ -8,6 +8,8 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "3dgen/render.h"
+
 /* Compares decoded pixels with tests/golden/NAME.png. With TG_UPDATE_GOLDEN=1
  * in the environment the golden is (re)written instead. On a mismatch writes
  * build/test-output/NAME.actual.png and NAME.diff.png and fails the test. */
@@ -16,5 +18,8 @@ void tg_assert_golden(const char *name, const uint8_t *rgba, int width, int heig
 void tg_hash_pixels(const uint8_t *rgba, int width, int height, char out[65]);
 /* Reads a whole file into a malloc'd NUL-terminated buffer (NULL if missing). */
 char *tg_read_text(const char *path, size_t *size);
+/* A tg_executor run() calling the tasks on this thread, last first: for
+ * checking that results do not depend on the order tasks run in. */
+void tg_run_backwards(void *pool, size_t n, tg_task_fn fn, void *data);
 
 #endif

@@ -232,6 +232,15 @@ static void test_near_plane_clipping_keeps_exactly_the_front_part(void **state)
     tg_framebuffer_free(&fb);
 }
 
+/* 64x64, black, a 60-degree perspective: for the two overlapping triangles. */
+static void perspective_scene(scene *s)
+{
+    assert_int_equal(tg_framebuffer_init(&s->fb, 64, 64), 0);
+    tg_framebuffer_clear(&s->fb, (tg_color){0, 0, 0, 1});
+    tg_context_init(&s->ctx, &s->fb);
+    s->ctx.projection = tg_perspective(60, 1, 0.5, 10);
+}
+
 static void draw_two_overlapping(tg_context *ctx, int near_first)
 {
     tg_color red = {1, 0, 0, 1}, blue = {0, 0, 1, 1};
@@ -247,20 +256,15 @@ static void test_nearer_triangle_wins_in_any_order(void **state)
     (void)state;
     uint8_t *images[2];
     for (int order = 0; order < 2; order++) {
-        tg_framebuffer fb;
-        assert_int_equal(tg_framebuffer_init(&fb, 64, 64), 0);
-        tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
-        tg_context ctx;
-        tg_context_init(&ctx, &fb);
-        ctx.projection = tg_perspective(60, 1, 0.5, 10);
-        draw_two_overlapping(&ctx, order);
-        const uint8_t *centre = tg_framebuffer_pixel(&fb, 32, 34);
+        scene s;
+        perspective_scene(&s);
+        draw_two_overlapping(&s.ctx, order);
+        const uint8_t *centre = tg_framebuffer_pixel(&s.fb, 32, 34);
         assert_int_equal(centre[0], 255);
         assert_int_equal(centre[2], 0);
         images[order] = malloc(64 * 64 * 4);
-        memcpy(images[order], fb.color, 64 * 64 * 4);
-        tg_context_free(&ctx);
-        tg_framebuffer_free(&fb);
+        memcpy(images[order], s.fb.color, 64 * 64 * 4);
+        scene_free(&s);
     }
     assert_memory_equal(images[0], images[1], 64 * 64 * 4);
     free(images[0]);
@@ -378,30 +382,25 @@ static void test_culling_and_flat_shading(void **state)
 static void test_slow_motion_budget_and_rejections(void **state)
 {
     (void)state;
-    tg_framebuffer fb;
-    assert_int_equal(tg_framebuffer_init(&fb, 64, 64), 0);
-    tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
-    ctx.projection = tg_perspective(60, 1, 0.5, 10);
+    scene s;
+    perspective_scene(&s);
     uint8_t rejected[64 * 64] = {0};
     tg_slow_motion slow = {1, 0, 0, rejected};
-    ctx.slow = &slow;
-    draw_two_overlapping(&ctx, 1);  /* red near first, then blue far */
+    s.ctx.slow = &slow;
+    draw_two_overlapping(&s.ctx, 1);  /* red near first, then blue far */
     assert_int_equal(slow.count, 1);
-    assert_int_equal(tg_framebuffer_pixel(&fb, 32, 34)[0], 255);
+    assert_int_equal(tg_framebuffer_pixel(&s.fb, 32, 34)[0], 255);
     int marked = 0;
     for (int i = 0; i < 64 * 64; i++) marked += rejected[i];
     assert_int_equal(marked, 0);    /* the blue one was never rasterised */
     slow = (tg_slow_motion){2, 0, 1, rejected};
-    tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
-    draw_two_overlapping(&ctx, 1);
+    tg_framebuffer_clear(&s.fb, (tg_color){0, 0, 0, 1});
+    draw_two_overlapping(&s.ctx, 1);
     assert_int_equal(slow.count, 2);
     for (int i = 0; i < 64 * 64; i++) marked += rejected[i];
     assert_true(marked > 100);      /* the far triangle lost behind the near one */
     assert_int_equal(rejected[34 * 64 + 32], 1);
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
+    scene_free(&s);
 }
 
 /* One batch, two meshes with the same vertex numbers: the vertex cache
@@ -419,12 +418,6 @@ static void draw_two_meshes(scene *s, int batch)
     if (batch) tg_end_batch(&s->ctx);
 }
 
-static void serial_run(void *pool, size_t n, tg_task_fn fn, void *data)
-{
-    (void)pool;
-    for (size_t i = n; i-- > 0;) fn(data, i);  /* backwards: order must not matter */
-}
-
 static void test_batch_of_two_meshes(void **state)
 {
     (void)state;
@@ -433,7 +426,7 @@ static void test_batch_of_two_meshes(void **state)
     draw_two_meshes(&plain, 0);
     for (int threads = 1; threads <= 2; threads++) {
         pixel_scene(&batched, W, H);
-        batched.ctx.executor = (tg_executor){serial_run, NULL, threads};
+        batched.ctx.executor = (tg_executor){tg_run_backwards, NULL, threads};  /* order must not matter */
         draw_two_meshes(&batched, 1);
         assert_memory_equal(batched.fb.color, plain.fb.color, (size_t)W * H * 4);
         scene_free(&batched);

@@ -343,12 +343,6 @@ static void test_culling_chunks_cover_the_mesh(void **state)
 
 /* Rings are built in blocks as tasks: run in any order (here backwards),
  * they give the same mesh as one thread. */
-static void backwards(void *pool, size_t n, tg_task_fn fn, void *data)
-{
-    (void)pool;
-    for (size_t i = n; i-- > 0;) fn(data, i);
-}
-
 static void test_mesh_is_the_same_built_in_tasks(void **state)
 {
     (void)state;
@@ -358,7 +352,7 @@ static void test_mesh_is_the_same_built_in_tasks(void **state)
     tg_tube_options o = tg_tube_defaults(&c);
     o.sides = 36;
     tg_tube serial = build(&c, o);
-    o.executor = (tg_executor){backwards, NULL, 2};
+    o.executor = (tg_executor){tg_run_backwards, NULL, 2};
     tg_tube tasks = build(&c, o);
     assert_int_equal(serial.vertex_count, tasks.vertex_count);
     assert_int_equal(serial.triangle_count, tasks.triangle_count);
