@@ -8,6 +8,8 @@
 #ifndef TG_RINGS_H
 #define TG_RINGS_H
 
+#include <math.h>
+
 #include "3dgen/model.h"
 
 typedef struct { double x, y, z; } dvec3;
@@ -42,6 +44,10 @@ static inline dvec3 dv_cross(dvec3 a, dvec3 b)
 {
     return dv(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-dvec3 dv_normalize(dvec3 a);
+static inline dvec3 dv_normalize(dvec3 a)
+{
+    double len = sqrt(dv_dot(a, a));
+    return len > 0 ? dv_scale(a, 1.0 / len) : a;
+}
 
 #endif

@@ -12,12 +12,6 @@
 
 #include "rings.h"
 
-dvec3 dv_normalize(dvec3 a)
-{
-    double len = sqrt(dv_dot(a, a));
-    return len > 0 ? dv_scale(a, 1.0 / len) : a;
-}
-
 int tg_rings_alloc(tg_ring_list *list, size_t rings, size_t paths)
 {
     memset(list, 0, sizeof *list);

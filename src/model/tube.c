@@ -113,6 +113,29 @@ static dvec3 smooth_normal_at(const builder *b, const tg_ring *r, int k, dvec3 l
     return dv_normalize(out);
 }
 
+/* The usual case of smooth_normal_at for a whole ring: the central
+ * difference's normal, with the same operations in the same order, in a
+ * loop without calls so that the processor overlaps the vertices' square
+ * roots and divisions. ok[k] is 0 where smooth_normal_at's fallbacks are
+ * needed (the caller then asks it). */
+static void central_normals(const builder *b, const tg_ring *r, const dvec3 *lo, const dvec3 *here, const dvec3 *hi,
+                            dvec3 *normal, unsigned char *ok)
+{
+    for (int k = 0; k < b->n; k++) {
+        dvec3 out = dv_sub(here[k], r->centre);
+        dvec3 around = dv_add(dv_scale(r->u, -b->sines[k]), dv_scale(r->v, b->cosines[k]));
+        dvec3 along = dv_sub(hi[k], lo[k]);
+        dvec3 n = dv_cross(along, around);
+        double len2 = dv_dot(n, n), scale = dv_dot(along, along) * dv_dot(around, around);
+        int usable = len2 > 1e-18 * scale && len2 > 0;
+        double len = sqrt(len2);
+        n = dv_scale(n, usable ? 1.0 / len : 0.0);
+        if (dv_dot(n, out) < 0) n = dv_scale(n, -1);
+        normal[k] = n;
+        ok[k] = (unsigned char)(usable && dv_dot(n, out) > 1e-3 * sqrt(dv_dot(out, out)));
+    }
+}
+
 static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, size_t i, int k)
 {
     size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < m ? i + 1 : i;
@@ -122,7 +145,17 @@ static dvec3 smooth_normal(const builder *b, const tg_ring *rings, size_t m, siz
 
 static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
 {
-    for (int k = 0; k < b->n; k++) out[k] = ring_vertex(b, r, k);
+    for (int k = 0; k < b->n; k++) out[k] = ring_point(r, b->cosines[k], b->sines[k]);
+}
+
+/* Tasks over all of a mesh's vertices or chunks, on the caller's executor
+ * if it has one. Each task writes only its own results. */
+static void run_tasks(const tg_tube_options *o, size_t n, tg_task_fn fn, void *data)
+{
+    const tg_executor *ex = &o->executor;
+    if (ex->run && n > 1) ex->run(ex->pool, n, fn, data);
+    else
+        for (size_t i = 0; i < n; i++) fn(data, i);
 }
 
 /* Smooth normals, ring colours: one shared vertex per ring side. Ring i's
@@ -143,20 +176,25 @@ static void build_ring_block(void *data, size_t task)
     const shared_job *job = data;
     const builder *b = job->b;
     size_t n = (size_t)b->n, first = task * RING_BLOCK, end = first + RING_BLOCK < job->m ? first + RING_BLOCK : job->m;
-    dvec3 *buf = malloc(3 * n * sizeof *buf);
-    if (!buf) {
+    dvec3 *buf = malloc(4 * n * sizeof *buf);
+    unsigned char *ok = malloc(n);
+    if (!buf || !ok) {
+        free(buf);
+        free(ok);
         job->task_failed[task] = 1;
         return;
     }
-    dvec3 *lo = buf, *here = buf + n, *hi = buf + 2 * n;
+    dvec3 *lo = buf, *here = buf + n, *hi = buf + 2 * n, *normal = buf + 3 * n;
     if (first > 0) ring_points(b, &job->rings[first - 1], lo);
     ring_points(b, &job->rings[first], here);
     for (size_t i = first; i < end; i++) {
         if (i + 1 < job->m) ring_points(b, &job->rings[i + 1], hi);
         const dvec3 *prev = i > 0 ? lo : here, *next = i + 1 < job->m ? hi : here;
-        for (int k = 0; k < b->n; k++)
-            store_vertex(b->t, job->v_base + i * n + (size_t)k,
-                         here[k], smooth_normal_at(b, &job->rings[i], k, prev[k], here[k], next[k]), job->rings[i].rgb);
+        central_normals(b, &job->rings[i], prev, here, next, normal, ok);
+        for (int k = 0; k < b->n; k++) {
+            if (!ok[k]) normal[k] = smooth_normal_at(b, &job->rings[i], k, prev[k], here[k], next[k]);
+            store_vertex(b->t, job->v_base + i * n + (size_t)k, here[k], normal[k], job->rings[i].rgb);
+        }
         if (i + 1 < job->m)
             for (size_t k = 0; k < n; k++) {
                 size_t k1 = (k + 1) % n, a = job->v_base + i * n + k, bb = job->v_base + i * n + k1;
@@ -166,6 +204,7 @@ static void build_ring_block(void *data, size_t task)
         lo = here, here = hi, hi = t;
     }
     free(buf);
+    free(ok);
 }
 
 static int build_shared(builder *b, const tg_ring *rings, size_t m)
@@ -174,10 +213,7 @@ static int build_shared(builder *b, const tg_ring *rings, size_t m)
     int *failed = calloc(tasks ? tasks : 1, sizeof *failed);
     if (!failed) return -1;
     shared_job job = {b, rings, m, b->v, b->tri, failed};
-    const tg_executor *ex = &b->opt->executor;
-    if (ex->run && tasks > 1) ex->run(ex->pool, tasks, build_ring_block, &job);
-    else
-        for (size_t i = 0; i < tasks; i++) build_ring_block(&job, i);
+    run_tasks(b->opt, tasks, build_ring_block, &job);
     int rc = 0;
     for (size_t i = 0; i < tasks; i++) rc |= failed[i];
     free(failed);
@@ -284,16 +320,52 @@ size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
     return s.triangles;
 }
 
-static void compute_bounds(tg_tube *t)
+/* The bounding box of vertices [v0, v1) (v0 < v1). */
+static tg_bounds box_of(const tg_tube *t, size_t v0, size_t v1)
 {
-    tg_bounds b = {tg_v3(0, 0, 0), tg_v3(0, 0, 0)};
-    for (size_t i = 0; i < t->vertex_count; i++) {
-        tg_vec3 p = tg_v3(t->positions[3 * i], t->positions[3 * i + 1], t->positions[3 * i + 2]);
-        if (i == 0) b.min = b.max = p;
-        b.min = tg_v3(p.x < b.min.x ? p.x : b.min.x, p.y < b.min.y ? p.y : b.min.y, p.z < b.min.z ? p.z : b.min.z);
-        b.max = tg_v3(p.x > b.max.x ? p.x : b.max.x, p.y > b.max.y ? p.y : b.max.y, p.z > b.max.z ? p.z : b.max.z);
+    const float *p = t->positions + 3 * v0;
+    tg_bounds b = {tg_v3(p[0], p[1], p[2]), tg_v3(p[0], p[1], p[2])};
+    for (size_t i = v0 + 1; i < v1; i++) {
+        p = t->positions + 3 * i;
+        b.min = tg_v3(p[0] < b.min.x ? p[0] : b.min.x, p[1] < b.min.y ? p[1] : b.min.y, p[2] < b.min.z ? p[2] : b.min.z);
+        b.max = tg_v3(p[0] > b.max.x ? p[0] : b.max.x, p[1] > b.max.y ? p[1] : b.max.y, p[2] > b.max.z ? p[2] : b.max.z);
     }
-    t->bounds = b;
+    return b;
+}
+
+static tg_bounds box_union(tg_bounds a, tg_bounds b)
+{
+    a.min = tg_v3(b.min.x < a.min.x ? b.min.x : a.min.x, b.min.y < a.min.y ? b.min.y : a.min.y,
+                  b.min.z < a.min.z ? b.min.z : a.min.z);
+    a.max = tg_v3(b.max.x > a.max.x ? b.max.x : a.max.x, b.max.y > a.max.y ? b.max.y : a.max.y,
+                  b.max.z > a.max.z ? b.max.z : a.max.z);
+    return a;
+}
+
+/* The whole mesh's box from boxes of blocks of vertices: minima and maxima
+ * are exact, so any split gives the same box. */
+#define BOUNDS_BLOCK 65536
+typedef struct { const tg_tube *t; tg_bounds *block; } bounds_job;
+
+static void bound_block(void *data, size_t task)
+{
+    const bounds_job *job = data;
+    size_t v0 = task * BOUNDS_BLOCK, v1 = v0 + BOUNDS_BLOCK < job->t->vertex_count ? v0 + BOUNDS_BLOCK : job->t->vertex_count;
+    job->block[task] = box_of(job->t, v0, v1);
+}
+
+static int compute_bounds(tg_tube *t, const tg_tube_options *o)
+{
+    t->bounds = (tg_bounds){tg_v3(0, 0, 0), tg_v3(0, 0, 0)};
+    size_t blocks = (t->vertex_count + BOUNDS_BLOCK - 1) / BOUNDS_BLOCK;
+    if (blocks == 0) return 0;
+    bounds_job job = {t, malloc(blocks * sizeof *job.block)};
+    if (!job.block) return -1;
+    run_tasks(o, blocks, bound_block, &job);
+    t->bounds = job.block[0];
+    for (size_t i = 1; i < blocks; i++) t->bounds = box_union(t->bounds, job.block[i]);
+    free(job.block);
+    return 0;
 }
 
 static int allocate(tg_tube *t, mesh_size s)
@@ -334,21 +406,25 @@ static void free_builder(builder *b)
 }
 
 /* Chunks: TG_CHUNK_SEGMENTS segments of a path each; the ranges follow
- * from the layouts above (shared ring vertices, or vertices per segment). */
-static void add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
+ * from the layouts above (shared ring vertices, or vertices per segment).
+ * Their spheres are found once all vertices are stored (chunk_spheres). */
+static tg_chunk *add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
 {
     tg_chunk *c = &t->chunks[t->chunk_count++];
     memset(c, 0, sizeof *c);
     c->first_vertex = v0, c->vertex_count = v1 - v0;
     c->first_triangle = t0, c->triangle_count = t1 - t0;
-    tg_vec3 lo = tg_v3(0, 0, 0), hi = lo;
-    for (size_t i = v0; i < v1; i++) {
-        const float *p = t->positions + 3 * i;
-        if (i == v0) lo = hi = tg_v3(p[0], p[1], p[2]);
-        lo = tg_v3(p[0] < lo.x ? p[0] : lo.x, p[1] < lo.y ? p[1] : lo.y, p[2] < lo.z ? p[2] : lo.z);
-        hi = tg_v3(p[0] > hi.x ? p[0] : hi.x, p[1] > hi.y ? p[1] : hi.y, p[2] > hi.z ? p[2] : hi.z);
-    }
-    c->centre = tg_v3_scale(tg_v3_add(lo, hi), 0.5f);
+    return c;
+}
+
+/* A chunk's bounding sphere: centred in its box, through its farthest vertex. */
+static void chunk_sphere(void *data, size_t task)
+{
+    const tg_tube *t = data;
+    tg_chunk *c = &t->chunks[task];
+    size_t v0 = c->first_vertex, v1 = v0 + c->vertex_count;
+    tg_bounds box = box_of(t, v0, v1);
+    c->centre = tg_v3_scale(tg_v3_add(box.min, box.max), 0.5f);
     float r2 = 0;  /* sqrt is monotonic: the root of the largest square is the largest distance */
     for (size_t i = v0; i < v1; i++) {
         const float *p = t->positions + 3 * i;
@@ -371,8 +447,7 @@ static int build_path(builder *b, const tg_ring *rings, size_t m)
         size_t e = s + TG_CHUNK_SEGMENTS < m - 1 ? s + TG_CHUNK_SEGMENTS : m - 1;  /* segments [s, e) */
         size_t v0 = shared_vertices(b->opt) ? v_start + s * n : v_start + s * per_segment_vertices;
         size_t v1 = shared_vertices(b->opt) ? v_start + (e + 1) * n : v_start + e * per_segment_vertices;
-        add_chunk(b->t, v0, v1, t_start + s * 2 * n, t_start + e * 2 * n);
-        tg_chunk *c = &b->t->chunks[b->t->chunk_count - 1];
+        tg_chunk *c = add_chunk(b->t, v0, v1, t_start + s * 2 * n, t_start + e * 2 * n);
         c->lod_ok = shared_vertices(b->opt);
         c->segments = (int)(e - s);
         c->first_of_path = s == 0;
@@ -479,7 +554,12 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     t->triangle_count = b.tri;
     free_builder(&b);
     tg_rings_free(&rings);
-    compute_bounds(t);
+    run_tasks(o, t->chunk_count, chunk_sphere, t);
+    if (compute_bounds(t, o) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+        tg_tube_free(t);
+        return -1;
+    }
     t->mesh = (tg_mesh){t->vertex_count, t->positions, t->normals, t->colors, t->triangle_count, t->indices};
     return 0;
 }
