@@ -11,7 +11,7 @@
 enum { S = 160, RING = 24, RINGS = 32 };
 
 /* SHA-256 of the 160x160 RGBA pixels of tests/golden/scene.png. */
-#define SCENE_SHA256 "c51aa2387518d3a66e4ac99deee022faa879a79a72e6cf79d33fdcffff2df74c"
+#define SCENE_SHA256 "cdd666abf09736c25a32969e686e0b8594aff30fa08f1db81ea32bde573d9968"
 
 /* A torus (major radius 1, minor 0.35) with a colour ramp around it. */
 static void build_torus(float *pos, float *nrm, float *col, uint32_t *idx)

@@ -6,11 +6,12 @@
  *   3. write depth and colour
  *
  * A pixel's numbers depend only on its triangle, its row and its place in
- * the row's span: depth is stepped along the span in exact integers from
- * its value at the span's first pixel, colours are exact at the ends of
- * 8-pixel runs and stepped, again in integers, between them. So stepping
- * and computing one fragment alone (explain) give the same bits, and the
- * order in which rows or stripes are drawn never matters.
+ * the row's span: depth and screen-linear colours are integer planes set
+ * up once per triangle (setup.c), stepped exactly along the span; the
+ * perspective-correct colours are exact at the ends of 8-pixel runs and
+ * stepped, again in integers, between them. So stepping and computing one
+ * fragment alone (explain) give the same bits, and the order in which rows
+ * or stripes are drawn never matters.
  */
 #include "pipeline.h"
 
@@ -27,10 +28,13 @@ static uint32_t depth_to_fixed(double z)
     return (uint32_t)d;
 }
 
-/* Depth in fixed point (TG_DEPTH_FRACTION bits below a buffer unit) at a
- * span's first pixel, from its edge functions; see setup.c. */
-static int64_t span_depth(const tg_triangle *t, int64_t e1, int64_t e2)
+/* Depth in fixed point (TG_DEPTH_FRACTION bits below a buffer unit) at
+ * the first pixel x0 of a span of row `row`, whose edge functions there
+ * are e1, e2; see setup.c. */
+static int64_t span_depth(const tg_triangle *t, int x0, int row, int64_t e1, int64_t e2)
 {
+    if (t->depth_plane)
+        return t->depth_origin + (int64_t)(row - t->min_row) * t->depth_dy + (int64_t)(x0 - t->min_x) * t->depth_dx;
     double z = t->z[0] + (double)e1 * t->dz[1] + (double)e2 * t->dz[2];
     double unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
     return tg_floor_to_int64(tg_clamp_abs(z * unit, 4.0 * unit));
@@ -110,15 +114,12 @@ static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t 
         out[k] = (uint8_t)((uint32_t)(r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) >> 16);
 }
 
-/* Affine colours (setup.c, color_plane): the value at a span's first pixel
- * in 1/65536 of a level, and the bytes at n pixels further on. */
-static void span_color(const tg_triangle *t, int64_t e1, int64_t e2, int64_t c[4])
+/* Affine colours (setup.c, color_plane): the integer planes' values at
+ * pixel (x, row), in 1/65536 of a level. */
+static void plane_color(const tg_triangle *t, int x, int row, int64_t c[4])
 {
-    const double unit = 255.0 * COLOR_ONE, limit = 4.0 * unit;
-    for (int k = 0; k < 4; k++) {
-        double v = (double)t->color[0][k] * unit + (double)e1 * t->dc[0][k] + (double)e2 * t->dc[1][k];
-        c[k] = tg_floor_to_int64(tg_clamp_abs(v, limit) + 0.5);
-    }
+    int64_t down = row - t->min_row, right = x - t->min_x;
+    for (int k = 0; k < 4; k++) c[k] = t->color_origin[k] + down * t->color_dy[k] + right * t->color_dx[k];
 }
 
 static inline uint8_t level_byte(int64_t c)
@@ -126,11 +127,6 @@ static inline uint8_t level_byte(int64_t c)
     if (c <= 0) return 0;
     if (c >= 255 * COLOR_ONE) return 255;
     return (uint8_t)((uint64_t)(c + COLOR_ONE / 2) >> 16);  /* COLOR_ONE is 2^16 */
-}
-
-static inline void affine_bytes(const tg_triangle *t, const int64_t c[4], int64_t n, uint8_t out[4])
-{
-    for (int k = 0; k < 4; k++) out[k] = level_byte(c[k] + n * t->color_dx[k]);
 }
 
 /* THE Z-TEST: GL_LESS, the fragment passes if it is nearer than what is stored. */
@@ -198,15 +194,15 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
                           const int64_t step[3])
 {
     int64_t back = x - x0;  /* to the span's first pixel */
-    int64_t z = span_depth(t, e[1] - back * step[1], e[2] - back * step[2]) + back * t->depth_dx;
+    int64_t z = span_depth(t, x0, row, e[1] - back * step[1], e[2] - back * step[2]) + back * t->depth_dx;
     tg_fragment_record *record = NULL;
     if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
     if (!depth_stage(ctx, x, row, depth_from_fixed(z))) return;
     uint8_t *p = pixel(ctx, x, row);
     if (t->affine) {
         int64_t c[4];
-        span_color(t, e[1] - back * step[1], e[2] - back * step[2], c);
-        affine_bytes(t, c, back, p);
+        plane_color(t, x, row, c);
+        for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
     } else {
         run r;
         if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
@@ -238,11 +234,11 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     const tg_occlusion *o = &ctx->occlusion;
     if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * (size_t)o->cols + (size_t)(x0 / TG_TILE), 1,
                         (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
-    int64_t z = span_depth(t, e1, e2);
+    int64_t z = span_depth(t, x0, row, e1, e2);
     const int64_t dz = t->depth_dx;
     if (t->affine) {  /* small triangles, most of them: no division at all */
-        int64_t c[4];  /* at x, stepped: exact integers, the same as c(x0) + (x - x0) dx */
-        span_color(t, e1, e2, c);
+        int64_t c[4];  /* at x, stepped: exact integers, the same as the plane at x */
+        plane_color(t, x0, row, c);
         const int64_t *dc = t->color_dx;
         for (int x = x0; x <= x1; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
             uint32_t d = depth_from_fixed(z);

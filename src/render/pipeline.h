@@ -73,13 +73,18 @@ typedef struct tg_triangle {
      * exact integers, so a pixel's depth is the same stepped or computed. */
     double dz[3];
     int64_t depth_dx;
-    /* Colours linear in screen space (when 1/w is the same within 1% over
-     * the triangle, perspective correction changes no level): per channel
-     * c_0 + E_1 dc[0][k] + E_2 dc[1][k], in units of 1/65536 of a level,
-     * and color_dx[k] per pixel, stepped in integers like depth. */
+    /* Most triangles: depth as an integer plane instead, its value at the
+     * bounding box's first pixel (min_x, min_row) plus depth_dx per pixel
+     * right and depth_dy per row down, rounded once here. (Not for slivers,
+     * whose depth can change by more than the whole range from one pixel to
+     * the next: they take it per span as above.) */
+    int depth_plane;
+    int64_t depth_origin, depth_dy;
+    /* Colours linear in screen space (when 1/w is nearly the same over
+     * the triangle, perspective correction changes no level): an integer
+     * plane like depth's, per channel, in units of 1/65536 of a level. */
     int affine;
-    double dc[2][4];
-    int64_t color_dx[4];
+    int64_t color_origin[4], color_dx[4], color_dy[4];
     float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
     int front;                 /* front-facing */
@@ -99,6 +104,13 @@ static inline int64_t tg_floor_to_int64(double v)
 {
     int64_t i = (int64_t)v;
     return (double)i > v ? i - 1 : i;
+}
+
+/* Edge function i (raster.c) at the point (px, py), in sub-pixel units. */
+static inline int64_t tg_edge_at(const tg_triangle *t, int i, int64_t px, int64_t py)
+{
+    int j = (i + 1) % 3, k = (i + 2) % 3;
+    return (t->x[k] - t->x[j]) * (py - t->y[j]) - (t->y[k] - t->y[j]) * (px - t->x[j]);
 }
 
 /* Floor division for a positive divisor (C's / truncates towards zero). */

@@ -15,12 +15,6 @@
  */
 #include "pipeline.h"
 
-static int64_t edge_at(const tg_triangle *t, int i, int64_t px, int64_t py)
-{
-    int j = (i + 1) % 3, k = (i + 2) % 3;
-    return (t->x[k] - t->x[j]) * (py - t->y[j]) - (t->y[k] - t->y[j]) * (px - t->x[j]);
-}
-
 /* The pixels k = 0, 1, ... of a row where e + k * step >= 0, as [lo, hi]
  * intersected into *lo, *hi. Exact: the bound is estimated in double (a
  * 64-bit integer division costs as much as walking 30 pixels) and then
@@ -77,7 +71,7 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
         int j = (i + 1) % 3, k = (i + 2) % 3;
         step[i] = -(t->y[k] - t->y[j]) * one;
         down[i] = (t->x[k] - t->x[j]) * one;
-        e[i] = edge_at(t, i, t->min_x * one + half, first_row * one + half);
+        e[i] = tg_edge_at(t, i, t->min_x * one + half, first_row * one + half);
     }
     /* Narrow boxes: walking to the run is cheaper than solving for it. */
     int narrow = t->max_x - t->min_x < 8;

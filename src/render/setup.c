@@ -96,29 +96,58 @@ int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y
     return bounding_box(ctx, t);
 }
 
-/* What the planes below share: 1 / area2, and the change of E_1 and E_2
- * one pixel to the right (raster.c's step). */
-typedef struct plane_basis { double inv_area, right1, right2; } plane_basis;
+/* What the planes below share: 1 / area2, the change of E_1 and E_2 one
+ * pixel to the right (raster.c's step) and one row down, and their values
+ * at the centre of the bounding box's first pixel. */
+typedef struct plane_basis { double inv_area, right1, right2, down1, down2, origin1, origin2; } plane_basis;
 
 static plane_basis basis_of(const tg_triangle *t)
 {
-    const double one = TG_SUBPIXEL_ONE;
-    plane_basis p = {1.0 / (double)t->area2, -(double)(t->y[0] - t->y[2]) * one, -(double)(t->y[1] - t->y[0]) * one};
+    const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
+    int64_t ox = t->min_x * one + half, oy = t->min_row * one + half;
+    plane_basis p = {1.0 / (double)t->area2,
+                     -(double)(t->y[0] - t->y[2]) * (double)one, -(double)(t->y[1] - t->y[0]) * (double)one,
+                     (double)(t->x[0] - t->x[2]) * (double)one, (double)(t->x[1] - t->x[0]) * (double)one,
+                     (double)tg_edge_at(t, 1, ox, oy), (double)tg_edge_at(t, 2, ox, oy)};
     return p;
 }
 
+/* An integer plane: v0 + E_1 d1 + E_2 d2 (d1, d2 per unit of E, in the
+ * plane's fixed point) at the first pixel, and its steps right and down,
+ * each rounded once. 0 when a step exceeds max_step, the plane of a sliver:
+ * the caller then keeps its per-span path. Otherwise every value it can
+ * reach in a framebuffer (at most 2^15 steps from the first pixel) stays
+ * within max_step 2^16 of the plane's range, far inside int64_t. */
+static inline int integer_plane(double v0, double d1, double d2, const plane_basis *p, double max_step, int64_t *origin,
+                         int64_t *dx, int64_t *dy)
+{
+    double right = p->right1 * d1 + p->right2 * d2, down = p->down1 * d1 + p->down2 * d2;
+    if (!(right >= -max_step && right <= max_step && down >= -max_step && down <= max_step)) return 0;
+    double at = v0 + p->origin1 * d1 + p->origin2 * d2;
+    const double limit = max_step * 65536.0 * 2.0;
+    *origin = tg_floor_to_int64(tg_clamp_abs(at, limit) + 0.5);
+    *dx = tg_floor_to_int64(right + 0.5);
+    *dy = tg_floor_to_int64(down + 0.5);
+    return 1;
+}
+
 /* Window depth is linear in window space (GL 1.5 spec 3.5.1): z = z0 +
- * (E1 (z1 - z0) + E2 (z2 - z0)) / area2, E_i the edge functions. The
- * step per pixel to the right, in fixed point, is rounded once here. Inside
- * a triangle z stays in [0, 1], so two pixels of one span differ by less
- * than the whole range: a larger step belongs to a sliver whose spans are
- * single pixels, and is clamped so that no product can overflow. */
+ * (E1 (z1 - z0) + E2 (z2 - z0)) / area2, E_i the edge functions. Most
+ * triangles take it as an integer plane; a sliver, whose depth may jump by
+ * more than the whole range between neighbouring pixels, per span from
+ * its first pixel with the step per pixel to the right, clamped: inside a
+ * triangle z stays in [0, 1], so two pixels of one span differ by less
+ * than the whole range, and a larger step belongs to a sliver whose spans
+ * are single pixels. */
 static void depth_plane(tg_triangle *t, const plane_basis *p)
 {
     t->dz[0] = 0.0;
     t->dz[1] = (t->z[1] - t->z[0]) * p->inv_area;
     t->dz[2] = (t->z[2] - t->z[0]) * p->inv_area;
     const double unit = (double)TG_DEPTH_MAX * (double)(1 << TG_DEPTH_FRACTION);
+    t->depth_plane = integer_plane(t->z[0] * unit, t->dz[1] * unit, t->dz[2] * unit, p, unit, &t->depth_origin,
+                                   &t->depth_dx, &t->depth_dy);
+    if (t->depth_plane) return;
     double right = (p->right1 * t->dz[1] + p->right2 * t->dz[2]) * unit;
     t->depth_dx = tg_floor_to_int64(tg_clamp_abs(right, 2.0 * unit) + 0.5);
 }
@@ -127,8 +156,8 @@ static void depth_plane(tg_triangle *t, const plane_basis *p)
  * apart. Linear interpolation in screen space (GL 1.5 spec 3.5.1 allows it
  * for colours) then differs from the perspective-correct value by at most
  * about (w_max / w_min - 1) / 4 of the colours' spread; when that is under
- * half a level the triangle takes the linear colours, without a division
- * per run of pixels. */
+ * half a level the triangle takes the linear colours as integer planes,
+ * without a division per run of pixels. */
 static void color_plane(tg_triangle *t, const plane_basis *p)
 {
     double lo = t->inv_w[0], hi = t->inv_w[0];
@@ -147,13 +176,12 @@ static void color_plane(tg_triangle *t, const plane_basis *p)
     }
     /* (hi / lo - 1) / 4 * spread * 255 <= 0.5, without dividing */
     t->affine = !t->flat && lo > 0.0 && (hi - lo) * (double)spread * 255.0 <= 2.0 * lo;
-    if (!t->affine) return;
     const double unit = 255.0 * 65536.0;
-    for (int k = 0; k < 4; k++) {
-        t->dc[0][k] = ((double)t->color[1][k] - t->color[0][k]) * p->inv_area * unit;
-        t->dc[1][k] = ((double)t->color[2][k] - t->color[0][k]) * p->inv_area * unit;
-        double right = p->right1 * t->dc[0][k] + p->right2 * t->dc[1][k];  /* as depth: clamped so that nothing overflows */
-        t->color_dx[k] = tg_floor_to_int64(tg_clamp_abs(right, 2.0 * unit) + 0.5);
+    for (int k = 0; k < 4 && t->affine; k++) {
+        double d1 = ((double)t->color[1][k] - t->color[0][k]) * p->inv_area * unit;
+        double d2 = ((double)t->color[2][k] - t->color[0][k]) * p->inv_area * unit;
+        t->affine = integer_plane((double)t->color[0][k] * unit, d1, d2, p, 2.0 * unit, &t->color_origin[k],
+                                  &t->color_dx[k], &t->color_dy[k]);
     }
 }
 
