@@ -2,8 +2,9 @@
  * with as many ring sides as its size on screen needs, about one side per
  * LOD_PIXELS pixels of circumference, from the full count down to a floor,
  * (LOD_PIXELS_INSIDE when the eye is inside the tube: there the wall has no
- * silhouette, and the bench finds no pixel more than 2 levels off even at
- * one side per 8 pixels), and as many of its rings as keep them about
+ * silhouette; over 548 inside views of each digestive model, looking
+ * forward, back and to both sides, at most 0.33% of pixels are more than 2
+ * levels off at one side per 8 pixels), and as many of its rings as keep them about
  * RING_PIXELS apart on screen
  * (from outside, the digestive model's 2733 rings are much closer than a
  * pixel). The bench measures what this costs: under 1% of pixels differ
@@ -25,7 +26,7 @@
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
-#define LOD_PIXELS_INSIDE 4.0  /* the same with the eye inside the tube */
+#define LOD_PIXELS_INSIDE 8.0  /* the same with the eye inside the tube */
 #define RING_PIXELS 2.0  /* screen pixels between the rings drawn */
 
 /* The chain of side counts for n sides, finest first; returns its length. */
