@@ -74,8 +74,10 @@ static inline void exact_color(const tg_triangle *t, int64_t e0, int64_t e1, int
 #define COLOR_ONE 65536
 typedef struct run {
     int first, last;          /* its pixels */
+    int end;                  /* where the next exact value is taken (-1: no run yet) */
     int32_t at_first[4];      /* exact colour at first, clamped, 16.16 */
-    int32_t per_pixel[4];     /* (exact colour where the next run begins - at_first) / distance, truncated */
+    int32_t at_end[4];        /* the same at end */
+    int32_t per_pixel[4];     /* (at_end - at_first) / distance, truncated */
 } run;
 
 static int32_t color_fixed(float c)
@@ -86,20 +88,30 @@ static int32_t color_fixed(float c)
     return (int32_t)v;
 }
 
-/* The run of span [x0, x1] that holds pixel x; e: edge functions at x. */
+/* The exact colour d pixels from the pixel whose edge functions are e. */
+static void exact_fixed(const tg_triangle *t, const int64_t e[3], const int64_t step[3], int64_t d, int32_t out[4])
+{
+    float c[4];
+    exact_color(t, e[0] + d * step[0], e[1] + d * step[1], e[2] + d * step[2], c);
+    for (int k = 0; k < 4; k++) out[k] = color_fixed(c[k]);
+}
+
+/* The run of span [x0, x1] that holds pixel x; e: edge functions at x.
+ * *r is a run of the same span before it (or has end -1): where that one
+ * ended, this one begins, and its exact colour there is taken over. */
 static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[3], const int64_t step[3], run *r)
 {
     int start = x / TG_RUN * TG_RUN;  /* x >= 0: pixels are inside the framebuffer */
-    r->first = start > x0 ? start : x0;
+    int first = start > x0 ? start : x0;
+    if (r->end == first) memcpy(r->at_first, r->at_end, sizeof r->at_first);
+    else exact_fixed(t, e, step, first - x, r->at_first);
+    r->first = first;
     r->last = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
-    int end = start + TG_RUN <= x1 ? start + TG_RUN : x1;  /* where the next exact value is taken */
-    int64_t d0 = r->first - x, d1 = end - x;
-    float c[4];
-    exact_color(t, e[0] + d0 * step[0], e[1] + d0 * step[1], e[2] + d0 * step[2], c);
-    for (int k = 0; k < 4; k++) r->at_first[k] = color_fixed(c[k]), r->per_pixel[k] = 0;
-    if (end == r->first) return;
-    exact_color(t, e[0] + d1 * step[0], e[1] + d1 * step[1], e[2] + d1 * step[2], c);
-    for (int k = 0; k < 4; k++) r->per_pixel[k] = (color_fixed(c[k]) - r->at_first[k]) / (end - r->first);
+    r->end = start + TG_RUN <= x1 ? start + TG_RUN : x1;
+    for (int k = 0; k < 4; k++) r->per_pixel[k] = 0;
+    if (r->end == r->first) return;
+    exact_fixed(t, e, step, r->end - x, r->at_end);
+    for (int k = 0; k < 4; k++) r->per_pixel[k] = (r->at_end[k] - r->at_first[k]) / (r->end - r->first);
 }
 
 /* Pixel x's colour as bytes; between the clamped ends, so in 0..255. */
@@ -204,7 +216,7 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
         plane_color(t, x, row, c);
         for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
     } else {
-        run r;
+        run r = {0, -1, -1, {0}, {0}, {0}};
         if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
         run_bytes(t, &r, x, p);
     }
@@ -249,7 +261,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
         }
         return;
     }
-    run r = {0, -1, {0}, {0}};
+    run r = {0, -1, -1, {0}, {0}, {0}};
     for (int x = x0; x <= x1; x++, z += dz) {
         uint32_t d = depth_from_fixed(z);
         if (!depth_test_passes(d, depth[x])) continue;
