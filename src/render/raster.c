@@ -16,15 +16,16 @@
 #include "pipeline.h"
 
 /* The pixels k = 0, 1, ... of a row where e + k * step >= 0, as [lo, hi]
- * intersected into *lo, *hi. Exact: the bound is estimated in double (a
- * 64-bit integer division costs as much as walking 30 pixels) and then
- * corrected with the exact integer test, so these are the very pixels that
- * testing each one would find. */
-static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
+ * intersected into *lo, *hi. Exact: the bound is estimated in double, with
+ * inv = 1 / step computed once per triangle (a division per edge and row
+ * cost as much as the rest of a short span), and then corrected with the
+ * exact integer test, so these are the very pixels that testing each one
+ * would find. */
+static void clip_span(int64_t e, int64_t step, double inv, int64_t *lo, int64_t *hi)
 {
     if (step > 0) {
         if (e >= 0) return;
-        double estimate = (double)-e / (double)step;  /* first k with e + k step >= 0, within one */
+        double estimate = (double)-e * inv;  /* first k with e + k step >= 0, within one */
         if (estimate > (double)*hi + 1.0) {
             *hi = -1;
             return;
@@ -38,7 +39,7 @@ static void clip_span(int64_t e, int64_t step, int64_t *lo, int64_t *hi)
             *hi = -1;  /* already negative and falling: nothing */
             return;
         }
-        double estimate = (double)e / (double)-step;  /* last k with e + k step >= 0, within one */
+        double estimate = (double)e * -inv;  /* last k with e + k step >= 0, within one */
         if (estimate >= (double)*hi + 1.0) return;
         int64_t k = (int64_t)estimate;
         while (k >= 0 && e + k * step < 0) k--;
@@ -75,6 +76,8 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
     }
     /* Narrow boxes: walking to the run is cheaper than solving for it. */
     int narrow = t->max_x - t->min_x < 8;
+    double inv[3] = {0, 0, 0};
+    for (int i = 0; i < 3 && !narrow; i++) inv[i] = step[i] ? 1.0 / (double)step[i] : 0.0;
     for (int row = first_row; row <= last_row; row++, e[0] += down[0], e[1] += down[1], e[2] += down[2]) {
         int64_t lo = 0, hi = t->max_x - t->min_x;
         if (narrow) {  /* the covered pixels of a row are one run: find its ends */
@@ -84,7 +87,7 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
             while (end <= hi && b0 >= 0 && b1 >= 0 && b2 >= 0) end++, b0 += step[0], b1 += step[1], b2 += step[2];
             hi = end - 1;
         } else {
-            for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], &lo, &hi);
+            for (int i = 0; i < 3; i++) clip_span(e[i] + t->bias[i], step[i], inv[i], &lo, &hi);
         }
         if (lo > hi) continue;
         fragments += (size_t)(hi - lo + 1);
