@@ -157,6 +157,8 @@ typedef struct tg_occlusion {
     uint32_t *tile_max;      /* farthest stored depth per tile, row-major */
     uint8_t *dirty;          /* per tile: written since it was summarised (or NULL) */
     int cols, rows;
+    size_t dirty_stride;     /* bytes from one row of tiles to the next in dirty: whole cache
+                                lines, so that threads drawing neighbouring stripes never share one */
     size_t capacity;
     int valid;               /* describes this frame's depth buffer (or an older state of it) */
 } tg_occlusion;

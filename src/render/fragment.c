@@ -244,7 +244,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
     uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
     const tg_occlusion *o = &ctx->occlusion;
-    if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * (size_t)o->cols + (size_t)(x0 / TG_TILE), 1,
+    if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * o->dirty_stride + (size_t)(x0 / TG_TILE), 1,
                         (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
     int64_t z = span_depth(t, x0, row, e1, e2);
     const int64_t dz = t->depth_dx;

@@ -34,9 +34,12 @@ static int usable(const tg_context *ctx)
     return ctx->depth_test && ctx->polygon_mode == TG_FILL && !ctx->fb->overdraw && !ctx->probe && !ctx->slow;
 }
 
+#define CACHE_LINE 64
+
 static int reserve_tiles(tg_occlusion *o, int cols, int rows)
 {
-    size_t need = (size_t)cols * (size_t)rows;
+    size_t stride = ((size_t)cols + CACHE_LINE - 1) / CACHE_LINE * CACHE_LINE;
+    size_t need = stride * (size_t)rows;  /* tile_max uses cols per row, dirty stride */
     if (need > o->capacity) {
         uint32_t *p = realloc(o->tile_max, need * sizeof *p);
         if (p) o->tile_max = p;
@@ -47,6 +50,7 @@ static int reserve_tiles(tg_occlusion *o, int cols, int rows)
     }
     o->cols = cols;
     o->rows = rows;
+    o->dirty_stride = stride;
     return 0;
 }
 
@@ -62,7 +66,7 @@ void tg_occlusion_begin(tg_context *ctx)
         o->cols = o->rows = 0;  /* no marks: the fragment stage leaves dirty alone */
         return;
     }
-    memset(o->dirty, 1, (size_t)o->cols * (size_t)o->rows);
+    memset(o->dirty, 1, o->dirty_stride * (size_t)o->rows);
 }
 
 typedef struct { const tg_framebuffer *fb; tg_occlusion *o; } tile_job;
@@ -73,7 +77,7 @@ static void summarise_tile_row(void *data, size_t task)
     const tile_job *job = data;
     const tg_framebuffer *fb = job->fb;
     uint32_t *out = job->o->tile_max + task * (size_t)job->o->cols;
-    uint8_t *dirty = job->o->dirty + task * (size_t)job->o->cols;
+    uint8_t *dirty = job->o->dirty + task * job->o->dirty_stride;
     int r0 = (int)task * TILE, r1 = r0 + TILE < fb->height ? r0 + TILE : fb->height;
     for (int c = 0; c < job->o->cols; c++) {
         if (!dirty[c]) continue;
