@@ -214,6 +214,25 @@ static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail 
     return tg_draw_mesh_part(ctx, &f->mesh, v0, f->vertices - v0, t0, f->triangles - t0);
 }
 
+/* The marks' chunk (after the wall): a few thousand small quads with
+ * their own vertices, copied into the frame mesh as they are. Drawing them
+ * from the tube's arrays instead would size the vertex cache for the whole
+ * tube, their vertices being its last. */
+static int copied_whole(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles; }
+
+static int draw_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, frame_mesh *f)
+{
+    size_t v0 = f->vertices, t0 = f->triangles, n = c->vertex_count;
+    memcpy(f->positions + 3 * v0, t->mesh.positions + 3 * c->first_vertex, 3 * n * sizeof(float));
+    if (f->normals) memcpy(f->normals + 3 * v0, t->mesh.normals + 3 * c->first_vertex, 3 * n * sizeof(float));
+    if (f->colors) memcpy(f->colors + 4 * v0, t->mesh.colors + 4 * c->first_vertex, 4 * n * sizeof(float));
+    const uint32_t *from = t->mesh.indices + 3 * c->first_triangle;
+    for (size_t i = 0; i < 3 * c->triangle_count; i++)
+        f->indices[3 * t0 + i] = (uint32_t)(from[i] - c->first_vertex + v0);
+    f->vertices += n, f->triangles += c->triangle_count;
+    return tg_draw_mesh_part(ctx, &f->mesh, v0, n, t0, c->triangle_count);
+}
+
 /* Room in the frame mesh for every chunk that may be drawn, in the
  * context's caller scratch: kept from frame to frame, so that a frame does
  * not pay for fresh pages. */
@@ -223,8 +242,10 @@ static int frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, con
     size_t vertices = 0, triangles = 0;
     for (size_t k = 0; k < n; k++) {
         size_t v, tr;
-        if (!t->chunks[order[k].index].lod_ok) continue;
-        chunk_size(t, order[k].index, details, &v, &tr);
+        const tg_chunk *c = &t->chunks[order[k].index];
+        if (c->lod_ok) chunk_size(t, order[k].index, details, &v, &tr);
+        else if (copied_whole(t, c)) v = c->vertex_count, tr = c->triangle_count;
+        else continue;
         vertices += v, triangles += tr;
     }
     memset(f, 0, sizeof *f);
@@ -300,6 +321,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside)
             }
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             if (lod && c->lod_ok) rc = draw_chunk(ctx, t, order[k].index, details, &f);
+            else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         tg_end_batch(ctx);  /* before the frame mesh goes */
