@@ -197,10 +197,10 @@ static void test_fly_frames(void **state)
     assert_true(exists(OUT "/part/frame-00004.png") && exists(OUT "/part/frame-00006.png") && exists(OUT "/part/frame-00008.png"));
     assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
     expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames 20:30: expected frames from 1 to 25");
-    /* Frames are written on another thread: a frame that cannot be written
-     * still stops the flythrough with its message and a failing status. */
+    /* A frame that cannot be written stops the flythrough with its message
+     * and a failing status: on one thread, right there. */
     assert_int_equal(system("rm -rf " OUT "/blocked && mkdir -p " OUT "/blocked/frame-00003.png"), 0);
-    assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48", NULL, 0), 1);
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 1", NULL, 0), 1);
     char *err = tg_read_text(OUT "/stderr.txt", NULL);
     assert_non_null(err);
     assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
@@ -208,6 +208,33 @@ static void test_fly_frames(void **state)
     free(err);
     assert_true(exists(OUT "/blocked/frame-00001.png") && exists(OUT "/blocked/frame-00002.png"));
     assert_false(exists(OUT "/blocked/frame-00005.png"));
+    /* With frame workers the frames already started are finished, and the
+     * same failure is reported. */
+    assert_int_equal(system("rm -rf " OUT "/blocked && mkdir -p " OUT "/blocked/frame-00003.png"), 0);
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 3", NULL, 0), 1);
+    err = tg_read_text(OUT "/stderr.txt", NULL);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
+    free(err);
+}
+
+/* Frames are drawn by as many workers as --threads asks for, in any order:
+ * every frame is the same as on one thread. */
+static void test_fly_threads_same_frames(void **state)
+{
+    (void)state;
+    assert_int_equal(system("rm -rf " OUT "/fly1 " OUT "/fly3 && mkdir -p " OUT "/fly1 " OUT "/fly3"), 0);
+    assert_int_equal(run("fly data/model2.txt -o " OUT "/fly1 --per-row 3 --size 80x60 --threads 1", NULL, 0), 0);
+    assert_int_equal(run("fly data/model2.txt -o " OUT "/fly3 --per-row 3 --size 80x60 --threads 3", NULL, 0), 0);
+    size_t n = count_entries(OUT "/fly1", ".png");
+    assert_true(n > 10);
+    assert_int_equal(count_entries(OUT "/fly3", ".png"), n);
+    for (size_t f = 1; f <= n; f++) {
+        char a[128], b[128];
+        snprintf(a, sizeof a, OUT "/fly1/frame-%05zu.png", f);
+        snprintf(b, sizeof b, OUT "/fly3/frame-%05zu.png", f);
+        assert_same_image(a, b);
+    }
 }
 
 static void check_export(const char *ext, size_t vertices, size_t triangles, const tg_tube *t)
@@ -257,6 +284,7 @@ int main(void)
         cmocka_unit_test(test_failed_render_keeps_existing_output),
         cmocka_unit_test(test_version_help_info),
         cmocka_unit_test(test_fly_frames),
+        cmocka_unit_test(test_fly_threads_same_frames),
         cmocka_unit_test(test_export_round_trips_through_python),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

@@ -19,16 +19,6 @@ typedef struct tg_image {
  * zlib level 0..9. */
 int tg_png_write(const char *path, const uint8_t *rgba, int width, int height, int level,
                  char *err, size_t err_size);
-/* Writing frames in the background (3dgen fly): put() hands a copy of the
- * frame to a writer thread and returns while it is encoded, after waiting
- * for the frame before it; a failure is reported by the next put() or by
- * finish(). create() returns NULL when no thread can be had: then write
- * with tg_png_write. */
-typedef struct tg_png_queue tg_png_queue;
-tg_png_queue *tg_png_queue_create(int width, int height, int level);
-int tg_png_queue_put(tg_png_queue *q, const char *path, const uint8_t *rgba, char *err, size_t err_size);
-int tg_png_queue_finish(tg_png_queue *q, char *err, size_t err_size);  /* waits, then frees q */
-
 /* Decodes any PNG to RGBA8. 0 on success; -1 and a message otherwise. */
 int tg_png_read(const char *path, tg_image *out, char *err, size_t err_size);
 void tg_image_free(tg_image *image);

@@ -5,7 +5,16 @@
  * glides between rows rather than jumping). Frame f (1-based) has its eye
  * (f - 1) / per-row rows along the path, so frame 1 is `render --at 1`, and
  * --frames A:B renders a sub-range with the same numbering, to split a long
- * flythrough across processes. --every N keeps every N-th frame. */
+ * flythrough across processes. --every N keeps every N-th frame.
+ *
+ * Frames are independent, so --threads N (default: one per processor) runs
+ * N frame workers, each with its own framebuffer and context, drawing a
+ * frame on its own thread and writing it: no thread waits for another, and
+ * encoding is spread over the cores as well as drawing (a 500x500 frame
+ * inside the tract takes about as long to draw on one thread as to encode).
+ * A frame's image does not depend on which worker drew it. */
+#define _POSIX_C_SOURCE 200809L
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -15,6 +24,7 @@
 /* zlib level 1 without row filters (src/io/png.c): the fastest writing that
  * still compresses a frame about ten times. */
 #define PNG_LEVEL 1
+#define MAX_WORKERS 64
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --preset --sides --geometry --normals --two-sided --marks "
@@ -31,6 +41,90 @@ static void fly_help(void)
          "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
+}
+
+/* What the workers share. Frames are handed out in order under the lock;
+ * after a failure none is started, and the failure of the lowest frame is
+ * the one reported. */
+typedef struct flight {
+    const cli_options *o;
+    const tg_scene *scene;
+    const tg_style *style;
+    tg_view view;
+    long next, last, written, wanted;
+    int failed;
+    long failed_frame;
+    char error[700];
+    pthread_mutex_t lock;
+} flight;
+
+/* The next frame to draw, or 0 when there is none (or a frame failed). */
+static long claim_frame(flight *fl)
+{
+    pthread_mutex_lock(&fl->lock);
+    long f = !fl->failed && fl->next <= fl->last ? fl->next : 0;
+    if (f) fl->next += fl->o->every;
+    pthread_mutex_unlock(&fl->lock);
+    return f;
+}
+
+static void report(flight *fl, long f, const char *error)
+{
+    pthread_mutex_lock(&fl->lock);
+    if (error) {
+        if (!fl->failed || f < fl->failed_frame) {
+            snprintf(fl->error, sizeof fl->error, "%s", error);
+            fl->failed_frame = f;
+        }
+        fl->failed = 1;
+    } else {
+        fl->written++;
+        if (fl->written == fl->wanted || fl->written % (fl->wanted / 100 + 1) == 0)  /* a hundred updates at most */
+            fprintf(stderr, "\r3dgen fly: frame %ld (%ld of %ld)", f, fl->written, fl->wanted);
+    }
+    pthread_mutex_unlock(&fl->lock);
+}
+
+/* Draws and writes frame f; NULL, or what went wrong. */
+static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, size_t n)
+{
+    tg_view view = fl->view;
+    view.at = (double)(f - 1) / fl->o->per_row;
+    if (fl->o->layout) tg_render_layout(ctx, fl->scene, &view);
+    else if (tg_render_main(ctx, fl->scene, &view, fl->style) != 0) return "out of memory while rendering";
+    char name[4200];
+    snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);
+    const tg_framebuffer *fb = ctx->fb;
+    return tg_png_write(name, fb->color, fb->width, fb->height, PNG_LEVEL, err, n) != 0 ? err : NULL;
+}
+
+static void *fly_worker(void *arg)
+{
+    flight *fl = arg;
+    tg_framebuffer fb;
+    if (tg_framebuffer_init(&fb, fl->o->width, fl->o->height) != 0) {
+        report(fl, 0, "out of memory for a framebuffer");  /* 0: before any frame, so it is the one reported */
+        return NULL;
+    }
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);  /* one thread: the frame is this worker's alone */
+    for (long f; (f = claim_frame(fl)) != 0;) {
+        char err[600];
+        report(fl, f, fly_frame(fl, &ctx, f, err, sizeof err));
+    }
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    return NULL;
+}
+
+/* Runs the workers, the caller's thread being one of them. */
+static void fly_all(flight *fl, int workers)
+{
+    pthread_t threads[MAX_WORKERS];
+    int started = 0;
+    while (started < workers - 1 && pthread_create(&threads[started], NULL, fly_worker, fl) == 0) started++;
+    fly_worker(fl);
+    for (int i = 0; i < started; i++) pthread_join(threads[i], NULL);
 }
 
 int cmd_fly(int argc, char **argv)
@@ -62,11 +156,12 @@ int cmd_fly(int argc, char **argv)
         fprintf(stderr, "3dgen fly: --frames %ld:%ld: expected frames from 1 to %ld\n", first, last, total);
         rc = EXIT_INPUT;
     }
-    tg_framebuffer fb;
-    if (rc == EXIT_OK && tg_framebuffer_init(&fb, o.width, o.height) != 0) {
+    tg_framebuffer probe;  /* the size must fit in memory once at least */
+    if (rc == EXIT_OK && tg_framebuffer_init(&probe, o.width, o.height) != 0) {
         fprintf(stderr, "3dgen fly: --size %dx%d: expected a size that fits in memory, found none\n", o.width, o.height);
         rc = EXIT_INPUT;
-    }
+    } else if (rc == EXIT_OK)
+        tg_framebuffer_free(&probe);
     if (rc != EXIT_OK) {
         tg_tube_free(&tube);
         tg_centreline_free(&line);
@@ -74,50 +169,24 @@ int cmd_fly(int argc, char **argv)
     }
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = cli_style(&o);
-    tg_view view;
-    cli_view(&o, &line, &view);
-    view.kind = TG_VIEW_INTERNAL;
-    view.path = (size_t)o.path - 1;
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
-    tg_pool *pool = cli_pool(&o);
-    ctx.executor = tg_pool_executor(pool);
-    /* Each frame is encoded on a writer thread while the next is drawn. */
-    tg_png_queue *queue = tg_png_queue_create(fb.width, fb.height, PNG_LEVEL);
-    long written = 0, wanted = (last - first) / o.every + 1;
-    for (long f = first; f <= last && rc == EXIT_OK; f += o.every) {
-        view.at = (double)(f - 1) / o.per_row;
-        if (o.layout) tg_render_layout(&ctx, &scene, &view);
-        else if (tg_render_main(&ctx, &scene, &view, &style) != 0) {
-            fprintf(stderr, "\n3dgen fly: out of memory while rendering\n");
-            rc = EXIT_INPUT;
-            break;
-        }
-        char name[4200], err[600];
-        snprintf(name, sizeof name, "%s/frame-%05ld.png", o.output, f);
-        int w = queue ? tg_png_queue_put(queue, name, fb.color, err, sizeof err)
-                      : tg_png_write(name, fb.color, fb.width, fb.height, PNG_LEVEL, err, sizeof err);
-        if (w != 0) {
-            fprintf(stderr, "\n3dgen fly: %s\n", err);
-            rc = EXIT_INPUT;
-            break;
-        }
-        written++;
-        if (written == wanted || written % (wanted / 100 + 1) == 0)  /* a hundred updates at most */
-            fprintf(stderr, "\r3dgen fly: frame %ld (%ld of %ld)", f, written, wanted);
-    }
-    if (queue) {
-        char err[600];
-        if (tg_png_queue_finish(queue, err, sizeof err) != 0 && rc == EXIT_OK) {
-            fprintf(stderr, "\n3dgen fly: %s\n", err);
-            rc = EXIT_INPUT;
-            written--;  /* the last frame handed over was not written */
-        }
-    }
-    if (rc == EXIT_OK) fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s\n", written, o.output);
-    tg_context_free(&ctx);
-    tg_pool_destroy(pool);
-    tg_framebuffer_free(&fb);
+    flight fl;
+    memset(&fl, 0, sizeof fl);
+    fl.o = &o, fl.scene = &scene, fl.style = &style;
+    cli_view(&o, &line, &fl.view);
+    fl.view.kind = TG_VIEW_INTERNAL;
+    fl.view.path = (size_t)o.path - 1;
+    fl.next = first, fl.last = last, fl.wanted = (last - first) / o.every + 1;
+    pthread_mutex_init(&fl.lock, NULL);
+    int workers = o.threads > 0 ? o.threads : tg_cpu_count();
+    if (workers > MAX_WORKERS) workers = MAX_WORKERS;
+    if ((long)workers > fl.wanted) workers = (int)fl.wanted;
+    fly_all(&fl, workers);
+    pthread_mutex_destroy(&fl.lock);
+    if (fl.failed) {
+        fprintf(stderr, "\n3dgen fly: %s\n", fl.error);
+        rc = EXIT_INPUT;
+    } else
+        fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s\n", fl.written, o.output);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;
