@@ -218,6 +218,37 @@ static void test_fly_frames(void **state)
     free(err);
 }
 
+/* An opaque image is written as RGB, any other as RGBA; both decode to the
+ * very pixels written. */
+static void check_round_trip(const char *path, const uint8_t *rgba, int w, int h, int color_type)
+{
+    char err[600];
+    assert_int_equal(tg_png_write(path, rgba, w, h, 1, err, sizeof err), 0);
+    FILE *f = fopen(path, "rb");
+    assert_non_null(f);
+    uint8_t head[26];
+    assert_int_equal(fread(head, 1, sizeof head, f), sizeof head);
+    fclose(f);
+    assert_int_equal(head[25], color_type);  /* IHDR: 2 RGB, 6 RGBA */
+    tg_image back;
+    assert_int_equal(tg_png_read(path, &back, err, sizeof err), 0);
+    assert_int_equal(back.width, w);
+    assert_int_equal(back.height, h);
+    assert_memory_equal(back.rgba, rgba, (size_t)w * (size_t)h * 4);
+    tg_image_free(&back);
+}
+
+static void test_png_round_trip(void **state)
+{
+    (void)state;
+    enum { W = 7, H = 5 };
+    uint8_t rgba[W * H * 4];
+    for (int i = 0; i < W * H * 4; i++) rgba[i] = (uint8_t)(i % 4 == 3 ? 255 : i * 37);
+    check_round_trip(OUT "/opaque.png", rgba, W, H, 2);
+    rgba[4 * 12 + 3] = 128;  /* one translucent pixel keeps the alpha channel */
+    check_round_trip(OUT "/translucent.png", rgba, W, H, 6);
+}
+
 /* Frames are drawn by as many workers as --threads asks for, in any order:
  * every frame is the same as on one thread. */
 static void test_fly_threads_same_frames(void **state)
@@ -285,6 +316,7 @@ int main(void)
         cmocka_unit_test(test_version_help_info),
         cmocka_unit_test(test_fly_frames),
         cmocka_unit_test(test_fly_threads_same_frames),
+        cmocka_unit_test(test_png_round_trip),
         cmocka_unit_test(test_export_round_trips_through_python),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

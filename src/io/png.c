@@ -28,6 +28,17 @@ static void on_png_warning(png_structp png, png_const_charp msg)
     (void)msg; /* warnings (e.g. unknown chunks) do not fail a read */
 }
 
+/* Is every pixel opaque? Then the file is RGB: a quarter less to compress
+ * (3dgen fly: 3.0 ms instead of 3.7 for a 500x500 frame, and 16% smaller),
+ * and it decodes to the same RGBA pixels. */
+static int opaque(const uint8_t *rgba, int w, int h)
+{
+    size_t n = (size_t)w * (size_t)h * 4u;
+    uint8_t all = 255;
+    for (size_t i = 3; i < n; i += 4) all &= rgba[i];
+    return all == 255;
+}
+
 static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int level, png_failure *fail)
 {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
@@ -53,10 +64,12 @@ static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int leve
      * unfiltered anyway (a 500x500 frame inside the tract: 3.6 ms and
      * 100 kB, against 10 ms and 148 kB with the filters). */
     if (level <= 1) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    int rgb = opaque(rgba, w, h);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     for (int y = 0; y < h; y++) rows[y] = (png_bytep)(rgba + (size_t)y * (size_t)w * 4u);
     png_write_info(png, info);
+    if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  /* on writing: drop the 4th byte of each pixel */
     png_write_image(png, rows);
     png_write_end(png, NULL);
     free(rows);
