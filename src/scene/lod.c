@@ -109,7 +109,8 @@ typedef struct strip_writer {
     int step[TG_CHUNK_SEGMENTS + 1];        /* its side step */
 } strip_writer;
 
-static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base[ring] + (size_t)((k % w->n) / w->step[ring])); }
+/* Side k (0 <= k <= n) of local ring `ring`, as a frame vertex. */
+static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base[ring] + (size_t)((k == w->n ? 0 : k) / w->step[ring])); }
 
 static void tri(strip_writer *w, uint32_t a, uint32_t b, uint32_t c)
 {
@@ -123,9 +124,11 @@ static void tri(strip_writer *w, uint32_t a, uint32_t b, uint32_t c)
 static void strip(strip_writer *w, int r, int q, int sa, int sb)
 {
     int n = w->n;
-    if (sa == sb) {
-        for (int k = 0; k < n; k += sa) {
-            uint32_t a = at(w, r, k), b = at(w, r, k + sa), c = at(w, q, k + sa), d = at(w, q, k);
+    if (sa == sb) {  /* the same as at() gives, counted instead of divided: the usual case */
+        uint32_t count = (uint32_t)(n / sa), ra = (uint32_t)w->base[r], qa = (uint32_t)w->base[q];
+        for (uint32_t j = 0; j < count; j++) {
+            uint32_t j1 = j + 1 == count ? 0 : j + 1;
+            uint32_t a = ra + j, b = ra + j1, c = qa + j1, d = qa + j;
             tri(w, a, b, c);
             tri(w, a, c, d);
         }
