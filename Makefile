@@ -152,8 +152,9 @@ $(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
 OSMESA := $(shell $(PKG) --exists osmesa 2>/dev/null && echo yes)
 $(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) $(shell $(PKG) --cflags osmesa) -o $@ $^ $(shell $(PKG) --libs osmesa) -lm -lpthread $(LDFLAGS)
-bench: $(BUILD)/bench $(if $(OSMESA),$(BUILD)/osmesa-peer)
+bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
+	BIN=$(BUILD)/3dgen sh bench/fly.sh
 ifeq ($(OSMESA),yes)
 	./$(BUILD)/osmesa-peer data/digestive.txt 20 right full
 	./$(BUILD)/osmesa-peer data/digestive.txt 20 right

@@ -17,6 +17,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "3dgen/image.h"
 #include "cli.h"
@@ -127,6 +128,13 @@ static void fly_all(flight *fl, int workers)
     for (int i = 0; i < started; i++) pthread_join(threads[i], NULL);
 }
 
+static double seconds_now(void)
+{
+    struct timespec t;
+    timespec_get(&t, TIME_UTC);  /* C11; the wall clock is enough for a progress report */
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
 int cmd_fly(int argc, char **argv)
 {
     cli_options o;
@@ -180,13 +188,16 @@ int cmd_fly(int argc, char **argv)
     int workers = o.threads > 0 ? o.threads : tg_cpu_count();
     if (workers > MAX_WORKERS) workers = MAX_WORKERS;
     if ((long)workers > fl.wanted) workers = (int)fl.wanted;
+    double seconds = seconds_now();
     fly_all(&fl, workers);
+    seconds = seconds_now() - seconds;
     pthread_mutex_destroy(&fl.lock);
     if (fl.failed) {
         fprintf(stderr, "\n3dgen fly: %s\n", fl.error);
         rc = EXIT_INPUT;
     } else
-        fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s\n", fl.written, o.output);
+        fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s in %.2f s (%.0f frames a second)\n", fl.written, o.output,
+                seconds, seconds > 0 ? (double)fl.written / seconds : 0.0);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;
