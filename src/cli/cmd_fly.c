@@ -39,6 +39,7 @@ static void fly_help(void)
          "  --frames A:B    only frames A to B (numbering unchanged), to split the work\n"
          "  --path P        which path of a network to fly (default 1)\n"
          "  --layout        write the layout window's frames instead\n"
+         "  --threads N     frames drawn at once, one per thread (default: one per processor)\n"
          "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
