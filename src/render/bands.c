@@ -248,10 +248,10 @@ static void colour_part(void *data, size_t task)
     batch *b = data;
     mesh_draw *d = b->d;
     part *p = &b->parts[task];
-    p->drawn = 0;
+    size_t drawn = 0;  /* counted here, stored once: neighbouring parts share cache lines */
     for (size_t k = 0; k < p->items; k++) {
         item *it = &b->items[p->slot + k];
-        if (it->kind == CLIPPED) p->drawn += it->pieces;
+        if (it->kind == CLIPPED) drawn += it->pieces;
         if (it->kind != SET_UP) continue;
         const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
@@ -260,8 +260,9 @@ static void colour_part(void *data, size_t task)
             continue;
         }
         tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);
-        p->drawn++;
+        drawn++;
     }
+    p->drawn = drawn;
     if (b->stripes) count_part(b, task);
 }
 
