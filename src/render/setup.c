@@ -118,8 +118,8 @@ static plane_basis basis_of(const tg_triangle *t)
  * the caller then keeps its per-span path. Otherwise every value it can
  * reach in a framebuffer (at most 2^15 steps from the first pixel) stays
  * within max_step 2^16 of the plane's range, far inside int64_t. */
-static inline int integer_plane(double v0, double d1, double d2, const plane_basis *p, double max_step, int64_t *origin,
-                         int64_t *dx, int64_t *dy)
+static inline int integer_plane(double v0, double d1, double d2, const plane_basis *p, double max_step,
+                                int64_t *origin, int64_t *dx, int64_t *dy)
 {
     double right = p->right1 * d1 + p->right2 * d2, down = p->down1 * d1 + p->down2 * d2;
     if (!(right >= -max_step && right <= max_step && down >= -max_step && down <= max_step)) return 0;
