@@ -50,6 +50,9 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
 /* Loads o->file and builds its mesh with the options; on failure prints the
  * message and returns -1. */
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
+/* Builds the mesh of a loaded line with the options, on --threads threads;
+ * on failure prints "WHO: message", frees the line and returns -1. */
+int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who);
 tg_style cli_style(const cli_options *o);
 /* The view the options describe; -1 (with a message) if --at is outside the data. */
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);

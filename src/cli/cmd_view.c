@@ -20,17 +20,7 @@ static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube
         return -1;
     }
     free(text);
-    tg_tube_options t = cli_tube_options(o, line);
-    tg_pool *pool = cli_pool(o);
-    t.executor = tg_pool_executor(pool);
-    int rc = tg_tube_build(line, &t, tube, &err);
-    tg_pool_destroy(pool);
-    if (rc != 0) {
-        fprintf(stderr, "3dgen: %s\n", err.message);
-        tg_centreline_free(line);
-        return -1;
-    }
-    return 0;
+    return cli_build_tube(o, line, tube, "3dgen");
 }
 
 int cmd_view(int argc, char **argv, int first)

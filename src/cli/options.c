@@ -363,6 +363,22 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     return t;
 }
 
+int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who)
+{
+    tg_error err;
+    tg_tube_options t = cli_tube_options(o, line);
+    tg_pool *pool = cli_pool(o);  /* the mesh is the same for any thread count */
+    t.executor = tg_pool_executor(pool);
+    int rc = tg_tube_build(line, &t, tube, &err);
+    tg_pool_destroy(pool);
+    if (rc != 0) {
+        fprintf(stderr, "%s: %s\n", who, err.message);
+        tg_centreline_free(line);
+        return -1;
+    }
+    return 0;
+}
+
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
     tg_error err;
@@ -370,17 +386,7 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }
-    tg_tube_options t = cli_tube_options(o, line);
-    tg_pool *pool = cli_pool(o);
-    t.executor = tg_pool_executor(pool);
-    int rc = tg_tube_build(line, &t, tube, &err);
-    tg_pool_destroy(pool);
-    if (rc != 0) {
-        fprintf(stderr, "%s: %s\n", o->file, err.message);
-        tg_centreline_free(line);
-        return -1;
-    }
-    return 0;
+    return cli_build_tube(o, line, tube, o->file);
 }
 
 int cli_check_png_output(const cli_options *o, const char *path)
