@@ -122,7 +122,7 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    if (tg_use_batches(ctx) && tg_draw_parallel(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;
+    if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;

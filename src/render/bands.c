@@ -1,4 +1,5 @@
-/* Stage 6d: the parallel path, with more than one thread.
+/* Stage 6d: the batched path, on any number of threads (on one, the tasks
+ * run in order on the caller's thread).
  *
  * Draws are collected in a batch (a frame's chunks share one: tg_begin_batch)
  * as parts of at most PART triangles, and the batch is drawn in phases, each
@@ -268,15 +269,15 @@ static void colour_part(void *data, size_t task)
 
 /* ---- phase 5: pixels ---- */
 
-/* Calls fn(b, triangle, part) for every triangle of a part to draw, in order. */
-static void each_triangle_of(batch *b, size_t part_index, void (*fn)(batch *, const tg_triangle *, size_t))
+/* Calls fn(b, triangle, key) for every triangle of a part to draw, in order. */
+static void each_triangle_of(batch *b, size_t part_index, void (*fn)(batch *, const tg_triangle *, size_t), size_t key)
 {
     const part *p = &b->parts[part_index];
     for (size_t k = 0; k < p->items; k++) {
         const item *it = &b->items[p->slot + k];
-        if (it->kind == SET_UP) fn(b, &it->t, part_index);
+        if (it->kind == SET_UP) fn(b, &it->t, key);
         else if (it->kind == CLIPPED)
-            for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], part_index);
+            for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], key);
     }
 }
 
@@ -293,7 +294,7 @@ static void count_triangle(batch *b, const tg_triangle *t, size_t part_index)
 static void count_part(batch *b, size_t part_index)
 {
     memset(b->cells + part_index * (size_t)b->stripes, 0, (size_t)b->stripes * sizeof *b->cells);
-    each_triangle_of(b, part_index, count_triangle);
+    each_triangle_of(b, part_index, count_triangle, part_index);
 }
 
 static void file_triangle(batch *b, const tg_triangle *t, size_t part_index)
@@ -302,7 +303,7 @@ static void file_triangle(batch *b, const tg_triangle *t, size_t part_index)
     for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) b->binned[row[s]++] = t;
 }
 
-static void file_part(void *data, size_t task) { each_triangle_of(data, task, file_triangle); }
+static void file_part(void *data, size_t task) { each_triangle_of(data, task, file_triangle, task); }
 
 /* Room for the counts of phase 4: 0, or -1 out of memory (then no bins). */
 static int prepare_bins(batch *b, int stripes)
@@ -360,21 +361,16 @@ static void raster_stripe(void *data, size_t task)
 }
 
 /* Without memory for the bins: every stripe task walks all triangles. */
+static void raster_in_stripe(batch *b, const tg_triangle *t, size_t stripe)
+{
+    int r0 = (int)stripe * STRIPE_ROWS;
+    if (t->max_row >= r0 && t->min_row <= r0 + STRIPE_ROWS - 1) tg_rasterise_rows(b->d->ctx, t, r0, r0 + STRIPE_ROWS - 1);
+}
+
 static void raster_stripe_unbinned(void *data, size_t task)
 {
     batch *b = data;
-    int r0 = (int)task * STRIPE_ROWS;
-    for (size_t i = 0; i < b->part_count; i++) {
-        const part *p = &b->parts[i];
-        for (size_t k = 0; k < p->items; k++) {
-            const item *it = &b->items[p->slot + k];
-            size_t n = it->kind == SET_UP ? 1 : (it->kind == CLIPPED ? it->pieces : 0);
-            for (size_t j = 0; j < n; j++) {
-                const tg_triangle *t = it->kind == SET_UP ? &it->t : &b->pieces[it->piece0 + j];
-                if (t->max_row >= r0 && t->min_row <= r0 + STRIPE_ROWS - 1) tg_rasterise_rows(b->d->ctx, t, r0, r0 + STRIPE_ROWS - 1);
-            }
-        }
-    }
+    for (size_t i = 0; i < b->part_count; i++) each_triangle_of(b, i, raster_in_stripe, task);
 }
 
 static void flush_batch(batch *b)
@@ -439,8 +435,8 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->slots_used += count;
 }
 
-/* 0 if the parallel path cannot be used (out of memory): draw serially. */
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end)
+/* 0 if the batched path cannot be used (out of memory): draw triangle by triangle. */
+int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;

@@ -5,17 +5,15 @@
 
 #include "pipeline.h"
 
-/* The vertex stage's results for an indexed mesh, in three arrays by what
+/* The vertex stage's results for an indexed mesh, in two arrays by what
  * reads them. At full detail a tube has a million vertices and most of its
  * two million triangles cover no pixel centre: set-up then streams through
- * 16 bytes per vertex, not a whole cache line.
+ * 16 bytes per vertex, not a whole cache line (and the vertex stage,
+ * bound by memory traffic there, writes no more).
  *
  *   screen: what set-up reads, for every triangle;
  *   lit:    depth, 1/w and the lit colours, only for vertices of triangles
  *           that cover pixels (from outside, most of the tube never is).
- *
- * The vertex stage is bound by memory traffic at full detail (a million
- * vertices a frame), so it writes 16 bytes a vertex and no more.
  *
  * The clip-space position is not kept: the rare triangle that must be
  * clipped recomputes it, by the same function, so the bits are the same.
@@ -72,9 +70,8 @@ int tg_is_finite_vertex(const tg_clip_vertex *v);
 /* bands.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
- * open). 0 if the
- * parallel path cannot be used here (out of memory). */
-int tg_draw_parallel(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end);
+ * open). 0 if the batched path cannot be used here (out of memory). */
+int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 
