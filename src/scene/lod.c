@@ -1,14 +1,17 @@
 /* Level of detail (thesis 6.2, future work): each chunk of the tube is drawn
- * with as many ring sides as its size on screen needs, about one side per
- * LOD_PIXELS pixels of circumference, from the full count down to a floor,
- * (LOD_PIXELS_INSIDE when the eye is inside the tube: there the wall has no
- * silhouette; over 548 inside views of each digestive model, looking
- * forward, back and to both sides, at most 0.33% of pixels are more than 2
- * levels off at one side per 8 pixels), and as many of its rings as keep them about
- * RING_PIXELS apart on screen
- * (from outside, the digestive model's 2733 rings are much closer than a
- * pixel). The bench measures what this costs: under 1% of pixels differ
- * from full detail by more than 2 levels.
+ *
+ *  - with as many ring sides as its size on screen needs, about one side
+ *    per LOD_PIXELS pixels of circumference, from the full count down to a
+ *    floor. With the eye inside the tube the wall has no silhouette, and
+ *    LOD_PIXELS_INSIDE is coarser: over 548 inside views of each digestive
+ *    model, looking forward, back and to both sides, at most 0.33% of
+ *    pixels are then more than 2 levels off;
+ *  - with as many of its rings as keep them about RING_PIXELS apart on
+ *    screen (from outside, the digestive model's 2733 rings are much closer
+ *    than a pixel).
+ *
+ * The bench measures what this costs: under 1% of pixels differ from full
+ * detail by more than 2 levels.
  *
  * No cracks: the side counts form a chain N, N/2, ... in which each divides
  * the one before (360, 180, 90, 45), so a coarse ring's vertices are some
@@ -270,7 +273,6 @@ static int frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, con
     f->mesh = (tg_mesh){vertices, f->positions, f->normals, f->colors, triangles, f->indices};
     return 0;
 }
-
 
 static int nearer_first(const void *pa, const void *pb)
 {
