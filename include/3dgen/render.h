@@ -188,7 +188,7 @@ typedef struct tg_context {
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
-    tg_scratch batch_scratch;    /* the parallel path's batch of set-up triangles */
+    tg_scratch batch_scratch;    /* the batched path's set-up triangles (bands.c) */
     unsigned draw_generation;    /* numbers the draws, for the vertex cache */
     int batch_open;              /* tg_begin_batch: draws share one batch */
     unsigned batch_generation;
@@ -230,8 +230,8 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
  * very code tg_draw_mesh uses. 0, or -1 out of memory. */
 int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped);
 /* Many draws of parts of one mesh with the same state (the chunks of a
- * frame): the parallel path then sets up their triangles in one batch and
- * wakes the threads once per batch. tg_end_batch draws what is left. The
+ * frame): their triangles are collected in one batch and drawn in phases,
+ * the threads woken once per phase. tg_end_batch draws what is left. The
  * image is the same as without. */
 void tg_begin_batch(tg_context *ctx);
 void tg_end_batch(tg_context *ctx);

@@ -21,7 +21,7 @@
 
 #include "3dgen/render.h"
 
-/* Occlusion tiles and the parallel path's stripes are both this many rows,
+/* Occlusion tiles and the batched path's stripes are both this many rows,
  * so that a tile's rows are drawn by one task. */
 #define TG_TILE 16
 
