@@ -226,6 +226,58 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
     }
 }
 
+/* The pixels [x0, x1] of a row (its depth and colour buffer rows) with
+ * affine colours; z and c are the planes' values at x0, stepped: exact
+ * integers, the same as the planes evaluated at each x. */
+static inline void affine_pixels(const tg_triangle *t, uint32_t *depth, uint8_t *color, int x0, int x1, int64_t z,
+                                 int64_t c[4])
+{
+    const int64_t dz = t->depth_dx, *dc = t->color_dx;
+    for (int x = x0; x <= x1; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
+        uint32_t d = depth_from_fixed(z);
+        if (!depth_test_passes(d, depth[x])) continue;
+        depth[x] = d;
+        uint8_t *p = color + 4 * x;
+        for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
+    }
+}
+
+/* Are fragments drawn without anyone watching them one by one, with the
+ * usual depth state? Then the hot loops below apply. */
+static int fragments_unobserved(const tg_context *ctx)
+{
+    return !ctx->probe && !ctx->slow && !ctx->fb->overdraw && ctx->depth_test && ctx->depth_write;
+}
+
+/* The occlusion map's tiles under pixels [x0, x1] of rows [r0, r1] are
+ * to be read again (occlusion.c). */
+static void mark_written(const tg_context *ctx, int r0, int r1, int x0, int x1)
+{
+    const tg_occlusion *o = &ctx->occlusion;
+    if (!o->cols) return;
+    for (int ty = r0 / TG_TILE; ty <= r1 / TG_TILE; ty++)
+        memset(o->dirty + (size_t)ty * o->dirty_stride + (size_t)(x0 / TG_TILE), 1,
+               (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));
+}
+
+int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row, tg_plane_walk *w)
+{
+    if (!t->depth_plane || !t->affine || !fragments_unobserved(ctx)) return 0;
+    mark_written(ctx, first_row, last_row, t->min_x, t->max_x);  /* the box: once, not per span */
+    w->z = t->depth_origin + (int64_t)(first_row - t->min_row) * t->depth_dy;
+    plane_color(t, t->min_x, first_row, w->c);
+    return 1;
+}
+
+void tg_plane_span(const tg_context *ctx, const tg_triangle *t, const tg_plane_walk *w, int row, int x0, int x1)
+{
+    const tg_framebuffer *fb = ctx->fb;
+    int64_t right = x0 - t->min_x, c[4];
+    for (int k = 0; k < 4; k++) c[k] = w->c[k] + right * t->color_dx[k];
+    affine_pixels(t, fb->depth + (size_t)row * (size_t)fb->width, fb->color + (size_t)row * (size_t)fb->width * 4u, x0,
+                  x1, w->z + right * t->depth_dx, c);
+}
+
 /* A row's span. When nobody watches single fragments (explain, slow
  * motion, the overdraw count) this is the hot loop of the renderer: the
  * same numbers as tg_triangle_fragment, with the buffers' row pointers and
@@ -234,7 +286,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
                       int64_t e2, const int64_t step[3])
 {
     tg_framebuffer *fb = ctx->fb;
-    if (ctx->probe || ctx->slow || fb->overdraw || !ctx->depth_test || !ctx->depth_write) {
+    if (!fragments_unobserved(ctx)) {
         for (int x = x0; x <= x1; x++, e0 += step[0], e1 += step[1], e2 += step[2]) {
             int64_t e[3] = {e0, e1, e2};
             tg_triangle_fragment(ctx, t, x, row, e, x0, x1, step);
@@ -243,22 +295,13 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     }
     uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
     uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
-    const tg_occlusion *o = &ctx->occlusion;
-    if (o->cols) memset(o->dirty + (size_t)(row / TG_TILE) * o->dirty_stride + (size_t)(x0 / TG_TILE), 1,
-                        (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));  /* occlusion.c reads these tiles again */
+    mark_written(ctx, row, row, x0, x1);
     int64_t z = span_depth(t, x0, row, e1, e2);
     const int64_t dz = t->depth_dx;
     if (t->affine) {  /* small triangles, most of them: no division at all */
-        int64_t c[4];  /* at x, stepped: exact integers, the same as the plane at x */
+        int64_t c[4];
         plane_color(t, x0, row, c);
-        const int64_t *dc = t->color_dx;
-        for (int x = x0; x <= x1; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
-            uint32_t d = depth_from_fixed(z);
-            if (!depth_test_passes(d, depth[x])) continue;
-            depth[x] = d;
-            uint8_t *p = color + 4 * x;
-            for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
-        }
+        affine_pixels(t, depth, color, x0, x1, z, c);
         return;
     }
     run r = {0, -1, -1, {0}, {0}, {0}};

@@ -184,6 +184,19 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
 /* The covered pixels [x0, x1] of one row, e the edge functions at x0. */
 void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int x0, int x1, int64_t e0, int64_t e1,
                       int64_t e2, const int64_t step[3]);
+/* The common case in fewer steps: a triangle whose depth and colours are
+ * both integer planes, drawn while nobody watches single fragments. The
+ * walk holds the planes' values at (min_x, row), stepped a row at a time;
+ * tg_plane_walk_start returns 0 (use tg_triangle_span) when it does not
+ * apply. The same numbers as tg_triangle_span, pixel for pixel. */
+typedef struct tg_plane_walk { int64_t z, c[4]; } tg_plane_walk;
+int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row, tg_plane_walk *w);
+void tg_plane_span(const tg_context *ctx, const tg_triangle *t, const tg_plane_walk *w, int row, int x0, int x1);
+static inline void tg_plane_walk_down(const tg_triangle *t, tg_plane_walk *w)
+{
+    w->z += t->depth_dy;
+    for (int k = 0; k < 4; k++) w->c[k] += t->color_dy[k];
+}
 /* One fragment of the span [x0, x1] of its row (its colour depends on where
  * it lies in the span); e: the edge functions at x, step: per pixel right. */
 void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, int row, const int64_t e[3], int x0, int x1,

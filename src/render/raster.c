@@ -78,7 +78,10 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
     int narrow = t->max_x - t->min_x < 8;
     double inv[3] = {0, 0, 0};
     for (int i = 0; i < 3 && !narrow; i++) inv[i] = step[i] ? 1.0 / (double)step[i] : 0.0;
+    tg_plane_walk walk;
+    int planes = tg_plane_walk_start(ctx, t, first_row, last_row, &walk);
     for (int row = first_row; row <= last_row; row++, e[0] += down[0], e[1] += down[1], e[2] += down[2]) {
+        if (planes && row > first_row) tg_plane_walk_down(t, &walk);
         int64_t lo = 0, hi = t->max_x - t->min_x;
         if (narrow) {  /* the covered pixels of a row are one run: find its ends */
             int64_t b0 = e[0] + t->bias[0], b1 = e[1] + t->bias[1], b2 = e[2] + t->bias[2];
@@ -91,7 +94,8 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
         }
         if (lo > hi) continue;
         fragments += (size_t)(hi - lo + 1);
-        tg_triangle_span(ctx, t, row, t->min_x + (int)lo, t->min_x + (int)hi, e[0] + step[0] * lo,
+        if (planes) tg_plane_span(ctx, t, &walk, row, t->min_x + (int)lo, t->min_x + (int)hi);
+        else tg_triangle_span(ctx, t, row, t->min_x + (int)lo, t->min_x + (int)hi, e[0] + step[0] * lo,
                          e[1] + step[1] * lo, e[2] + step[2] * lo, step);
     }
     return fragments;
