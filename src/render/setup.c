@@ -72,6 +72,26 @@ static int spans_a_centre(int64_t lo, int64_t hi)
     return first <= last;
 }
 
+/* A box of at most 2x2 pixels: its centres are tested here and now. */
+static int few_centres(const tg_triangle *t) { return (t->max_x - t->min_x + 1) * (t->max_row - t->min_row + 1) <= 4; }
+
+/* Does the triangle cover one of its box's pixel centres (raster.c's test,
+ * fill rule included)? From outside, most triangles of a tube that reach
+ * this far are slivers passing between centres: dropped here, they cost no
+ * lighting, no attribute set-up and no binning, and draw the same pixels. */
+static int covers_a_centre(const tg_triangle *t)
+{
+    const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
+    for (int row = t->min_row; row <= t->max_row; row++)
+        for (int x = t->min_x; x <= t->max_x; x++) {
+            int64_t px = x * one + half, py = row * one + half;
+            if (tg_edge_at(t, 0, px, py) + t->bias[0] >= 0 && tg_edge_at(t, 1, px, py) + t->bias[1] >= 0 &&
+                tg_edge_at(t, 2, px, py) + t->bias[2] >= 0)
+                return 1;
+        }
+    return 0;
+}
+
 int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
                       int *front)
 {
@@ -93,7 +113,7 @@ int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y
         int top_left = is_top_left(t->x[k] - t->x[j], t->y[k] - t->y[j]);
         t->bias[i] = (top_left || !ctx->top_left_rule) ? 0 : -1;
     }
-    return bounding_box(ctx, t);
+    return bounding_box(ctx, t) && (few_centres(t) ? covers_a_centre(t) : 1);
 }
 
 /* What the planes below share: 1 / area2, the change of E_1 and E_2 one
