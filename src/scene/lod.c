@@ -4,8 +4,9 @@
  *    per LOD_PIXELS pixels of circumference, from the full count down to a
  *    floor. With the eye inside the tube the wall has no silhouette, and
  *    LOD_PIXELS_INSIDE is coarser: over 548 inside views of each digestive
- *    model, looking forward, back and to both sides, at most 0.33% of
- *    pixels are then more than 2 levels off;
+ *    model, looking forward, back and to both sides, at most 0.56% of
+ *    pixels are then more than 2 levels off (0.33% at 8 pixels, which
+ *    submits a third more triangles);
  *  - with as many of its rings as keep them about RING_PIXELS apart on
  *    screen (from outside, the digestive model's 2733 rings are much closer
  *    than a pixel).
@@ -29,7 +30,7 @@
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
-#define LOD_PIXELS_INSIDE 8.0  /* the same with the eye inside the tube */
+#define LOD_PIXELS_INSIDE 16.0 /* the same with the eye inside the tube */
 #define RING_PIXELS 2.0  /* screen pixels between the rings drawn */
 
 /* The chain of side counts for n sides, finest first; returns its length. */
