@@ -5,7 +5,9 @@
  * A frame runs the pool a few dozen times, a millisecond or less apart, and
  * a sleeping thread takes some 80 microseconds to wake (measured on the
  * 2-core machine of make bench): so after a run a worker first watches for
- * the next one for up to SPIN_NS, yielding the core, and only then sleeps. */
+ * the next one for up to SPIN_NS, yielding the core, and only then sleeps;
+ * and the caller, its share done, watches the last tasks finish the same
+ * way before it sleeps. */
 #define _POSIX_C_SOURCE 200809L
 #include "3dgen/pool.h"
 
@@ -27,7 +29,8 @@ struct tg_pool {
     pthread_cond_t wake, done;
     tg_task_fn fn;
     void *data;
-    size_t next, total, finished;
+    size_t next, total;
+    atomic_size_t finished;   /* written under the lock; read without it while the caller waits */
     atomic_ulong generation;  /* written under the lock; read without it while spinning */
     atomic_int quit;
 };
@@ -52,7 +55,7 @@ static void work(tg_pool *p)
         pthread_mutex_unlock(&p->lock);
         p->fn(p->data, task);
         pthread_mutex_lock(&p->lock);
-        if (++p->finished == p->total) pthread_cond_broadcast(&p->done);
+        if (atomic_fetch_add(&p->finished, 1) + 1 == p->total) pthread_cond_broadcast(&p->done);
     }
 }
 
@@ -63,6 +66,19 @@ static long elapsed_ns(const struct timespec *since)
     struct timespec now;
     clock_gettime(CLOCK_MONOTONIC, &now);
     return (now.tv_sec - since->tv_sec) * 1000000000L + (now.tv_nsec - since->tv_nsec);
+}
+
+/* The caller, its own tasks done, watches the last ones finish for up to
+ * SPIN_NS before it sleeps: most runs end within microseconds, far sooner
+ * than a sleeping thread wakes. Called without the lock. */
+static void spin_until_finished(tg_pool *p, size_t total)
+{
+    struct timespec start;
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    for (int i = 0; atomic_load(&p->finished) < total; i++) {
+        if ((i & 15) == 15 && elapsed_ns(&start) > SPIN_NS) return;
+        sched_yield();
+    }
 }
 
 /* Watches for a new run for up to SPIN_NS; called without the lock. */
@@ -99,11 +115,17 @@ static void pool_run(void *pool, size_t n, tg_task_fn fn, void *data)
     tg_pool *p = pool;
     pthread_mutex_lock(&p->lock);
     p->fn = fn, p->data = data;
-    p->next = 0, p->total = n, p->finished = 0;
+    p->next = 0, p->total = n;
+    atomic_store(&p->finished, 0);
     p->generation++;
     pthread_cond_broadcast(&p->wake);
     work(p);
-    while (p->finished < p->total) pthread_cond_wait(&p->done, &p->lock);
+    if (atomic_load(&p->finished) < n) {
+        pthread_mutex_unlock(&p->lock);
+        spin_until_finished(p, n);
+        pthread_mutex_lock(&p->lock);
+    }
+    while (atomic_load(&p->finished) < p->total) pthread_cond_wait(&p->done, &p->lock);
     pthread_mutex_unlock(&p->lock);
 }
 
