@@ -162,6 +162,7 @@ static void set_up_part(void *data, size_t task)
             continue;
         }
         int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
+        if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
         if (!tg_setup_geometry(d->ctx, x, y, &it->t, it->order, &it->front)) continue;
         it->kind = SET_UP;
         uint32_t face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;

@@ -175,6 +175,27 @@ static inline int64_t tg_snap(double coordinate)
     int64_t t = (int64_t)s;                          /* towards zero... */
     return (double)t > s ? t - 1 : t;                /* ...so this is floor(s), without a call */
 }
+/* Does [lo, hi] (sub-pixel units, inside the snap limit) hold a pixel
+ * centre, i + 1/2 for an integer i? Asked of every triangle's box, so in
+ * shifts of numbers made positive instead of floor divisions: the first
+ * centre at or after lo is not after the last at or before hi. */
+static inline int tg_holds_centre(int64_t lo, int64_t hi)
+{
+    const int64_t positive = (int64_t)4 << 24, half = TG_SUBPIXEL_ONE / 2;  /* beyond 2^24, a multiple of ONE */
+    return (lo - half + TG_SUBPIXEL_ONE - 1 + positive) >> TG_SUBPIXEL_BITS <= (hi - half + positive) >> TG_SUBPIXEL_BITS;
+}
+
+/* Does a triangle's box (snapped vertices) hold a pixel centre in x and in y? */
+static inline int tg_box_holds_centre(const int64_t x[3], const int64_t y[3])
+{
+    int64_t x_lo = x[0], x_hi = x[0], y_lo = y[0], y_hi = y[0];
+    for (int i = 1; i < 3; i++) {
+        x_lo = x[i] < x_lo ? x[i] : x_lo, x_hi = x[i] > x_hi ? x[i] : x_hi;
+        y_lo = y[i] < y_lo ? y[i] : y_lo, y_hi = y[i] > y_hi ? y[i] : y_hi;
+    }
+    return tg_holds_centre(x_lo, x_hi) && tg_holds_centre(y_lo, y_hi);
+}
+
 /* raster.c; _rows draws only rows [first_row, last_row] (a stripe of a
  * batch: each stripe is one task's). */
 void tg_rasterise_triangle(tg_context *ctx, const tg_triangle *t);

@@ -62,16 +62,6 @@ static int bounding_box(const tg_context *ctx, tg_triangle *t)
     return 1;
 }
 
-/* Does [lo, hi] (sub-pixel units) hold a pixel centre? Most triangles of a
- * distant tube are smaller than a pixel and fall between centres: they are
- * dropped here, before any other work. */
-static int spans_a_centre(int64_t lo, int64_t hi)
-{
-    int64_t first, last;
-    pixel_span(lo, hi, &first, &last);
-    return first <= last;
-}
-
 /* A box of at most 2x2 pixels: its centres are tested here and now. */
 static int few_centres(const tg_triangle *t) { return (t->max_x - t->min_x + 1) * (t->max_row - t->min_row + 1) <= 4; }
 
@@ -95,9 +85,9 @@ static int covers_a_centre(const tg_triangle *t)
 int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
                       int *front)
 {
-    if (!spans_a_centre(min3(x[0], x[1], x[2]), max3(x[0], x[1], x[2])) ||
-        !spans_a_centre(min3(y[0], y[1], y[2]), max3(y[0], y[1], y[2])))
-        return 0;
+    /* Most triangles of a distant tube are smaller than a pixel and fall
+     * between centres: they are dropped here, before any other work. */
+    if (!tg_box_holds_centre(x, y)) return 0;
     int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
     if (area2 == 0) return 0;  /* degenerate: covers no pixel centre */
     *front = ctx->front_ccw ? area2 < 0 : area2 > 0;
