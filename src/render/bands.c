@@ -123,8 +123,7 @@ static void transform_block(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    for (size_t v = b->blocks[task].first; v < b->blocks[task].end; v++)
-        if (!tg_cache_has(d, v)) tg_cache_transform(d, v);
+    tg_cache_transform_block(d, b->blocks[task].first, b->blocks[task].end);
 }
 
 /* ---- phase 1: set-up ---- */

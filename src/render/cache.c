@@ -57,6 +57,37 @@ void tg_cache_transform(mesh_draw *d, size_t i)
     s->sy = (int32_t)tg_snap(w.y);
 }
 
+/* The vertex stage for vertices [first, end), a run at a time through each
+ * stage's loop: the numbers of tg_cache_transform, without a call per
+ * vertex (at full detail a frame transforms a million). A vertex already
+ * done in this draw is done again, to the same bits. */
+#define RUN TG_VERTEX_RUN
+void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
+{
+    if (!d->mesh->positions) {  /* every vertex at the origin: rare enough for the slow way */
+        for (size_t i = first; i < end; i++) tg_cache_transform(d, i);
+        return;
+    }
+    tg_clip_run clip;
+    unsigned codes[RUN];
+    int32_t sx[RUN], sy[RUN];
+    for (size_t begin = first; begin < end; begin += RUN) {
+        size_t n = end - begin < RUN ? end - begin : RUN;
+        const float *positions = d->mesh->positions + 3 * begin;
+        float last[3 * RUN] = {0};  /* a short last run, padded */
+        if (n < RUN) positions = memcpy(last, positions, 3 * n * sizeof(float));
+        tg_vertex_positions(&d->xf, positions, &clip);
+        tg_outcodes(&d->planes, &clip, codes);
+        tg_window_snapped(d->ctx, &clip, sx, sy);
+        for (size_t k = 0; k < n; k++) {
+            screen_vertex *s = &d->screen[begin + k];
+            s->generation = d->generation;
+            s->code = codes[k];
+            if (!codes[k]) s->sx = sx[k], s->sy = sy[k];
+        }
+    }
+}
+
 static int finite4(const float *v)
 {
     for (int k = 0; k < 4; k++)
@@ -121,8 +152,7 @@ static void transform_block(void *data, size_t task)
 {
     vertex_job *job = data;
     size_t begin = job->first + task * VERTEX_BLOCK, end = begin + VERTEX_BLOCK < job->end ? begin + VERTEX_BLOCK : job->end;
-    for (size_t i = begin; i < end; i++)
-        if (!tg_cache_has(job->d, i)) tg_cache_transform(job->d, i);
+    tg_cache_transform_block(job->d, begin, end);
 }
 
 /* A fresh draw number; when the counter wraps, every old number is forgotten. */

@@ -34,10 +34,24 @@ void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out)
     for (int i = 0; i < TG_CLIP_PLANES; i++) p[i] = planes[i];
 }
 
-static float distance(const plane *p, const tg_clip_vertex *v)
+static inline float distance_of(const plane *p, float x, float y, float z, float w)
 {
-    return p->a * v->v[TG_CLIP_X] + p->b * v->v[TG_CLIP_Y] + p->c * v->v[TG_CLIP_Z] +
-           p->e * v->v[TG_CLIP_W];
+    return p->a * x + p->b * y + p->c * z + p->e * w;
+}
+
+static inline float distance4(const plane *p, const float v[4])
+{
+    return distance_of(p, v[TG_CLIP_X], v[TG_CLIP_Y], v[TG_CLIP_Z], v[TG_CLIP_W]);
+}
+
+static float distance(const plane *p, const tg_clip_vertex *v) { return distance4(p, v->v); }
+
+static inline unsigned outcode4(const tg_clip_planes *planes, const float v[4])
+{
+    unsigned code = 0;
+    for (int i = 0; i < TG_CLIP_PLANES; i++)
+        if (!(distance4(&planes->p[i], v) >= 0)) code |= 1u << i;  /* NaN is outside every plane */
+    return code;
 }
 
 static tg_clip_vertex intersect(const tg_clip_vertex *in, float d_in, const tg_clip_vertex *out,
@@ -63,12 +77,16 @@ static int clip_against(const plane *p, const tg_clip_vertex *in, int n, tg_clip
     return m;
 }
 
-unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v)
+unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v) { return outcode4(planes, v->v); }
+
+void tg_outcodes(const tg_clip_planes *planes, const tg_clip_run *run, unsigned codes[TG_VERTEX_RUN])
 {
-    unsigned code = 0;
-    for (int i = 0; i < TG_CLIP_PLANES; i++)
-        if (!(distance(&planes->p[i], v) >= 0)) code |= 1u << i;  /* NaN is outside every plane */
-    return code;
+    for (int k = 0; k < TG_VERTEX_RUN; k++) codes[k] = 0;
+    for (int i = 0; i < TG_CLIP_PLANES; i++) {  /* plane by plane, a run at a time */
+        const plane p = planes->p[i];
+        for (int k = 0; k < TG_VERTEX_RUN; k++)
+            codes[k] |= (unsigned)!(distance_of(&p, run->x[k], run->y[k], run->z[k], run->w[k]) >= 0) << i;
+    }
 }
 
 int tg_clip_polygon(const tg_clip_planes *planes, const tg_clip_vertex *in, int n, tg_clip_vertex *out)

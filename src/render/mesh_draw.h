@@ -52,6 +52,8 @@ static inline int tg_cache_has(const mesh_draw *d, size_t i) { return d->screen[
 int tg_begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh);
 unsigned tg_next_generation(tg_context *ctx);
 void tg_cache_transform(mesh_draw *d, size_t vertex);
+/* The same for [first, end), all of them (those done already again, to the same bits). */
+void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
 /* The vertex's lighting record, reset if it belongs to an earlier draw. */

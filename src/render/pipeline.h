@@ -119,6 +119,12 @@ static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b
 /* vertex.c: the position, the colours, or both. */
 tg_transform tg_transform_for(const tg_context *ctx);
 void tg_vertex_position(const tg_transform *xf, tg_vec3 position, tg_clip_vertex *out);
+/* The vertex stage's positions a run of TG_VERTEX_RUN vertices at a time,
+ * one array per coordinate, in loops of a fixed length that compilers
+ * vectorise: the same numbers as one vertex at a time. */
+#define TG_VERTEX_RUN 128
+typedef struct tg_clip_run { float x[TG_VERTEX_RUN], y[TG_VERTEX_RUN], z[TG_VERTEX_RUN], w[TG_VERTEX_RUN]; } tg_clip_run;
+void tg_vertex_positions(const tg_transform *xf, const float positions[3 * TG_VERTEX_RUN], tg_clip_run *out);
 /* faces: which of the colours to compute (the other is left as it was,
  * except that without two-sided lighting both are always the same). */
 enum { TG_FACE_FRONT = 1, TG_FACE_BACK = 2 };
@@ -148,10 +154,14 @@ void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_cl
  * plane i); the clipped polygon's vertex count (0 if nothing is left). */
 void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out);
 unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v);
+void tg_outcodes(const tg_clip_planes *planes, const tg_clip_run *run, unsigned codes[TG_VERTEX_RUN]);
 int tg_clip_polygon(const tg_clip_planes *planes, const tg_clip_vertex *in, int n, tg_clip_vertex *out);
 int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex *b);
 /* viewport.c */
 tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v);
+/* tg_snap of tg_to_window's x and y for a run of points (meaningful where
+ * the outcode is 0). */
+void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN]);
 /* setup.c, in two phases so that a triangle covering no pixel costs no
  * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
  * biases, bounding box; 0 if nothing can be covered), then attributes.

@@ -33,10 +33,24 @@ static tg_color normal_as_color(tg_vec3 n)
 }
 
 /* clip = MVP * (p, 1), each row summed in the order tg_mat4_apply uses. */
+static inline void clip_of(const float *e, float x, float y, float z, float out[4])
+{
+    for (int r = 0; r < 4; r++) out[r] = e[r] * x + e[4 + r] * y + e[8 + r] * z + e[12 + r] * 1.0f;
+}
+
 void tg_vertex_position(const tg_transform *xf, tg_vec3 p, tg_clip_vertex *out)
 {
+    clip_of(xf->mvp.m, p.x, p.y, p.z, out->v);
+}
+
+void tg_vertex_positions(const tg_transform *xf, const float positions[3 * TG_VERTEX_RUN], tg_clip_run *out)
+{
     const float *e = xf->mvp.m;
-    for (int r = 0; r < 4; r++) out->v[r] = e[r] * p.x + e[4 + r] * p.y + e[8 + r] * p.z + e[12 + r] * 1.0f;
+    for (int i = 0; i < TG_VERTEX_RUN; i++) {
+        float c[4];
+        clip_of(e, positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], c);
+        out->x[i] = c[0], out->y[i] = c[1], out->z[i] = c[2], out->w[i] = c[3];
+    }
 }
 
 void tg_vertex_stage(const tg_context *ctx, const tg_transform *xf, tg_vec3 position,

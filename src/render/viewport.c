@@ -12,20 +12,45 @@
  */
 #include "pipeline.h"
 
-tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v)
+/* The viewport's numbers, as the formulas above use them. */
+typedef struct window_map { double half_w, x0, half_h, y0, height; } window_map;
+
+static window_map map_of(const tg_context *ctx)
 {
     const tg_viewport *vp = &ctx->viewport;
-    double inv_w = 1.0 / (double)v->v[TG_CLIP_W];
-    double nx = (double)v->v[TG_CLIP_X] * inv_w;
-    double ny = (double)v->v[TG_CLIP_Y] * inv_w;
-    double nz = (double)v->v[TG_CLIP_Z] * inv_w;
     double half_w = vp->width / 2.0, half_h = vp->height / 2.0;
+    window_map m = {half_w, vp->x + half_w, half_h, vp->y + half_h, (double)ctx->fb->height};
+    return m;
+}
+
+/* Window x and y (image rows) of a clip-space point (cx, cy), given 1/w. */
+static inline double window_x(const window_map *m, float cx, double inv_w) { return (double)cx * inv_w * m->half_w + m->x0; }
+static inline double window_y(const window_map *m, float cy, double inv_w)
+{
+    return m->height - ((double)cy * inv_w * m->half_h + m->y0);
+}
+
+tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v)
+{
+    double inv_w = 1.0 / (double)v->v[TG_CLIP_W];
+    double nz = (double)v->v[TG_CLIP_Z] * inv_w;
+    window_map m = map_of(ctx);
     tg_window_vertex out;
-    out.x = nx * half_w + (vp->x + half_w);
-    out.y = ctx->fb->height - (ny * half_h + (vp->y + half_h));
+    out.x = window_x(&m, v->v[TG_CLIP_X], inv_w);
+    out.y = window_y(&m, v->v[TG_CLIP_Y], inv_w);
     out.z = nz * ((ctx->depth_far - ctx->depth_near) / 2.0) + (ctx->depth_near + ctx->depth_far) / 2.0;
     out.inv_w = inv_w;
     out.front = v->v + TG_FRONT_R;
     out.back = v->v + TG_BACK_R;
     return out;
+}
+
+void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN])
+{
+    const window_map m = map_of(ctx);
+    for (int i = 0; i < TG_VERTEX_RUN; i++) {
+        double inv_w = 1.0 / (double)run->w[i];
+        sx[i] = (int32_t)tg_snap(window_x(&m, run->x[i], inv_w));
+        sy[i] = (int32_t)tg_snap(window_y(&m, run->y[i], inv_w));
+    }
 }
