@@ -74,8 +74,11 @@ void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
     for (size_t begin = first; begin < end; begin += RUN) {
         size_t n = end - begin < RUN ? end - begin : RUN;
         const float *positions = d->mesh->positions + 3 * begin;
-        float last[3 * RUN] = {0};  /* a short last run, padded */
-        if (n < RUN) positions = memcpy(last, positions, 3 * n * sizeof(float));
+        float last[3 * RUN];
+        if (n < RUN) {  /* a short last run, padded with the origin */
+            memset(last, 0, sizeof last);
+            positions = memcpy(last, positions, 3 * n * sizeof(float));
+        }
         tg_vertex_positions(&d->xf, positions, &clip);
         tg_outcodes(&d->planes, &clip, codes);
         tg_window_snapped(d->ctx, &clip, sx, sy);
