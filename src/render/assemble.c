@@ -70,7 +70,7 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
     int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
     tg_triangle t;
     int order[3], front;
-    if (!tg_setup_geometry(d->ctx, x, y, &t, order, &front)) return;
+    if (!tg_setup_geometry(d->ctx, d->ctx->cull, x, y, &t, order, &front)) return;
     int face = front ? TG_FACE_FRONT : TG_FACE_BACK;  /* only the colour that shows */
     for (int k = 0; k < 3; k++)
         if (!tg_cache_light(d, idx[k], face)) return;

@@ -48,6 +48,7 @@ typedef struct part {
     size_t slot;                   /* its first item slot (count slots), and 3 per slot of notes */
     size_t items, notes;           /* used by phase 1 */
     size_t drawn;                  /* phase 4: its triangles to rasterise, clipped pieces each */
+    tg_cull_mode cull;             /* the context's when it was added */
 } part;
 
 typedef struct range { size_t first, end; } range;
@@ -162,7 +163,7 @@ static void set_up_part(void *data, size_t task)
         }
         int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
         if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
-        if (!tg_setup_geometry(d->ctx, x, y, &it->t, it->order, &it->front)) continue;
+        if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
         it->kind = SET_UP;
         uint32_t face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
         for (int k = 0; k < 3; k++) {
@@ -219,11 +220,15 @@ static void note_light(batch *b, uint32_t v, int faces)
 
 static void merge_notes(batch *b)
 {
+    tg_context *ctx = b->d->ctx;
+    const tg_cull_mode own = ctx->cull;
     for (size_t i = 0; i < b->part_count; i++) {
         const part *p = &b->parts[i];
+        ctx->cull = p->cull;  /* set-up of the pieces reads it there; no task runs now */
         for (size_t k = 0; k < p->items; k++)
             if (b->items[p->slot + k].kind == CLIPPED) clip_item(b, &b->items[p->slot + k]);
     }
+    ctx->cull = own;
     for (size_t i = 0; i < b->part_count; i++) {
         const part *p = &b->parts[i];
         const uint32_t *notes = b->notes + 3 * p->slot;
@@ -431,7 +436,7 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, 0};
+    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, 0, d->ctx->cull};
     b->slots_used += count;
 }
 

@@ -166,8 +166,8 @@ void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx
  * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
  * biases, bounding box; 0 if nothing can be covered), then attributes.
  * order[] says which input vertex became triangle vertex i. */
-int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
-                      int *front);
+int tg_setup_geometry(const tg_context *ctx, tg_cull_mode cull, const int64_t x[3], const int64_t y[3], tg_triangle *t,
+                      int order[3], int *front);
 void tg_setup_attributes(const tg_context *ctx, tg_triangle *t, const int order[3], int front, const double z[3],
                          const double inv_w[3], const float *colors[][2], const float *const provoking[2]);
 /* Both phases for a clipped triangle; 1 if it is visible and *t is ready. */

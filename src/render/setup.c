@@ -82,8 +82,8 @@ static int covers_a_centre(const tg_triangle *t)
     return 0;
 }
 
-int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y[3], tg_triangle *t, int order[3],
-                      int *front)
+int tg_setup_geometry(const tg_context *ctx, tg_cull_mode cull, const int64_t x[3], const int64_t y[3], tg_triangle *t,
+                      int order[3], int *front)
 {
     /* Most triangles of a distant tube are smaller than a pixel and fall
      * between centres: they are dropped here, before any other work. */
@@ -91,7 +91,7 @@ int tg_setup_geometry(const tg_context *ctx, const int64_t x[3], const int64_t y
     int64_t area2 = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
     if (area2 == 0) return 0;  /* degenerate: covers no pixel centre */
     *front = ctx->front_ccw ? area2 < 0 : area2 > 0;
-    if ((ctx->cull == TG_CULL_BACK && !*front) || (ctx->cull == TG_CULL_FRONT && *front)) return 0;
+    if ((cull == TG_CULL_BACK && !*front) || (cull == TG_CULL_FRONT && *front)) return 0;
     /* Make the orientation positive: if needed, swap vertices 1 and 2. */
     int swap = area2 < 0;
     order[0] = 0, order[1] = swap ? 2 : 1, order[2] = swap ? 1 : 2;
@@ -227,7 +227,7 @@ int tg_setup_triangle(const tg_context *ctx, const tg_window_vertex *a, const tg
         colors[i][1] = v[i]->back;
     }
     int order[3], front;
-    if (!tg_setup_geometry(ctx, x, y, t, order, &front)) return 0;
+    if (!tg_setup_geometry(ctx, ctx->cull, x, y, t, order, &front)) return 0;
     const float *prov[2] = {provoking->v + TG_FRONT_R, provoking->v + TG_BACK_R};
     tg_setup_attributes(ctx, t, order, front, z, inv_w, colors, prov);
     return 1;
