@@ -365,6 +365,35 @@ static void test_mesh_is_the_same_built_in_tasks(void **state)
     tg_centreline_free(&c);
 }
 
+/* tg_chunk.outward: a straight tube winds one way seen from outside, in
+ * every chunk; a bend tighter than the tube is wide folds, and its chunks
+ * are not vouched for (src/scene/inner_wall.c relies on both). */
+static void test_chunks_know_their_outside(void **state)
+{
+    (void)state;
+    char text[4096];
+    size_t used = 0;
+    for (int i = 0; i < 40; i++) used += (size_t)snprintf(text + used, sizeof text - used, "0 %d 0 0.5\n", i);
+    tg_centreline c = parse(text);
+    tg_tube t = build(&c, tg_tube_defaults(&c));
+    int way = t.chunks[0].outward;
+    assert_int_not_equal(way, 0);
+    for (size_t i = 0; i < t.chunk_count; i++)
+        if (t.chunks[i].first_triangle < t.wall_triangles) assert_int_equal(t.chunks[i].outward, way);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+
+    used = 0;  /* half a circle of radius 0.3, the tube's radius 1 */
+    for (int i = 0; i <= 16; i++)
+        used += (size_t)snprintf(text + used, sizeof text - used, "%.6f %.6f 0 1\n", 0.3 * cos(3.14159265358979 * i / 16), 0.3 * sin(3.14159265358979 * i / 16));
+    c = parse(text);
+    t = build(&c, tg_tube_defaults(&c));
+    for (size_t i = 0; i < t.chunk_count; i++)
+        if (t.chunks[i].first_triangle < t.wall_triangles) assert_int_equal(t.chunks[i].outward, 0);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -377,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_sharp_bend_gets_a_rounded_corner),
         cmocka_unit_test(test_culling_chunks_cover_the_mesh),
         cmocka_unit_test(test_mesh_is_the_same_built_in_tasks),
+        cmocka_unit_test(test_chunks_know_their_outside),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -98,6 +98,12 @@ typedef struct tg_chunk {
     float tube_radius;
     float ring_spacing;      /* the largest distance between its consecutive ring centres */
     tg_vec3 axis;            /* unit vector from its first ring centre to its last (0 if they meet) */
+    /* +1 if its wall is seen counter-clockwise from outside the tube, -1
+     * clockwise, and each ring lies wholly beyond the plane of the one
+     * before (no fold between them); 0 if that was not shown. From outside
+     * such a wall, its inner face shows only through the tube's open ends
+     * (lod.c). */
+    int outward;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

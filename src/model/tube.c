@@ -435,6 +435,54 @@ static void chunk_sphere(void *data, size_t task)
     c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
 }
 
+/* How far ring r reaches along the unit vector n from its centre. */
+static double reach_along(const tg_ring *r, dvec3 n) { return sqrt(dv_dot(r->u, n) * dv_dot(r->u, n) + dv_dot(r->v, n) * dv_dot(r->v, n)); }
+
+/* Segment a -> b does not fold: ring b lies wholly beyond ring a's plane
+ * and ring a wholly behind ring b's, the planes facing along the segment. */
+static int segment_unfolded(const tg_ring *a, const tg_ring *b)
+{
+    dvec3 d = dv_sub(b->centre, a->centre), na = a->plane_normal, nb = b->plane_normal;
+    if (dv_dot(na, d) < 0) na = dv_scale(na, -1.0);
+    if (dv_dot(nb, d) < 0) nb = dv_scale(nb, -1.0);
+    double margin = 1e-6 * sqrt(dv_dot(d, d));
+    return dv_dot(d, na) > reach_along(b, na) + margin && dv_dot(d, nb) > reach_along(a, nb) + margin;
+}
+
+/* Which way triangle i winds seen from outside: +1 counter-clockwise, -1
+ * clockwise, 0 edge-on (its normal against the way out from the axis). */
+static int winding_outside(const tg_tube *t, size_t i, const tg_ring *a, const tg_ring *b)
+{
+    dvec3 p[3];
+    for (int k = 0; k < 3; k++) {
+        const float *q = t->positions + 3 * t->indices[3 * i + (size_t)k];
+        p[k] = dv(q[0], q[1], q[2]);
+    }
+    dvec3 n = dv_cross(dv_sub(p[1], p[0]), dv_sub(p[2], p[0]));
+    dvec3 mid = dv_scale(dv_add(a->centre, b->centre), 0.5), out = dv_sub(dv_scale(dv_add(dv_add(p[0], p[1]), p[2]), 1.0 / 3.0), mid);
+    double s = dv_dot(n, out);
+    return s > 0 ? 1 : (s < 0 ? -1 : 0);
+}
+
+/* tg_chunk.outward for segments [s, e) of a path with shared ring vertices,
+ * whose triangles start at t_start: no segment folds, and the two triangles
+ * of four quads around each ring wind the same way. */
+static int chunk_outward(const builder *b, const tg_ring *rings, size_t s, size_t e, size_t t_start)
+{
+    size_t n = (size_t)b->n;
+    int way = 0;
+    for (size_t i = s; i < e; i++) {
+        if (!segment_unfolded(&rings[i], &rings[i + 1])) return 0;
+        for (size_t q = 0; q < 4; q++)
+            for (size_t half = 0; half < 2; half++) {
+                int w = winding_outside(b->t, t_start + 2 * (i * n + q * n / 4) + half, &rings[i], &rings[i + 1]);
+                if (w == 0 || (way && w != way)) return 0;
+                way = w;
+            }
+    }
+    return way;
+}
+
 static int build_path(builder *b, const tg_ring *rings, size_t m)
 {
     size_t v_start = b->v, t_start = b->tri, n = (size_t)b->n;
@@ -471,6 +519,7 @@ static int build_path(builder *b, const tg_ring *rings, size_t m)
                        rings[e].centre.z - rings[s].centre.z};
         double len = sqrt(dv_dot(along, along));
         c->axis = len > 0 ? tg_v3((float)(along.x / len), (float)(along.y / len), (float)(along.z / len)) : tg_v3(0, 0, 0);
+        c->outward = shared_vertices(b->opt) ? chunk_outward(b, rings, s, e, t_start) : 0;
     }
     return 0;
 }
