@@ -2,6 +2,7 @@
  * skipping never changes a pixel. */
 #include "support.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -175,12 +176,117 @@ static void test_level_of_detail_keeps_the_image(void **state)
     digestive_free(&d);
 }
 
+/* The centre of ring r of the digestive tube's first chunk (vertices k and
+ * k + n/2 of a ring are opposite ends of a diameter). */
+static tg_vec3 ring_centre(const tg_tube *t, size_t r)
+{
+    size_t n = (size_t)t->sides, a = t->chunks[0].first_vertex + r * n, b = a + n / 2;
+    const float *p = t->positions + 3 * a, *q = t->positions + 3 * b;
+    return tg_v3((p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2);
+}
+
+/* The wall's inner face is culled from outside the tube (src/scene/
+ * inner_wall.c), and only there: not with the eye inside the tube, not
+ * looking into an open end, not in the wireframe stage. */
+static void test_inner_wall_culled_only_from_outside(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d);
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 200, 200), 0);
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    int way;
+    for (int k = 0; k < 4; k++) {
+        tg_view outside = tg_view_start();
+        outside.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        assert_int_equal(tg_render_main(&ctx, &d.scene, &outside, &style), 0);
+        assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_BACK);
+        assert_int_not_equal(way, 0);
+    }
+    tg_view inside = tg_view_start();
+    inside.at = 1250;
+    assert_int_equal(tg_render_main(&ctx, &d.scene, &inside, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
+
+    tg_vec3 c0 = ring_centre(&d.tube, 0), c1 = ring_centre(&d.tube, 1);
+    tg_vec3 back = tg_v3_normalize(tg_v3_sub(c0, c1));
+    tg_view mouth = tg_view_start();
+    mouth.kind = TG_VIEW_CUSTOM;
+    mouth.eye = tg_v3_add(c0, tg_v3_scale(back, 4 * d.tube.chunks[0].tube_radius));
+    mouth.aim = c0;
+    mouth.up = fabsf(back.y) < 0.9f ? tg_v3(0, 1, 0) : tg_v3(1, 0, 0);
+    assert_int_equal(tg_render_main(&ctx, &d.scene, &mouth, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
+
+    tg_view side = tg_view_start();
+    side.kind = TG_VIEW_LEFT;
+    style.stage = TG_STAGE_WIREFRAME;
+    assert_int_equal(tg_render_main(&ctx, &d.scene, &side, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    digestive_free(&d);
+}
+
+/* Culling the inner face from outside draws far fewer triangles and keeps
+ * the image: only pixels that a line of sight grazes exactly along the
+ * silhouette may change (over the four external views and eight spun or
+ * zoomed ones at 300x300: at most 2 pixels a view; one of them changes by
+ * 10 levels). Where an open end is in sight nothing is culled. */
+static void test_inner_wall_culling_keeps_the_image(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d);
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 300, 300), 0);
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    size_t n = (size_t)fb.width * fb.height;
+    uint8_t *culled = malloc(n * 4);
+    assert_non_null(culled);
+    int culled_views = 0;
+    for (int k = 0; k < 12; k++) {
+        tg_view view = tg_view_start();
+        view.kind = (tg_view_kind)(TG_VIEW_FRONT + k % 4);
+        if (k >= 4) view.rotate[0] = 37.0 * k, view.rotate[1] = 71.0 * k, view.zoom = k >= 8 ? 2.0 : 1.0;
+        style.inner_cull = 1;
+        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
+        size_t drawn = ctx.stats.drawn;
+        memcpy(culled, fb.color, n * 4);
+        int way, applies = tg_inner_wall_cull(&ctx, &d.tube, &way) != TG_CULL_NONE;
+        style.inner_cull = 0;
+        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
+        size_t changed = 0;
+        for (size_t i = 0; i < n; i++) changed += memcmp(culled + 4 * i, fb.color + 4 * i, 4) != 0;
+        if (applies) {
+            culled_views++;
+            assert_true(drawn * 10 < ctx.stats.drawn * 7);
+            assert_true(changed <= 2);
+        } else {
+            assert_int_equal(drawn, ctx.stats.drawn);  /* an open end in sight: nothing culled */
+            assert_int_equal(changed, 0);
+        }
+    }
+    assert_true(culled_views >= 8);
+    free(culled);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    digestive_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_occluded_spheres_change_nothing),
         cmocka_unit_test(test_inside_view_culls_hidden_chunks),
         cmocka_unit_test(test_level_of_detail_keeps_the_image),
+        cmocka_unit_test(test_inner_wall_culled_only_from_outside),
+        cmocka_unit_test(test_inner_wall_culling_keeps_the_image),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

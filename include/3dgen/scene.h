@@ -39,6 +39,8 @@ typedef struct tg_style {
     tg_stage stage;
     int top_left_rule;    /* 0 only for the classroom exercise: shared edges drawn twice */
     int lod;              /* level of detail by screen size (src/scene/lod.c); 0 = full detail */
+    int inner_cull;       /* with lod, from outside: the wall's inner face skipped where it must be hidden
+                             (src/scene/inner_wall.c); 0 draws it */
 } tg_style;
 
 /* What there is to look at. */
@@ -63,9 +65,15 @@ tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
 int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);
 /* Draws the tube's chunks that can be seen, at their level of detail when
  * lod is set (src/scene/lod.c); inside: the eye is known to be inside the
- * tube (the wall then has no silhouette, and coarser rings do). 0, or -1
- * out of memory. */
-int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod, int inside);
+ * tube (the wall then has no silhouette, and coarser rings do); inner_cull:
+ * the wall's inner face may be culled where tg_inner_wall_cull finds it
+ * hidden. 0, or -1 out of memory. */
+int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod, int inside, int inner_cull);
+/* The culling that drops the wall's inner face in the chunks whose
+ * outward is *way, when seen from where the eye is it could only lose the
+ * depth test (src/scene/inner_wall.c); TG_CULL_NONE when that cannot be
+ * shown. */
+tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *tube, int *way);
 /* The layout window: centreline in white, a yellow square at the camera. */
 void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
 /* Row index (0-based, global) of the internal eye, rounded down. */

@@ -38,6 +38,7 @@ typedef struct cli_options {
     int pixel_given, pixel[2], json;  /* explain */
     int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int lod;                 /* --lod on|off */
+    int inner_cull;          /* --inner-cull on|off */
     int help;
 } cli_options;
 

@@ -28,7 +28,7 @@
 #define MAX_WORKERS 64
 
 static const char FLY_OPTIONS[] =
-    "-o --output --size --look --zoom --rotate --fov --lod --preset --sides --geometry --normals --two-sided --marks "
+    "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
     "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
 
 static void fly_help(void)

@@ -6,7 +6,7 @@
 #include "cli.h"
 
 static const char RENDER_OPTIONS[] =
-    "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --preset "
+    "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
     "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads";
 
 static void render_help(void)
@@ -26,6 +26,8 @@ static void render_help(void)
          "  --preset default|seed seed reproduces the thesis program\n"
          "  --sides N  --geometry seed|auto  --normals seed|smooth\n"
          "  --lod on|off          fewer ring sides where the tube is small on screen (default on)\n"
+         "  --inner-cull on|off   with --lod, from outside: skip the wall's inner face where it\n"
+         "                        can only be hidden (default on)\n"
          "  --two-sided on|off  --marks on|off  --background R,G,B\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"

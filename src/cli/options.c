@@ -95,6 +95,7 @@ static void defaults(cli_options *o, const char *command)
     o->per_row = 8;
     o->fill_rule = 1;
     o->lod = 1;
+    o->inner_cull = 1;
     o->every = 1;
     o->path = 1;
     o->threads = 0;
@@ -190,9 +191,10 @@ static int apply(cli_options *o, const char *name, const char *value)
         if ((o->normals = parse_word(value, NORMALS, 2)) < 0) return cli_usage_error(o, "--normals: expected seed or smooth, found '%s'", value);
         return 0;
     }
-    if (!strcmp(name, "--lod")) {
-        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "--lod: expected on or off, found '%s'", value);
-        o->lod = k;
+    if (!strcmp(name, "--lod") || !strcmp(name, "--inner-cull")) {
+        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, value);
+        if (name[2] == 'l') o->lod = k;
+        else o->inner_cull = k;
         return 0;
     }
     if (!strcmp(name, "--two-sided") || !strcmp(name, "--marks")) {
@@ -303,6 +305,7 @@ tg_style cli_style(const cli_options *o)
     s.stage = o->stage;
     s.top_left_rule = o->fill_rule;
     s.lod = o->lod;
+    s.inner_cull = o->inner_cull;
     return s;
 }
 

@@ -282,7 +282,7 @@ static int nearer_first(const void *pa, const void *pb)
     return a->index < b->index ? -1 : (a->index > b->index);
 }
 
-static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_order *order)
+static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_order *order, size_t *wall_chunks)
 {
     size_t n = 0, walls;
     for (size_t i = 0; i < t->chunk_count; i++) {
@@ -292,6 +292,7 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
         order[n++] = (chunk_order){sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius, i};
     }
     walls = n;
+    *wall_chunks = walls;
     qsort(order, walls, sizeof *order, nearer_first);
     for (size_t i = 0; i < t->chunk_count; i++)
         if (t->chunks[i].first_triangle >= t->wall_triangles && tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
@@ -299,7 +300,7 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
     return n;
 }
 
-int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside)
+int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int inner_cull)
 {
     double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
     int levels[8], nlevels = chain(t->sides, levels);
@@ -308,19 +309,26 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside)
     chunk_order *order = malloc(slots * sizeof *order);
     frame_mesh f = {0};
     int rc = details && order ? 0 : -1;
-    size_t n = 0;
+    size_t n = 0, walls = 0;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
             details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels, side_pixels) : (detail){1, 1};
-        n = visible_in_order(ctx, t, order);
+        n = visible_in_order(ctx, t, order, &walls);
         if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
     if (rc == 0) {
         size_t next_refresh = 4;
         tg_occlusion_begin(ctx);
+        /* From outside, with the level of detail, the wall's inner face is
+         * not drawn where it could only be hidden (inner_wall.c); the marks
+         * keep the caller's culling. */
+        const tg_cull_mode own_cull = ctx->cull;
+        int way = 0;
+        tg_cull_mode wall_cull = inner_cull ? tg_inner_wall_cull(ctx, t, &way) : TG_CULL_NONE;
         tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
+            ctx->cull = wall_cull != TG_CULL_NONE && k < walls && c->outward == way ? wall_cull : own_cull;
             if (k == next_refresh) {  /* a fresh summary now and then: 4, 8, 16, ... chunks in */
                 tg_occlusion_refresh(ctx);
                 next_refresh *= 2;
@@ -330,6 +338,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside)
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
+        ctx->cull = own_cull;
         tg_end_batch(ctx);  /* before the frame mesh goes */
     }
     free(details);

@@ -19,6 +19,7 @@ tg_style tg_style_for(tg_preset preset)
     s.stage = TG_STAGE_FINAL;
     s.top_left_rule = 1;
     s.lod = 1;
+    s.inner_cull = 1;
     if (preset == TG_PRESET_SEED) {
         s.two_sided = 0;
         s.specular = 0;
