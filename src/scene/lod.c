@@ -53,16 +53,56 @@ static int chain(int n, int levels[8])
  * every ring_step-th ring (its first and last rings always). */
 typedef struct { int side_step, ring_step; } detail;
 
+/* Vertex i of the tube in eye space (the eye at the origin). */
+static void eye_point(const tg_context *ctx, const tg_tube *t, size_t i, double out[3])
+{
+    const float *q = t->positions + 3 * i;
+    tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, tg_v3(q[0], q[1], q[2]));
+    out[0] = e.x, out[1] = e.y, out[2] = e.z;
+}
+
+/* With the eye inside a chunk's sphere: how near its wall can come to the
+ * eye, at least, from its rings (each ring's smaller radius less the eye's
+ * distance from the ring's axis); 0 if the eye is not inside every ring's
+ * cylinder. Vertices k and k + n/2 of a ring end a diameter. */
+static double wall_distance_inside(const tg_context *ctx, const tg_tube *t, const tg_chunk *c)
+{
+    size_t n = (size_t)t->sides;
+    double nearest = INFINITY;
+    for (int r = 0; r <= c->segments; r++) {
+        size_t v = c->first_vertex + (size_t)r * n;
+        double a[3], b[3], q[3], centre[3], u[3], w[3], axis[3], to_eye[3];
+        eye_point(ctx, t, v, a);
+        eye_point(ctx, t, v + n / 2, b);
+        eye_point(ctx, t, v + n / 4, q);
+        for (int k = 0; k < 3; k++) centre[k] = (a[k] + b[k]) / 2, u[k] = a[k] - centre[k], w[k] = q[k] - centre[k], to_eye[k] = -centre[k];
+        axis[0] = u[1] * w[2] - u[2] * w[1], axis[1] = u[2] * w[0] - u[0] * w[2], axis[2] = u[0] * w[1] - u[1] * w[0];
+        double alen = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+        if (!(alen > 0)) return 0;
+        double h = (to_eye[0] * axis[0] + to_eye[1] * axis[1] + to_eye[2] * axis[2]) / alen, e2 = 0;
+        for (int k = 0; k < 3; k++) e2 += to_eye[k] * to_eye[k];
+        double off_axis = sqrt(e2 - h * h > 0 ? e2 - h * h : 0);
+        double radius = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), radius2 = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        double room = (radius < radius2 ? radius : radius2) - off_axis;
+        if (!(room > 0)) return 0;
+        nearest = room < nearest ? room : nearest;
+    }
+    return nearest;
+}
+
 /* Screen pixels per unit of length at the chunk's nearest point; 0 when
- * the eye is in or at the chunk (full detail). *across: how much of a step
- * along the chunk's axis shows on screen at most (the sine of the angle
- * between the axis and a line of sight to the wall): looking down a
- * straight tube from inside, rings far ahead crowd together. */
-static double pixels_per_unit(const tg_context *ctx, const tg_chunk *c, double *across)
+ * that is not known (full detail): the eye in or at the chunk's sphere,
+ * unless it is inside the tube there, when the wall is at least
+ * wall_distance_inside away. *across: how much of a step along the
+ * chunk's axis shows on screen at most (the sine of the angle between the
+ * axis and a line of sight to the wall): looking down a straight tube from
+ * inside, rings far ahead crowd together. */
+static double pixels_per_unit(const tg_context *ctx, const tg_tube *t, const tg_chunk *c, double *across)
 {
     tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
     double r = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z), d = r - c->radius;
     *across = 1.0;
+    if (d <= 1e-6) d = wall_distance_inside(ctx, t, c);
     if (d <= 1e-6) return 0;
     tg_vec4 a4 = tg_mat4_apply(&ctx->modelview, (tg_vec4){c->axis.x, c->axis.y, c->axis.z, 0.0f});
     double ax = a4.x, ay = a4.y, az = a4.z, alen = sqrt(ax * ax + ay * ay + az * az);
@@ -74,12 +114,14 @@ static double pixels_per_unit(const tg_context *ctx, const tg_chunk *c, double *
     return ctx->viewport.height * 0.5 * fabs(ctx->projection.m[5]) / d;
 }
 
-static detail chunk_detail(const tg_context *ctx, const tg_chunk *c, int sides, const int *levels, int nlevels, double side_pixels)
+static detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg_chunk *c, const int *levels, int nlevels,
+                           double side_pixels)
 {
     detail full = {1, 1};
     if (!c->lod_ok) return full;
+    int sides = t->sides;
     double across;
-    double px = pixels_per_unit(ctx, c, &across);
+    double px = pixels_per_unit(ctx, t, c, &across);
     if (px == 0) return full;
     double need = 2.0 * TG_PI * c->tube_radius * px / side_pixels;
     int level = levels[0];
@@ -312,7 +354,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
     size_t n = 0, walls = 0;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
-            details[i] = lod ? chunk_detail(ctx, &t->chunks[i], t->sides, levels, nlevels, side_pixels) : (detail){1, 1};
+            details[i] = lod ? chunk_detail(ctx, t, &t->chunks[i], levels, nlevels, side_pixels) : (detail){1, 1};
         n = visible_in_order(ctx, t, order, &walls);
         if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
