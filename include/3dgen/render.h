@@ -201,6 +201,9 @@ typedef struct tg_context {
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */
 void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
 void tg_context_free(tg_context *ctx);
+/* glClear of the context's framebuffer (tg_framebuffer_clear), in bands of
+ * rows on its executor. */
+void tg_clear(tg_context *ctx, tg_color clear);
 /* glLightfv(GL_POSITION): the position is transformed by the current modelview. */
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 object_position);
 void tg_light_init(tg_light *light, int index);  /* GL defaults for GL_LIGHTi */

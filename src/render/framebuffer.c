@@ -58,13 +58,35 @@ void tg_framebuffer_free(tg_framebuffer *fb)
     memset(fb, 0, sizeof *fb);
 }
 
-void tg_framebuffer_clear(tg_framebuffer *fb, tg_color c)
+/* Rows [r0, r1) cleared. */
+static void clear_rows(tg_framebuffer *fb, tg_color c, int r0, int r1)
 {
-    size_t n = (size_t)fb->width * (size_t)fb->height;
+    size_t first = (size_t)r0 * (size_t)fb->width, end = (size_t)r1 * (size_t)fb->width;
     uint8_t rgba[4] = {tg_unit_to_byte(c.r), tg_unit_to_byte(c.g), tg_unit_to_byte(c.b), tg_unit_to_byte(c.a)};
-    for (size_t i = 0; i < n; i++) memcpy(fb->color + 4 * i, rgba, 4);
-    for (size_t i = 0; i < n; i++) fb->depth[i] = TG_DEPTH_MAX;
-    if (fb->overdraw) memset(fb->overdraw, 0, n * sizeof *fb->overdraw);
+    for (size_t i = first; i < end; i++) memcpy(fb->color + 4 * i, rgba, 4);
+    for (size_t i = first; i < end; i++) fb->depth[i] = TG_DEPTH_MAX;
+    if (fb->overdraw) memset(fb->overdraw + first, 0, (end - first) * sizeof *fb->overdraw);
+}
+
+void tg_framebuffer_clear(tg_framebuffer *fb, tg_color c) { clear_rows(fb, c, 0, fb->height); }
+
+/* A large framebuffer is 16 MB to write: bands of rows, one task each. */
+#define CLEAR_ROWS 64
+typedef struct { tg_framebuffer *fb; tg_color c; } clear_job;
+
+static void clear_band(void *data, size_t task)
+{
+    const clear_job *job = data;
+    int r0 = (int)task * CLEAR_ROWS, r1 = r0 + CLEAR_ROWS < job->fb->height ? r0 + CLEAR_ROWS : job->fb->height;
+    clear_rows(job->fb, job->c, r0, r1);
+}
+
+void tg_clear(tg_context *ctx, tg_color c)
+{
+    clear_job job = {ctx->fb, c};
+    size_t bands = (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS;
+    if (ctx->executor.run && bands > 1) ctx->executor.run(ctx->executor.pool, bands, clear_band, &job);
+    else tg_framebuffer_clear(ctx->fb, c);
 }
 
 void tg_fill_rect(tg_framebuffer *fb, int x, int row, int width, int height, tg_color c)

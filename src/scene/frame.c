@@ -116,7 +116,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     tg_framebuffer *fb = ctx->fb;
     if (st->stage == TG_STAGE_OVERDRAW && !fb->overdraw && tg_framebuffer_count_overdraw(fb) != 0) return -1;
     tg_color bg = st->stage == TG_STAGE_WIREFRAME ? (tg_color){0, 0, 0, 1} : st->background;
-    tg_framebuffer_clear(fb, bg);
+    tg_clear(ctx, bg);
     ctx->stats = (tg_frame_stats){0, 0, 0};
     tg_camera cam = tg_view_camera(s, v);
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
