@@ -305,14 +305,28 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
         return;
     }
     run r = {0, -1, -1, {0}, {0}, {0}};
-    for (int x = x0; x <= x1; x++, z += dz) {
-        uint32_t d = depth_from_fixed(z);
-        if (!depth_test_passes(d, depth[x])) continue;
-        depth[x] = d;
-        if (x > r.last && !t->flat) {
-            int64_t k = x - x0, e[3] = {e0 + k * step[0], e1 + k * step[1], e2 + k * step[2]};
-            run_at(t, x, x0, x1, e, step, &r);
+    if (t->flat) {
+        for (int x = x0; x <= x1; x++, z += dz) {
+            uint32_t d = depth_from_fixed(z);
+            if (!depth_test_passes(d, depth[x])) continue;
+            depth[x] = d;
+            run_bytes(t, &r, x, color + 4 * x);
         }
-        run_bytes(t, &r, x, color + 4 * x);
+        return;
+    }
+    /* A run at a time: its two exact ends, then its pixels with the colour
+     * stepped (at_first + n per_pixel, in exact integers, as run_bytes). */
+    for (int x = x0; x <= x1;) {
+        int64_t k = x - x0, e[3] = {e0 + k * step[0], e1 + k * step[1], e2 + k * step[2]};
+        run_at(t, x, x0, x1, e, step, &r);
+        int32_t c[4] = {r.at_first[0], r.at_first[1], r.at_first[2], r.at_first[3]};
+        const int32_t *dc = r.per_pixel;
+        for (; x <= r.last; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
+            uint32_t d = depth_from_fixed(z);
+            if (!depth_test_passes(d, depth[x])) continue;
+            depth[x] = d;
+            uint8_t *p = color + 4 * x;
+            for (int j = 0; j < 4; j++) p[j] = (uint8_t)((uint32_t)(c[j] + COLOR_ONE / 2) >> 16);
+        }
     }
 }
