@@ -230,15 +230,17 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
  * affine colours; z and c are the planes' values at x0, stepped: exact
  * integers, the same as the planes evaluated at each x. */
 static inline void affine_pixels(const tg_triangle *t, uint32_t *depth, uint8_t *color, int x0, int x1, int64_t z,
-                                 int64_t c[4])
+                                 const int64_t c[4])
 {
-    const int64_t dz = t->depth_dx, *dc = t->color_dx;
-    for (int x = x0; x <= x1; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
+    /* four locals, not an array, so that they stay in registers */
+    const int64_t dz = t->depth_dx, d0 = t->color_dx[0], d1 = t->color_dx[1], d2 = t->color_dx[2], d3 = t->color_dx[3];
+    int64_t c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+    for (int x = x0; x <= x1; x++, z += dz, c0 += d0, c1 += d1, c2 += d2, c3 += d3) {
         uint32_t d = depth_from_fixed(z);
         if (!depth_test_passes(d, depth[x])) continue;
         depth[x] = d;
         uint8_t *p = color + 4 * x;
-        for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
+        p[0] = level_byte(c0), p[1] = level_byte(c1), p[2] = level_byte(c2), p[3] = level_byte(c3);
     }
 }
 
