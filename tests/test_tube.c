@@ -394,6 +394,30 @@ static void test_chunks_know_their_outside(void **state)
     tg_centreline_free(&c);
 }
 
+/* The level of detail's copies of every 4th and 8th wall vertex are those
+ * vertices, position and normal, bit for bit. */
+static void test_coarse_copies_are_the_vertices(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/digestive.txt");
+    tg_tube t = build(&c, tg_tube_defaults(&c));
+    size_t wall = 0;
+    for (size_t i = 0; i < t.chunk_count; i++)
+        if (t.chunks[i].first_triangle < t.wall_triangles && t.chunks[i].first_vertex + t.chunks[i].vertex_count > wall)
+            wall = t.chunks[i].first_vertex + t.chunks[i].vertex_count;
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(t.coarse_step[k], 4 << k);
+        assert_non_null(t.coarse_positions[k]);
+        size_t step = (size_t)t.coarse_step[k];
+        for (size_t j = 0; j < wall / step; j++) {
+            assert_memory_equal(t.coarse_positions[k] + 3 * j, t.positions + 3 * j * step, 3 * sizeof(float));
+            assert_memory_equal(t.coarse_normals[k] + 3 * j, t.normals + 3 * j * step, 3 * sizeof(float));
+        }
+    }
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -407,6 +431,7 @@ int main(void)
         cmocka_unit_test(test_culling_chunks_cover_the_mesh),
         cmocka_unit_test(test_mesh_is_the_same_built_in_tasks),
         cmocka_unit_test(test_chunks_know_their_outside),
+        cmocka_unit_test(test_coarse_copies_are_the_vertices),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -120,6 +120,13 @@ typedef struct tg_tube {
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;
     int sides;               /* each segment is sides quads, 2 triangles each */
+    /* For the level of detail (src/scene/lod.c): with shared ring vertices,
+     * every coarse_step[k]-th wall vertex's position and normal, side by
+     * side (vertex v, a multiple of the step, at v / step), so that a chunk
+     * drawn with that side step reads them in order, not one cache line
+     * apart each. NULL when not built. */
+    int coarse_step[2];
+    float *coarse_positions[2], *coarse_normals[2];
 } tg_tube;
 
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *opt, tg_tube *out, tg_error *err);

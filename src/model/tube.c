@@ -368,6 +368,45 @@ static int compute_bounds(tg_tube *t, const tg_tube_options *o)
     return 0;
 }
 
+/* tg_tube.coarse_*: side steps 4 and 8 of the wall's shared ring vertices
+ * (the level of detail's 90 and 45 sides of 360), when they divide the
+ * side count; the copies cost an eighth and a quarter of the full arrays
+ * and save the level of detail a gather per vertex. 0, or -1 out of memory. */
+#define COARSE_BLOCK 8192
+typedef struct { tg_tube *t; size_t count; } coarse_job;
+
+static void coarse_block(void *data, size_t task)
+{
+    const coarse_job *job = data;
+    const tg_tube *t = job->t;
+    size_t end = (task + 1) * COARSE_BLOCK < job->count ? (task + 1) * COARSE_BLOCK : job->count;
+    for (int k = 0; k < 2; k++) {
+        size_t step = (size_t)t->coarse_step[k];
+        if (!t->coarse_positions[k]) continue;
+        for (size_t j = task * COARSE_BLOCK; j < end && j < job->count / step; j++) {
+            memcpy(t->coarse_positions[k] + 3 * j, t->positions + 3 * j * step, 3 * sizeof(float));
+            memcpy(t->coarse_normals[k] + 3 * j, t->normals + 3 * j * step, 3 * sizeof(float));
+        }
+    }
+}
+
+static int build_coarse(tg_tube *t, const tg_tube_options *o, size_t wall_vertices)
+{
+    static const int steps[2] = {4, 8};
+    if (!shared_vertices(o)) return 0;
+    for (int k = 0; k < 2; k++) {
+        size_t count = wall_vertices / (size_t)steps[k];
+        if (t->sides % steps[k] != 0 || t->sides / steps[k] < TG_MIN_SIDES) continue;
+        t->coarse_step[k] = steps[k];
+        t->coarse_positions[k] = malloc((count ? count : 1) * 3 * sizeof(float));
+        t->coarse_normals[k] = malloc((count ? count : 1) * 3 * sizeof(float));
+        if (!t->coarse_positions[k] || !t->coarse_normals[k]) return -1;  /* tg_tube_free frees what there is */
+    }
+    coarse_job job = {t, wall_vertices};  /* tasks by block of wall vertices: each fills its own entries */
+    run_tasks(o, (wall_vertices + COARSE_BLOCK - 1) / COARSE_BLOCK, coarse_block, &job);
+    return 0;
+}
+
 static int allocate(tg_tube *t, mesh_size s)
 {
     t->positions = malloc(s.vertices * 3 * sizeof(float));
@@ -604,7 +643,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     free_builder(&b);
     tg_rings_free(&rings);
     run_tasks(o, t->chunk_count, chunk_sphere, t);
-    if (compute_bounds(t, o) != 0) {
+    if (compute_bounds(t, o) != 0 || build_coarse(t, o, mark_vertices) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
         tg_tube_free(t);
         return -1;
@@ -615,6 +654,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
 
 void tg_tube_free(tg_tube *t)
 {
+    for (int k = 0; k < 2; k++) free(t->coarse_positions[k]), free(t->coarse_normals[k]);
     free(t->positions);
     free(t->normals);
     free(t->colors);

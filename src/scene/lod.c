@@ -248,10 +248,15 @@ static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail 
         w.base[r] = f->vertices, w.step[r] = step;
         /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
         const float *ring_color = f->colors ? f->tube->colors + 4 * (c->first_vertex + (size_t)r * (size_t)n) : NULL;
+        const float *positions = f->tube->positions, *normals = f->tube->normals;
+        size_t apart = 1;  /* the tube's copy of every step-th vertex, if it has one: read in order */
+        for (int j = 0; j < 2; j++)
+            if (t->coarse_positions[j] && step == t->coarse_step[j])
+                positions = t->coarse_positions[j], normals = t->coarse_normals[j], apart = (size_t)step;
         for (int k = 0; k < n; k += step) {
-            size_t from = c->first_vertex + (size_t)r * (size_t)n + (size_t)k, to = f->vertices++;
-            memcpy(f->positions + 3 * to, f->tube->positions + 3 * from, 3 * sizeof(float));
-            if (f->normals) memcpy(f->normals + 3 * to, f->tube->normals + 3 * from, 3 * sizeof(float));
+            size_t from = (c->first_vertex + (size_t)r * (size_t)n + (size_t)k) / apart, to = f->vertices++;
+            memcpy(f->positions + 3 * to, positions + 3 * from, 3 * sizeof(float));
+            if (f->normals) memcpy(f->normals + 3 * to, normals + 3 * from, 3 * sizeof(float));
             if (ring_color) memcpy(f->colors + 4 * to, ring_color, 4 * sizeof(float));
         }
         if (r == c->segments) break;
