@@ -3,15 +3,16 @@
  *
  * Draws are collected in a batch (a frame's chunks share one: tg_begin_batch)
  * as parts of at most PART triangles, and the batch is drawn in phases, each
- * a set of tasks that write disjoint memory:
+ * a set of tasks that write disjoint memory (but for the wanted faces of
+ * phase 1, OR-ed in atomically):
  *
  *   0. vertices: the parts' vertex ranges, merged, transformed in blocks;
  *   1. set-up:   each part's triangles set up, in order, into the part's own
- *                slots, with the colours each needs noted (vertices whose
- *                triangles cover no pixel are never lit);
- *   2. (serial)  the notes merged so that each vertex is lit once, and the
- *                few triangles that need clipping clipped;
- *   3. lighting: the noted vertices, in blocks;
+ *                slots, with the faces each vertex is wanted lit for OR-ed
+ *                into mesh_draw.wanted (vertices whose triangles cover no
+ *                pixel are never lit);
+ *   2. (serial)  the few triangles that need clipping clipped;
+ *   3. lighting: the wanted vertices, each once, in phase 0's blocks;
  *   4. colours:  each part's triangles take their vertices' colours;
  *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
  *                each stripe drawn by one task, so that its part of the
@@ -30,7 +31,6 @@
 #define MAX_PARTS (BATCH / 64 + 64)
 #define STRIPE_ROWS TG_TILE  /* a tile row is one task's (occlusion.c marks tiles) */
 #define VERTEX_BLOCK 2048
-#define LIGHT_BLOCK 256
 
 enum { SKIP, SET_UP, CLIPPED };
 
@@ -45,8 +45,8 @@ typedef struct item {
 typedef struct part {
     size_t first_triangle, count;  /* of the batch's mesh */
     size_t v_first, v_end;         /* the vertex range its indices must lie in */
-    size_t slot;                   /* its first item slot (count slots), and 3 per slot of notes */
-    size_t items, notes;           /* used by phase 1 */
+    size_t slot;                   /* its first item slot (count slots) */
+    size_t items;                  /* used by phase 1 */
     size_t drawn;                  /* phase 4: its triangles to rasterise, clipped pieces each */
     tg_cull_mode cull;             /* the context's when it was added */
 } part;
@@ -60,10 +60,6 @@ typedef struct batch {
     part parts[MAX_PARTS];
     size_t part_count, slots_used;
     item *items;             /* BATCH slots */
-    uint32_t *notes;         /* 3 per slot: vertex * 4 + face bits */
-    uint32_t *to_light;      /* vertices to light, each once */
-    int *faces;              /* the faces each needs */
-    size_t light_count;
     tg_triangle *pieces;     /* clipped triangles' pieces */
     size_t piece_count, piece_capacity;
     range *blocks;           /* phase 0's tasks */
@@ -142,11 +138,9 @@ static void set_up_part(void *data, size_t task)
     mesh_draw *d = b->d;
     part *p = &b->parts[task];
     item *out = b->items + p->slot;
-    uint32_t *notes = b->notes + 3 * p->slot;
-    size_t n = 0, m = 0;
+    size_t n = 0;
     /* Neighbouring triangles share vertices: a small table of what was
-     * noted lately keeps most repeats out of the serial merge (which would
-     * drop them anyway). */
+     * wanted lately saves most repeats an atomic operation. */
     uint32_t recent[64];
     for (int k = 0; k < 64; k++) recent[k] = UINT32_MAX;
     for (size_t i = p->first_triangle; i < p->first_triangle + p->count; i++) {
@@ -170,15 +164,14 @@ static void set_up_part(void *data, size_t task)
             uint32_t note = idx[k] * 4u | face;
             if (recent[idx[k] & 63u] == note) continue;
             recent[idx[k] & 63u] = note;
-            notes[m++] = note;
+            d->wanted[idx[k]] |= (unsigned char)face;  /* an atomic OR: another part may want it too */
         }
         n++;
     }
     p->items = n;
-    p->notes = m;
 }
 
-/* ---- phase 2 (serial): clipping, and each vertex noted once ---- */
+/* ---- phase 2 (serial): clipping ---- */
 
 static int add_piece(batch *b, const tg_triangle *t)
 {
@@ -205,20 +198,7 @@ static void clip_item(batch *b, item *it)
     it->pieces = b->piece_count - it->piece0;
 }
 
-static void note_light(batch *b, uint32_t v, int faces)
-{
-    lit_vertex *c = tg_cache_lit(b->d, v);
-    if (!(faces & ~c->lit)) return;
-    if (c->queued) {  /* its place in to_light, plus one */
-        b->faces[c->queued - 1] |= faces;
-        return;
-    }
-    c->queued = (int)b->light_count + 1;
-    b->to_light[b->light_count] = v;
-    b->faces[b->light_count++] = faces;
-}
-
-static void merge_notes(batch *b)
+static void clip_items(batch *b)
 {
     tg_context *ctx = b->d->ctx;
     const tg_cull_mode own = ctx->cull;
@@ -229,20 +209,31 @@ static void merge_notes(batch *b)
             if (b->items[p->slot + k].kind == CLIPPED) clip_item(b, &b->items[p->slot + k]);
     }
     ctx->cull = own;
-    for (size_t i = 0; i < b->part_count; i++) {
-        const part *p = &b->parts[i];
-        const uint32_t *notes = b->notes + 3 * p->slot;
-        for (size_t k = 0; k < p->notes; k++) note_light(b, notes[k] >> 2, (int)(notes[k] & 3u));
-    }
 }
 
 /* ---- phase 3: lighting ---- */
 
+/* The wanted vertices of [first, end), lit and their wants cleared. */
+static void light_wanted(mesh_draw *d, size_t first, size_t end)
+{
+    for (size_t v = first; v < end; v++) {
+        int faces = d->wanted[v];
+        if (!faces) continue;
+        d->wanted[v] = 0;
+        tg_cache_light(d, (uint32_t)v, faces);
+    }
+}
+
 static void light_block(void *data, size_t task)
 {
     batch *b = data;
-    size_t end = (task + 1) * LIGHT_BLOCK < b->light_count ? (task + 1) * LIGHT_BLOCK : b->light_count;
-    for (size_t i = task * LIGHT_BLOCK; i < end; i++) tg_cache_light(b->d, b->to_light[i], b->faces[i]);
+    light_wanted(b->d, b->blocks[task].first, b->blocks[task].end);
+}
+
+/* Without phase 0's blocks (out of memory): the parts' ranges, here. */
+static void light_unblocked(batch *b)
+{
+    for (size_t i = 0; i < b->part_count; i++) light_wanted(b->d, b->parts[i].v_first, b->parts[i].v_end);
 }
 
 /* ---- phase 4: colours ---- */
@@ -385,9 +376,9 @@ static void flush_batch(batch *b)
     vertex_blocks(b);
     tg_run_tasks(ctx, b->block_count, transform_block, b);
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
-    merge_notes(b);
-    tg_run_tasks(ctx, (b->light_count + LIGHT_BLOCK - 1) / LIGHT_BLOCK, light_block, b);
-    for (size_t i = 0; i < b->light_count; i++) b->d->lit[b->to_light[i]].queued = 0;
+    clip_items(b);
+    if (b->block_count) tg_run_tasks(ctx, b->block_count, light_block, b);
+    else light_unblocked(b);
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
     b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
@@ -401,7 +392,6 @@ static void flush_batch(batch *b)
     }
     b->part_count = 0;
     b->slots_used = 0;
-    b->light_count = 0;
     b->piece_count = 0;
 }
 
@@ -410,9 +400,7 @@ static void flush_batch(batch *b)
 static batch *context_batch(tg_context *ctx)
 {
     size_t head = (sizeof(batch) + 15) / 16 * 16;
-    size_t items = (size_t)BATCH * sizeof(item), notes = (size_t)3 * BATCH * sizeof(uint32_t);
-    size_t lights = (size_t)3 * BATCH * (sizeof(uint32_t) + sizeof(int));
-    size_t need = head + items + notes + lights;
+    size_t need = head + (size_t)BATCH * sizeof(item);
     tg_scratch *s = &ctx->batch_scratch;
     if (s->capacity < need) {
         void *p = realloc(s->data, need);
@@ -423,9 +411,6 @@ static batch *context_batch(tg_context *ctx)
     }
     batch *b = s->data;
     b->items = (item *)((char *)s->data + head);
-    b->notes = (uint32_t *)((char *)b->items + items);
-    b->to_light = b->notes + 3 * (size_t)BATCH;
-    b->faces = (int *)(b->to_light + 3 * (size_t)BATCH);
     b->d = &b->draw;
     return b;
 }
@@ -436,7 +421,7 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, 0, d->ctx->cull};
+    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, d->ctx->cull};
     b->slots_used += count;
 }
 

@@ -6,8 +6,8 @@
 
 #include "mesh_draw.h"
 
-/* One block of scratch for the two arrays, n entries each. */
-static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex); }
+/* One block of scratch for the three arrays, n entries each. */
+static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex) + sizeof(_Atomic unsigned char); }
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
@@ -29,6 +29,7 @@ static void point_at_scratch(mesh_draw *d)
     size_t n = d->ctx->scratch.capacity / entry_bytes();
     d->screen = d->ctx->scratch.data;
     d->lit = (lit_vertex *)(d->screen + n);
+    d->wanted = (_Atomic unsigned char *)(d->lit + n);
 }
 
 static tg_vec3 read3(const float *a, size_t i, tg_vec3 fallback)
@@ -108,7 +109,7 @@ lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t i)
     lit_vertex *l = &d->lit[i];
     if (l->generation != d->generation) {
         l->generation = d->generation;
-        l->lit = l->bad = l->queued = 0;
+        l->lit = l->bad = 0;
     }
     return l;
 }

@@ -27,10 +27,9 @@ typedef struct screen_vertex {
 typedef struct lit_vertex {
     double z, inv_w;       /* window depth and 1/w (when code == 0), with the first colour */
     float color[2][4];     /* front and back rgba, once lit */
-    unsigned generation;   /* lit, bad and queued belong to this draw */
+    unsigned generation;   /* lit and bad belong to this draw */
     int lit;               /* TG_FACE_* bits of the colours computed */
     int bad;               /* TG_FACE_* bits of colours that are not finite */
-    int queued;            /* the batch: waiting to be lit (its place in the list, plus one) */
 } lit_vertex;
 
 typedef struct mesh_draw {
@@ -40,6 +39,10 @@ typedef struct mesh_draw {
     tg_clip_planes planes;
     screen_vertex *screen;
     lit_vertex *lit;
+    /* The batch: the faces (TG_FACE_*) each vertex is wanted lit for, OR-ed
+     * in by the set-up tasks (several may want one vertex), cleared again
+     * by the lighting task whose block holds it. */
+    _Atomic unsigned char *wanted;
     unsigned generation;   /* this draw's (or batch's) number */
 } mesh_draw;
 
