@@ -164,7 +164,7 @@ static void set_up_part(void *data, size_t task)
             uint32_t note = idx[k] * 4u | face;
             if (recent[idx[k] & 63u] == note) continue;
             recent[idx[k] & 63u] = note;
-            d->wanted[idx[k]] |= (unsigned char)face;  /* an atomic OR: another part may want it too */
+            if (!(d->wanted[idx[k]] & face)) d->wanted[idx[k]] |= (unsigned char)face;  /* atomic: another part may want it too */
         }
         n++;
     }
