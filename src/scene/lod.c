@@ -364,10 +364,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
     if (rc == 0) {
-        /* Each refresh first draws what is pending. From outside, one part
-         * of the tube seldom hides another (none of the digestive model's
-         * four external views skips a chunk), so the refreshes start later. */
-        size_t next_refresh = inside ? 4 : 64;
+        size_t next_refresh = 4;
         tg_occlusion_begin(ctx);
         /* From outside, with the level of detail, the wall's inner face is
          * not drawn where it could only be hidden (inner_wall.c); the marks
@@ -379,7 +376,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
             ctx->cull = wall_cull != TG_CULL_NONE && k < walls && c->outward == way ? wall_cull : own_cull;
-            if (k == next_refresh) {  /* a fresh summary now and then: 4, 8, 16, ... chunks in (64, 128, ... from outside) */
+            if (k == next_refresh) {  /* a fresh summary now and then: 4, 8, 16, ... chunks in */
                 tg_occlusion_refresh(ctx);
                 next_refresh *= 2;
             }
