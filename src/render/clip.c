@@ -39,19 +39,9 @@ static inline float distance_of(const plane *p, float x, float y, float z, float
     return p->a * x + p->b * y + p->c * z + p->e * w;
 }
 
-static inline float distance4(const plane *p, const float v[4])
+static float distance(const plane *p, const tg_clip_vertex *v)
 {
-    return distance_of(p, v[TG_CLIP_X], v[TG_CLIP_Y], v[TG_CLIP_Z], v[TG_CLIP_W]);
-}
-
-static float distance(const plane *p, const tg_clip_vertex *v) { return distance4(p, v->v); }
-
-static inline unsigned outcode4(const tg_clip_planes *planes, const float v[4])
-{
-    unsigned code = 0;
-    for (int i = 0; i < TG_CLIP_PLANES; i++)
-        if (!(distance4(&planes->p[i], v) >= 0)) code |= 1u << i;  /* NaN is outside every plane */
-    return code;
+    return distance_of(p, v->v[TG_CLIP_X], v->v[TG_CLIP_Y], v->v[TG_CLIP_Z], v->v[TG_CLIP_W]);
 }
 
 static tg_clip_vertex intersect(const tg_clip_vertex *in, float d_in, const tg_clip_vertex *out,
@@ -77,7 +67,13 @@ static int clip_against(const plane *p, const tg_clip_vertex *in, int n, tg_clip
     return m;
 }
 
-unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v) { return outcode4(planes, v->v); }
+unsigned tg_outcode(const tg_clip_planes *planes, const tg_clip_vertex *v)
+{
+    unsigned code = 0;
+    for (int i = 0; i < TG_CLIP_PLANES; i++)
+        if (!(distance(&planes->p[i], v) >= 0)) code |= 1u << i;  /* NaN is outside every plane */
+    return code;
+}
 
 void tg_outcodes(const tg_clip_planes *planes, const tg_clip_run *run, unsigned codes[TG_VERTEX_RUN])
 {
