@@ -139,10 +139,6 @@ static void set_up_part(void *data, size_t task)
     part *p = &b->parts[task];
     item *out = b->items + p->slot;
     size_t n = 0;
-    /* Neighbouring triangles share vertices: a small table of what was
-     * wanted lately saves most repeats an atomic operation. */
-    uint32_t recent[64];
-    for (int k = 0; k < 64; k++) recent[k] = UINT32_MAX;
     for (size_t i = p->first_triangle; i < p->first_triangle + p->count; i++) {
         const uint32_t *idx = b->mesh.indices + 3 * i;
         if (!in_range(p, idx)) continue;
@@ -160,12 +156,8 @@ static void set_up_part(void *data, size_t task)
         if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
         it->kind = SET_UP;
         uint32_t face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
-        for (int k = 0; k < 3; k++) {
-            uint32_t note = idx[k] * 4u | face;
-            if (recent[idx[k] & 63u] == note) continue;
-            recent[idx[k] & 63u] = note;
+        for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
             if (!(d->wanted[idx[k]] & face)) d->wanted[idx[k]] |= (unsigned char)face;  /* atomic: another part may want it too */
-        }
         n++;
     }
     p->items = n;
