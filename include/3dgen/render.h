@@ -227,6 +227,13 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
  * all lie in vertices [first_vertex, +vertex_count). */
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count);
+/* A part whose vertices and triangles are not written yet: fill(data, job)
+ * writes them (and nothing another fill reads or writes) before they are
+ * read. In a batch the fills run when it is drawn, on the executor's
+ * threads, so that a frame's copying is shared out too; otherwise at once. */
+typedef struct tg_fill { void (*run)(void *data, size_t job); void *data; size_t job; } tg_fill;
+int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                             size_t first_triangle, size_t triangle_count, tg_fill fill);
 /* For the determinism checks: runs the vertex stage of ctx over a mesh and
  * writes each vertex's clip coordinates (4 floats) and snapped window
  * position (2 int32, both INT32_MIN when the vertex needs clipping), by the

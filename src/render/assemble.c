@@ -104,8 +104,8 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh)
 
 /* The vertex stage runs over the whole vertex range first, in blocks (in
  * the batch's phase 0, or here), then the triangles are drawn. */
-int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                      size_t first_triangle, size_t triangle_count)
+static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                     size_t first_triangle, size_t triangle_count, const tg_fill *fill)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -122,7 +122,8 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end)) return 0;
+    if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)) return 0;
+    if (fill) fill->run(fill->data, fill->job);
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
@@ -132,6 +133,18 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
         draw_triangle(&d, idx);
     }
     return 0;
+}
+
+int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                      size_t first_triangle, size_t triangle_count)
+{
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL);
+}
+
+int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                             size_t first_triangle, size_t triangle_count, tg_fill fill)
+{
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill);
 }
 
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)

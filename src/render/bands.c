@@ -6,7 +6,8 @@
  * a set of tasks that write disjoint memory (but for the wanted faces of
  * phase 1, OR-ed in atomically):
  *
- *   0. vertices: the parts' vertex ranges, merged, transformed in blocks;
+ *   0. vertices: the parts' fills run (tg_draw_mesh_part_filled), then
+ *                their vertex ranges, merged, transformed in blocks;
  *   1. set-up:   each part's triangles set up, in order, into the part's own
  *                slots, with the faces each vertex is wanted lit for OR-ed
  *                into mesh_draw.wanted (vertices whose triangles cover no
@@ -62,6 +63,8 @@ typedef struct batch {
     item *items;             /* BATCH slots */
     tg_triangle *pieces;     /* clipped triangles' pieces */
     size_t piece_count, piece_capacity;
+    tg_fill fills[MAX_PARTS];/* phase 0's first tasks: every fill has a part */
+    size_t fill_count;
     range *blocks;           /* phase 0's tasks */
     size_t block_count, block_capacity;
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
@@ -114,6 +117,12 @@ static void vertex_blocks(batch *b)
     for (size_t i = 0; i < m; i++)
         for (size_t v = merged[i].first; v < merged[i].end; v += VERTEX_BLOCK)
             b->blocks[b->block_count++] = (range){v, v + VERTEX_BLOCK < merged[i].end ? v + VERTEX_BLOCK : merged[i].end};
+}
+
+static void run_fill(void *data, size_t task)
+{
+    const tg_fill *f = &((batch *)data)->fills[task];
+    f->run(f->data, f->job);
 }
 
 static void transform_block(void *data, size_t task)
@@ -365,6 +374,8 @@ static void flush_batch(batch *b)
 {
     if (!b->part_count) return;
     const tg_context *ctx = b->d->ctx;
+    tg_run_tasks(ctx, b->fill_count, run_fill, b);
+    b->fill_count = 0;
     vertex_blocks(b);
     tg_run_tasks(ctx, b->block_count, transform_block, b);
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
@@ -418,10 +429,16 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
 }
 
 /* 0 if the batched path cannot be used (out of memory): draw triangle by triangle. */
-int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end)
+int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end,
+                    const tg_fill *fill)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
+    if (fill && !triangle_count) fill->run(fill->data, fill->job);  /* no part to carry it */
+    else if (fill) {  /* before its parts: a flush while they are added finds it there */
+        if (b->fill_count == MAX_PARTS) flush_batch(b);
+        b->fills[b->fill_count++] = *fill;
+    }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
         add_part(b, d, t, count, v_first, v_end);

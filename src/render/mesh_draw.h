@@ -76,7 +76,8 @@ int tg_is_finite_vertex(const tg_clip_vertex *v);
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
  * open). 0 if the batched path cannot be used here (out of memory). */
-int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end);
+int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end,
+                    const tg_fill *fill);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 

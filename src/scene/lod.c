@@ -234,38 +234,77 @@ static void chunk_size(const tg_tube *t, size_t i, const detail *details, size_t
     }
 }
 
-/* Copies the used vertices of chunk i into the frame mesh, writes its
- * triangles there and draws them. */
-static int draw_chunk(tg_context *ctx, const tg_tube *t, size_t i, const detail *details, frame_mesh *f)
+/* A chunk's copy, made when its batch is drawn (tg_draw_mesh_part_filled):
+ * the chunks of a batch are copied side by side on the executor's threads,
+ * each into the room draw_chunk set aside for it. */
+typedef struct chunk_copy { size_t chunk, v0, t0; } chunk_copy;
+
+typedef struct copy_list {
+    const tg_tube *t;
+    const detail *details;
+    frame_mesh *f;
+    chunk_copy *copies;  /* one per chunk drawn, in order */
+    size_t count;
+} copy_list;
+
+/* The used vertices of local ring r, from the tube's copy of every
+ * step-th vertex if it has one (read in order), to frame vertex `to`. */
+static void copy_ring(const frame_mesh *f, const tg_tube *t, const tg_chunk *c, int r, int step, size_t to)
 {
-    const tg_chunk *c = &t->chunks[i];
+    size_t n = (size_t)t->sides, first = c->first_vertex + (size_t)r * n;  /* a multiple of n, so of step */
+    const float *positions = f->tube->positions, *normals = f->tube->normals;
+    size_t from = first, stride = (size_t)step;
+    for (int j = 0; j < 2; j++)
+        if (t->coarse_positions[j] && step == t->coarse_step[j])
+            positions = t->coarse_positions[j], normals = t->coarse_normals[j], from = first / (size_t)step, stride = 1;
+    /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
+    const float *ring_color = f->colors ? f->tube->colors + 4 * first : NULL;
+    for (size_t k = 0; k < n; k += (size_t)step, from += stride, to++) {
+        memcpy(f->positions + 3 * to, positions + 3 * from, 3 * sizeof(float));
+        if (f->normals) memcpy(f->normals + 3 * to, normals + 3 * from, 3 * sizeof(float));
+        if (ring_color) memcpy(f->colors + 4 * to, ring_color, 4 * sizeof(float));
+    }
+}
+
+/* Copies the used vertices of a chunk into its room in the frame mesh and
+ * writes its triangles there (a tg_fill: any thread, any order). */
+static void copy_chunk(void *data, size_t job)
+{
+    const copy_list *l = data;
+    const chunk_copy *cc = &l->copies[job];
+    const tg_tube *t = l->t;
+    const tg_chunk *c = &t->chunks[cc->chunk];
     int n = t->sides;
-    ring_steps s = steps_of(t, i, details);
-    strip_writer w = {f, n, {0}, {0}};
-    size_t v0 = f->vertices, t0 = f->triangles;
-    for (int r = 0;; r = next_ring(c, details[i], r)) {
+    ring_steps s = steps_of(t, cc->chunk, l->details);
+    frame_mesh room = *l->f;  /* its counters at the chunk's room: this task's alone */
+    room.vertices = cc->v0, room.triangles = cc->t0;
+    strip_writer w = {&room, n, {0}, {0}};
+    const detail d = l->details[cc->chunk];
+    for (int r = 0;; r = next_ring(c, d, r)) {
         int step = step_at(&s, r);
-        w.base[r] = f->vertices, w.step[r] = step;
-        /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
-        const float *ring_color = f->colors ? f->tube->colors + 4 * (c->first_vertex + (size_t)r * (size_t)n) : NULL;
-        const float *positions = f->tube->positions, *normals = f->tube->normals;
-        size_t apart = 1;  /* the tube's copy of every step-th vertex, if it has one: read in order */
-        for (int j = 0; j < 2; j++)
-            if (t->coarse_positions[j] && step == t->coarse_step[j])
-                positions = t->coarse_positions[j], normals = t->coarse_normals[j], apart = (size_t)step;
-        for (int k = 0; k < n; k += step) {
-            size_t from = (c->first_vertex + (size_t)r * (size_t)n + (size_t)k) / apart, to = f->vertices++;
-            memcpy(f->positions + 3 * to, positions + 3 * from, 3 * sizeof(float));
-            if (f->normals) memcpy(f->normals + 3 * to, normals + 3 * from, 3 * sizeof(float));
-            if (ring_color) memcpy(f->colors + 4 * to, ring_color, 4 * sizeof(float));
-        }
+        w.base[r] = room.vertices, w.step[r] = step;
+        copy_ring(&room, t, c, r, step, room.vertices);
+        room.vertices += (size_t)(n / step);
         if (r == c->segments) break;
     }
-    for (int r = 0; r < c->segments; r = next_ring(c, details[i], r)) {
-        int q = next_ring(c, details[i], r);
+    for (int r = 0; r < c->segments; r = next_ring(c, d, r)) {
+        int q = next_ring(c, d, r);
         strip(&w, r, q, step_at(&s, r), step_at(&s, q));
     }
-    return tg_draw_mesh_part(ctx, &f->mesh, v0, f->vertices - v0, t0, f->triangles - t0);
+}
+
+/* Sets room aside in the frame mesh for chunk i and draws it, the copy
+ * being made when the batch is (copy_chunk). */
+static int draw_chunk(tg_context *ctx, size_t i, copy_list *l)
+{
+    size_t vertices, triangles;
+    chunk_size(l->t, i, l->details, &vertices, &triangles);
+    frame_mesh *f = l->f;
+    size_t job = l->count++;
+    l->copies[job] = (chunk_copy){i, f->vertices, f->triangles};
+    f->vertices += vertices, f->triangles += triangles;
+    tg_fill fill = {copy_chunk, l, job};
+    return tg_draw_mesh_part_filled(ctx, &f->mesh, l->copies[job].v0, vertices, l->copies[job].t0, triangles, fill);
 }
 
 /* The marks' chunk (after the wall): a few thousand small quads with
@@ -354,8 +393,9 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
     size_t slots = t->chunk_count ? t->chunk_count : 1;
     detail *details = malloc(slots * sizeof *details);
     chunk_order *order = malloc(slots * sizeof *order);
+    chunk_copy *copies = malloc(slots * sizeof *copies);
     frame_mesh f = {0};
-    int rc = details && order ? 0 : -1;
+    int rc = details && order && copies ? 0 : -1;
     size_t n = 0, walls = 0;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
@@ -372,6 +412,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         const tg_cull_mode own_cull = ctx->cull;
         int way = 0;
         tg_cull_mode wall_cull = inner_cull ? tg_inner_wall_cull(ctx, t, &way) : TG_CULL_NONE;
+        copy_list copy = {t, details, &f, copies, 0};
         tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
@@ -381,14 +422,15 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
                 next_refresh *= 2;
             }
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
-            if (lod && c->lod_ok) rc = draw_chunk(ctx, t, order[k].index, details, &f);
+            if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         ctx->cull = own_cull;
-        tg_end_batch(ctx);  /* before the frame mesh goes */
+        tg_end_batch(ctx);  /* before the frame mesh and the copy list go */
     }
     free(details);
     free(order);
+    free(copies);
     return rc;
 }
