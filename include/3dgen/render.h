@@ -193,6 +193,7 @@ typedef struct tg_context {
     int batch_open;              /* tg_begin_batch: draws share one batch */
     unsigned batch_generation;
     const float *batch_positions;/* the mesh the batch's vertex cache holds */
+    size_t batches_drawn;        /* counts the batches drawn (flushed), for a caller's summaries */
     tg_occlusion occlusion;
     tg_frame_stats stats;
     tg_scratch caller_scratch;   /* kept from frame to frame for the caller (the scene's frame mesh); freed with the context */
@@ -253,6 +254,9 @@ void tg_flush_batch(tg_context *ctx);
  * (1: drawing it could not change a pixel). */
 void tg_occlusion_begin(tg_context *ctx);
 void tg_occlusion_refresh(tg_context *ctx);
+/* The same without drawing what a batch holds first: a summary of what is
+ * drawn so far, for a caller that has just seen a batch drawn. */
+void tg_occlusion_summarise(tg_context *ctx);
 int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly

@@ -393,6 +393,7 @@ static void flush_batch(batch *b)
     } else {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
     }
+    b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
     b->slots_used = 0;
     b->piece_count = 0;

@@ -96,6 +96,14 @@ void tg_occlusion_refresh(tg_context *ctx)
 {
     if (!usable(ctx)) return;
     tg_flush_batch(ctx);  /* what is pending must be in the depth buffer */
+    tg_occlusion_summarise(ctx);
+}
+
+/* Triangles still in a batch are not in the summary: as they can only
+ * bring depths nearer, it stays conservative. */
+void tg_occlusion_summarise(tg_context *ctx)
+{
+    if (!usable(ctx)) return;
     tg_occlusion *o = &ctx->occlusion;
     const tg_framebuffer *fb = ctx->fb;
     if (!o->cols || o->cols != (fb->width + TILE - 1) / TILE || o->rows != (fb->height + TILE - 1) / TILE) return;

@@ -404,7 +404,13 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         if (lod) rc = frame_mesh_init(&f, ctx, t, details, order, n);
     }
     if (rc == 0) {
-        size_t next_refresh = 4;
+        /* Occlusion summaries: after every batch drawn (it costs no extra
+         * flush) and, from inside, where the walls of the next bend soon hide
+         * the rest, also after 4, 8, 16, ... chunks. From outside those extra
+         * flushes cost 8-12% at 500x500 and hid no chunk there (at 1920x1080
+         * the front and back views hide as many with the batches' summaries
+         * alone). */
+        size_t next_refresh = inside ? 4 : SIZE_MAX, seen = ctx->batches_drawn;
         tg_occlusion_begin(ctx);
         /* From outside, with the level of detail, the wall's inner face is
          * not drawn where it could only be hidden (inner_wall.c); the marks
@@ -417,10 +423,13 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
             ctx->cull = wall_cull != TG_CULL_NONE && k < walls && c->outward == way ? wall_cull : own_cull;
-            if (k == next_refresh) {  /* a fresh summary now and then: 4, 8, 16, ... chunks in */
+            if (k == next_refresh) {
                 tg_occlusion_refresh(ctx);
                 next_refresh *= 2;
+            } else if (ctx->batches_drawn != seen) {
+                tg_occlusion_summarise(ctx);
             }
+            seen = ctx->batches_drawn;
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
