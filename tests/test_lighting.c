@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "render/pipeline.h"
 
@@ -133,6 +134,60 @@ static void test_attenuation_spot_and_emission(void **state)
 
 /* Through the whole pipeline: a lit square facing the camera, the light at
  * the eye, read back as RGBA8. */
+/* A small deterministic generator for the lanes' inputs. */
+static float lane_value(unsigned *seed, float lo, float hi)
+{
+    *seed = *seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * (float)((*seed >> 8) & 0xFFFF) / 65535.0f;
+}
+
+static int same_bits(float a, float b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+/* tg_light_run must give every lane the bits tg_light_vertex gives it:
+ * one positional light with and without attenuation, a directional one,
+ * both faces, normals facing away, a vertex at the light, a zero normal. */
+static void test_light_runs_match_one_vertex_at_a_time(void **state)
+{
+    (void)state;
+    unsigned seed = 7;
+    for (int setup = 0; setup < 4; setup++) {
+        tg_lighting L = thesis_lighting();
+        L.material[0].specular = L.material[1].specular = (tg_color){0.5f, 0.5f, 0.5f, 1};
+        L.material[0].shininess = 24, L.material[1].shininess = 10;
+        L.material[1].emission = (tg_color){0.1f, 0.0f, 0.05f, 1};
+        if (setup == 1) L.light[0].linear_attenuation = 0.3f, L.light[0].quadratic_attenuation = 0.05f;
+        if (setup == 2) L.light[0].position = (tg_vec4){0.3f, 0.5f, 1.0f, 0};
+        if (setup == 3) L.light[1] = L.light[0], L.light[1].enabled = 1, L.light[1].position = (tg_vec4){2, 1, -3, 2};
+        for (int face = 0; face < 2; face++) {
+            assert_true(tg_light_runs_apply(&L, face));
+            for (int round = 0; round < 50; round++) {
+                tg_light_lanes in, out;
+                for (int l = 0; l < TG_LIGHT_RUN; l++) {
+                    in.px[l] = lane_value(&seed, -4, 4), in.py[l] = lane_value(&seed, -4, 4), in.pz[l] = lane_value(&seed, -9, 1);
+                    in.nx[l] = lane_value(&seed, -1, 1), in.ny[l] = lane_value(&seed, -1, 1), in.nz[l] = lane_value(&seed, -1, 1);
+                    tg_vec3 n = tg_v3_normalize(tg_v3(in.nx[l], in.ny[l], in.nz[l]));
+                    in.nx[l] = n.x, in.ny[l] = n.y, in.nz[l] = n.z;
+                    in.r[l] = lane_value(&seed, 0, 1), in.g[l] = lane_value(&seed, 0, 1), in.b[l] = lane_value(&seed, 0, 1);
+                    in.a[l] = lane_value(&seed, 0, 1);
+                }
+                in.px[0] = in.py[0] = in.pz[0] = 0;  /* at the light */
+                in.nx[1] = in.ny[1] = in.nz[1] = 0;  /* no normal */
+                tg_light_run(&L, face, &in, &out);
+                for (int l = 0; l < TG_LIGHT_RUN; l++) {
+                    /* the run takes the normal already turned to the face; tg_light_vertex turns it itself */
+                    tg_vec3 m = tg_v3(in.nx[l], in.ny[l], in.nz[l]);
+                    tg_color c = tg_light_vertex(&L, face, tg_v3(in.px[l], in.py[l], in.pz[l]),
+                                                 face ? tg_v3_scale(m, -1.0f) : m, (tg_color){in.r[l], in.g[l], in.b[l], in.a[l]});
+                    if (!same_bits(c.r, out.r[l]) || !same_bits(c.g, out.g[l]) || !same_bits(c.b, out.b[l]) ||
+                        !same_bits(c.a, out.a[l]))
+                        fail_msg("set-up %d face %d lane %d: run (%a %a %a %a), one vertex (%a %a %a %a)", setup, face, l,
+                                 out.r[l], out.g[l], out.b[l], out.a[l], c.r, c.g, c.b, c.a);
+                }
+            }
+        }
+    }
+}
+
 static void test_lit_pixel_through_the_pipeline(void **state)
 {
     (void)state;
@@ -167,6 +222,7 @@ int main(void)
         cmocka_unit_test(test_two_sided_back_face_uses_flipped_normal),
         cmocka_unit_test(test_specular_infinite_and_local_viewer),
         cmocka_unit_test(test_attenuation_spot_and_emission),
+        cmocka_unit_test(test_light_runs_match_one_vertex_at_a_time),
         cmocka_unit_test(test_lit_pixel_through_the_pipeline),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -214,15 +214,22 @@ static void clip_items(batch *b)
 
 /* ---- phase 3: lighting ---- */
 
-/* The wanted vertices of [first, end), lit and their wants cleared. */
+/* The wanted vertices of [first, end), lit (LIGHT_GROUP at a time, for
+ * the lighting's runs) and their wants cleared. */
+#define LIGHT_GROUP 256
 static void light_wanted(mesh_draw *d, size_t first, size_t end)
 {
+    uint32_t vertices[LIGHT_GROUP], scratch[4 * LIGHT_GROUP];
+    unsigned char faces[LIGHT_GROUP];
+    size_t n = 0;
     for (size_t v = first; v < end; v++) {
-        int faces = d->wanted[v];
-        if (!faces) continue;
+        int want = d->wanted[v];
+        if (!want) continue;
         d->wanted[v] = 0;
-        tg_cache_light(d, (uint32_t)v, faces);
+        vertices[n] = (uint32_t)v, faces[n++] = (unsigned char)want;
+        if (n == LIGHT_GROUP) tg_cache_light_many(d, vertices, faces, n, scratch), n = 0;
     }
+    tg_cache_light_many(d, vertices, faces, n, scratch);
 }
 
 static void light_block(void *data, size_t task)

@@ -140,6 +140,82 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
     return !(l->bad & faces);
 }
 
+/* The lanes' inputs for vertex i, lit for one face: tg_vertex_colors'
+ * eye position and normal, and the normal turned for the back face as
+ * tg_light_vertex_terms turns it. */
+static void load_lane(const mesh_draw *d, uint32_t i, int back_face, tg_light_lanes *in, int l)
+{
+    tg_vec3 n = tg_mat4_apply_normal(&d->xf.normal, read3(d->mesh->normals, i, tg_v3(0, 0, 1)));
+    if (d->ctx->normalize) n = tg_v3_normalize(n);
+    if (back_face) n = tg_v3_scale(n, -1.0f);
+    tg_vec3 eye = tg_mat4_apply_point(&d->xf.modelview, read3(d->mesh->positions, i, tg_v3(0, 0, 0)));
+    tg_color c = read_color(d->mesh->colors, i);
+    in->px[l] = eye.x, in->py[l] = eye.y, in->pz[l] = eye.z;
+    in->nx[l] = n.x, in->ny[l] = n.y, in->nz[l] = n.z;
+    in->r[l] = c.r, in->g[l] = c.g, in->b[l] = c.b, in->a[l] = c.a;
+}
+
+/* Lights vertices[0, n) for the face `lit_as` (one-sided lighting lights
+ * both faces as the front) and stores the colours as faces[k] (bits). */
+static void light_lanes_of(mesh_draw *d, const uint32_t *vertices, const unsigned char *faces, size_t n, int lit_as)
+{
+    for (size_t first = 0; first < n; first += TG_LIGHT_RUN) {
+        size_t count = n - first < TG_LIGHT_RUN ? n - first : TG_LIGHT_RUN;
+        tg_light_lanes in, out;
+        for (size_t l = 0; l < TG_LIGHT_RUN; l++)  /* short runs: the last vertex again, its colour unused */
+            load_lane(d, vertices[first + (l < count ? l : count - 1)], lit_as, &in, (int)l);
+        tg_light_run(&d->ctx->lighting, lit_as, &in, &out);
+        for (size_t l = 0; l < count; l++) {
+            lit_vertex *v = &d->lit[vertices[first + l]];
+            float c[4] = {out.r[l], out.g[l], out.b[l], out.a[l]};
+            for (int f = 0; f < 2; f++) {
+                int face = f ? TG_FACE_BACK : TG_FACE_FRONT;
+                if (!(faces[first + l] & face)) continue;
+                for (int k = 0; k < 4; k++) v->color[f][k] = c[k];
+                if (!finite4(c)) v->bad |= face;
+                v->lit |= face;
+            }
+        }
+    }
+}
+
+/* tg_cache_light for vertices[0, n) with faces[k] wanted, in runs of
+ * TG_LIGHT_RUN where the lighting allows (tg_light_runs_apply): the same
+ * colours. `scratch` holds 4 n entries. */
+void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned char *faces, size_t n, uint32_t *scratch)
+{
+    const tg_context *ctx = d->ctx;
+    const tg_lighting *L = &ctx->lighting;
+    int two = L->two_sided;
+    if (ctx->vertex_output == TG_VERTEX_NORMAL || !tg_light_runs_apply(L, 0) || (two && !tg_light_runs_apply(L, 1))) {
+        for (size_t k = 0; k < n; k++) tg_cache_light(d, vertices[k], faces[k]);
+        return;
+    }
+    /* Each face's list: the vertex numbers, then the faces to store. */
+    uint32_t *front = scratch, *back = scratch + n;
+    unsigned char *front_faces = (unsigned char *)(scratch + 2 * n), *back_faces = front_faces + n;
+    size_t fronts = 0, backs = 0;
+    for (size_t k = 0; k < n; k++) {
+        uint32_t i = vertices[k];
+        lit_vertex *l = tg_cache_lit(d, i);
+        int missing = faces[k] & ~l->lit;
+        if (!missing) continue;
+        if (!l->lit && d->screen[i].code == 0) {  /* first light: its depth and 1/w too (tg_cache_light) */
+            tg_clip_vertex clip;
+            tg_cache_position(d, i, &clip);
+            tg_window_vertex w = tg_to_window(ctx, &clip);
+            l->z = w.z, l->inv_w = w.inv_w;
+        }
+        if (!two) front[fronts] = i, front_faces[fronts++] = (unsigned char)missing;
+        else {
+            if (missing & TG_FACE_FRONT) front[fronts] = i, front_faces[fronts++] = TG_FACE_FRONT;
+            if (missing & TG_FACE_BACK) back[backs] = i, back_faces[backs++] = TG_FACE_BACK;
+        }
+    }
+    light_lanes_of(d, front, front_faces, fronts, 0);
+    light_lanes_of(d, back, back_faces, backs, 1);
+}
+
 void tg_cache_clip_vertex(mesh_draw *d, uint32_t i, tg_clip_vertex *out)
 {
     tg_cache_light(d, i, TG_FACE_FRONT | TG_FACE_BACK);

@@ -122,3 +122,113 @@ tg_color tg_light_vertex_terms(const tg_lighting *L, int back_face, tg_vec3 vert
     if (terms) terms->result = c;
     return c;
 }
+
+/* ---- the same, a run of vertices at a time ----
+ *
+ * From outside, a frame lights some 30 000 vertices, one face each. For the
+ * lighting the viewer sets up (every enabled light without a spot, the
+ * viewer at infinity, colour material, integral shininess) tg_light_run
+ * computes, lane by lane, the operations of tg_light_vertex_terms in the
+ * same order and the same precision, each branch of its turned into a
+ * choice between the two values it would leave; so every colour has the
+ * same bits as one lit alone, and the loops are free of calls and jumps. */
+
+int tg_light_runs_apply(const tg_lighting *L, int face)
+{
+    const tg_material *m = &L->material[face];
+    if (!L->enabled || !L->color_material || L->local_viewer) return 0;
+    if (!(m->shininess > 0.0f && m->shininess <= 128.0f && m->shininess == (float)(int)m->shininess)) return 0;
+    for (int i = 0; i < TG_MAX_LIGHTS; i++)
+        if (L->light[i].enabled && L->light[i].spot_cutoff != 180.0f) return 0;
+    return 1;
+}
+
+/* c += a * b * k per channel (color_scale_add), where take holds. */
+static void add_term(tg_light_lanes *o, const int *take, const float *ar, const float *ag, const float *ab, tg_color b,
+                     const float *k)
+{
+    for (int l = 0; l < TG_LIGHT_RUN; l++) {
+        float r = o->r[l] + ar[l] * b.r * k[l], g = o->g[l] + ag[l] * b.g * k[l], bl = o->b[l] + ab[l] * b.b * k[l];
+        o->r[l] = take[l] ? r : o->r[l];
+        o->g[l] = take[l] ? g : o->g[l];
+        o->b[l] = take[l] ? bl : o->b[l];
+    }
+}
+
+/* (float)tg_pow(x, n) for x > 0 and whole n: the same squarings and products. */
+static void power_run(const float *x, int n, const int *take, float *out)
+{
+    double result[TG_LIGHT_RUN], base[TG_LIGHT_RUN];
+    for (int l = 0; l < TG_LIGHT_RUN; l++) result[l] = 1.0, base[l] = take[l] ? (double)x[l] : 1.0;
+    for (unsigned bits = (unsigned)n; bits; bits >>= 1) {
+        for (int l = 0; l < TG_LIGHT_RUN; l++) {
+            if (bits & 1u) result[l] *= base[l];
+            base[l] *= base[l];
+        }
+    }
+    for (int l = 0; l < TG_LIGHT_RUN; l++) out[l] = (float)result[l];
+}
+
+/* One light's terms added to every lane (the loop body of tg_light_vertex_terms). */
+static void light_lanes(const tg_light *light, const tg_material *m, const tg_light_lanes *in, tg_light_lanes *o)
+{
+    float tx[TG_LIGHT_RUN], ty[TG_LIGHT_RUN], tz[TG_LIGHT_RUN], k[TG_LIGHT_RUN], ndl[TG_LIGHT_RUN];
+    int any_k[TG_LIGHT_RUN], diffuse[TG_LIGHT_RUN], facing[TG_LIGHT_RUN], shiny[TG_LIGHT_RUN];
+    tg_vec4 p = light->position;
+    if (p.w == 0.0f) {  /* direction_to_light and attenuation of a directional light */
+        tg_vec3 d = tg_v3_normalize(tg_v3(p.x, p.y, p.z));
+        for (int l = 0; l < TG_LIGHT_RUN; l++) tx[l] = d.x, ty[l] = d.y, tz[l] = d.z, k[l] = 1.0f * 1.0f;
+    } else {
+        tg_vec3 at = p.w == 1.0f ? tg_v3(p.x, p.y, p.z) : tg_v3(p.x / p.w, p.y / p.w, p.z / p.w);
+        for (int l = 0; l < TG_LIGHT_RUN; l++) {
+            float x = at.x - in->px[l], y = at.y - in->py[l], z = at.z - in->pz[l];
+            float distance = sqrtf(x * x + y * y + z * z), inv = 1.0f / distance;
+            int apart = distance > 0.0f;
+            tx[l] = apart ? x * inv : x, ty[l] = apart ? y * inv : y, tz[l] = apart ? z * inv : z;
+            float q = light->constant_attenuation + light->linear_attenuation * distance +
+                      light->quadratic_attenuation * distance * distance;
+            k[l] = (q == 1.0f ? 1.0f : 1.0f / q) * 1.0f;  /* att * spot, no spot */
+        }
+    }
+    for (int l = 0; l < TG_LIGHT_RUN; l++) {
+        float d = in->nx[l] * tx[l] + in->ny[l] * ty[l] + in->nz[l] * tz[l];
+        any_k[l] = k[l] != 0.0f;
+        ndl[l] = any_k[l] ? d : 0.0f;
+        diffuse[l] = any_k[l] && ndl[l] > 0.0f;
+        facing[l] = any_k[l] && ndl[l] != 0.0f;
+    }
+    add_term(o, any_k, in->r, in->g, in->b, light->ambient, k);
+    float kd[TG_LIGHT_RUN], ndh[TG_LIGHT_RUN], s[TG_LIGHT_RUN], ks[TG_LIGHT_RUN];
+    for (int l = 0; l < TG_LIGHT_RUN; l++) kd[l] = k[l] * ndl[l];
+    add_term(o, diffuse, in->r, in->g, in->b, light->diffuse, kd);
+    for (int l = 0; l < TG_LIGHT_RUN; l++) {  /* half_vector with the viewer at infinity, and n . h */
+        float hx = tx[l] + 0.0f, hy = ty[l] + 0.0f, hz = tz[l] + 1.0f;
+        float len = sqrtf(hx * hx + hy * hy + hz * hz), inv = 1.0f / len;
+        int some = len > 0.0f;
+        hx = some ? hx * inv : hx, hy = some ? hy * inv : hy, hz = some ? hz * inv : hz;
+        ndh[l] = in->nx[l] * hx + in->ny[l] * hy + in->nz[l] * hz;
+        shiny[l] = facing[l] && ndh[l] > 0.0f;
+    }
+    power_run(ndh, (int)m->shininess, shiny, s);
+    float sr[TG_LIGHT_RUN], sg[TG_LIGHT_RUN], sb[TG_LIGHT_RUN];
+    for (int l = 0; l < TG_LIGHT_RUN; l++) ks[l] = k[l] * s[l], sr[l] = m->specular.r, sg[l] = m->specular.g, sb[l] = m->specular.b;
+    add_term(o, shiny, sr, sg, sb, light->specular, ks);
+}
+
+void tg_light_run(const tg_lighting *L, int back_face, const tg_light_lanes *in, tg_light_lanes *out)
+{
+    const tg_material *m = &L->material[back_face ? 1 : 0];
+    for (int l = 0; l < TG_LIGHT_RUN; l++) {  /* emission + a_cm * a_cs */
+        out->r[l] = m->emission.r + in->r[l] * L->model_ambient.r * 1.0f;
+        out->g[l] = m->emission.g + in->g[l] * L->model_ambient.g * 1.0f;
+        out->b[l] = m->emission.b + in->b[l] * L->model_ambient.b * 1.0f;
+    }
+    for (int i = 0; i < TG_MAX_LIGHTS; i++)
+        if (L->light[i].enabled) light_lanes(&L->light[i], m, in, out);
+    for (int l = 0; l < TG_LIGHT_RUN; l++) {
+        out->r[l] = clamp01(out->r[l]);
+        out->g[l] = clamp01(out->g[l]);
+        out->b[l] = clamp01(out->b[l]);
+        out->a[l] = clamp01(in->a[l]);
+    }
+}

@@ -59,6 +59,9 @@ void tg_cache_transform(mesh_draw *d, size_t vertex);
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
+/* The same for many vertices (faces[k] for vertices[k]), lit in runs;
+ * scratch: room for 4 n uint32_t. */
+void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned char *faces, size_t n, uint32_t *scratch);
 /* The vertex's lighting record, reset if it belongs to an earlier draw. */
 lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t vertex);
 /* Clip coordinates and colours of a vertex (lit for both faces), for clipping. */

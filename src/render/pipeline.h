@@ -144,6 +144,18 @@ tg_color tg_light_vertex(const tg_lighting *lighting, int back_face, tg_vec3 eye
                          tg_vec3 eye_normal, tg_color vertex_color);
 tg_color tg_light_vertex_terms(const tg_lighting *lighting, int back_face, tg_vec3 eye_position,
                                tg_vec3 eye_normal, tg_color vertex_color, tg_light_terms *terms);
+/* The same for TG_LIGHT_RUN vertices at once (one face each, the normals
+ * already turned to it), to the same bits, when tg_light_runs_apply says
+ * so for the face's material and the lights. In: eye positions, normals
+ * and vertex colours; out: the lit colours (r, g, b, a). */
+#define TG_LIGHT_RUN 16
+typedef struct tg_light_lanes {
+    float px[TG_LIGHT_RUN], py[TG_LIGHT_RUN], pz[TG_LIGHT_RUN];
+    float nx[TG_LIGHT_RUN], ny[TG_LIGHT_RUN], nz[TG_LIGHT_RUN];
+    float r[TG_LIGHT_RUN], g[TG_LIGHT_RUN], b[TG_LIGHT_RUN], a[TG_LIGHT_RUN];
+} tg_light_lanes;
+int tg_light_runs_apply(const tg_lighting *lighting, int face);
+void tg_light_run(const tg_lighting *lighting, int back_face, const tg_light_lanes *in, tg_light_lanes *out);
 /* assemble.c */
 /* Clips, sets up and hands each resulting triangle to emit (NULL: rasterise now). */
 typedef void (*tg_emit_fn)(void *sink, const tg_triangle *t);
