@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "3dgen/render.h"
+#include "render/pipeline.h"
 
 enum { W = 96, H = 80 };
 
@@ -434,6 +435,16 @@ static void test_batch_of_two_meshes(void **state)
     scene_free(&plain);
 }
 
+/* The colour runs' divisions by 1..8, by multiplies: every value the
+ * fragment stage can hand them, against C's own division. */
+static void test_small_divisions_match_c(void **state)
+{
+    (void)state;
+    for (int d = 1; d <= 8; d++)
+        for (int32_t n = -255 * 65536; n <= 255 * 65536; n++)
+            if (tg_divide_small(n, d) != n / d) fail_msg("%d / %d: %d, C says %d", (int)n, d, (int)tg_divide_small(n, d), (int)(n / d));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -449,6 +460,7 @@ int main(void)
         cmocka_unit_test(test_culling_and_flat_shading),
         cmocka_unit_test(test_slow_motion_budget_and_rejections),
         cmocka_unit_test(test_batch_of_two_meshes),
+        cmocka_unit_test(test_small_divisions_match_c),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

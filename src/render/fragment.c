@@ -89,7 +89,7 @@ static int32_t color_fixed(float c)
 }
 
 /* The exact colour d pixels from the pixel whose edge functions are e. */
-static void exact_fixed(const tg_triangle *t, const int64_t e[3], const int64_t step[3], int64_t d, int32_t out[4])
+static inline void exact_fixed(const tg_triangle *t, const int64_t e[3], const int64_t step[3], int64_t d, int32_t out[4])
 {
     float c[4];
     exact_color(t, e[0] + d * step[0], e[1] + d * step[1], e[2] + d * step[2], c);
@@ -111,8 +111,11 @@ static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[
     for (int k = 0; k < 4; k++) r->per_pixel[k] = 0;
     if (r->end == r->first) return;
     exact_fixed(t, e, step, r->end - x, r->at_end);
-    for (int k = 0; k < 4; k++) r->per_pixel[k] = (r->at_end[k] - r->at_first[k]) / (r->end - r->first);
+    for (int k = 0; k < 4; k++) r->per_pixel[k] = tg_divide_small(r->at_end[k] - r->at_first[k], r->end - r->first);
 }
+
+/* A run's colour in 16.16 as a byte: between the clamped ends, so 0..255. */
+static inline uint8_t run_level(int32_t c) { return (uint8_t)((uint32_t)(c + COLOR_ONE / 2) >> 16); }
 
 /* Pixel x's colour as bytes; between the clamped ends, so in 0..255. */
 static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t out[4])
@@ -321,14 +324,15 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     for (int x = x0; x <= x1;) {
         int64_t k = x - x0, e[3] = {e0 + k * step[0], e1 + k * step[1], e2 + k * step[2]};
         run_at(t, x, x0, x1, e, step, &r);
-        int32_t c[4] = {r.at_first[0], r.at_first[1], r.at_first[2], r.at_first[3]};
-        const int32_t *dc = r.per_pixel;
-        for (; x <= r.last; x++, z += dz, c[0] += dc[0], c[1] += dc[1], c[2] += dc[2], c[3] += dc[3]) {
+        /* four locals, not an array, so that they stay in registers */
+        int32_t c0 = r.at_first[0], c1 = r.at_first[1], c2 = r.at_first[2], c3 = r.at_first[3];
+        const int32_t d0 = r.per_pixel[0], d1 = r.per_pixel[1], d2 = r.per_pixel[2], d3 = r.per_pixel[3];
+        for (; x <= r.last; x++, z += dz, c0 += d0, c1 += d1, c2 += d2, c3 += d3) {
             uint32_t d = depth_from_fixed(z);
             if (!depth_test_passes(d, depth[x])) continue;
             depth[x] = d;
             uint8_t *p = color + 4 * x;
-            for (int j = 0; j < 4; j++) p[j] = (uint8_t)((uint32_t)(c[j] + COLOR_ONE / 2) >> 16);
+            p[0] = run_level(c0), p[1] = run_level(c1), p[2] = run_level(c2), p[3] = run_level(c3);
         }
     }
 }

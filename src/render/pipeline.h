@@ -197,6 +197,18 @@ static inline int64_t tg_snap(double coordinate)
     int64_t t = (int64_t)s;                          /* towards zero... */
     return (double)t > s ? t - 1 : t;                /* ...so this is floor(s), without a call */
 }
+/* n / d as C divides (truncating) for |n| < 2^24 and 1 <= d <= 8 (the
+ * colour steps of fragment.c's runs), by a multiply: with m = ceil(2^32 / d),
+ * n m / 2^32 exceeds n / d by less than n / 2^32, under the 1/d that
+ * separates n / d from the next whole number when n < 2^32 / d. */
+static inline int32_t tg_divide_small(int32_t n, int d)
+{
+    static const uint64_t m[9] = {0,          4294967296u, 2147483648u, 1431655766u, 1073741824u,
+                                  858993460u, 715827883u,  613566757u,  536870912u};
+    uint64_t q = ((uint64_t)(n < 0 ? -n : n) * m[d]) >> 32;
+    return n < 0 ? -(int32_t)q : (int32_t)q;
+}
+
 /* Does [lo, hi] (sub-pixel units, inside the snap limit) hold a pixel
  * centre, i + 1/2 for an integer i? Asked of every triangle's box, so in
  * shifts of numbers made positive instead of floor divisions: the first
