@@ -394,6 +394,45 @@ static void test_chunks_know_their_outside(void **state)
     tg_centreline_free(&c);
 }
 
+/* A straight path of 40 rows along y, radius 0.5, odd rows `odd` instead. */
+static tg_centreline straight_path(const char *odd)
+{
+    char text[4096];
+    size_t used = 0;
+    for (int i = 0; i < 40; i++) used += (size_t)snprintf(text + used, sizeof text - used, "0 %d 0 %s\n", i, i % 2 ? odd : "0.5");
+    return parse(text);
+}
+
+/* What skipping rings would cost: nothing on a straight even tube, the
+ * folds' depth where the radius alternates, a turn of the normals round
+ * a bend. */
+static void test_chunks_know_what_skipping_rings_costs(void **state)
+{
+    (void)state;
+    for (int bumpy = 0; bumpy < 2; bumpy++) {
+        tg_centreline c = straight_path(bumpy ? "0.6" : "0.5");
+        tg_tube t = build(&c, tg_tube_defaults(&c));
+        const tg_chunk *k = &t.chunks[0];
+        assert_true(k->lod_ok && k->segments == TG_CHUNK_SEGMENTS);
+        for (int level = 0; level < TG_CHUNK_SKIP_LEVELS; level++) {
+            if (bumpy) assert_true(fabs(k->skip_offset[level] - 0.1) < 1e-3);  /* the odd rings, 0.1 wider, are skipped */
+            else assert_true(k->skip_offset[level] < 1e-5 && k->skip_turn[level] < 1e-5 && k->skip_colour[level] == 0);
+        }
+        tg_tube_free(&t);
+        tg_centreline_free(&c);
+    }
+    char text[4096];
+    size_t used = 0;  /* a quarter circle of radius 5 in 8 segments: skipping 7 rings turns the normals by about 0.2 */
+    for (int i = 0; i <= 8; i++)
+        used += (size_t)snprintf(text + used, sizeof text - used, "%.6f %.6f 0 0.5\n", 5 * cos(3.14159265358979 * i / 16),
+                                 5 * sin(3.14159265358979 * i / 16));
+    tg_centreline c = parse(text);
+    tg_tube t = build(&c, tg_tube_defaults(&c));
+    assert_true(t.chunks[0].skip_turn[2] > 0.1 && t.chunks[0].skip_turn[2] > t.chunks[0].skip_turn[0]);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
 /* The level of detail's copies of every 4th and 8th wall vertex are those
  * vertices, position and normal, bit for bit. */
 static void test_coarse_copies_are_the_vertices(void **state)
@@ -422,6 +461,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_model2_vertices_follow_thesis_equations),
+        cmocka_unit_test(test_chunks_know_what_skipping_rings_costs),
         cmocka_unit_test(test_normals_orientation_for_both_row_orders),
         cmocka_unit_test(test_counts_marks_and_colours),
         cmocka_unit_test(test_mitre_at_right_angle),

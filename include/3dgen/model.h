@@ -83,6 +83,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
  * can skip the parts of the tube it cannot see (frustum culling). */
+#define TG_CHUNK_SKIP_LEVELS 3  /* ring steps 2, 4, 8 within TG_CHUNK_SEGMENTS */
 typedef struct tg_chunk {
     size_t first_vertex, vertex_count, first_triangle, triangle_count;
     tg_vec3 centre;
@@ -104,6 +105,13 @@ typedef struct tg_chunk {
      * such a wall, its inner face shows only through the tube's open ends
      * (lod.c). */
     int outward;
+    /* For skipping rings (lod.c), with ring step 2, 4 and 8 (level k for
+     * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the
+     * strips drawn instead, at most (sampled around each ring, each skipped
+     * vertex against the point between the kept ones): in position (units
+     * of length), in normal (the length of the difference of unit
+     * normals, about the angle) and in colour (0..1, any channel). */
+    float skip_offset[TG_CHUNK_SKIP_LEVELS], skip_turn[TG_CHUNK_SKIP_LEVELS], skip_colour[TG_CHUNK_SKIP_LEVELS];
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

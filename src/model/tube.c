@@ -446,7 +446,8 @@ static void free_builder(builder *b)
 
 /* Chunks: TG_CHUNK_SEGMENTS segments of a path each; the ranges follow
  * from the layouts above (shared ring vertices, or vertices per segment).
- * Their spheres are found once all vertices are stored (chunk_spheres). */
+ * Their spheres and skip errors are found once all vertices are stored
+ * (finish_chunk, a task each). */
 static tg_chunk *add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1)
 {
     tg_chunk *c = &t->chunks[t->chunk_count++];
@@ -456,8 +457,54 @@ static tg_chunk *add_chunk(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t
     return c;
 }
 
-/* A chunk's bounding sphere: centred in its box, through its farthest vertex. */
-static void chunk_sphere(void *data, size_t task)
+/* The largest of |a + (b - a) f - q| over the three coordinates at a, b
+ * and q (float triples), as a length. */
+static double stray(const float *a, const float *b, const float *q, double f)
+{
+    double d2 = 0;
+    for (int k = 0; k < 3; k++) {
+        double d = a[k] + (b[k] - a[k]) * f - q[k];
+        d2 += d * d;
+    }
+    return sqrt(d2);
+}
+
+#define SKIP_SAMPLES 16  /* vertices sampled around a ring */
+
+/* tg_chunk.skip_*: chunk c's rings from vertex v0 on, n to a ring, drawn
+ * with every step-th ring (its first and last always, as lod.c does). */
+static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
+{
+    for (int level = 0; level < TG_CHUNK_SKIP_LEVELS; level++) {
+        int step = 2 << level;
+        double offset = 0, turn = 0, colour = 0;
+        for (int a = 0; a < c->segments; a += step) {
+            int e = a + step < c->segments ? a + step : c->segments;
+            for (int q = a + 1; q < e; q++) {
+                double f = (double)(q - a) / (double)(e - a);
+                for (size_t j = 0; j < SKIP_SAMPLES; j++) {
+                    size_t k = j * n / SKIP_SAMPLES, va = v0 + (size_t)a * n + k, ve = v0 + (size_t)e * n + k,
+                           vq = v0 + (size_t)q * n + k;
+                    double o = stray(t->positions + 3 * va, t->positions + 3 * ve, t->positions + 3 * vq, f);
+                    double u = stray(t->normals + 3 * va, t->normals + 3 * ve, t->normals + 3 * vq, f);
+                    offset = o > offset ? o : offset;
+                    turn = u > turn ? u : turn;
+                }
+                for (int k = 0; k < 4; k++) {  /* a ring has one colour */
+                    const float *ca = t->colors + 4 * (v0 + (size_t)a * n), *ce = t->colors + 4 * (v0 + (size_t)e * n),
+                                *cq = t->colors + 4 * (v0 + (size_t)q * n);
+                    double d = fabs(ca[k] + (ce[k] - ca[k]) * f - cq[k]);
+                    colour = d > colour ? d : colour;
+                }
+            }
+        }
+        c->skip_offset[level] = (float)offset, c->skip_turn[level] = (float)turn, c->skip_colour[level] = (float)colour;
+    }
+}
+
+/* A chunk's bounding sphere (centred in its box, through its farthest
+ * vertex) and what skipping its rings would cost. */
+static void finish_chunk(void *data, size_t task)
 {
     const tg_tube *t = data;
     tg_chunk *c = &t->chunks[task];
@@ -472,6 +519,7 @@ static void chunk_sphere(void *data, size_t task)
         if (d2 > r2) r2 = d2;
     }
     c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
+    if (c->lod_ok) chunk_skip_errors(t, c, v0, (size_t)t->sides);
 }
 
 /* How far ring r reaches along the unit vector n from its centre. */
@@ -642,7 +690,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     t->triangle_count = b.tri;
     free_builder(&b);
     tg_rings_free(&rings);
-    run_tasks(o, t->chunk_count, chunk_sphere, t);
+    run_tasks(o, t->chunk_count, finish_chunk, t);
     if (compute_bounds(t, o) != 0 || build_coarse(t, o, mark_vertices) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
         tg_tube_free(t);

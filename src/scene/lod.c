@@ -9,7 +9,7 @@
  *    submits a third more triangles);
  *  - with as many of its rings as keep them about RING_PIXELS apart on
  *    screen (from outside, the digestive model's 2733 rings are much closer
- *    than a pixel).
+ *    than a pixel), or farther where the tube between them is smooth.
  *
  * The bench measures what this costs: under 1% of pixels differ from full
  * detail by more than 2 levels.
@@ -31,7 +31,19 @@
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
 #define LOD_PIXELS_INSIDE 16.0 /* the same with the eye inside the tube */
-#define RING_PIXELS 2.0  /* screen pixels between the rings drawn */
+/* Rings skipped (tg_chunk.skip_*): about RING_PIXELS apart on screen where
+ * the skipped rings stray from the strips drawn instead by under
+ * RING_NEAR pixels, and RING_PIXELS_SMOOTH apart where the tube is smooth
+ * there: under RING_STRAY pixels, RING_TURN in normal, RING_LEVELS in
+ * colour. From outside, the colon's folds keep their rings and the smooth
+ * small intestine loses more: a quarter fewer triangles in the digestive
+ * model's side views, and fewer pixels off (0.74% against 0.76%). */
+#define RING_PIXELS 2.0
+#define RING_NEAR 0.5
+#define RING_PIXELS_SMOOTH 4.0
+#define RING_STRAY 0.1
+#define RING_TURN 0.02
+#define RING_LEVELS 1.0
 
 /* The chain of side counts for n sides, finest first; returns its length. */
 static int chain(int n, int levels[8])
@@ -128,8 +140,13 @@ static detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg_chu
     for (int i = 0; i < nlevels; i++)
         if (levels[i] >= need) level = levels[i];
     detail d = {sides / level, 1};
-    /* Along the path: skip rings while they stay within RING_PIXELS. */
-    while (2 * d.ring_step <= c->segments && 2 * d.ring_step * c->ring_spacing * px * across <= RING_PIXELS) d.ring_step *= 2;
+    /* Along the path: skip rings while the drawn ones stay close enough. */
+    for (int level = 0; 2 * d.ring_step <= c->segments; level++) {
+        double apart = 2 * d.ring_step * c->ring_spacing * px * across, stray = c->skip_offset[level] * px;
+        int smooth = stray <= RING_STRAY && c->skip_turn[level] <= RING_TURN && c->skip_colour[level] * 255.0 <= RING_LEVELS;
+        if (!((apart <= RING_PIXELS && stray <= RING_NEAR) || (smooth && apart <= RING_PIXELS_SMOOTH))) break;
+        d.ring_step *= 2;
+    }
     return d;
 }
 
