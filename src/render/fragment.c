@@ -247,6 +247,50 @@ static inline void affine_pixels(const tg_triangle *t, uint32_t *depth, uint8_t 
     }
 }
 
+/* The pixels [x0, x1] of a row (its depth and colour buffer rows) with
+ * perspective-correct colours, in the runs of run_at and with its numbers:
+ * RUN_BATCH runs at a time, the exact colours at their ends first (each
+ * independent of the others, so that their divisions overlap), then their
+ * pixels, the colour stepped (at_first + n per_pixel, exact integers, as
+ * run_bytes). z: the depth at x0, e: the edge functions there. */
+#define RUN_BATCH 16
+static void perspective_pixels(const tg_triangle *t, uint32_t *depth, uint8_t *color, int x0, int x1, int64_t z,
+                               const int64_t e[3], const int64_t step[3])
+{
+    const int64_t dz = t->depth_dx;
+    int32_t at_first[4];
+    exact_fixed(t, e, step, 0, at_first);
+    for (int x = x0; x <= x1;) {
+        int first[RUN_BATCH], last[RUN_BATCH], end[RUN_BATCH], n = 0;
+        for (int p = x; n < RUN_BATCH && p <= x1; p = last[n++] + 1) {  /* run_at's runs: p is x0 or a multiple of TG_RUN */
+            int start = p / TG_RUN * TG_RUN;
+            first[n] = p;
+            last[n] = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
+            end[n] = start + TG_RUN <= x1 ? start + TG_RUN : x1;
+        }
+        int32_t at_end[RUN_BATCH][4];
+        for (int i = 0; i < n; i++)
+            if (end[i] != first[i]) exact_fixed(t, e, step, end[i] - x0, at_end[i]);
+        for (int i = 0; i < n; i++) {
+            int32_t c0 = at_first[0], c1 = at_first[1], c2 = at_first[2], c3 = at_first[3], d0 = 0, d1 = 0, d2 = 0, d3 = 0;
+            if (end[i] != first[i]) {
+                int apart = end[i] - first[i];
+                d0 = tg_divide_small(at_end[i][0] - c0, apart), d1 = tg_divide_small(at_end[i][1] - c1, apart);
+                d2 = tg_divide_small(at_end[i][2] - c2, apart), d3 = tg_divide_small(at_end[i][3] - c3, apart);
+                memcpy(at_first, at_end[i], sizeof at_first);  /* where this run ends, the next begins */
+            }
+            for (int px = first[i]; px <= last[i]; px++, z += dz, c0 += d0, c1 += d1, c2 += d2, c3 += d3) {
+                uint32_t d = depth_from_fixed(z);
+                if (!depth_test_passes(d, depth[px])) continue;
+                depth[px] = d;
+                uint8_t *p = color + 4 * px;
+                p[0] = run_level(c0), p[1] = run_level(c1), p[2] = run_level(c2), p[3] = run_level(c3);
+            }
+        }
+        x = last[n - 1] + 1;
+    }
+}
+
 /* Are fragments drawn without anyone watching them one by one, with the
  * usual depth state? Then the hot loops below apply. */
 static int fragments_unobserved(const tg_context *ctx)
@@ -309,8 +353,8 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
         affine_pixels(t, depth, color, x0, x1, z, c);
         return;
     }
-    run r = {0, -1, -1, {0}, {0}, {0}};
     if (t->flat) {
+        run r = {0, -1, -1, {0}, {0}, {0}};
         for (int x = x0; x <= x1; x++, z += dz) {
             uint32_t d = depth_from_fixed(z);
             if (!depth_test_passes(d, depth[x])) continue;
@@ -319,20 +363,6 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
         }
         return;
     }
-    /* A run at a time: its two exact ends, then its pixels with the colour
-     * stepped (at_first + n per_pixel, in exact integers, as run_bytes). */
-    for (int x = x0; x <= x1;) {
-        int64_t k = x - x0, e[3] = {e0 + k * step[0], e1 + k * step[1], e2 + k * step[2]};
-        run_at(t, x, x0, x1, e, step, &r);
-        /* four locals, not an array, so that they stay in registers */
-        int32_t c0 = r.at_first[0], c1 = r.at_first[1], c2 = r.at_first[2], c3 = r.at_first[3];
-        const int32_t d0 = r.per_pixel[0], d1 = r.per_pixel[1], d2 = r.per_pixel[2], d3 = r.per_pixel[3];
-        for (; x <= r.last; x++, z += dz, c0 += d0, c1 += d1, c2 += d2, c3 += d3) {
-            uint32_t d = depth_from_fixed(z);
-            if (!depth_test_passes(d, depth[x])) continue;
-            depth[x] = d;
-            uint8_t *p = color + 4 * x;
-            p[0] = run_level(c0), p[1] = run_level(c1), p[2] = run_level(c2), p[3] = run_level(c3);
-        }
-    }
+    int64_t e[3] = {e0, e1, e2};
+    perspective_pixels(t, depth, color, x0, x1, z, e, step);
 }
