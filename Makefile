@@ -193,10 +193,11 @@ docs-images: $(BIN)
 run: $(BIN)
 	$(BIN) data/digestive.txt
 
-# The core must not reach outside the C standard library.
+# The core must not reach outside the C standard library (C11's
+# <stdatomic.h> included: the batches' wanted-face bytes).
 check-core:
 	@! grep -n '#include <' $(CORE_SRC) src/render/*.h include/3dgen/*.h | \
-	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype)\.h>' \
+	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype|stdatomic)\.h>' \
 	  || (echo "core includes a non-standard header"; exit 1)
 
 clean:

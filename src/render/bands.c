@@ -4,13 +4,13 @@
  * Draws are collected in a batch (a frame's chunks share one: tg_begin_batch)
  * as parts of at most PART triangles, and the batch is drawn in phases, each
  * a set of tasks that write disjoint memory (but for the wanted faces of
- * phase 1, OR-ed in atomically):
+ * phase 1, where tasks may store the same 1 in one atomic byte):
  *
  *   0. vertices: the parts' fills run (tg_draw_mesh_part_filled), then
  *                their vertex ranges, merged, transformed in blocks;
  *   1. set-up:   each part's triangles set up, in order, into the part's own
- *                slots, with the faces each vertex is wanted lit for OR-ed
- *                into mesh_draw.wanted (vertices whose triangles cover no
+ *                slots, with the faces each vertex is wanted lit for marked
+ *                in mesh_draw.wanted (vertices whose triangles cover no
  *                pixel are never lit);
  *   2. (serial)  the few triangles that need clipping clipped;
  *   3. lighting: the wanted vertices, each once, in phase 0's blocks;
@@ -22,6 +22,7 @@
  * A pixel belongs to one task and sees its triangles in the same order as on
  * one thread, and every number is computed by the same functions from the
  * same inputs, so the image is bit-identical for any thread count. */
+#include <stdatomic.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -164,9 +165,10 @@ static void set_up_part(void *data, size_t task)
         if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
         if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
         it->kind = SET_UP;
-        uint32_t face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
+        size_t face = it->front ? 0 : 1;
         for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
-            if (!(d->wanted[idx[k]] & face)) d->wanted[idx[k]] |= (unsigned char)face;  /* atomic: another part may want it too */
+            if (!atomic_load_explicit(&d->wanted[2 * idx[k] + face], memory_order_relaxed))
+                atomic_store_explicit(&d->wanted[2 * idx[k] + face], 1, memory_order_relaxed);  /* another part may store its 1 too */
         n++;
     }
     p->items = n;
@@ -223,9 +225,12 @@ static void light_wanted(mesh_draw *d, size_t first, size_t end)
     unsigned char faces[LIGHT_GROUP];
     size_t n = 0;
     for (size_t v = first; v < end; v++) {
-        int want = d->wanted[v];
+        _Atomic unsigned char *w = &d->wanted[2 * v];  /* the phases are apart: the pool's lock orders them */
+        int want = (atomic_load_explicit(&w[0], memory_order_relaxed) ? TG_FACE_FRONT : 0) |
+                   (atomic_load_explicit(&w[1], memory_order_relaxed) ? TG_FACE_BACK : 0);
         if (!want) continue;
-        d->wanted[v] = 0;
+        atomic_store_explicit(&w[0], 0, memory_order_relaxed);
+        atomic_store_explicit(&w[1], 0, memory_order_relaxed);
         vertices[n] = (uint32_t)v, faces[n++] = (unsigned char)want;
         if (n == LIGHT_GROUP) tg_cache_light_many(d, vertices, faces, n, scratch), n = 0;
     }

@@ -7,7 +7,7 @@
 #include "mesh_draw.h"
 
 /* One block of scratch for the three arrays, n entries each. */
-static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex) + sizeof(_Atomic unsigned char); }
+static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex) + 2 * sizeof(_Atomic unsigned char); }
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {

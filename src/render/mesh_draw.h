@@ -39,9 +39,11 @@ typedef struct mesh_draw {
     tg_clip_planes planes;
     screen_vertex *screen;
     lit_vertex *lit;
-    /* The batch: the faces (TG_FACE_*) each vertex is wanted lit for, OR-ed
-     * in by the set-up tasks (several may want one vertex), cleared again
-     * by the lighting task whose block holds it. */
+    /* The batch: whether vertex v is wanted lit for its front face
+     * (wanted[2 v]) and its back face (wanted[2 v + 1]), set to 1 by the
+     * set-up tasks (several may want one vertex: each writes the same 1, a
+     * plain store, where one byte for both faces would need a locked OR),
+     * cleared again by the lighting task whose block holds it. */
     _Atomic unsigned char *wanted;
     unsigned generation;   /* this draw's (or batch's) number */
 } mesh_draw;
