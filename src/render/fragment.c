@@ -309,10 +309,14 @@ static void mark_written(const tg_context *ctx, int r0, int r1, int x0, int x1)
                (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));
 }
 
-int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row, tg_plane_walk *w)
+void tg_mark_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
+{
+    mark_written(ctx, first_row, last_row, t->min_x, t->max_x);
+}
+
+int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, tg_plane_walk *w)
 {
     if (!t->depth_plane || !t->affine || !fragments_unobserved(ctx)) return 0;
-    mark_written(ctx, first_row, last_row, t->min_x, t->max_x);  /* the box: once, not per span */
     w->z = t->depth_origin + (int64_t)(first_row - t->min_row) * t->depth_dy;
     plane_color(t, t->min_x, first_row, w->c);
     return 1;
@@ -344,8 +348,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     }
     uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
     uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
-    mark_written(ctx, row, row, x0, x1);
-    int64_t z = span_depth(t, x0, row, e1, e2);
+    int64_t z = span_depth(t, x0, row, e1, e2);  /* its tiles: marked by the caller (tg_mark_rows) */
     const int64_t dz = t->depth_dx;
     if (t->affine) {  /* small triangles, most of them: no division at all */
         int64_t c[4];

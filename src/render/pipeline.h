@@ -245,7 +245,11 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
  * tg_plane_walk_start returns 0 (use tg_triangle_span) when it does not
  * apply. The same numbers as tg_triangle_span, pixel for pixel. */
 typedef struct tg_plane_walk { int64_t z, c[4]; } tg_plane_walk;
-int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row, tg_plane_walk *w);
+/* The occlusion map's tiles under the box of t in rows [first_row,
+ * last_row] are to be read again: once per triangle and stripe, before
+ * its spans are drawn (occlusion.c). */
+void tg_mark_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
+int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, tg_plane_walk *w);
 void tg_plane_span(const tg_context *ctx, const tg_triangle *t, const tg_plane_walk *w, int row, int x0, int x1);
 static inline void tg_plane_walk_down(const tg_triangle *t, tg_plane_walk *w)
 {
