@@ -74,6 +74,60 @@ static void test_occluded_spheres_change_nothing(void **state)
     tg_framebuffer_free(&fb);
 }
 
+/* The same wall, then a mesh of small random triangles drawn in one
+ * batch, with and without an occlusion summary of the wall: with it, the
+ * colour phase drops the triangles behind the wall (fewer rasterised), and
+ * the images are the same bit for bit. */
+static void test_hidden_triangles_are_dropped_unchanged(void **state)
+{
+    (void)state;
+    enum { TRIANGLES = 3000 };
+    float *positions = malloc(TRIANGLES * 9 * sizeof *positions), *colors = malloc(TRIANGLES * 12 * sizeof *colors);
+    uint32_t *indices = malloc(TRIANGLES * 3 * sizeof *indices);
+    assert_non_null(positions);
+    assert_non_null(colors);
+    assert_non_null(indices);
+    uint32_t seed = 11;
+    for (int i = 0; i < TRIANGLES; i++) {
+        tg_vec3 c = tg_v3(uniform(&seed, -8, 4), uniform(&seed, -5, 5), uniform(&seed, -20, -2));
+        for (int j = 0; j < 3; j++) {
+            float *p = positions + 9 * i + 3 * j, *q = colors + 12 * i + 4 * j;
+            p[0] = c.x + uniform(&seed, -0.3f, 0.3f), p[1] = c.y + uniform(&seed, -0.3f, 0.3f), p[2] = c.z + uniform(&seed, -0.3f, 0.3f);
+            q[0] = uniform(&seed, 0, 1), q[1] = uniform(&seed, 0, 1), q[2] = uniform(&seed, 0, 1), q[3] = 1;
+            indices[3 * i + j] = (uint32_t)(3 * i + j);
+        }
+    }
+    tg_mesh mesh = {3 * TRIANGLES, positions, NULL, colors, TRIANGLES, indices};
+    tg_framebuffer fb[2];
+    tg_context ctx[2];
+    tg_color grey = {0.5f, 0.5f, 0.5f, 1};
+    tg_vertex wall[4] = {{tg_v3(-4, -3, -5), tg_v3(0, 0, 1), grey}, {tg_v3(1, -3, -5), tg_v3(0, 0, 1), grey},
+                         {tg_v3(1, 3, -4), tg_v3(0, 0, 1), grey}, {tg_v3(-4, 3, -4), tg_v3(0, 0, 1), grey}};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(tg_framebuffer_init(&fb[k], 120, 100), 0);
+        tg_context_init(&ctx[k], &fb[k]);
+        ctx[k].projection = tg_perspective(60, 1.2, 0.5, 100);
+        tg_clear(&ctx[k], (tg_color){0, 0, 0, 1});
+        tg_draw_polygon(&ctx[k], wall, 4);
+        tg_occlusion_begin(&ctx[k]);
+        if (k == 0) tg_occlusion_refresh(&ctx[k]);  /* the summary: of the wall alone */
+        ctx[k].stats = (tg_frame_stats){0, 0, 0};
+        assert_int_equal(tg_draw_mesh(&ctx[k], &mesh), 0);
+    }
+    size_t n = (size_t)fb[0].width * fb[0].height;
+    assert_memory_equal(fb[0].depth, fb[1].depth, n * sizeof *fb[0].depth);
+    assert_memory_equal(fb[0].color, fb[1].color, n * 4);
+    assert_true(ctx[0].stats.drawn > 100);
+    assert_true(ctx[0].stats.drawn + 100 < ctx[1].stats.drawn);  /* many were behind the wall */
+    for (int k = 0; k < 2; k++) {
+        tg_context_free(&ctx[k]);
+        tg_framebuffer_free(&fb[k]);
+    }
+    free(positions);
+    free(colors);
+    free(indices);
+}
+
 /* The digestive model's tube and scene, for the tests below. */
 typedef struct digestive {
     tg_centreline line;
@@ -283,6 +337,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_occluded_spheres_change_nothing),
+        cmocka_unit_test(test_hidden_triangles_are_dropped_unchanged),
         cmocka_unit_test(test_inside_view_culls_hidden_chunks),
         cmocka_unit_test(test_level_of_detail_keeps_the_image),
         cmocka_unit_test(test_inner_wall_culled_only_from_outside),

@@ -14,7 +14,8 @@
  *                pixel are never lit);
  *   2. (serial)  the few triangles that need clipping clipped;
  *   3. lighting: the wanted vertices, each once, in phase 0's blocks;
- *   4. colours:  each part's triangles take their vertices' colours;
+ *   4. colours:  each part's triangles take their vertices' colours (those
+ *                the occlusion summary shows hidden are dropped);
  *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
  *                each stripe drawn by one task, so that its part of the
  *                depth and colour buffers stays in the core's cache.
@@ -265,8 +266,11 @@ static void colour_part(void *data, size_t task)
         if (it->kind != SET_UP) continue;
         const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
-        if ((v[0]->bad | v[1]->bad | v[2]->bad) & face) {
-            it->kind = SKIP;
+        double z_min = v[0]->z < v[1]->z ? v[0]->z : v[1]->z;
+        z_min = v[2]->z < z_min ? v[2]->z : z_min;
+        if (((v[0]->bad | v[1]->bad | v[2]->bad) & face) ||
+            tg_box_hidden(d->ctx, it->t.min_x, it->t.max_x, it->t.min_row, it->t.max_row, z_min)) {
+            it->kind = SKIP;  /* not finite, or behind what an earlier batch drew */
             continue;
         }
         tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);

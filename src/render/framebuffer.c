@@ -83,6 +83,7 @@ static void clear_band(void *data, size_t task)
 
 void tg_clear(tg_context *ctx, tg_color c)
 {
+    ctx->occlusion.valid = 0;  /* the summary was of the depths just cleared */
     clear_job job = {ctx->fb, c};
     size_t bands = (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS;
     if (ctx->executor.run && bands > 1) ctx->executor.run(ctx->executor.pool, bands, clear_band, &job);

@@ -77,6 +77,10 @@ void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end);
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data);
 int tg_is_finite_vertex(const tg_clip_vertex *v);
 
+/* occlusion.c: 1 if the occlusion summary shows that every fragment of a
+ * triangle with this box (pixels, rows) and nearest window depth would
+ * fail the depth test. */
+int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min);
 /* bands.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is

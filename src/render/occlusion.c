@@ -140,6 +140,40 @@ static int project_cube(const tg_context *ctx, tg_vec3 c, double r, double box[4
 
 static int clamp_int(double v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : (int)v); }
 
+/* The buffer value below which nothing at window depth z_min or farther
+ * can be, DEPTH_MARGIN under it; 0 when there is none. */
+static uint32_t nearest_of(double z_min)
+{
+    if (!(z_min > 0.0)) return 0;
+    double fixed = floor(z_min * TG_DEPTH_MAX);
+    if (!(fixed > DEPTH_MARGIN)) return 0;
+    return fixed >= TG_DEPTH_MAX ? TG_DEPTH_MAX - DEPTH_MARGIN : (uint32_t)fixed - DEPTH_MARGIN;
+}
+
+/* Does every tile under pixels [x0, x1] of rows [r0, r1] (inside the
+ * framebuffer) hold only depths nearer than `nearest`? */
+static int tiles_nearer(const tg_occlusion *o, int x0, int x1, int r0, int r1, uint32_t nearest)
+{
+    for (int ty = r0 / TILE; ty <= r1 / TILE; ty++)
+        for (int tx = x0 / TILE; tx <= x1 / TILE; tx++)
+            if (o->tile_max[(size_t)ty * (size_t)o->cols + (size_t)tx] >= nearest) return 0;
+    return 1;
+}
+
+/* A triangle's box and the nearest window depth of its vertices: its
+ * fragments' depths are interpolated between theirs (the planes' rounding
+ * is far under DEPTH_MARGIN), so when every tile under the box is nearer,
+ * GL_LESS rejects them all. Asked by the batches' colour phase, so that a
+ * triangle hidden by walls drawn in an earlier batch is neither set up
+ * further nor rasterised; the summary is only read there. */
+int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min)
+{
+    const tg_occlusion *o = &ctx->occlusion;
+    if (!o->valid || !usable(ctx)) return 0;
+    uint32_t nearest = nearest_of(z_min);
+    return nearest && tiles_nearer(o, x0, x1, r0, r1, nearest);
+}
+
 int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius)
 {
     const tg_occlusion *o = &ctx->occlusion;
@@ -148,17 +182,12 @@ int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius)
     double r = radius * 1.001 + 1e-4 * reach + 1e-6;  /* covers the float vertex stage */
     double box[4], z_min;
     if (!project_cube(ctx, centre, r, box, &z_min)) return 0;
-    if (!(z_min > 0.0)) return 0;
-    double fixed = floor(z_min * TG_DEPTH_MAX);
-    if (!(fixed > DEPTH_MARGIN)) return 0;
-    uint32_t nearest = fixed >= TG_DEPTH_MAX ? TG_DEPTH_MAX - DEPTH_MARGIN : (uint32_t)fixed - DEPTH_MARGIN;
+    uint32_t nearest = nearest_of(z_min);
+    if (!nearest) return 0;
     const tg_framebuffer *fb = ctx->fb;
     int x0 = clamp_int(floor(box[0]) - RECT_MARGIN, 0, fb->width - 1);
     int x1 = clamp_int(ceil(box[2]) + RECT_MARGIN, 0, fb->width - 1);
     int r0 = clamp_int(floor(box[1]) - RECT_MARGIN, 0, fb->height - 1);
     int r1 = clamp_int(ceil(box[3]) + RECT_MARGIN, 0, fb->height - 1);
-    for (int ty = r0 / TILE; ty <= r1 / TILE; ty++)
-        for (int tx = x0 / TILE; tx <= x1 / TILE; tx++)
-            if (o->tile_max[(size_t)ty * (size_t)o->cols + (size_t)tx] >= nearest) return 0;
-    return 1;
+    return tiles_nearer(o, x0, x1, r0, r1, nearest);
 }
