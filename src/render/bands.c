@@ -12,8 +12,9 @@
  *                slots, with the faces each vertex is wanted lit for marked
  *                in mesh_draw.wanted (vertices whose triangles cover no
  *                pixel are never lit);
- *   2. (serial)  the few triangles that need clipping clipped;
- *   3. lighting: the wanted vertices, each once, in phase 0's blocks;
+ *   2. lighting: the wanted vertices, each once, in phase 0's blocks;
+ *   3. (serial)  the few triangles that need clipping clipped, their
+ *                vertices lit already;
  *   4. colours:  each part's triangles take their vertices' colours (those
  *                the occlusion summary shows hidden are dropped);
  *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
@@ -157,8 +158,10 @@ static void set_up_part(void *data, size_t task)
         if (v[0]->code & v[1]->code & v[2]->code) continue;  /* wholly outside one plane */
         item *it = &out[n];
         for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
-        if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 2 */
+        if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 3, its vertices lit in phase 2 for both faces */
             it->kind = CLIPPED;
+            for (int k = 0; k < 3; k++)
+                for (size_t f = 0; f < 2; f++) atomic_store_explicit(&d->wanted[2 * idx[k] + f], 1, memory_order_relaxed);
             n++;
             continue;
         }
@@ -175,7 +178,42 @@ static void set_up_part(void *data, size_t task)
     p->items = n;
 }
 
-/* ---- phase 2 (serial): clipping ---- */
+/* ---- phase 2: lighting ---- */
+
+/* The wanted vertices of [first, end), lit (LIGHT_GROUP at a time, for
+ * the lighting's runs) and their wants cleared. */
+#define LIGHT_GROUP 256
+static void light_wanted(mesh_draw *d, size_t first, size_t end)
+{
+    uint32_t vertices[LIGHT_GROUP], scratch[4 * LIGHT_GROUP];
+    unsigned char faces[LIGHT_GROUP];
+    size_t n = 0;
+    for (size_t v = first; v < end; v++) {
+        _Atomic unsigned char *w = &d->wanted[2 * v];  /* the phases are apart: the pool's lock orders them */
+        int want = (atomic_load_explicit(&w[0], memory_order_relaxed) ? TG_FACE_FRONT : 0) |
+                   (atomic_load_explicit(&w[1], memory_order_relaxed) ? TG_FACE_BACK : 0);
+        if (!want) continue;
+        atomic_store_explicit(&w[0], 0, memory_order_relaxed);
+        atomic_store_explicit(&w[1], 0, memory_order_relaxed);
+        vertices[n] = (uint32_t)v, faces[n++] = (unsigned char)want;
+        if (n == LIGHT_GROUP) tg_cache_light_many(d, vertices, faces, n, scratch), n = 0;
+    }
+    tg_cache_light_many(d, vertices, faces, n, scratch);
+}
+
+static void light_block(void *data, size_t task)
+{
+    batch *b = data;
+    light_wanted(b->d, b->blocks[task].first, b->blocks[task].end);
+}
+
+/* Without phase 0's blocks (out of memory): the parts' ranges, here. */
+static void light_unblocked(batch *b)
+{
+    for (size_t i = 0; i < b->part_count; i++) light_wanted(b->d, b->parts[i].v_first, b->parts[i].v_end);
+}
+
+/* ---- phase 3 (serial): clipping ---- */
 
 static int add_piece(batch *b, const tg_triangle *t)
 {
@@ -213,41 +251,6 @@ static void clip_items(batch *b)
             if (b->items[p->slot + k].kind == CLIPPED) clip_item(b, &b->items[p->slot + k]);
     }
     ctx->cull = own;
-}
-
-/* ---- phase 3: lighting ---- */
-
-/* The wanted vertices of [first, end), lit (LIGHT_GROUP at a time, for
- * the lighting's runs) and their wants cleared. */
-#define LIGHT_GROUP 256
-static void light_wanted(mesh_draw *d, size_t first, size_t end)
-{
-    uint32_t vertices[LIGHT_GROUP], scratch[4 * LIGHT_GROUP];
-    unsigned char faces[LIGHT_GROUP];
-    size_t n = 0;
-    for (size_t v = first; v < end; v++) {
-        _Atomic unsigned char *w = &d->wanted[2 * v];  /* the phases are apart: the pool's lock orders them */
-        int want = (atomic_load_explicit(&w[0], memory_order_relaxed) ? TG_FACE_FRONT : 0) |
-                   (atomic_load_explicit(&w[1], memory_order_relaxed) ? TG_FACE_BACK : 0);
-        if (!want) continue;
-        atomic_store_explicit(&w[0], 0, memory_order_relaxed);
-        atomic_store_explicit(&w[1], 0, memory_order_relaxed);
-        vertices[n] = (uint32_t)v, faces[n++] = (unsigned char)want;
-        if (n == LIGHT_GROUP) tg_cache_light_many(d, vertices, faces, n, scratch), n = 0;
-    }
-    tg_cache_light_many(d, vertices, faces, n, scratch);
-}
-
-static void light_block(void *data, size_t task)
-{
-    batch *b = data;
-    light_wanted(b->d, b->blocks[task].first, b->blocks[task].end);
-}
-
-/* Without phase 0's blocks (out of memory): the parts' ranges, here. */
-static void light_unblocked(batch *b)
-{
-    for (size_t i = 0; i < b->part_count; i++) light_wanted(b->d, b->parts[i].v_first, b->parts[i].v_end);
 }
 
 /* ---- phase 4: colours ---- */
@@ -395,9 +398,9 @@ static void flush_batch(batch *b)
     vertex_blocks(b);
     tg_run_tasks(ctx, b->block_count, transform_block, b);
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
-    clip_items(b);
     if (b->block_count) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
+    clip_items(b);
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
     b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
     tg_run_tasks(ctx, b->part_count, colour_part, b);
