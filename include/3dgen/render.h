@@ -230,9 +230,11 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
                       size_t first_triangle, size_t triangle_count);
 /* A part whose vertices and triangles are not written yet: fill(data, job)
  * writes them (and nothing another fill reads or writes) before they are
- * read. In a batch the fills run when it is drawn, on the executor's
- * threads, so that a frame's copying is shared out too; otherwise at once. */
-typedef struct tg_fill { void (*run)(void *data, size_t job); void *data; size_t job; } tg_fill;
+ * read, and returns how many of the part's triangles it wrote, from the
+ * first on (at most triangle_count: the rest are not drawn). In a batch
+ * the fills run when it is drawn, on the executor's threads, so that a
+ * frame's copying is shared out too; otherwise at once. */
+typedef struct tg_fill { size_t (*run)(void *data, size_t job); void *data; size_t job; } tg_fill;
 int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                              size_t first_triangle, size_t triangle_count, tg_fill fill);
 /* For the determinism checks: runs the vertex stage of ctx over a mesh and

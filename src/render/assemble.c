@@ -123,7 +123,11 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
     if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)) return 0;
-    if (fill) fill->run(fill->data, fill->job);
+    if (fill) {
+        size_t written = fill->run(fill->data, fill->job);
+        ctx->stats.submitted -= triangle_count - written;
+        triangle_count = written;
+    }
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;

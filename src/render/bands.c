@@ -57,6 +57,13 @@ typedef struct part {
 
 typedef struct range { size_t first, end; } range;
 
+/* A fill and the parts [first_part, end_part) of its draw, whose triangles
+ * start at first_triangle; written: what the fill wrote. */
+typedef struct filled {
+    tg_fill fill;
+    size_t first_part, end_part, first_triangle, written;
+} filled;
+
 typedef struct batch {
     mesh_draw *d;            /* points at draw below */
     mesh_draw draw;          /* the draws' common state */
@@ -66,7 +73,7 @@ typedef struct batch {
     item *items;             /* BATCH slots */
     tg_triangle *pieces;     /* clipped triangles' pieces */
     size_t piece_count, piece_capacity;
-    tg_fill fills[MAX_PARTS];/* phase 0's first tasks: every fill has a part */
+    filled fills[MAX_PARTS]; /* phase 0's first tasks: every fill has its parts here */
     size_t fill_count;
     range *blocks;           /* phase 0's tasks */
     size_t block_count, block_capacity;
@@ -124,8 +131,25 @@ static void vertex_blocks(batch *b)
 
 static void run_fill(void *data, size_t task)
 {
-    const tg_fill *f = &((batch *)data)->fills[task];
-    f->run(f->data, f->job);
+    filled *f = &((batch *)data)->fills[task];
+    f->written = f->fill.run(f->fill.data, f->fill.job);
+}
+
+/* The fills, then their parts cut to the triangles they wrote. */
+static void run_fills(batch *b)
+{
+    tg_run_tasks(b->d->ctx, b->fill_count, run_fill, b);
+    for (size_t i = 0; i < b->fill_count; i++) {
+        const filled *f = &b->fills[i];
+        size_t end = f->first_triangle + f->written;
+        for (size_t k = f->first_part; k < f->end_part; k++) {
+            part *p = &b->parts[k];
+            size_t count = p->first_triangle >= end ? 0 : (end - p->first_triangle < p->count ? end - p->first_triangle : p->count);
+            b->d->ctx->stats.submitted -= p->count - count;  /* the caller's context: no task runs now */
+            p->count = count;
+        }
+    }
+    b->fill_count = 0;
 }
 
 static void transform_block(void *data, size_t task)
@@ -393,8 +417,7 @@ static void flush_batch(batch *b)
 {
     if (!b->part_count) return;
     const tg_context *ctx = b->d->ctx;
-    tg_run_tasks(ctx, b->fill_count, run_fill, b);
-    b->fill_count = 0;
+    run_fills(b);
     vertex_blocks(b);
     tg_run_tasks(ctx, b->block_count, transform_block, b);
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
@@ -454,15 +477,23 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
-    if (fill && !triangle_count) fill->run(fill->data, fill->job);  /* no part to carry it */
-    else if (fill) {  /* before its parts: a flush while they are added finds it there */
-        if (b->fill_count == MAX_PARTS) flush_batch(b);
-        b->fills[b->fill_count++] = *fill;
+    size_t parts = (triangle_count + PART - 1) / PART;
+    filled *f = NULL;
+    if (fill && (!parts || parts > MAX_PARTS || triangle_count > BATCH)) {  /* no part, or too big for one batch: filled now */
+        size_t written = fill->run(fill->data, fill->job);
+        d->ctx->stats.submitted -= triangle_count - written;
+        triangle_count = written, parts = (triangle_count + PART - 1) / PART;
+    } else if (fill) {  /* the draw's parts all in this batch, so that they can be cut to what it writes */
+        if (b->fill_count == MAX_PARTS || b->part_count + parts > MAX_PARTS || b->slots_used + triangle_count > BATCH)
+            flush_batch(b);
+        f = &b->fills[b->fill_count++];
+        *f = (filled){*fill, b->part_count, b->part_count, first_triangle, 0};
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
         add_part(b, d, t, count, v_first, v_end);
     }
+    if (f) f->end_part = b->part_count;
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;
 }

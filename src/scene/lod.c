@@ -165,12 +165,23 @@ typedef struct frame_mesh {
 } frame_mesh;
 
 /* Where a chunk's used rings begin in the frame mesh, and their steps. */
+#define FAR_VERTICES 4096  /* the most a chunk's far-side marks cover (9 rings of 360 here) */
 typedef struct strip_writer {
     frame_mesh *f;
     int n;                                  /* vertices of a full ring */
     size_t base[TG_CHUNK_SEGMENTS + 1];     /* first frame vertex of each used local ring */
     int step[TG_CHUNK_SEGMENTS + 1];        /* its side step */
+    const unsigned char *far;               /* NULL, or per frame vertex from base[0] on: on the far side (far_side) */
 } strip_writer;
+
+/* Is a quad wholly on the far side, so that with the inner face culled
+ * none of its triangles could be drawn? */
+static int far_quad(const strip_writer *w, uint32_t a, uint32_t b, uint32_t c, uint32_t d)
+{
+    const unsigned char *f = w->far;
+    size_t o = w->base[0];
+    return f && f[a - o] && f[b - o] && f[c - o] && f[d - o];
+}
 
 /* Side k (0 <= k <= n) of local ring `ring`, as a frame vertex. */
 static uint32_t at(const strip_writer *w, int ring, int k) { return (uint32_t)(w->base[ring] + (size_t)((k == w->n ? 0 : k) / w->step[ring])); }
@@ -192,6 +203,7 @@ static void strip(strip_writer *w, int r, int q, int sa, int sb)
         for (uint32_t j = 0; j < count; j++) {
             uint32_t j1 = j + 1 == count ? 0 : j + 1;
             uint32_t a = ra + j, b = ra + j1, c = qa + j1, d = qa + j;
+            if (far_quad(w, a, b, c, d)) continue;
             tri(w, a, b, c);
             tri(w, a, c, d);
         }
@@ -254,7 +266,10 @@ static void chunk_size(const tg_tube *t, size_t i, const detail *details, size_t
 /* A chunk's copy, made when its batch is drawn (tg_draw_mesh_part_filled):
  * the chunks of a batch are copied side by side on the executor's threads,
  * each into the room draw_chunk set aside for it. */
-typedef struct chunk_copy { size_t chunk, v0, t0; } chunk_copy;
+typedef struct chunk_copy {
+    size_t chunk, v0, t0;
+    int inner_culled;    /* drawn with the inner face culled (inner_wall.c) */
+} chunk_copy;
 
 typedef struct copy_list {
     const tg_tube *t;
@@ -262,7 +277,24 @@ typedef struct copy_list {
     frame_mesh *f;
     chunk_copy *copies;  /* one per chunk drawn, in order */
     size_t count;
+    double eye[3];       /* in the tube's coordinates */
 } copy_list;
+
+/* A wall vertex surely on the far side of the tube from the eye: its
+ * outward normal turned from the eye by over FAR_MARGIN (the cosine; some
+ * 14 degrees past the silhouette). A quad of four such vertices faces away
+ * by more than the few degrees its sides turn, in window space too (the
+ * eye on the inner side of its plane), so where the inner face is culled
+ * none of its triangles is drawn: leaving them out of the frame mesh
+ * spares their set-up, and no pixel changes. */
+#define FAR_MARGIN 0.25
+static int far_side(const double eye[3], const float *p, const float *n)
+{
+    double d[3] = {eye[0] - p[0], eye[1] - p[1], eye[2] - p[2]};
+    double facing = n[0] * d[0] + n[1] * d[1] + n[2] * d[2], d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double n2 = (double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2];
+    return facing < 0.0 && facing * facing > FAR_MARGIN * FAR_MARGIN * d2 * n2;
+}
 
 /* The used vertices of local ring r, from the tube's copy of every
  * step-th vertex if it has one (read in order), to frame vertex `to`. */
@@ -284,8 +316,10 @@ static void copy_ring(const frame_mesh *f, const tg_tube *t, const tg_chunk *c, 
 }
 
 /* Copies the used vertices of a chunk into its room in the frame mesh and
- * writes its triangles there (a tg_fill: any thread, any order). */
-static void copy_chunk(void *data, size_t job)
+ * writes its triangles there (a tg_fill: any thread, any order); returns
+ * how many (those wholly on the far side left out where the inner face is
+ * culled). */
+static size_t copy_chunk(void *data, size_t job)
 {
     const copy_list *l = data;
     const chunk_copy *cc = &l->copies[job];
@@ -295,7 +329,7 @@ static void copy_chunk(void *data, size_t job)
     ring_steps s = steps_of(t, cc->chunk, l->details);
     frame_mesh room = *l->f;  /* its counters at the chunk's room: this task's alone */
     room.vertices = cc->v0, room.triangles = cc->t0;
-    strip_writer w = {&room, n, {0}, {0}};
+    strip_writer w = {&room, n, {0}, {0}, NULL};
     const detail d = l->details[cc->chunk];
     for (int r = 0;; r = next_ring(c, d, r)) {
         int step = step_at(&s, r);
@@ -304,21 +338,29 @@ static void copy_chunk(void *data, size_t job)
         room.vertices += (size_t)(n / step);
         if (r == c->segments) break;
     }
+    unsigned char far[FAR_VERTICES];
+    size_t used = room.vertices - cc->v0;
+    if (cc->inner_culled && used <= FAR_VERTICES && room.normals) {
+        for (size_t v = 0; v < used; v++)
+            far[v] = (unsigned char)far_side(l->eye, room.positions + 3 * (cc->v0 + v), room.normals + 3 * (cc->v0 + v));
+        w.far = far;
+    }
     for (int r = 0; r < c->segments; r = next_ring(c, d, r)) {
         int q = next_ring(c, d, r);
         strip(&w, r, q, step_at(&s, r), step_at(&s, q));
     }
+    return room.triangles - cc->t0;
 }
 
 /* Sets room aside in the frame mesh for chunk i and draws it, the copy
  * being made when the batch is (copy_chunk). */
-static int draw_chunk(tg_context *ctx, size_t i, copy_list *l)
+static int draw_chunk(tg_context *ctx, size_t i, int inner_culled, copy_list *l)
 {
     size_t vertices, triangles;
     chunk_size(l->t, i, l->details, &vertices, &triangles);
     frame_mesh *f = l->f;
     size_t job = l->count++;
-    l->copies[job] = (chunk_copy){i, f->vertices, f->triangles};
+    l->copies[job] = (chunk_copy){i, f->vertices, f->triangles, inner_culled};
     f->vertices += vertices, f->triangles += triangles;
     tg_fill fill = {copy_chunk, l, job};
     return tg_draw_mesh_part_filled(ctx, &f->mesh, l->copies[job].v0, vertices, l->copies[job].t0, triangles, fill);
@@ -403,6 +445,16 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
     return n;
 }
 
+/* The eye in the tube's coordinates: -A^-1 t for the modelview's linear
+ * part A and translation t, with A^-1 the transpose of the normal matrix
+ * (A^-1 transposed). */
+static void eye_in_tube(const tg_context *ctx, double eye[3])
+{
+    tg_mat4 nm = tg_normal_matrix(&ctx->modelview);
+    const float *e = nm.m, *m = ctx->modelview.m;
+    for (int i = 0; i < 3; i++) eye[i] = -((double)e[4 * i] * m[12] + (double)e[4 * i + 1] * m[13] + (double)e[4 * i + 2] * m[14]);
+}
+
 int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int inner_cull)
 {
     double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
@@ -435,11 +487,13 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         const tg_cull_mode own_cull = ctx->cull;
         int way = 0;
         tg_cull_mode wall_cull = inner_cull ? tg_inner_wall_cull(ctx, t, &way) : TG_CULL_NONE;
-        copy_list copy = {t, details, &f, copies, 0};
+        copy_list copy = {t, details, &f, copies, 0, {0, 0, 0}};
+        eye_in_tube(ctx, copy.eye);
         tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
-            ctx->cull = wall_cull != TG_CULL_NONE && k < walls && c->outward == way ? wall_cull : own_cull;
+            int inner_culled = wall_cull != TG_CULL_NONE && k < walls && c->outward == way;
+            ctx->cull = inner_culled ? wall_cull : own_cull;
             if (k == next_refresh) {
                 tg_occlusion_refresh(ctx);
                 next_refresh *= 2;
@@ -448,7 +502,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
             }
             seen = ctx->batches_drawn;
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
-            if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, &copy);
+            if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, inner_culled, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
