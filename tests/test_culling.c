@@ -289,7 +289,8 @@ static void test_inner_wall_culled_only_from_outside(void **state)
  * the image: only pixels that a line of sight grazes exactly along the
  * silhouette may change (over the four external views and eight spun or
  * zoomed ones at 300x300: at most 2 pixels a view; one of them changes by
- * 10 levels). Where an open end is in sight nothing is culled. */
+ * 10 levels), and the quads wholly on the far side are not even
+ * submitted. Where an open end is in sight nothing is culled. */
 static void test_inner_wall_culling_keeps_the_image(void **state)
 {
     (void)state;
@@ -310,7 +311,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         if (k >= 4) view.rotate[0] = 37.0 * k, view.rotate[1] = 71.0 * k, view.zoom = k >= 8 ? 2.0 : 1.0;
         style.inner_cull = 1;
         assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-        size_t drawn = ctx.stats.drawn;
+        size_t drawn = ctx.stats.drawn, submitted = ctx.stats.submitted;
         memcpy(culled, fb.color, n * 4);
         int way, applies = tg_inner_wall_cull(&ctx, &d.tube, &way) != TG_CULL_NONE;
         style.inner_cull = 0;
@@ -320,9 +321,11 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         if (applies) {
             culled_views++;
             assert_true(drawn * 10 < ctx.stats.drawn * 7);
+            assert_true(submitted * 20 < ctx.stats.submitted * 17);  /* the far side is not even submitted */
             assert_true(changed <= 2);
         } else {
             assert_int_equal(drawn, ctx.stats.drawn);  /* an open end in sight: nothing culled */
+            assert_int_equal(submitted, ctx.stats.submitted);
             assert_int_equal(changed, 0);
         }
     }
