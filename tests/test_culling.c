@@ -76,7 +76,7 @@ static void test_occluded_spheres_change_nothing(void **state)
 
 /* The same wall, then a mesh of small random triangles drawn in one
  * batch, with and without an occlusion summary of the wall: with it, the
- * colour phase drops the triangles behind the wall (fewer rasterised), and
+ * set-up phase drops the triangles behind the wall (fewer rasterised), and
  * the images are the same bit for bit. */
 static void test_hidden_triangles_are_dropped_unchanged(void **state)
 {

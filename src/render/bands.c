@@ -11,12 +11,12 @@
  *   1. set-up:   each part's triangles set up, in order, into the part's own
  *                slots, with the faces each vertex is wanted lit for marked
  *                in mesh_draw.wanted (vertices whose triangles cover no
- *                pixel are never lit);
+ *                pixel, or that the occlusion summary shows hidden, are
+ *                never lit);
  *   2. lighting: the wanted vertices, each once, in phase 0's blocks;
  *   3. (serial)  the few triangles that need clipping clipped, their
  *                vertices lit already;
- *   4. colours:  each part's triangles take their vertices' colours (those
- *                the occlusion summary shows hidden are dropped);
+ *   4. colours:  each part's triangles take their vertices' colours;
  *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
  *                each stripe drawn by one task, so that its part of the
  *                depth and colour buffers stays in the core's cache.
@@ -168,6 +168,15 @@ static int in_range(const part *p, const uint32_t idx[3])
     return 1;
 }
 
+/* Does the occlusion summary show a triangle (its box set up, its
+ * vertices v) behind what is drawn already, everywhere (tg_box_hidden)? */
+static int hidden(const mesh_draw *d, const tg_triangle *t, const screen_vertex *const v[3])
+{
+    double z_min = v[0]->z < v[1]->z ? v[0]->z : v[1]->z;
+    z_min = v[2]->z < z_min ? v[2]->z : z_min;
+    return tg_box_hidden(d->ctx, t->min_x, t->max_x, t->min_row, t->max_row, z_min);
+}
+
 static void set_up_part(void *data, size_t task)
 {
     batch *b = data;
@@ -192,6 +201,7 @@ static void set_up_part(void *data, size_t task)
         int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
         if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
         if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
+        if (hidden(d, &it->t, v)) continue;  /* behind what an earlier batch drew: not even lit */
         it->kind = SET_UP;
         size_t face = it->front ? 0 : 1;
         for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
@@ -293,11 +303,8 @@ static void colour_part(void *data, size_t task)
         if (it->kind != SET_UP) continue;
         const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
-        double z_min = v[0]->z < v[1]->z ? v[0]->z : v[1]->z;
-        z_min = v[2]->z < z_min ? v[2]->z : z_min;
-        if (((v[0]->bad | v[1]->bad | v[2]->bad) & face) ||
-            tg_box_hidden(d->ctx, it->t.min_x, it->t.max_x, it->t.min_row, it->t.max_row, z_min)) {
-            it->kind = SKIP;  /* not finite, or behind what an earlier batch drew */
+        if ((v[0]->bad | v[1]->bad | v[2]->bad) & face) {
+            it->kind = SKIP;
             continue;
         }
         tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);

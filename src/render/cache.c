@@ -56,6 +56,7 @@ void tg_cache_transform(mesh_draw *d, size_t i)
     tg_window_vertex w = tg_to_window(d->ctx, &clip);
     s->sx = (int32_t)tg_snap(w.x);
     s->sy = (int32_t)tg_snap(w.y);
+    s->z = w.z, s->inv_w = w.inv_w;
 }
 
 /* The vertex stage for vertices [first, end), a run at a time through each
@@ -72,6 +73,7 @@ void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
     tg_clip_run clip;
     unsigned codes[RUN];
     int32_t sx[RUN], sy[RUN];
+    double z[RUN], inv_w[RUN];
     for (size_t begin = first; begin < end; begin += RUN) {
         size_t n = end - begin < RUN ? end - begin : RUN;
         const float *positions = d->mesh->positions + 3 * begin;
@@ -82,12 +84,12 @@ void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
         }
         tg_vertex_positions(&d->xf, positions, &clip);
         tg_outcodes(&d->planes, &clip, codes);
-        tg_window_snapped(d->ctx, &clip, sx, sy);
+        tg_window_snapped(d->ctx, &clip, sx, sy, z, inv_w);
         for (size_t k = 0; k < n; k++) {
             screen_vertex *s = &d->screen[begin + k];
             s->generation = d->generation;
             s->code = codes[k];
-            if (!codes[k]) s->sx = sx[k], s->sy = sy[k];
+            if (!codes[k]) s->sx = sx[k], s->sy = sy[k], s->z = z[k], s->inv_w = inv_w[k];
         }
     }
 }
@@ -121,12 +123,7 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
     int missing = faces & ~l->lit;
     if (missing) {
         tg_clip_vertex out;
-        if (!l->lit && d->screen[i].code == 0) {  /* first light: its depth and 1/w too, by the vertex stage's own functions */
-            tg_clip_vertex clip;
-            tg_cache_position(d, i, &clip);
-            tg_window_vertex w = tg_to_window(d->ctx, &clip);
-            l->z = w.z, l->inv_w = w.inv_w;
-        }
+        if (!l->lit && d->screen[i].code == 0) l->z = d->screen[i].z, l->inv_w = d->screen[i].inv_w;  /* first light */
         tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
                          read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &out);
         for (int f = 0; f < 2; f++) {
@@ -200,12 +197,7 @@ void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned 
         lit_vertex *l = tg_cache_lit(d, i);
         int missing = faces[k] & ~l->lit;
         if (!missing) continue;
-        if (!l->lit && d->screen[i].code == 0) {  /* first light: its depth and 1/w too (tg_cache_light) */
-            tg_clip_vertex clip;
-            tg_cache_position(d, i, &clip);
-            tg_window_vertex w = tg_to_window(ctx, &clip);
-            l->z = w.z, l->inv_w = w.inv_w;
-        }
+        if (!l->lit && d->screen[i].code == 0) l->z = d->screen[i].z, l->inv_w = d->screen[i].inv_w;  /* first light */
         if (!two) front[fronts] = i, front_faces[fronts++] = (unsigned char)missing;
         else {
             if (missing & TG_FACE_FRONT) front[fronts] = i, front_faces[fronts++] = TG_FACE_FRONT;

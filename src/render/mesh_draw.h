@@ -22,10 +22,11 @@ typedef struct screen_vertex {
     int32_t sx, sy;        /* snapped window position, when code == 0 */
     unsigned code;         /* outcode against the clip planes */
     unsigned generation;   /* transformed in the draw with this number */
+    double z, inv_w;       /* window depth and 1/w (tg_to_window's), when code == 0 */
 } screen_vertex;
 
 typedef struct lit_vertex {
-    double z, inv_w;       /* window depth and 1/w (when code == 0), with the first colour */
+    double z, inv_w;       /* screen_vertex's, copied with the first colour */
     float color[2][4];     /* front and back rgba, once lit */
     unsigned generation;   /* lit and bad belong to this draw */
     int lit;               /* TG_FACE_* bits of the colours computed */

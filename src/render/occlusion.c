@@ -163,9 +163,9 @@ static int tiles_nearer(const tg_occlusion *o, int x0, int x1, int r0, int r1, u
 /* A triangle's box and the nearest window depth of its vertices: its
  * fragments' depths are interpolated between theirs (the planes' rounding
  * is far under DEPTH_MARGIN), so when every tile under the box is nearer,
- * GL_LESS rejects them all. Asked by the batches' colour phase, so that a
- * triangle hidden by walls drawn in an earlier batch is neither set up
- * further nor rasterised; the summary is only read there. */
+ * GL_LESS rejects them all. Asked by the batches' set-up phase, so that
+ * a triangle hidden by walls drawn in an earlier batch is neither lit nor
+ * rasterised; the summary is only read there. */
 int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min)
 {
     const tg_occlusion *o = &ctx->occlusion;

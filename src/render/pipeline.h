@@ -173,7 +173,8 @@ int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex
 tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v);
 /* tg_snap of tg_to_window's x and y for a run of points (meaningful where
  * the outcode is 0). */
-void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN]);
+void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
+                       double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* setup.c, in two phases so that a triangle covering no pixel costs no
  * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
  * biases, bounding box; 0 if nothing can be covered), then attributes.

@@ -30,27 +30,35 @@ static inline double window_y(const window_map *m, float cy, double inv_w)
     return m->height - ((double)cy * inv_w * m->half_h + m->y0);
 }
 
+/* Window depth from clip z, given 1/w (glDepthRange). */
+static inline double window_z(const tg_context *ctx, float cz, double inv_w)
+{
+    double nz = (double)cz * inv_w;
+    return nz * ((ctx->depth_far - ctx->depth_near) / 2.0) + (ctx->depth_near + ctx->depth_far) / 2.0;
+}
+
 tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v)
 {
     double inv_w = 1.0 / (double)v->v[TG_CLIP_W];
-    double nz = (double)v->v[TG_CLIP_Z] * inv_w;
     window_map m = map_of(ctx);
     tg_window_vertex out;
     out.x = window_x(&m, v->v[TG_CLIP_X], inv_w);
     out.y = window_y(&m, v->v[TG_CLIP_Y], inv_w);
-    out.z = nz * ((ctx->depth_far - ctx->depth_near) / 2.0) + (ctx->depth_near + ctx->depth_far) / 2.0;
+    out.z = window_z(ctx, v->v[TG_CLIP_Z], inv_w);
     out.inv_w = inv_w;
     out.front = v->v + TG_FRONT_R;
     out.back = v->v + TG_BACK_R;
     return out;
 }
 
-void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN])
+void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
+                       double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN])
 {
     const window_map m = map_of(ctx);
     for (int i = 0; i < TG_VERTEX_RUN; i++) {
-        double inv_w = 1.0 / (double)run->w[i];
-        sx[i] = (int32_t)tg_snap(window_x(&m, run->x[i], inv_w));
-        sy[i] = (int32_t)tg_snap(window_y(&m, run->y[i], inv_w));
+        inv_w[i] = 1.0 / (double)run->w[i];
+        sx[i] = (int32_t)tg_snap(window_x(&m, run->x[i], inv_w[i]));
+        sy[i] = (int32_t)tg_snap(window_y(&m, run->y[i], inv_w[i]));
+        z[i] = window_z(ctx, run->z[i], inv_w[i]);
     }
 }
