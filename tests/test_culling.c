@@ -128,24 +128,31 @@ static void test_hidden_triangles_are_dropped_unchanged(void **state)
     free(indices);
 }
 
-/* The digestive model's tube and scene, for the tests below. */
+/* The digestive model's tube and scene, and a framebuffer of the given
+ * size with a context drawing into it, for the tests below. */
 typedef struct digestive {
     tg_centreline line;
     tg_tube tube;
     tg_scene scene;
+    tg_framebuffer fb;
+    tg_context ctx;
 } digestive;
 
-static void digestive_load(digestive *d)
+static void digestive_load(digestive *d, int width, int height)
 {
     tg_error err;
     assert_int_equal(tg_centreline_load("data/digestive.txt", &d->line, &err), 0);
     tg_tube_options opt = tg_tube_defaults(&d->line);
     assert_int_equal(tg_tube_build(&d->line, &opt, &d->tube, &err), 0);
     d->scene = tg_scene_make(&d->line, &d->tube);
+    assert_int_equal(tg_framebuffer_init(&d->fb, width, height), 0);
+    tg_context_init(&d->ctx, &d->fb);
 }
 
 static void digestive_free(digestive *d)
 {
+    tg_context_free(&d->ctx);
+    tg_framebuffer_free(&d->fb);
     tg_tube_free(&d->tube);
     tg_centreline_free(&d->line);
 }
@@ -157,30 +164,26 @@ static void test_inside_view_culls_hidden_chunks(void **state)
 {
     (void)state;
     digestive d;
-    digestive_load(&d);
+    digestive_load(&d, 200, 200);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     tg_view view = tg_view_start();
-    tg_framebuffer fb;
-    assert_int_equal(tg_framebuffer_init(&fb, 200, 200), 0);
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
-    assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-    size_t n = (size_t)fb.width * fb.height * 4;
+    tg_framebuffer *fb = &d.fb;
+    tg_context *ctx = &d.ctx;
+    assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+    size_t n = (size_t)fb->width * fb->height * 4;
     uint8_t *culled = malloc(n);
     assert_non_null(culled);
-    memcpy(culled, fb.color, n);
+    memcpy(culled, fb->color, n);
 
-    tg_occlusion_refresh(&ctx);
+    tg_occlusion_refresh(ctx);
     size_t hidden = 0;
-    for (size_t i = 0; i < d.tube.chunk_count; i++) hidden += (size_t)tg_sphere_occluded(&ctx, d.tube.chunks[i].centre, d.tube.chunks[i].radius);
+    for (size_t i = 0; i < d.tube.chunk_count; i++) hidden += (size_t)tg_sphere_occluded(ctx, d.tube.chunks[i].centre, d.tube.chunks[i].radius);
     assert_true(hidden * 2 > d.tube.chunk_count);
 
-    assert_int_equal(tg_framebuffer_count_overdraw(&fb), 0);
-    assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-    assert_memory_equal(fb.color, culled, n);
+    assert_int_equal(tg_framebuffer_count_overdraw(fb), 0);
+    assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+    assert_memory_equal(fb->color, culled, n);
     free(culled);
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
     digestive_free(&d);
 }
 
@@ -193,13 +196,11 @@ static void test_level_of_detail_keeps_the_image(void **state)
 {
     (void)state;
     digestive d;
-    digestive_load(&d);
+    digestive_load(&d, 500, 500);  /* the size the issue sets the 1% at */
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
-    tg_framebuffer fb;
-    assert_int_equal(tg_framebuffer_init(&fb, 500, 500), 0);  /* the size the issue sets the 1% at */
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
-    size_t n = (size_t)fb.width * fb.height;
+    tg_framebuffer *fb = &d.fb;
+    tg_context *ctx = &d.ctx;
+    size_t n = (size_t)fb->width * fb->height;
     uint8_t *lod = malloc(n * 4);
     assert_non_null(lod);
     for (int k = 0; k < 4; k++) {
@@ -208,25 +209,23 @@ static void test_level_of_detail_keeps_the_image(void **state)
         if (k == 2) view.kind = TG_VIEW_LEFT;
         if (k == 3) view.kind = TG_VIEW_FRONT;
         style.lod = 1;
-        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-        size_t submitted = ctx.stats.submitted;
-        memcpy(lod, fb.color, n * 4);
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        size_t submitted = ctx->stats.submitted;
+        memcpy(lod, fb->color, n * 4);
         style.lod = 0;
-        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-        assert_true(submitted * 2 < ctx.stats.submitted);  /* it does draw less */
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        assert_true(submitted * 2 < ctx->stats.submitted);  /* it does draw less */
         size_t off = 0;
         for (size_t i = 0; i < n; i++) {
             int far = 0;
-            for (int c = 0; c < 3; c++) far |= abs(lod[4 * i + c] - fb.color[4 * i + c]) > 2;
+            for (int c = 0; c < 3; c++) far |= abs(lod[4 * i + c] - fb->color[4 * i + c]) > 2;
             off += (size_t)far;
         }
         print_message("view %d: %zu of %zu pixels more than 2 levels off, %zu of %zu triangles\n", k, off, n, submitted,
-                      ctx.stats.submitted);
+                      ctx->stats.submitted);
         assert_true(off * 100 < n);
     }
     free(lod);
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
     digestive_free(&d);
 }
 
@@ -246,24 +245,21 @@ static void test_inner_wall_culled_only_from_outside(void **state)
 {
     (void)state;
     digestive d;
-    digestive_load(&d);
-    tg_framebuffer fb;
-    assert_int_equal(tg_framebuffer_init(&fb, 200, 200), 0);
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
+    digestive_load(&d, 200, 200);
+    tg_context *ctx = &d.ctx;
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     int way;
     for (int k = 0; k < 4; k++) {
         tg_view outside = tg_view_start();
         outside.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
-        assert_int_equal(tg_render_main(&ctx, &d.scene, &outside, &style), 0);
-        assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_BACK);
+        assert_int_equal(tg_render_main(ctx, &d.scene, &outside, &style), 0);
+        assert_int_equal(tg_inner_wall_cull(ctx, &d.tube, &way), TG_CULL_BACK);
         assert_int_not_equal(way, 0);
     }
     tg_view inside = tg_view_start();
     inside.at = 1250;
-    assert_int_equal(tg_render_main(&ctx, &d.scene, &inside, &style), 0);
-    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
+    assert_int_equal(tg_render_main(ctx, &d.scene, &inside, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(ctx, &d.tube, &way), TG_CULL_NONE);
 
     tg_vec3 c0 = ring_centre(&d.tube, 0), c1 = ring_centre(&d.tube, 1);
     tg_vec3 back = tg_v3_normalize(tg_v3_sub(c0, c1));
@@ -272,16 +268,14 @@ static void test_inner_wall_culled_only_from_outside(void **state)
     mouth.eye = tg_v3_add(c0, tg_v3_scale(back, 4 * d.tube.chunks[0].tube_radius));
     mouth.aim = c0;
     mouth.up = fabsf(back.y) < 0.9f ? tg_v3(0, 1, 0) : tg_v3(1, 0, 0);
-    assert_int_equal(tg_render_main(&ctx, &d.scene, &mouth, &style), 0);
-    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
+    assert_int_equal(tg_render_main(ctx, &d.scene, &mouth, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(ctx, &d.tube, &way), TG_CULL_NONE);
 
     tg_view side = tg_view_start();
     side.kind = TG_VIEW_LEFT;
     style.stage = TG_STAGE_WIREFRAME;
-    assert_int_equal(tg_render_main(&ctx, &d.scene, &side, &style), 0);
-    assert_int_equal(tg_inner_wall_cull(&ctx, &d.tube, &way), TG_CULL_NONE);
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
+    assert_int_equal(tg_render_main(ctx, &d.scene, &side, &style), 0);
+    assert_int_equal(tg_inner_wall_cull(ctx, &d.tube, &way), TG_CULL_NONE);
     digestive_free(&d);
 }
 
@@ -295,13 +289,11 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
 {
     (void)state;
     digestive d;
-    digestive_load(&d);
-    tg_framebuffer fb;
-    assert_int_equal(tg_framebuffer_init(&fb, 300, 300), 0);
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
+    digestive_load(&d, 300, 300);
+    tg_framebuffer *fb = &d.fb;
+    tg_context *ctx = &d.ctx;
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
-    size_t n = (size_t)fb.width * fb.height;
+    size_t n = (size_t)fb->width * fb->height;
     uint8_t *culled = malloc(n * 4);
     assert_non_null(culled);
     int culled_views = 0;
@@ -310,29 +302,27 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         view.kind = (tg_view_kind)(TG_VIEW_FRONT + k % 4);
         if (k >= 4) view.rotate[0] = 37.0 * k, view.rotate[1] = 71.0 * k, view.zoom = k >= 8 ? 2.0 : 1.0;
         style.inner_cull = 1;
-        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
-        size_t drawn = ctx.stats.drawn, submitted = ctx.stats.submitted;
-        memcpy(culled, fb.color, n * 4);
-        int way, applies = tg_inner_wall_cull(&ctx, &d.tube, &way) != TG_CULL_NONE;
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        size_t drawn = ctx->stats.drawn, submitted = ctx->stats.submitted;
+        memcpy(culled, fb->color, n * 4);
+        int way, applies = tg_inner_wall_cull(ctx, &d.tube, &way) != TG_CULL_NONE;
         style.inner_cull = 0;
-        assert_int_equal(tg_render_main(&ctx, &d.scene, &view, &style), 0);
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
         size_t changed = 0;
-        for (size_t i = 0; i < n; i++) changed += memcmp(culled + 4 * i, fb.color + 4 * i, 4) != 0;
+        for (size_t i = 0; i < n; i++) changed += memcmp(culled + 4 * i, fb->color + 4 * i, 4) != 0;
         if (applies) {
             culled_views++;
-            assert_true(drawn * 10 < ctx.stats.drawn * 7);
-            assert_true(submitted * 20 < ctx.stats.submitted * 17);  /* the far side is not even submitted */
+            assert_true(drawn * 10 < ctx->stats.drawn * 7);
+            assert_true(submitted * 20 < ctx->stats.submitted * 17);  /* the far side is not even submitted */
             assert_true(changed <= 2);
         } else {
-            assert_int_equal(drawn, ctx.stats.drawn);  /* an open end in sight: nothing culled */
-            assert_int_equal(submitted, ctx.stats.submitted);
+            assert_int_equal(drawn, ctx->stats.drawn);  /* an open end in sight: nothing culled */
+            assert_int_equal(submitted, ctx->stats.submitted);
             assert_int_equal(changed, 0);
         }
     }
     assert_true(culled_views >= 8);
     free(culled);
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
     digestive_free(&d);
 }
 
