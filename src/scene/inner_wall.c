@@ -25,6 +25,7 @@
 #include <math.h>
 
 #include "3dgen/scene.h"
+#include "eye.h"
 
 /* How far from the eye the near plane's rectangle reaches (ctx's
  * perspective projection, column-major as glFrustum makes it); 0 if the
@@ -40,24 +41,16 @@ static double near_reach(const tg_context *ctx)
 
 static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-/* Vertex i of the mesh in eye space, where the eye is the origin. */
-static void eye_point(const tg_context *ctx, const tg_tube *t, size_t i, double out[3])
-{
-    const float *q = t->positions + 3 * i;
-    tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, tg_v3(q[0], q[1], q[2]));
-    out[0] = e.x, out[1] = e.y, out[2] = e.z;
-}
-
 /* Is the eye on the inner side of the plane of the end ring whose first
  * vertex is `ring`, the next ring in starting at `next`? */
 static int eye_behind_end(const tg_context *ctx, const tg_tube *t, size_t ring, size_t next, double radius)
 {
     size_t n = (size_t)t->sides;
     double p0[3], p1[3], p2[3], q[3], a[3], b[3], normal[3];
-    eye_point(ctx, t, ring, p0);
-    eye_point(ctx, t, ring + n / 3, p1);
-    eye_point(ctx, t, ring + 2 * n / 3, p2);
-    eye_point(ctx, t, next, q);
+    tg_eye_point(ctx, t, ring, p0);
+    tg_eye_point(ctx, t, ring + n / 3, p1);
+    tg_eye_point(ctx, t, ring + 2 * n / 3, p2);
+    tg_eye_point(ctx, t, next, q);
     for (int k = 0; k < 3; k++) a[k] = p1[k] - p0[k], b[k] = p2[k] - p0[k];
     normal[0] = a[1] * b[2] - a[2] * b[1];
     normal[1] = a[2] * b[0] - a[0] * b[2];

@@ -27,6 +27,7 @@
 #include <string.h>
 
 #include "3dgen/scene.h"
+#include "eye.h"
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
@@ -65,14 +66,6 @@ static int chain(int n, int levels[8])
  * every ring_step-th ring (its first and last rings always). */
 typedef struct { int side_step, ring_step; } detail;
 
-/* Vertex i of the tube in eye space (the eye at the origin). */
-static void eye_point(const tg_context *ctx, const tg_tube *t, size_t i, double out[3])
-{
-    const float *q = t->positions + 3 * i;
-    tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, tg_v3(q[0], q[1], q[2]));
-    out[0] = e.x, out[1] = e.y, out[2] = e.z;
-}
-
 /* With the eye inside a chunk's sphere: how near its wall can come to the
  * eye, at least, from its rings (each ring's smaller radius less the eye's
  * distance from the ring's axis); 0 if the eye is not inside every ring's
@@ -84,9 +77,9 @@ static double wall_distance_inside(const tg_context *ctx, const tg_tube *t, cons
     for (int r = 0; r <= c->segments; r++) {
         size_t v = c->first_vertex + (size_t)r * n;
         double a[3], b[3], q[3], centre[3], u[3], w[3], axis[3], to_eye[3];
-        eye_point(ctx, t, v, a);
-        eye_point(ctx, t, v + n / 2, b);
-        eye_point(ctx, t, v + n / 4, q);
+        tg_eye_point(ctx, t, v, a);
+        tg_eye_point(ctx, t, v + n / 2, b);
+        tg_eye_point(ctx, t, v + n / 4, q);
         for (int k = 0; k < 3; k++) centre[k] = (a[k] + b[k]) / 2, u[k] = a[k] - centre[k], w[k] = q[k] - centre[k], to_eye[k] = -centre[k];
         axis[0] = u[1] * w[2] - u[2] * w[1], axis[1] = u[2] * w[0] - u[0] * w[2], axis[2] = u[0] * w[1] - u[1] * w[0];
         double alen = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
