@@ -96,18 +96,26 @@ static inline void exact_fixed(const tg_triangle *t, const int64_t e[3], const i
     for (int k = 0; k < 4; k++) out[k] = color_fixed(c[k]);
 }
 
+/* The bounds of the run of span [x0, x1] that holds pixel x: its pixels
+ * [*first, *last], and *end, where the next exact value is taken. */
+static void run_bounds(int x, int x0, int x1, int *first, int *last, int *end)
+{
+    int start = x / TG_RUN * TG_RUN;  /* x >= 0: pixels are inside the framebuffer */
+    *first = start > x0 ? start : x0;
+    *last = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
+    *end = start + TG_RUN <= x1 ? start + TG_RUN : x1;
+}
+
 /* The run of span [x0, x1] that holds pixel x; e: edge functions at x.
  * *r is a run of the same span before it (or has end -1): where that one
  * ended, this one begins, and its exact colour there is taken over. */
 static void run_at(const tg_triangle *t, int x, int x0, int x1, const int64_t e[3], const int64_t step[3], run *r)
 {
-    int start = x / TG_RUN * TG_RUN;  /* x >= 0: pixels are inside the framebuffer */
-    int first = start > x0 ? start : x0;
+    int first, last, end;
+    run_bounds(x, x0, x1, &first, &last, &end);
     if (r->end == first) memcpy(r->at_first, r->at_end, sizeof r->at_first);
     else exact_fixed(t, e, step, first - x, r->at_first);
-    r->first = first;
-    r->last = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
-    r->end = start + TG_RUN <= x1 ? start + TG_RUN : x1;
+    r->first = first, r->last = last, r->end = end;
     for (int k = 0; k < 4; k++) r->per_pixel[k] = 0;
     if (r->end == r->first) return;
     exact_fixed(t, e, step, r->end - x, r->at_end);
@@ -125,8 +133,7 @@ static inline void run_bytes(const tg_triangle *t, const run *r, int x, uint8_t 
         return;
     }
     int32_t n = x - r->first;
-    for (int k = 0; k < 4; k++)  /* between the clamped ends: never negative */
-        out[k] = (uint8_t)((uint32_t)(r->at_first[k] + n * r->per_pixel[k] + COLOR_ONE / 2) >> 16);
+    for (int k = 0; k < 4; k++) out[k] = run_level(r->at_first[k] + n * r->per_pixel[k]);
 }
 
 /* Affine colours (setup.c, color_plane): the integer planes' values at
@@ -262,12 +269,7 @@ static void perspective_pixels(const tg_triangle *t, uint32_t *depth, uint8_t *c
     exact_fixed(t, e, step, 0, at_first);
     for (int x = x0; x <= x1;) {
         int first[RUN_BATCH], last[RUN_BATCH], end[RUN_BATCH], n = 0;
-        for (int p = x; n < RUN_BATCH && p <= x1; p = last[n++] + 1) {  /* run_at's runs: p is x0 or a multiple of TG_RUN */
-            int start = p / TG_RUN * TG_RUN;
-            first[n] = p;
-            last[n] = start + TG_RUN - 1 < x1 ? start + TG_RUN - 1 : x1;
-            end[n] = start + TG_RUN <= x1 ? start + TG_RUN : x1;
-        }
+        for (int p = x; n < RUN_BATCH && p <= x1; p = last[n++] + 1) run_bounds(p, x0, x1, &first[n], &last[n], &end[n]);
         int32_t at_end[RUN_BATCH][4];
         for (int i = 0; i < n; i++)
             if (end[i] != first[i]) exact_fixed(t, e, step, end[i] - x0, at_end[i]);
