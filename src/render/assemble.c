@@ -102,6 +102,14 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh)
     return tg_draw_mesh_part(ctx, mesh, 0, mesh->vertex_count, 0, mesh->triangle_count);
 }
 
+/* Runs a draw's fill at once; returns the triangles it wrote. */
+size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
+{
+    size_t written = fill->run(fill->data, fill->job);
+    ctx->stats.submitted -= triangle_count - written;  /* counted when submitted */
+    return written;
+}
+
 /* The vertex stage runs over the whole vertex range first, in blocks (in
  * the batch's phase 0, or here), then the triangles are drawn. */
 static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
@@ -123,11 +131,7 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
     if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)) return 0;
-    if (fill) {
-        size_t written = fill->run(fill->data, fill->job);
-        ctx->stats.submitted -= triangle_count - written;
-        triangle_count = written;
-    }
+    if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;

@@ -487,9 +487,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
     size_t parts = (triangle_count + PART - 1) / PART;
     filled *f = NULL;
     if (fill && (!parts || parts > MAX_PARTS || triangle_count > BATCH)) {  /* no part, or too big for one batch: filled now */
-        size_t written = fill->run(fill->data, fill->job);
-        d->ctx->stats.submitted -= triangle_count - written;
-        triangle_count = written, parts = (triangle_count + PART - 1) / PART;
+        triangle_count = tg_fill_now(d->ctx, fill, triangle_count), parts = (triangle_count + PART - 1) / PART;
     } else if (fill) {  /* the draw's parts all in this batch, so that they can be cut to what it writes */
         if (b->fill_count == MAX_PARTS || b->part_count + parts > MAX_PARTS || b->slots_used + triangle_count > BATCH)
             flush_batch(b);

@@ -82,6 +82,9 @@ int tg_is_finite_vertex(const tg_clip_vertex *v);
  * triangle with this box (pixels, rows) and nearest window depth would
  * fail the depth test. */
 int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min);
+/* assemble.c: runs a draw's fill now and takes the triangles it did not
+ * write off the frame's count; returns those it wrote. */
+size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count);
 /* bands.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
