@@ -213,7 +213,9 @@ static void test_level_of_detail_keeps_the_image(void **state)
         size_t submitted = ctx->stats.submitted;
         memcpy(lod, fb->color, n * 4);
         style.lod = 0;
+        style.inner_cull = 0;  /* the reference: every triangle of the mesh, every face */
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        style.inner_cull = 1;
         assert_true(submitted * 2 < ctx->stats.submitted);  /* it does draw less */
         size_t off = 0;
         for (size_t i = 0; i < n; i++) {
@@ -283,7 +285,8 @@ static void test_inner_wall_culled_only_from_outside(void **state)
  * the image: only pixels that a line of sight grazes exactly along the
  * silhouette may change (over the four external views and eight spun or
  * zoomed ones at 300x300: at most 2 pixels a view; one of them changes by
- * 10 levels), and the quads wholly on the far side are not even
+ * 10 levels), with the level of detail and at full detail alike. With the
+ * level of detail the quads wholly on the far side are not even
  * submitted. Where an open end is in sight nothing is culled. */
 static void test_inner_wall_culling_keeps_the_image(void **state)
 {
@@ -297,10 +300,11 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
     uint8_t *culled = malloc(n * 4);
     assert_non_null(culled);
     int culled_views = 0;
-    for (int k = 0; k < 12; k++) {
+    for (int k = 0; k < 24; k++) {
         tg_view view = tg_view_start();
         view.kind = (tg_view_kind)(TG_VIEW_FRONT + k % 4);
-        if (k >= 4) view.rotate[0] = 37.0 * k, view.rotate[1] = 71.0 * k, view.zoom = k >= 8 ? 2.0 : 1.0;
+        if (k % 12 >= 4) view.rotate[0] = 37.0 * k, view.rotate[1] = 71.0 * k, view.zoom = k % 12 >= 8 ? 2.0 : 1.0;
+        style.lod = k < 12;  /* then full detail */
         style.inner_cull = 1;
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
         size_t drawn = ctx->stats.drawn, submitted = ctx->stats.submitted;
@@ -313,7 +317,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         if (applies) {
             culled_views++;
             assert_true(drawn * 10 < ctx->stats.drawn * 7);
-            assert_true(submitted * 20 < ctx->stats.submitted * 17);  /* the far side is not even submitted */
+            if (style.lod) assert_true(submitted * 20 < ctx->stats.submitted * 17);  /* the far side is not even submitted */
             assert_true(changed <= 2);
         } else {
             assert_int_equal(drawn, ctx->stats.drawn);  /* an open end in sight: nothing culled */
@@ -321,7 +325,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
             assert_int_equal(changed, 0);
         }
     }
-    assert_true(culled_views >= 8);
+    assert_true(culled_views >= 16);
     free(culled);
     digestive_free(&d);
 }

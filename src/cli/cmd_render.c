@@ -26,7 +26,7 @@ static void render_help(void)
          "  --preset default|seed seed reproduces the thesis program\n"
          "  --sides N  --geometry seed|auto  --normals seed|smooth\n"
          "  --lod on|off          fewer ring sides where the tube is small on screen (default on)\n"
-         "  --inner-cull on|off   with --lod, from outside: skip the wall's inner face where it\n"
+         "  --inner-cull on|off   from outside: skip the wall's inner face where it\n"
          "                        can only be hidden (default on)\n"
          "  --two-sided on|off  --marks on|off  --background R,G,B\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"

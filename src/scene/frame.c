@@ -127,7 +127,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     configure_stage(ctx, st);
     /* On the path, unspun: inside the tube (an eye at a row's centre). */
     int inside = v->kind == TG_VIEW_INTERNAL && v->rotate[0] == 0 && v->rotate[1] == 0 && v->rotate[2] == 0;
-    int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->lod && st->inner_cull && !inside);
+    int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
     if (st->stage == TG_STAGE_OVERDRAW) show_overdraw(fb);
     return rc;

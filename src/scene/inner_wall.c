@@ -19,9 +19,9 @@
  * measured, a pixel or two where a line of sight grazes the silhouette
  * exactly (tests/test_culling.c). A chunk that folds, at a bend
  * tighter than the tube is wide, is drawn whole. From outside this halves
- * what set-up, lighting and the rasteriser are given. Used with the level
- * of detail only: full detail (--lod off) draws every face, as the thesis
- * and OpenGL would. */
+ * what set-up, lighting and the rasteriser are given, at full detail too
+ * (28% of its frame time in the bench's right view, the same image there).
+ * --inner-cull off draws every face, as the thesis and OpenGL would. */
 #include <math.h>
 
 #include "3dgen/scene.h"
