@@ -33,7 +33,11 @@
 #define PART 2048            /* triangles per part: the unit of set-up work */
 #define BATCH (16 * PART)    /* triangle slots per batch (6 MB of them) */
 #define MAX_PARTS (BATCH / 64 + 64)
-#define STRIPE_ROWS TG_TILE  /* a tile row is one task's (occlusion.c marks tiles) */
+/* Rows per raster task: whole tile rows, so that a tile's dirty mark is
+ * one task's (occlusion.c). Two of them: inside the tube a triangle spans
+ * some ten rows, and with one tile row (16) most are started in two
+ * stripes; 32 is 3-4% faster inside, the same outside. */
+#define STRIPE_ROWS (2 * TG_TILE)
 #define VERTEX_BLOCK 2048
 
 enum { SKIP, SET_UP, CLIPPED };
