@@ -173,11 +173,12 @@ static int in_range(const part *p, const uint32_t idx[3])
 }
 
 /* Does the occlusion summary show a triangle (its box set up, its
- * vertices v) behind what is drawn already, everywhere (tg_box_hidden)? */
-static int hidden(const mesh_draw *d, const tg_triangle *t, const screen_vertex *const v[3])
+ * vertices idx) behind what is drawn already, everywhere (tg_box_hidden)? */
+static int hidden(const mesh_draw *d, const tg_triangle *t, const uint32_t idx[3])
 {
-    double z_min = v[0]->z < v[1]->z ? v[0]->z : v[1]->z;
-    z_min = v[2]->z < z_min ? v[2]->z : z_min;
+    double z0 = d->depth[idx[0]].z, z1 = d->depth[idx[1]].z, z2 = d->depth[idx[2]].z;
+    double z_min = z0 < z1 ? z0 : z1;
+    z_min = z2 < z_min ? z2 : z_min;
     return tg_box_hidden(d->ctx, t->min_x, t->max_x, t->min_row, t->max_row, z_min);
 }
 
@@ -205,7 +206,7 @@ static void set_up_part(void *data, size_t task)
         int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
         if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
         if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
-        if (hidden(d, &it->t, v)) continue;  /* behind what an earlier batch drew: not even lit */
+        if (hidden(d, &it->t, idx)) continue;  /* behind what an earlier batch drew: not even lit */
         it->kind = SET_UP;
         size_t face = it->front ? 0 : 1;
         for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */

@@ -7,7 +7,10 @@
 #include "mesh_draw.h"
 
 /* One block of scratch for the three arrays, n entries each. */
-static size_t entry_bytes(void) { return sizeof(screen_vertex) + sizeof(lit_vertex) + 2 * sizeof(_Atomic unsigned char); }
+static size_t entry_bytes(void)
+{
+    return sizeof(screen_vertex) + sizeof(window_depth) + sizeof(lit_vertex) + 2 * sizeof(_Atomic unsigned char);
+}
 
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
@@ -28,7 +31,8 @@ static void point_at_scratch(mesh_draw *d)
 {
     size_t n = d->ctx->scratch.capacity / entry_bytes();
     d->screen = d->ctx->scratch.data;
-    d->lit = (lit_vertex *)(d->screen + n);
+    d->depth = (window_depth *)(d->screen + n);  /* 16 bytes each, as screen entries: aligned alike */
+    d->lit = (lit_vertex *)(d->depth + n);
     d->wanted = (_Atomic unsigned char *)(d->lit + n);
 }
 
@@ -56,7 +60,7 @@ void tg_cache_transform(mesh_draw *d, size_t i)
     tg_window_vertex w = tg_to_window(d->ctx, &clip);
     s->sx = (int32_t)tg_snap(w.x);
     s->sy = (int32_t)tg_snap(w.y);
-    s->z = w.z, s->inv_w = w.inv_w;
+    d->depth[i] = (window_depth){w.z, w.inv_w};
 }
 
 /* The vertex stage for vertices [first, end), a run at a time through each
@@ -89,7 +93,7 @@ void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
             screen_vertex *s = &d->screen[begin + k];
             s->generation = d->generation;
             s->code = codes[k];
-            if (!codes[k]) s->sx = sx[k], s->sy = sy[k], s->z = z[k], s->inv_w = inv_w[k];
+            if (!codes[k]) s->sx = sx[k], s->sy = sy[k], d->depth[begin + k] = (window_depth){z[k], inv_w[k]};
         }
     }
 }
@@ -123,7 +127,6 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
     int missing = faces & ~l->lit;
     if (missing) {
         tg_clip_vertex out;
-        if (!l->lit && d->screen[i].code == 0) l->z = d->screen[i].z, l->inv_w = d->screen[i].inv_w;  /* first light */
         tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
                          read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &out);
         for (int f = 0; f < 2; f++) {
@@ -197,7 +200,6 @@ void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned 
         lit_vertex *l = tg_cache_lit(d, i);
         int missing = faces[k] & ~l->lit;
         if (!missing) continue;
-        if (!l->lit && d->screen[i].code == 0) l->z = d->screen[i].z, l->inv_w = d->screen[i].inv_w;  /* first light */
         if (!two) front[fronts] = i, front_faces[fronts++] = (unsigned char)missing;
         else {
             if (missing & TG_FACE_FRONT) front[fronts] = i, front_faces[fronts++] = TG_FACE_FRONT;
@@ -272,8 +274,8 @@ void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const
     double z[3], inv_w[3];
     const float *colors[3][2];
     for (int k = 0; k < 3; k++) {
-        z[k] = d->lit[idx[k]].z;
-        inv_w[k] = d->lit[idx[k]].inv_w;
+        z[k] = d->depth[idx[k]].z;
+        inv_w[k] = d->depth[idx[k]].inv_w;
         colors[k][0] = d->lit[idx[k]].color[0];
         colors[k][1] = d->lit[idx[k]].color[1];
     }

@@ -5,15 +5,16 @@
 
 #include "pipeline.h"
 
-/* The vertex stage's results for an indexed mesh, in two arrays by what
+/* The vertex stage's results for an indexed mesh, in three arrays by what
  * reads them. At full detail a tube has a million vertices and most of its
  * two million triangles cover no pixel centre: set-up then streams through
- * 16 bytes per vertex, not a whole cache line (and the vertex stage,
- * bound by memory traffic there, writes no more).
+ * 16 bytes per vertex, not a whole cache line.
  *
  *   screen: what set-up reads, for every triangle;
- *   lit:    depth, 1/w and the lit colours, only for vertices of triangles
- *           that cover pixels (from outside, most of the tube never is).
+ *   depth:  window depth and 1/w, for the triangles that cover a pixel
+ *           centre (the occlusion test, then their attributes);
+ *   lit:    the lit colours, only for vertices of triangles that are drawn
+ *           (from outside, most of the tube never is).
  *
  * The clip-space position is not kept: the rare triangle that must be
  * clipped recomputes it, by the same function, so the bits are the same.
@@ -22,11 +23,13 @@ typedef struct screen_vertex {
     int32_t sx, sy;        /* snapped window position, when code == 0 */
     unsigned code;         /* outcode against the clip planes */
     unsigned generation;   /* transformed in the draw with this number */
-    double z, inv_w;       /* window depth and 1/w (tg_to_window's), when code == 0 */
 } screen_vertex;
 
+typedef struct window_depth {
+    double z, inv_w;       /* window depth and 1/w (tg_to_window's), when the screen entry's code is 0 */
+} window_depth;
+
 typedef struct lit_vertex {
-    double z, inv_w;       /* screen_vertex's, copied with the first colour */
     float color[2][4];     /* front and back rgba, once lit */
     unsigned generation;   /* lit and bad belong to this draw */
     int lit;               /* TG_FACE_* bits of the colours computed */
@@ -39,6 +42,7 @@ typedef struct mesh_draw {
     tg_transform xf;
     tg_clip_planes planes;
     screen_vertex *screen;
+    window_depth *depth;
     lit_vertex *lit;
     /* The batch: whether vertex v is wanted lit for its front face
      * (wanted[2 v]) and its back face (wanted[2 v + 1]), set to 1 by the
