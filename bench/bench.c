@@ -1,7 +1,8 @@
 #define _POSIX_C_SOURCE 200809L /* clock_gettime, getrusage */
 /* make bench: mesh build and frame times for the sample models, as a table
  * (or --json). Medians and 95th percentiles over --frames frames (at least
- * 50 by default) per configuration; the peer comparison with Mesa's OSMesa
+ * 50 by default) per configuration, the views of a configuration taking
+ * turns; the peer comparison with Mesa's OSMesa
  * is bench/osmesa_peer.c, run by the same make target when OSMesa exists. */
 #include <stdint.h>
 #include <stdio.h>
@@ -71,19 +72,36 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         tg_context_init(&ctx, &fb);
         tg_pool *pool = tg_pool_create(thread_counts[th]);
         ctx.executor = tg_pool_executor(pool);
+        /* The views take turns, ROUND frames each, so that a slow moment of
+         * a shared machine falls on all of them alike rather than on one. */
+        enum { ROUND = 5 };
+        double *times[8] = {0};
+        tg_frame_stats totals[8];
         for (int k = 0; k < nv; k++) {
+            totals[k] = (tg_frame_stats){0, 0, 0};
             if (bo->view && strcmp(bo->view, views[k].name)) continue;
-            double *t = malloc((size_t)bo->frames * sizeof *t);
-            tg_frame_stats total = {0, 0, 0};
-            tg_view view = views[k].view;
-            tg_render_main(&ctx, &scene, &view, &style);  /* warm up */
-            for (int f = 0; f < bo->frames; f++) {
-                if (views[k].spin) view.turn[0] = (double)(f * 7 % 360);  /* looking round from the eye */
-                double t0 = bench_now();
-                tg_render_main(&ctx, &scene, &view, &style);
-                t[f] = bench_now() - t0;
-                total.submitted += ctx.stats.submitted, total.drawn += ctx.stats.drawn, total.fragments += ctx.stats.fragments;
+            times[k] = malloc((size_t)bo->frames * sizeof *times[k]);
+            if (!times[k]) exit(1);
+            tg_render_main(&ctx, &scene, &views[k].view, &style);  /* warm up */
+        }
+        for (int first = 0; first < bo->frames; first += ROUND)
+            for (int k = 0; k < nv; k++) {
+                if (!times[k]) continue;
+                tg_view view = views[k].view;
+                for (int f = first; f < first + ROUND && f < bo->frames; f++) {
+                    if (views[k].spin) view.turn[0] = (double)(f * 7 % 360);  /* looking round from the eye */
+                    double t0 = bench_now();
+                    tg_render_main(&ctx, &scene, &view, &style);
+                    times[k][f] = bench_now() - t0;
+                    totals[k].submitted += ctx.stats.submitted, totals[k].drawn += ctx.stats.drawn;
+                    totals[k].fragments += ctx.stats.fragments;
+                }
             }
+        for (int k = 0; k < nv; k++) {
+            if (!times[k]) continue;
+            double *t = times[k];
+            tg_frame_stats total = totals[k];
+            tg_view view = views[k].view;
             double seconds = 0;
             for (int f = 0; f < bo->frames; f++) seconds += t[f];
             double p95 = bench_percentile(t, bo->frames, 0.95) * 1e3, med = bench_percentile(t, bo->frames, 0.5) * 1e3;
@@ -93,6 +111,9 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
             if (lod) {
                 size_t n = (size_t)fb.width * fb.height;
                 uint8_t *lod_image = malloc(n * 4);
+                if (!lod_image) exit(1);
+                if (views[k].spin) view.turn[0] = (double)((bo->frames - 1) * 7 % 360);  /* its last frame */
+                tg_render_main(&ctx, &scene, &view, &style);
                 memcpy(lod_image, fb.color, n * 4);
                 tg_style full = style;
                 full.lod = 0;
