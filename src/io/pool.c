@@ -1,6 +1,15 @@
-/* A fixed pool of worker threads. run() hands out task numbers from a shared
- * counter under a mutex; the caller's thread works too. Which thread runs a
- * task never matters: tasks write disjoint memory.
+/* A fixed pool of worker threads. run() hands out task numbers under a
+ * mutex; the caller's thread works too. Which thread runs a task never
+ * matters to the result: tasks write disjoint memory.
+ *
+ * It matters to the caches. A batch's phases run in turn over the same
+ * data (vertex blocks, then set-up parts over those vertices, then the
+ * framebuffer's stripes, batch after batch), so thread t of T starts every
+ * run on the t-th T-th of its tasks, in order, and only when that share is
+ * done takes tasks from the end of the largest share left: thread t keeps
+ * meeting the memory it touched in the phase before. Handing out tasks
+ * from one shared counter instead was 2% slower inside the tube and 8%
+ * outside (500x500, 2 threads).
  *
  * A frame runs the pool a few dozen times, a millisecond or less apart, and
  * a sleeping thread takes some 80 microseconds to wake (measured on the
@@ -22,14 +31,19 @@
 #include <unistd.h>
 #endif
 
+typedef struct share { size_t next, end; } share;  /* tasks [next, end) not yet taken */
+typedef struct worker_arg { struct tg_pool *pool; int self; } worker_arg;
+
 struct tg_pool {
     pthread_t *workers;
-    int count;
+    worker_arg *args;
+    share *shares;            /* one per thread, the caller's first */
+    int count;                /* workers running */
     pthread_mutex_t lock;
     pthread_cond_t wake, done;
     tg_task_fn fn;
     void *data;
-    size_t next, total;
+    size_t total;
     atomic_size_t finished;   /* written under the lock; read without it while the caller waits */
     atomic_ulong generation;  /* written under the lock; read without it while spinning */
     atomic_int quit;
@@ -47,11 +61,30 @@ int tg_cpu_count(void)
     return n > 0 && n < 256 ? (int)n : 1;
 }
 
-/* Runs tasks until none is left; called with the lock held. */
-static void work(tg_pool *p)
+/* The next task for thread `self`: the first of its own share, else the
+ * last of the largest share left; 0 when none is left. Lock held. */
+static int take_task(tg_pool *p, int self, size_t *task)
 {
-    while (p->next < p->total) {
-        size_t task = p->next++;
+    share *own = &p->shares[self];
+    if (own->next < own->end) {
+        *task = own->next++;
+        return 1;
+    }
+    share *largest = NULL;
+    for (int t = 0; t <= p->count; t++) {
+        share *s = &p->shares[t];
+        if (s->next < s->end && (!largest || s->end - s->next > largest->end - largest->next)) largest = s;
+    }
+    if (!largest) return 0;
+    *task = --largest->end;
+    return 1;
+}
+
+/* Runs tasks until none is left; called with the lock held. */
+static void work(tg_pool *p, int self)
+{
+    size_t task;
+    while (take_task(p, self, &task)) {
         pthread_mutex_unlock(&p->lock);
         p->fn(p->data, task);
         pthread_mutex_lock(&p->lock);
@@ -94,7 +127,8 @@ static void spin_for_work(tg_pool *p, unsigned long seen)
 
 static void *worker(void *arg)
 {
-    tg_pool *p = arg;
+    tg_pool *p = ((worker_arg *)arg)->pool;
+    const int self = ((worker_arg *)arg)->self;
     unsigned long seen = 0;
     pthread_mutex_lock(&p->lock);
     for (;;) {
@@ -104,7 +138,7 @@ static void *worker(void *arg)
         while (!p->quit && p->generation == seen) pthread_cond_wait(&p->wake, &p->lock);
         if (p->quit) break;
         seen = p->generation;
-        work(p);
+        work(p, self);
     }
     pthread_mutex_unlock(&p->lock);
     return NULL;
@@ -115,11 +149,13 @@ static void pool_run(void *pool, size_t n, tg_task_fn fn, void *data)
     tg_pool *p = pool;
     pthread_mutex_lock(&p->lock);
     p->fn = fn, p->data = data;
-    p->next = 0, p->total = n;
+    p->total = n;
+    size_t threads = (size_t)p->count + 1;
+    for (size_t t = 0; t < threads; t++) p->shares[t] = (share){t * n / threads, (t + 1) * n / threads};
     atomic_store(&p->finished, 0);
     p->generation++;
     pthread_cond_broadcast(&p->wake);
-    work(p);
+    work(p, 0);
     if (atomic_load(&p->finished) < n) {
         pthread_mutex_unlock(&p->lock);
         spin_until_finished(p, n);
@@ -136,7 +172,12 @@ tg_pool *tg_pool_create(int threads)
     tg_pool *p = calloc(1, sizeof *p);
     if (!p) return NULL;
     p->workers = calloc((size_t)threads - 1, sizeof *p->workers);
-    if (!p->workers) {
+    p->args = calloc((size_t)threads - 1, sizeof *p->args);
+    p->shares = calloc((size_t)threads, sizeof *p->shares);
+    if (!p->workers || !p->args || !p->shares) {
+        free(p->workers);
+        free(p->args);
+        free(p->shares);
         free(p);
         return NULL;
     }
@@ -144,7 +185,8 @@ tg_pool *tg_pool_create(int threads)
     pthread_cond_init(&p->wake, NULL);
     pthread_cond_init(&p->done, NULL);
     for (int i = 0; i < threads - 1; i++) {
-        if (pthread_create(&p->workers[i], NULL, worker, p) != 0) break;
+        p->args[i] = (worker_arg){p, i + 1};
+        if (pthread_create(&p->workers[i], NULL, worker, &p->args[i]) != 0) break;
         p->count++;
     }
     return p;
@@ -162,6 +204,8 @@ void tg_pool_destroy(tg_pool *p)
     pthread_cond_destroy(&p->wake);
     pthread_cond_destroy(&p->done);
     free(p->workers);
+    free(p->args);
+    free(p->shares);
     free(p);
 }
 
