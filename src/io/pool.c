@@ -8,8 +8,9 @@
  * run on the t-th T-th of its tasks, in order, and only when that share is
  * done takes tasks from the end of the largest share left: thread t keeps
  * meeting the memory it touched in the phase before. Handing out tasks
- * from one shared counter instead was 2% slower inside the tube and 8%
- * outside (500x500, 2 threads).
+ * from one shared counter instead was some 2% slower inside the tube and
+ * 6-8% outside at the default level of detail, and 3% faster at full
+ * detail (500x500, 2 threads).
  *
  * A frame runs the pool a few dozen times, a millisecond or less apart, and
  * a sleeping thread takes some 80 microseconds to wake (measured on the
