@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "3dgen/model.h"
+#include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
 static uint32_t next_random(uint32_t *s)
@@ -330,6 +331,90 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
     digestive_free(&d);
 }
 
+/* Draws every chunk of the wall at full detail, in index order, as grids
+ * (tg_draw_grid_part) or through their indices, in one batch, with the
+ * frame's camera and lights as tg_render_main set them. */
+static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color background)
+{
+    tg_clear(ctx, background);
+    ctx->stats = (tg_frame_stats){0, 0, 0};
+    tg_begin_batch(ctx);
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles) continue;
+        int rc = as_grids ? tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle)
+                          : tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle,
+                                              c->triangle_count);
+        assert_int_equal(rc, 0);
+    }
+    tg_end_batch(ctx);
+}
+
+/* A tube's chunks drawn as grids, without their indices being read, give
+ * the very pixels and counts that drawing them through their indices does:
+ * from outside (where most quads fall between pixel centres), from inside
+ * (the near plane cutting the wall: clipped triangles), on one thread and
+ * on three. And the wall's indices are the grid's: tube.c and the grid
+ * agree. */
+static void test_grid_draws_match_indexed_draws(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 300, 300);
+    tg_context *ctx = &d.ctx;
+    const tg_tube *t = &d.tube;
+    size_t n = (size_t)t->sides;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles) continue;
+        for (size_t r = 0; r < (size_t)c->segments; r++)
+            for (size_t k = 0; k < n; k++) {
+                const uint32_t *q = t->mesh.indices + 3 * (c->first_triangle + 2 * (r * n + k));
+                size_t a = c->first_vertex + r * n + k, b = c->first_vertex + r * n + (k + 1) % n;
+                assert_true(q[0] == a && q[1] == b && q[2] == b + n && q[3] == a && q[4] == b + n && q[5] == a + n);
+            }
+    }
+    size_t pixels = (size_t)d.fb.width * d.fb.height;
+    uint8_t *indexed = malloc(pixels * 4);
+    assert_non_null(indexed);
+    tg_pool *pool = tg_pool_create(3);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    style.lod = 0;
+    /* An eye a twentieth of the radius inside the wall, looking along it:
+     * the near plane cuts the wall beside it. */
+    const float *w2 = t->positions + 3 * (t->chunks[0].first_vertex + 2 * n), *w6 = t->positions + 3 * (t->chunks[0].first_vertex + 6 * n);
+    tg_vec3 c2 = ring_centre(t, 2), c6 = ring_centre(t, 6);
+    tg_view close = tg_view_start();
+    close.kind = TG_VIEW_CUSTOM;
+    close.eye = tg_v3(c2.x + 0.95f * (w2[0] - c2.x), c2.y + 0.95f * (w2[1] - c2.y), c2.z + 0.95f * (w2[2] - c2.z));
+    close.aim = tg_v3(c6.x + 0.95f * (w6[0] - c6.x), c6.y + 0.95f * (w6[1] - c6.y), c6.z + 0.95f * (w6[2] - c6.z));
+    close.up = tg_v3(c2.x - close.eye.x, c2.y - close.eye.y, c2.z - close.eye.z);
+    for (int k = 0; k < 9; k++) {
+        tg_view view = tg_view_start();
+        if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        if (k == 1) view.rotate[0] = 40, view.zoom = 2;
+        if (k == 5) view.at = 600, view.turn[0] = 80;
+        if (k == 6) view.at = 1800.5, view.look_back = 1;
+        if (k == 7) view.at = 2400, view.turn[1] = -60;
+        if (k == 8) view = close;
+        ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera and lights */
+        draw_wall(ctx, t, 0, style.background);
+        memcpy(indexed, d.fb.color, pixels * 4);
+        tg_frame_stats before = ctx->stats;
+        draw_wall(ctx, t, 1, style.background);
+        assert_memory_equal(d.fb.color, indexed, pixels * 4);
+        assert_int_equal(ctx->stats.submitted, before.submitted);
+        assert_int_equal(ctx->stats.drawn, before.drawn);
+        assert_int_equal(ctx->stats.fragments, before.fragments);
+        assert_true(before.drawn > 1000);
+    }
+    ctx->executor = (tg_executor){0};
+    tg_pool_destroy(pool);
+    free(indexed);
+    digestive_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -339,6 +424,7 @@ int main(void)
         cmocka_unit_test(test_level_of_detail_keeps_the_image),
         cmocka_unit_test(test_inner_wall_culled_only_from_outside),
         cmocka_unit_test(test_inner_wall_culling_keeps_the_image),
+        cmocka_unit_test(test_grid_draws_match_indexed_draws),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

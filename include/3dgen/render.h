@@ -228,6 +228,15 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
  * all lie in vertices [first_vertex, +vertex_count). */
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count);
+/* The same for a part that is a grid: `rings` rings of `sides` vertices
+ * from first_vertex, and from first_triangle the quads between
+ * consecutive rings, two triangles each, (a, b, c) and (a, c, d) for a =
+ * ring r side k, b = ring r side k + 1 (side 0 after the last), c = ring
+ * r + 1 side k + 1, d = ring r + 1 side k, ring by ring and side by side:
+ * a tube's strips. The mesh's indices there must be exactly those: they are
+ * not read when the draw is batched (the same pixels, less memory read). */
+int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
+                      size_t first_triangle);
 /* A part whose vertices and triangles are not written yet: fill(data, job)
  * writes them (and nothing another fill reads or writes) before they are
  * read, and returns how many of the part's triangles it wrote, from the

@@ -74,7 +74,9 @@ static void draw_inside(mesh_draw *d, const uint32_t idx[3])
     int face = front ? TG_FACE_FRONT : TG_FACE_BACK;  /* only the colour that shows */
     for (int k = 0; k < 3; k++)
         if (!tg_cache_light(d, idx[k], face)) return;
-    tg_set_up_colors(d, &t, idx, order, front);
+    double z[3], inv_w[3];
+    for (int k = 0; k < 3; k++) z[k] = d->depth[idx[k]].z, inv_w[k] = d->depth[idx[k]].inv_w;
+    tg_set_up_colors(d, &t, idx, z, inv_w, order, front);
     tg_rasterise_triangle(d->ctx, &t);
 }
 
@@ -111,9 +113,11 @@ size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
 }
 
 /* The vertex stage runs over the whole vertex range first, in blocks (in
- * the batch's phase 0, or here), then the triangles are drawn. */
+ * the batch's phase 0, or here), then the triangles are drawn. grid_sides:
+ * the draw is a grid (tg_draw_grid_part) of rings of that many vertices,
+ * which the batch draws without reading its indices; 0 if not. */
 static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, const tg_fill *fill)
+                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, size_t grid_sides)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -130,6 +134,9 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
+    if (tg_use_batches(ctx) && grid_sides &&
+        tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle))
+        return 0;
     if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)) return 0;
     if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
     tg_cache_transform_range(&d, first_vertex, v_end);
@@ -146,13 +153,21 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, 0);
+}
+
+int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
+                      size_t first_triangle)
+{
+    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2) return -1;
+    size_t n = (size_t)sides, grid = n <= TG_GRID_MAX_SIDES && mesh->positions ? n : 0;
+    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, grid);
 }
 
 int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                              size_t first_triangle, size_t triangle_count, tg_fill fill)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, 0);
 }
 
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)

@@ -7,17 +7,22 @@
  * phase 1, where tasks may store the same 1 in one atomic byte):
  *
  *   0. vertices: the parts' fills run (tg_draw_mesh_part_filled), then
- *                their vertex ranges, merged, transformed in blocks;
+ *                their vertex ranges, merged, transformed in blocks (but
+ *                for grid parts, below);
  *   1. set-up:   each part's triangles set up, in order, into the part's own
  *                slots, with the faces each vertex is wanted lit for marked
  *                in mesh_draw.wanted (vertices whose triangles cover no
  *                pixel, or that the occlusion summary shows hidden, are
- *                never lit);
- *   2. lighting: the wanted vertices, each once, in phase 0's blocks;
+ *                never lit). A grid part (tg_draw_grid_part: the strips
+ *                between rings of a tube) transforms its rings here, one
+ *                after the other into the task's own two rings, and makes
+ *                its quads' triangles from them: no index is read, and no
+ *                vertex goes through the cache's arrays;
+ *   2. lighting: the wanted vertices, each once, in blocks of the ranges;
  *   3. (serial)  the few triangles that need clipping clipped, their
  *                vertices lit already;
  *   4. colours:  each part's triangles take their vertices' colours;
- *   5. pixels:   the triangles sorted into stripes of 16 rows (in order), and
+ *   5. pixels:   the triangles sorted into stripes of 32 rows (in order), and
  *                each stripe drawn by one task, so that its part of the
  *                depth and colour buffers stays in the core's cache.
  *
@@ -45,6 +50,7 @@ enum { SKIP, SET_UP, CLIPPED };
 typedef struct item {
     tg_triangle t;
     uint32_t idx[3];
+    double z[3], inv_w[3];   /* SET_UP: its vertices' window depth and 1/w, taken at set-up */
     int order[3], front;
     int kind;                /* SKIP, SET_UP (t is ready after phase 4), CLIPPED */
     size_t piece0, pieces;   /* CLIPPED: its pieces in the batch's piece list */
@@ -57,6 +63,9 @@ typedef struct part {
     size_t items;                  /* used by phase 1 */
     size_t drawn;                  /* phase 4: its triangles to rasterise, clipped pieces each */
     tg_cull_mode cull;             /* the context's when it was added */
+    /* 0, or a grid part: its triangles are the quads of grid_strips strips
+     * between rings of grid_sides vertices from v_first (tg_draw_grid_part) */
+    size_t grid_sides, grid_strips;
 } part;
 
 typedef struct range { size_t first, end; } range;
@@ -79,8 +88,11 @@ typedef struct batch {
     size_t piece_count, piece_capacity;
     filled fills[MAX_PARTS]; /* phase 0's first tasks: every fill has its parts here */
     size_t fill_count;
-    range *blocks;           /* phase 0's tasks */
+    range *blocks;           /* every part's vertex ranges in blocks: phase 2's tasks */
     size_t block_count, block_capacity;
+    range *transform;        /* those of the parts that are not grid parts: phase 0's tasks */
+    size_t transform_count, transform_capacity;
+    int grids;               /* grid parts in the batch */
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
     size_t *bin, bin_slots, binned_capacity;
     size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
@@ -97,14 +109,15 @@ static int by_first(const void *a, const void *b)
     return x->first < y->first ? -1 : (x->first > y->first);
 }
 
-/* The parts' vertex ranges, merged (neighbouring chunks share a ring), cut
- * into blocks: no vertex is in two blocks. */
-static void vertex_blocks(batch *b)
+/* The parts' vertex ranges (those of grid parts too, or not), merged
+ * (neighbouring chunks share a ring) and cut into blocks: no vertex is in
+ * two blocks. 0, or -1 out of memory (*blocks untouched). */
+static int blocks_of(const batch *b, int with_grids, range **blocks, size_t *count, size_t *capacity)
 {
     range merged[MAX_PARTS];
     size_t n = 0;
     for (size_t i = 0; i < b->part_count; i++)
-        merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
+        if (with_grids || !b->parts[i].grid_sides) merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
     qsort(merged, n, sizeof *merged, by_first);
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
@@ -116,21 +129,31 @@ static void vertex_blocks(batch *b)
     }
     size_t need = 0;
     for (size_t i = 0; i < m; i++) need += (merged[i].end - merged[i].first + VERTEX_BLOCK - 1) / VERTEX_BLOCK;
-    b->block_count = 0;
-    if (need > b->block_capacity) {
-        range *p = realloc(b->blocks, need * sizeof *p);
-        if (!p) {  /* out of memory: the caller's thread transforms them all */
-            for (size_t i = 0; i < m; i++)
-                for (size_t v = merged[i].first; v < merged[i].end; v++)
-                    if (!tg_cache_has(b->d, v)) tg_cache_transform(b->d, v);
-            return;
-        }
-        b->blocks = p;
-        b->block_capacity = need;
+    if (need > *capacity) {
+        range *p = realloc(*blocks, need * sizeof *p);
+        if (!p) return -1;
+        *blocks = p;
+        *capacity = need;
     }
+    *count = 0;
     for (size_t i = 0; i < m; i++)
         for (size_t v = merged[i].first; v < merged[i].end; v += VERTEX_BLOCK)
-            b->blocks[b->block_count++] = (range){v, v + VERTEX_BLOCK < merged[i].end ? v + VERTEX_BLOCK : merged[i].end};
+            (*blocks)[(*count)++] = (range){v, v + VERTEX_BLOCK < merged[i].end ? v + VERTEX_BLOCK : merged[i].end};
+    return 0;
+}
+
+/* Phase 0's and phase 2's blocks. Out of memory, the caller's thread
+ * transforms the vertices now, and lighting goes by the parts' ranges. */
+static void vertex_blocks(batch *b)
+{
+    if (blocks_of(b, 1, &b->blocks, &b->block_count, &b->block_capacity) != 0) b->block_count = 0;
+    if (blocks_of(b, 0, &b->transform, &b->transform_count, &b->transform_capacity) != 0) {
+        b->transform_count = 0;
+        for (size_t i = 0; i < b->part_count; i++)
+            if (!b->parts[i].grid_sides)
+                for (size_t v = b->parts[i].v_first; v < b->parts[i].v_end; v++)
+                    if (!tg_cache_has(b->d, v)) tg_cache_transform(b->d, v);
+    }
 }
 
 static void run_fill(void *data, size_t task)
@@ -160,7 +183,7 @@ static void transform_block(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    tg_cache_transform_block(d, b->blocks[task].first, b->blocks[task].end);
+    tg_cache_transform_block(d, b->transform[task].first, b->transform[task].end);
 }
 
 /* ---- phase 1: set-up ---- */
@@ -173,13 +196,102 @@ static int in_range(const part *p, const uint32_t idx[3])
 }
 
 /* Does the occlusion summary show a triangle (its box set up, its
- * vertices idx) behind what is drawn already, everywhere (tg_box_hidden)? */
-static int hidden(const mesh_draw *d, const tg_triangle *t, const uint32_t idx[3])
+ * vertices' depths z) behind what is drawn already, everywhere
+ * (tg_box_hidden)? */
+static int hidden(const mesh_draw *d, const tg_triangle *t, const window_depth *const w[3])
 {
-    double z0 = d->depth[idx[0]].z, z1 = d->depth[idx[1]].z, z2 = d->depth[idx[2]].z;
-    double z_min = z0 < z1 ? z0 : z1;
-    z_min = z2 < z_min ? z2 : z_min;
+    double z_min = w[0]->z < w[1]->z ? w[0]->z : w[1]->z;
+    z_min = w[2]->z < z_min ? w[2]->z : z_min;
     return tg_box_hidden(d->ctx, t->min_x, t->max_x, t->min_row, t->max_row, z_min);
+}
+
+/* Sets up triangle idx, its vertices v (from the vertex stage) and, read
+ * only if it covers a pixel centre, w, into *it; 1 if it is kept (set up,
+ * or to be clipped), 0 if it shows nowhere. */
+static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], const screen_vertex *const v[3],
+                           const window_depth *const w[3], item *it)
+{
+    if (v[0]->code & v[1]->code & v[2]->code) return 0;  /* wholly outside one plane */
+    for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
+    if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 3, its vertices lit in phase 2 for both faces */
+        it->kind = CLIPPED;
+        for (int k = 0; k < 3; k++)
+            for (size_t f = 0; f < 2; f++) atomic_store_explicit(&d->wanted[2 * idx[k] + f], 1, memory_order_relaxed);
+        return 1;
+    }
+    int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
+    if (!tg_box_holds_centre(x, y)) return 0;  /* most, from outside: set-up's first test, without the call */
+    if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) return 0;
+    if (hidden(d, &it->t, w)) return 0;  /* behind what an earlier batch drew: not even lit */
+    it->kind = SET_UP;
+    for (int k = 0; k < 3; k++) it->z[k] = w[k]->z, it->inv_w[k] = w[k]->inv_w;
+    size_t face = it->front ? 0 : 1;
+    for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
+        if (!atomic_load_explicit(&d->wanted[2 * idx[k] + face], memory_order_relaxed))
+            atomic_store_explicit(&d->wanted[2 * idx[k] + face], 1, memory_order_relaxed);  /* another part may store its 1 too */
+    return 1;
+}
+
+/* Ring `ring` of a grid part through the vertex stage, into its slot of
+ * the task's two rings. */
+static void transform_ring(const mesh_draw *d, size_t first, size_t sides, screen_vertex *screen, window_depth *depth)
+{
+    screen_run run;
+    for (size_t begin = 0; begin < sides; begin += TG_VERTEX_RUN) {
+        size_t n = sides - begin < TG_VERTEX_RUN ? sides - begin : TG_VERTEX_RUN;
+        tg_cache_transform_run(d, first + begin, n, &run);
+        for (size_t k = 0; k < n; k++) {
+            screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
+            depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
+        }
+    }
+}
+
+/* Do the four corners of a quad, all inside the clip volume, span no pixel
+ * centre? Then neither of its triangles does (each one's box lies in the
+ * quad's), and set-up would drop both: one test for the two. From outside
+ * at full detail that is most quads. */
+static int quad_between_centres(const screen_vertex *a, const screen_vertex *b, const screen_vertex *c,
+                                const screen_vertex *d)
+{
+    if (a->code | b->code | c->code | d->code) return 0;
+    int32_t x_lo = a->sx < b->sx ? a->sx : b->sx, x_hi = a->sx < b->sx ? b->sx : a->sx;
+    int32_t y_lo = a->sy < b->sy ? a->sy : b->sy, y_hi = a->sy < b->sy ? b->sy : a->sy;
+    x_lo = c->sx < x_lo ? c->sx : x_lo, x_hi = c->sx > x_hi ? c->sx : x_hi;
+    x_lo = d->sx < x_lo ? d->sx : x_lo, x_hi = d->sx > x_hi ? d->sx : x_hi;
+    y_lo = c->sy < y_lo ? c->sy : y_lo, y_hi = c->sy > y_hi ? c->sy : y_hi;
+    y_lo = d->sy < y_lo ? d->sy : y_lo, y_hi = d->sy > y_hi ? d->sy : y_hi;
+    return !(tg_holds_centre(x_lo, x_hi) && tg_holds_centre(y_lo, y_hi));
+}
+
+/* A grid part: its rings transformed one after the other, each strip's
+ * quads (a, b, c), (a, c, d) set up in the mesh's own order, from a = ring r
+ * side k, b = side k + 1, c = ring r + 1 side k + 1, d = ring r + 1 side k. */
+static size_t set_up_grid(mesh_draw *d, const part *p, item *out)
+{
+    const size_t n = p->grid_sides;
+    screen_vertex screen[2][TG_GRID_MAX_SIDES];
+    window_depth depth[2][TG_GRID_MAX_SIDES];
+    size_t items = 0;
+    transform_ring(d, p->v_first, n, screen[0], depth[0]);
+    for (size_t r = 0; r < p->grid_strips; r++) {
+        const int lo = (int)(r & 1), hi = !lo;  /* ring r, ring r + 1 */
+        const size_t base = p->v_first + r * n;
+        transform_ring(d, base + n, n, screen[hi], depth[hi]);
+        for (size_t k = 0; k < n; k++) {
+            size_t k1 = k + 1 == n ? 0 : k + 1;
+            const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
+            const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
+            const screen_vertex *a = &screen[lo][k], *b = &screen[lo][k1], *c = &screen[hi][k1], *e = &screen[hi][k];
+            if (quad_between_centres(a, b, c, e)) continue;
+            const window_depth *za = &depth[lo][k], *zb = &depth[lo][k1], *zc = &depth[hi][k1], *ze = &depth[hi][k];
+            items += (size_t)set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c},
+                                             (const window_depth *[3]){za, zb, zc}, &out[items]);
+            items += (size_t)set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e},
+                                             (const window_depth *[3]){za, zc, ze}, &out[items]);
+        }
+    }
+    return items;
 }
 
 static void set_up_part(void *data, size_t task)
@@ -188,31 +300,17 @@ static void set_up_part(void *data, size_t task)
     mesh_draw *d = b->d;
     part *p = &b->parts[task];
     item *out = b->items + p->slot;
+    if (p->grid_sides) {
+        p->items = set_up_grid(d, p, out);
+        return;
+    }
     size_t n = 0;
     for (size_t i = p->first_triangle; i < p->first_triangle + p->count; i++) {
         const uint32_t *idx = b->mesh.indices + 3 * i;
         if (!in_range(p, idx)) continue;
         const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
-        if (v[0]->code & v[1]->code & v[2]->code) continue;  /* wholly outside one plane */
-        item *it = &out[n];
-        for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
-        if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 3, its vertices lit in phase 2 for both faces */
-            it->kind = CLIPPED;
-            for (int k = 0; k < 3; k++)
-                for (size_t f = 0; f < 2; f++) atomic_store_explicit(&d->wanted[2 * idx[k] + f], 1, memory_order_relaxed);
-            n++;
-            continue;
-        }
-        int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
-        if (!tg_box_holds_centre(x, y)) continue;  /* most, from outside: set-up's first test, without the call */
-        if (!tg_setup_geometry(d->ctx, p->cull, x, y, &it->t, it->order, &it->front)) continue;
-        if (hidden(d, &it->t, idx)) continue;  /* behind what an earlier batch drew: not even lit */
-        it->kind = SET_UP;
-        size_t face = it->front ? 0 : 1;
-        for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
-            if (!atomic_load_explicit(&d->wanted[2 * idx[k] + face], memory_order_relaxed))
-                atomic_store_explicit(&d->wanted[2 * idx[k] + face], 1, memory_order_relaxed);  /* another part may store its 1 too */
-        n++;
+        const window_depth *w[3] = {&d->depth[idx[0]], &d->depth[idx[1]], &d->depth[idx[2]]};
+        n += (size_t)set_up_triangle(d, p, idx, v, w, &out[n]);
     }
     p->items = n;
 }
@@ -312,7 +410,7 @@ static void colour_part(void *data, size_t task)
             it->kind = SKIP;
             continue;
         }
-        tg_set_up_colors(d, &it->t, it->idx, it->order, it->front);
+        tg_set_up_colors(d, &it->t, it->idx, it->z, it->inv_w, it->order, it->front);
         drawn++;
     }
     p->drawn = drawn;
@@ -431,7 +529,7 @@ static void flush_batch(batch *b)
     const tg_context *ctx = b->d->ctx;
     run_fills(b);
     vertex_blocks(b);
-    tg_run_tasks(ctx, b->block_count, transform_block, b);
+    tg_run_tasks(ctx, b->transform_count, transform_block, b);
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
     if (b->block_count) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
@@ -449,6 +547,7 @@ static void flush_batch(batch *b)
     }
     b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
+    b->grids = 0;
     b->slots_used = 0;
     b->piece_count = 0;
 }
@@ -473,14 +572,32 @@ static batch *context_batch(tg_context *ctx)
     return b;
 }
 
-static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end)
+static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end,
+                     size_t grid_sides, size_t grid_strips)
 {
     if (b->part_count == MAX_PARTS || b->slots_used + count > BATCH) flush_batch(b);
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    b->parts[b->part_count++] = (part){first, count, v_first, v_end, b->slots_used, 0, 0, d->ctx->cull};
+    b->parts[b->part_count++] =
+        (part){first, count, v_first, v_end, b->slots_used, 0, 0, d->ctx->cull, grid_sides, grid_strips};
     b->slots_used += count;
+    b->grids += grid_sides != 0;
+}
+
+int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle)
+{
+    batch *b = context_batch(d->ctx);
+    if (!b) return 0;
+    size_t per_part = PART / (2 * sides) ? PART / (2 * sides) : 1;  /* whole strips */
+    for (size_t r = 0; r + 1 < rings; r += per_part) {
+        size_t strips = rings - 1 - r < per_part ? rings - 1 - r : per_part;
+        size_t v_first = first_vertex + r * sides;
+        add_part(b, d, first_triangle + 2 * sides * r, 2 * sides * strips, v_first, v_first + (strips + 1) * sides, sides,
+                 strips);
+    }
+    if (!d->ctx->batch_open) flush_batch(b);
+    return 1;
 }
 
 /* 0 if the batched path cannot be used (out of memory): draw triangle by triangle. */
@@ -501,7 +618,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
-        add_part(b, d, t, count, v_first, v_end);
+        add_part(b, d, t, count, v_first, v_end, 0, 0);
     }
     if (f) f->end_part = b->part_count;
     if (!d->ctx->batch_open) flush_batch(b);
@@ -538,6 +655,7 @@ void tg_batch_release(tg_context *ctx)
     batch *b = s->data;
     free(b->pieces);
     free(b->blocks);
+    free(b->transform);
     free(b->bin);
     free(b->fragments);
     free(b->cells);

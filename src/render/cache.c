@@ -68,32 +68,35 @@ void tg_cache_transform(mesh_draw *d, size_t i)
  * vertex (at full detail a frame transforms a million). A vertex already
  * done in this draw is done again, to the same bits. */
 #define RUN TG_VERTEX_RUN
+void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, screen_run *out)
+{
+    tg_clip_run clip;
+    const float *positions = d->mesh->positions + 3 * first;
+    float last[3 * RUN];
+    if (n < RUN) {  /* a short run, padded with the origin */
+        memset(last, 0, sizeof last);
+        positions = memcpy(last, positions, 3 * n * sizeof(float));
+    }
+    tg_vertex_positions(&d->xf, positions, &clip);
+    tg_outcodes(&d->planes, &clip, out->code);
+    tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
+}
+
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
 {
     if (!d->mesh->positions) {  /* every vertex at the origin: rare enough for the slow way */
         for (size_t i = first; i < end; i++) tg_cache_transform(d, i);
         return;
     }
-    tg_clip_run clip;
-    unsigned codes[RUN];
-    int32_t sx[RUN], sy[RUN];
-    double z[RUN], inv_w[RUN];
+    screen_run run;
     for (size_t begin = first; begin < end; begin += RUN) {
         size_t n = end - begin < RUN ? end - begin : RUN;
-        const float *positions = d->mesh->positions + 3 * begin;
-        float last[3 * RUN];
-        if (n < RUN) {  /* a short last run, padded with the origin */
-            memset(last, 0, sizeof last);
-            positions = memcpy(last, positions, 3 * n * sizeof(float));
-        }
-        tg_vertex_positions(&d->xf, positions, &clip);
-        tg_outcodes(&d->planes, &clip, codes);
-        tg_window_snapped(d->ctx, &clip, sx, sy, z, inv_w);
+        tg_cache_transform_run(d, begin, n, &run);
         for (size_t k = 0; k < n; k++) {
             screen_vertex *s = &d->screen[begin + k];
             s->generation = d->generation;
-            s->code = codes[k];
-            if (!codes[k]) s->sx = sx[k], s->sy = sy[k], d->depth[begin + k] = (window_depth){z[k], inv_w[k]};
+            s->code = run.code[k];
+            if (!run.code[k]) s->sx = run.sx[k], s->sy = run.sy[k], d->depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
         }
     }
 }
@@ -269,13 +272,11 @@ void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end)
 }
 
 /* A set-up triangle takes its vertices' depth, 1/w and lit colours. */
-void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const int order[3], int front)
+void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const double z[3], const double inv_w[3],
+                      const int order[3], int front)
 {
-    double z[3], inv_w[3];
     const float *colors[3][2];
     for (int k = 0; k < 3; k++) {
-        z[k] = d->depth[idx[k]].z;
-        inv_w[k] = d->depth[idx[k]].inv_w;
         colors[k][0] = d->lit[idx[k]].color[0];
         colors[k][1] = d->lit[idx[k]].color[1];
     }

@@ -64,6 +64,15 @@ unsigned tg_next_generation(tg_context *ctx);
 void tg_cache_transform(mesh_draw *d, size_t vertex);
 /* The same for [first, end), all of them (those done already again, to the same bits). */
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end);
+/* The vertex stage's numbers for the n <= TG_VERTEX_RUN vertices from
+ * first, into *out instead of the cache (sx, sy, z and inv_w where code is
+ * 0): the same bits as tg_cache_transform gives each. */
+typedef struct screen_run {
+    unsigned code[TG_VERTEX_RUN];
+    int32_t sx[TG_VERTEX_RUN], sy[TG_VERTEX_RUN];
+    double z[TG_VERTEX_RUN], inv_w[TG_VERTEX_RUN];
+} screen_run;
+void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, screen_run *out);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
 /* The same for many vertices (faces[k] for vertices[k]), lit in runs;
@@ -73,8 +82,10 @@ void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned 
 lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t vertex);
 /* Clip coordinates and colours of a vertex (lit for both faces), for clipping. */
 void tg_cache_clip_vertex(mesh_draw *d, uint32_t vertex, tg_clip_vertex *out);
-/* Depth, 1/w and colours of a set-up triangle from its (lit) vertices. */
-void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const int order[3], int front);
+/* The attributes of a set-up triangle: its vertices' depth and 1/w
+ * (z[k], inv_w[k] for idx[k]) and their lit colours. */
+void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const double z[3], const double inv_w[3],
+                      const int order[3], int front);
 /* Its clip coordinates alone (the vertex stage's own numbers, again). */
 void tg_cache_position(const mesh_draw *d, size_t vertex, tg_clip_vertex *out);
 /* The vertex stage over [first, end), in parallel blocks. */
@@ -95,6 +106,10 @@ int tg_use_batches(const tg_context *ctx);
  * open). 0 if the batched path cannot be used here (out of memory). */
 int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, size_t v_first, size_t v_end,
                     const tg_fill *fill);
+/* The same for the strips between `rings` rings of `sides` vertices from
+ * first_vertex (tg_draw_grid_part), 3 <= sides <= TG_GRID_MAX_SIDES. */
+#define TG_GRID_MAX_SIDES 512
+int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 

@@ -378,6 +378,16 @@ static int draw_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, fra
     return tg_draw_mesh_part(ctx, &f->mesh, v0, n, t0, c->triangle_count);
 }
 
+/* A chunk of the wall whose rings share their vertices (lod_ok): its
+ * triangles are the strips between its rings in the order
+ * tg_draw_grid_part draws them (tube.c), so at full detail the renderer
+ * need not read its indices. */
+static int is_grid(const tg_tube *t, const tg_chunk *c)
+{
+    size_t n = (size_t)t->sides, rings = (size_t)c->segments + 1;
+    return c->lod_ok && !copied_whole(t, c) && c->vertex_count == rings * n && c->triangle_count == 2 * n * (rings - 1);
+}
+
 /* Room in the frame mesh for every chunk that may be drawn, in the
  * context's caller scratch: kept from frame to frame, so that a frame does
  * not pay for fresh pages. */
@@ -497,6 +507,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, inner_culled, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
+            else if (is_grid(t, c)) rc = tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         ctx->cull = own_cull;
