@@ -36,6 +36,12 @@
 #include "mesh_draw.h"
 
 #define PART 2048            /* triangles per part: the unit of set-up work */
+/* Triangles per grid part, in whole strips. A grid part transforms its
+ * first and last rings, which its neighbours transform too: at 360 sides
+ * it has 5 strips, and a tube's chunk of 9 strips transforms 11 rings
+ * (with PART, 2 strips a part, 15). Whole chunks (4 PART) were faster
+ * still from outside but 10% slower inside, with fewer parts to share. */
+#define GRID_PART (2 * PART)
 #define BATCH (16 * PART)    /* triangle slots per batch (6 MB of them) */
 #define MAX_PARTS (BATCH / 64 + 64)
 /* Rows per raster task: whole tile rows, so that a tile's dirty mark is
@@ -589,7 +595,7 @@ int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
-    size_t per_part = PART / (2 * sides) ? PART / (2 * sides) : 1;  /* whole strips */
+    size_t per_part = GRID_PART / (2 * sides) ? GRID_PART / (2 * sides) : 1;  /* whole strips */
     for (size_t r = 0; r + 1 < rings; r += per_part) {
         size_t strips = rings - 1 - r < per_part ? rings - 1 - r : per_part;
         size_t v_first = first_vertex + r * sides;
