@@ -238,8 +238,8 @@ static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], c
     return 1;
 }
 
-/* Ring `ring` of a grid part through the vertex stage, into its slot of
- * the task's two rings. */
+/* The ring of `sides` vertices from `first` through the vertex stage, into
+ * one of the set-up task's two rings (the same bits as the cache's). */
 static void transform_ring(const mesh_draw *d, size_t first, size_t sides, screen_vertex *screen, window_depth *depth)
 {
     screen_run run;
