@@ -102,6 +102,15 @@ int main(int argc, char **argv)
                 snprintf(name, sizeof name, "%s:%s:%s", models[m] + 5, p ? "seed" : "default", views[v]);
                 check_view(name, &scene, &view, &style, ex);
             }
+            for (int v = 0; v < 2 && p == 0; v++) {  /* full detail: the wall drawn as grids (tg_draw_grid_part) */
+                tg_view view = tg_view_start();
+                if (v == 1) view.kind = TG_VIEW_LEFT;
+                tg_style style = tg_style_for(preset);
+                style.lod = 0;
+                char name[128];
+                snprintf(name, sizeof name, "%s:default:%s-full", models[m] + 5, v ? "left" : "at1");
+                check_view(name, &scene, &view, &style, ex);
+            }
             if (m == 0 && p == 0) {
                 static const tg_stage stages[] = {TG_STAGE_WIREFRAME, TG_STAGE_DEPTH, TG_STAGE_NORMALS, TG_STAGE_FLAT, TG_STAGE_UNLIT};
                 static const char *stage_names[] = {"wireframe", "depth", "normals", "flat", "unlit"};
