@@ -98,7 +98,6 @@ typedef struct batch {
     size_t block_count, block_capacity;
     range *transform;        /* those of the parts that are not grid parts: phase 0's tasks */
     size_t transform_count, transform_capacity;
-    int grids;               /* grid parts in the batch */
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
     size_t *bin, bin_slots, binned_capacity;
     size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
@@ -553,7 +552,6 @@ static void flush_batch(batch *b)
     }
     b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
-    b->grids = 0;
     b->slots_used = 0;
     b->piece_count = 0;
 }
@@ -588,7 +586,6 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->parts[b->part_count++] =
         (part){first, count, v_first, v_end, b->slots_used, 0, 0, d->ctx->cull, grid_sides, grid_strips};
     b->slots_used += count;
-    b->grids += grid_sides != 0;
 }
 
 int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle)
