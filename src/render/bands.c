@@ -255,7 +255,8 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, scree
 /* Do the four corners of a quad, all inside the clip volume, span no pixel
  * centre? Then neither of its triangles does (each one's box lies in the
  * quad's), and set-up would drop both: one test for the two. From outside
- * at full detail that is most quads. */
+ * at full detail that is most quads. (tg_box_holds_centre's loop over
+ * 64-bit copies of the four, tried in its place, was 13% slower there.) */
 static int quad_between_centres(const screen_vertex *a, const screen_vertex *b, const screen_vertex *c,
                                 const screen_vertex *d)
 {
