@@ -134,10 +134,10 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    if (tg_use_batches(ctx) && grid_sides &&
-        tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle))
+    if (tg_use_batches(ctx) &&
+        (grid_sides ? tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle)
+                    : tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)))
         return 0;
-    if (tg_use_batches(ctx) && tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)) return 0;
     if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
