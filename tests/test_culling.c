@@ -354,8 +354,8 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
  * the very pixels and counts that drawing them through their indices does:
  * from outside (where most quads fall between pixel centres), from inside
  * (the near plane cutting the wall: clipped triangles), on one thread and
- * on three. And the wall's indices are the grid's: tube.c and the grid
- * agree. */
+ * on three, and when parts run out of item room and are resumed. And the
+ * wall's indices are the grid's: tube.c and the grid agree. */
 static void test_grid_draws_match_indexed_draws(void **state)
 {
     (void)state;
@@ -389,6 +389,7 @@ static void test_grid_draws_match_indexed_draws(void **state)
     close.eye = tg_v3(c2.x + 0.95f * (w2[0] - c2.x), c2.y + 0.95f * (w2[1] - c2.y), c2.z + 0.95f * (w2[2] - c2.z));
     close.aim = tg_v3(c6.x + 0.95f * (w6[0] - c6.x), c6.y + 0.95f * (w6[1] - c6.y), c6.z + 0.95f * (w6[2] - c6.z));
     close.up = tg_v3(c2.x - close.eye.x, c2.y - close.eye.y, c2.z - close.eye.z);
+    size_t resumed = 0;
     for (int k = 0; k < 9; k++) {
         tg_view view = tg_view_start();
         if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
@@ -402,13 +403,18 @@ static void test_grid_draws_match_indexed_draws(void **state)
         draw_wall(ctx, t, 0, style.background);
         memcpy(indexed, d.fb.color, pixels * 4);
         tg_frame_stats before = ctx->stats;
+        size_t rounds = ctx->batch_rounds;
         draw_wall(ctx, t, 1, style.background);
+        resumed += ctx->batch_rounds - rounds;
         assert_memory_equal(d.fb.color, indexed, pixels * 4);
         assert_int_equal(ctx->stats.submitted, before.submitted);
         assert_int_equal(ctx->stats.drawn, before.drawn);
         assert_int_equal(ctx->stats.fragments, before.fragments);
         assert_true(before.drawn > 1000);
     }
+    /* Inside views after outside ones: grid parts ran out of the room the
+     * outside shares gave them, and were resumed (bands.c). */
+    assert_true(resumed > 0);
     ctx->executor = (tg_executor){0};
     tg_pool_destroy(pool);
     free(indexed);

@@ -194,6 +194,7 @@ typedef struct tg_context {
     unsigned batch_generation;
     const float *batch_positions;/* the mesh the batch's vertex cache holds */
     size_t batches_drawn;        /* counts the batches drawn (flushed), for a caller's summaries */
+    size_t batch_rounds;         /* counts the second and later set-up rounds of batches (tests) */
     tg_occlusion occlusion;
     tg_frame_stats stats;
     tg_scratch caller_scratch;   /* kept from frame to frame for the caller (the scene's frame mesh); freed with the context */

@@ -17,7 +17,11 @@
  *                between rings of a tube) transforms its rings here, one
  *                after the other into the task's own two rings, and makes
  *                its quads' triangles from them: no index is read, and no
- *                vertex goes through the cache's arrays;
+ *                vertex goes through the cache's arrays. Most of its quads
+ *                cover no pixel centre, so it is given item slots for the
+ *                share that the last batch kept (grid_room); if they run
+ *                out, it stops, and after the parts up to it are drawn
+ *                the rest of it is set up in slots kept free for that;
  *   2. lighting: the wanted vertices, each once, in blocks of the ranges;
  *   3. (serial)  the few triangles that need clipping clipped, their
  *                vertices lit already;
@@ -65,13 +69,17 @@ typedef struct item {
 typedef struct part {
     size_t first_triangle, count;  /* of the batch's mesh */
     size_t v_first, v_end;         /* the vertex range its indices must lie in */
-    size_t slot;                   /* its first item slot (count slots) */
+    size_t slot, room;             /* its item slots: room from slot (count, but for grid parts) */
     size_t items;                  /* used by phase 1 */
     size_t drawn;                  /* phase 4: its triangles to rasterise, clipped pieces each */
     tg_cull_mode cull;             /* the context's when it was added */
     /* 0, or a grid part: its triangles are the quads of grid_strips strips
-     * between rings of grid_sides vertices from v_first (tg_draw_grid_part) */
-    size_t grid_sides, grid_strips;
+     * between rings of grid_sides vertices from v_first (tg_draw_grid_part),
+     * from quad first_quad of the first strip on. If its room runs out,
+     * phase 1 stops before quad `stop` (counted from the part's first
+     * quad) and sets `stopped`. */
+    size_t grid_sides, grid_strips, first_quad, stop;
+    int stopped;
 } part;
 
 typedef struct range { size_t first, end; } range;
@@ -89,6 +97,14 @@ typedef struct batch {
     tg_mesh mesh;            /* their mesh (a caller's struct may be gone by the flush) */
     part parts[MAX_PARTS];
     size_t part_count, slots_used;
+    size_t first_part, end_part;  /* phases 3-5 draw these parts (flush_batch) */
+    /* The largest share of a grid part's triangles that set-up kept in the
+     * last batch drawn that had grid parts (if grid_seen): their room. Only
+     * a batch of the same tg_begin_batch counts, so that a frame's counts
+     * (submitted, drawn) do not depend on the frame before. */
+    double grid_kept, kept_now;
+    int grid_seen, seen_now;
+    int has_grid;
     item *items;             /* BATCH slots */
     tg_triangle *pieces;     /* clipped triangles' pieces */
     size_t piece_count, piece_capacity;
@@ -272,19 +288,25 @@ static int quad_between_centres(const screen_vertex *a, const screen_vertex *b, 
 
 /* A grid part: its rings transformed one after the other, each strip's
  * quads (a, b, c), (a, c, d) set up in the mesh's own order, from a = ring r
- * side k, b = side k + 1, c = ring r + 1 side k + 1, d = ring r + 1 side k. */
-static size_t set_up_grid(mesh_draw *d, const part *p, item *out)
+ * side k, b = side k + 1, c = ring r + 1 side k + 1, d = ring r + 1 side k.
+ * It stops before a quad that might not fit in its room. */
+static size_t set_up_grid(mesh_draw *d, part *p, item *out)
 {
     const size_t n = p->grid_sides;
     screen_vertex screen[2][TG_GRID_MAX_SIDES];
     window_depth depth[2][TG_GRID_MAX_SIDES];
-    size_t items = 0;
+    size_t items = 0, quads = 0;
+    p->stopped = 0;
     transform_ring(d, p->v_first, n, screen[0], depth[0]);
     for (size_t r = 0; r < p->grid_strips; r++) {
         const int lo = (int)(r & 1), hi = !lo;  /* ring r, ring r + 1 */
         const size_t base = p->v_first + r * n;
         transform_ring(d, base + n, n, screen[hi], depth[hi]);
-        for (size_t k = 0; k < n; k++) {
+        for (size_t k = r ? 0 : p->first_quad; k < n; k++, quads++) {
+            if (items + 2 > p->room) {
+                p->stopped = 1, p->stop = quads;
+                return items;
+            }
             size_t k1 = k + 1 == n ? 0 : k + 1;
             const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
             const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
@@ -304,7 +326,7 @@ static void set_up_part(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    part *p = &b->parts[task];
+    part *p = &b->parts[b->first_part + task];
     item *out = b->items + p->slot;
     if (p->grid_sides) {
         p->items = set_up_grid(d, p, out);
@@ -387,7 +409,7 @@ static void clip_items(batch *b)
 {
     tg_context *ctx = b->d->ctx;
     const tg_cull_mode own = ctx->cull;
-    for (size_t i = 0; i < b->part_count; i++) {
+    for (size_t i = b->first_part; i < b->end_part; i++) {
         const part *p = &b->parts[i];
         ctx->cull = p->cull;  /* set-up of the pieces reads it there; no task runs now */
         for (size_t k = 0; k < p->items; k++)
@@ -404,7 +426,7 @@ static void colour_part(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    part *p = &b->parts[task];
+    part *p = &b->parts[b->first_part + task];
     size_t drawn = 0;  /* counted here, stored once: neighbouring parts share cache lines */
     for (size_t k = 0; k < p->items; k++) {
         item *it = &b->items[p->slot + k];
@@ -420,7 +442,7 @@ static void colour_part(void *data, size_t task)
         drawn++;
     }
     p->drawn = drawn;
-    if (b->stripes) count_part(b, task);
+    if (b->stripes) count_part(b, b->first_part + task);
 }
 
 /* ---- phase 5: pixels ---- */
@@ -459,7 +481,11 @@ static void file_triangle(batch *b, const tg_triangle *t, size_t part_index)
     for (int s = t->min_row / STRIPE_ROWS; s <= t->max_row / STRIPE_ROWS; s++) b->binned[row[s]++] = t;
 }
 
-static void file_part(void *data, size_t task) { each_triangle_of(data, task, file_triangle, task); }
+static void file_part(void *data, size_t task)
+{
+    size_t i = ((batch *)data)->first_part + task;
+    each_triangle_of(data, i, file_triangle, i);
+}
 
 /* Room for the counts of phase 4: 0, or -1 out of memory (then no bins). */
 static int prepare_bins(batch *b, int stripes)
@@ -488,7 +514,7 @@ static int bin_stripes(batch *b)
     size_t running = 0, S = (size_t)b->stripes;
     for (size_t s = 0; s < S; s++) {
         b->bin[s] = running;
-        for (size_t p = 0; p < b->part_count; p++) {
+        for (size_t p = b->first_part; p < b->end_part; p++) {
             size_t n = b->cells[p * S + s];
             b->cells[p * S + s] = running;
             running += n;
@@ -501,7 +527,7 @@ static int bin_stripes(batch *b)
         b->binned = p;
         b->binned_capacity = running;
     }
-    tg_run_tasks(b->d->ctx, b->part_count, file_part, b);
+    tg_run_tasks(b->d->ctx, b->end_part - b->first_part, file_part, b);
     return 0;
 }
 
@@ -526,9 +552,80 @@ static void raster_in_stripe(batch *b, const tg_triangle *t, size_t stripe)
 static void raster_stripe_unbinned(void *data, size_t task)
 {
     batch *b = data;
-    for (size_t i = 0; i < b->part_count; i++) each_triangle_of(b, i, raster_in_stripe, task);
+    for (size_t i = b->first_part; i < b->end_part; i++) each_triangle_of(b, i, raster_in_stripe, task);
 }
 
+/* The largest share of its triangles a grid part kept, for the rooms of
+ * the next batch's grid parts. */
+static void note_kept(batch *b, const part *p)
+{
+    size_t tried = p->stopped ? 2 * p->stop : p->count;
+    double kept = tried ? (double)p->items / (double)tried : 0.0;
+    if (kept > b->kept_now) b->kept_now = kept;
+    b->seen_now = 1;
+}
+
+/* Phases 3-5 for parts [first_part, end_part), set up and lit. */
+static void draw_set_up(batch *b)
+{
+    const tg_context *ctx = b->d->ctx;
+    clip_items(b);
+    int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
+    b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
+    tg_run_tasks(ctx, b->end_part - b->first_part, colour_part, b);
+    if (b->stripes && bin_stripes(b) == 0) {
+        tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
+        tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
+        for (size_t i = b->first_part; i < b->end_part; i++) stats_owner->stats.drawn += b->parts[i].drawn;
+        for (int s = 0; s < stripes; s++) stats_owner->stats.fragments += b->fragments[s];
+    } else {
+        tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
+    }
+}
+
+/* The end of the parts from first_part on that can be drawn now: up to and
+ * including the first grid part that ran out of room. */
+static size_t drawable_end(const batch *b)
+{
+    for (size_t i = b->first_part; i < b->part_count; i++)
+        if (b->parts[i].grid_sides && b->parts[i].stopped) return i + 1;
+    return b->part_count;
+}
+
+/* A grid part that ran out of room, its items drawn, becomes the quads it
+ * did not set up, and these are set up and lit, in the slots kept free at
+ * the batch's end: all of them fit there. */
+static void set_up_the_rest(batch *b, size_t index)
+{
+    part *p = &b->parts[index];
+    size_t n = p->grid_sides, quad = p->first_quad + p->stop;  /* from the part's first strip */
+    size_t strips = quad / n;
+    p->first_triangle += 2 * n * strips;
+    p->v_first += n * strips;
+    p->grid_strips -= strips;
+    p->first_quad = quad % n;
+    p->count = 2 * (n * p->grid_strips - p->first_quad);
+    p->slot = b->slots_used, p->room = BATCH - b->slots_used;
+    b->first_part = index;
+    set_up_part(b, 0);
+    note_kept(b, p);
+    light_wanted(b->d, p->v_first, p->v_end);
+}
+
+/* The share the next batch's grid parts are given room for: the largest
+ * kept in this batch, or, if that is less, three quarters of the last
+ * estimate, because the next batch may be nearer (inside the tube, a frame
+ * draws its nearest chunks, keeping most triangles, after its farthest). */
+static double grid_estimate(double last, double now)
+{
+    return now > 0.75 * last ? now : 0.75 * last;
+}
+
+/* The batch's phases. A grid part's room can run out (grid_room): then the
+ * parts up to it are drawn, the rest of it is set up alone, and the parts
+ * from it to the next one that ran out are drawn, and so on. Each triangle
+ * is still drawn once and in order, so the pixels are the same for any
+ * rooms. */
 static void flush_batch(batch *b)
 {
     if (!b->part_count) return;
@@ -536,25 +633,27 @@ static void flush_batch(batch *b)
     run_fills(b);
     vertex_blocks(b);
     tg_run_tasks(ctx, b->transform_count, transform_block, b);
+    b->first_part = 0;
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
+    b->kept_now = 0, b->seen_now = 0;
+    for (size_t i = 0; i < b->part_count; i++)
+        if (b->parts[i].grid_sides) note_kept(b, &b->parts[i]);
     if (b->block_count) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
-    clip_items(b);
-    int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
-    b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
-    tg_run_tasks(ctx, b->part_count, colour_part, b);
-    if (b->stripes && bin_stripes(b) == 0) {
-        tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
-        tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
-        for (size_t i = 0; i < b->part_count; i++) stats_owner->stats.drawn += b->parts[i].drawn;
-        for (int s = 0; s < stripes; s++) stats_owner->stats.fragments += b->fragments[s];
-    } else {
-        tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
+    for (;;) {
+        b->end_part = drawable_end(b);
+        draw_set_up(b);
+        size_t last = b->end_part - 1;
+        if (!b->parts[last].grid_sides || !b->parts[last].stopped) break;
+        set_up_the_rest(b, last);
+        b->d->ctx->batch_rounds++;  /* the caller's context: no task runs now */
     }
+    if (b->seen_now) b->grid_kept = grid_estimate(b->grid_seen ? b->grid_kept : 0.0, b->kept_now), b->grid_seen = 1;
     b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
     b->slots_used = 0;
     b->piece_count = 0;
+    b->has_grid = 0;
 }
 
 /* The batch lives in the context's batch scratch, so that a frame's chunks
@@ -578,27 +677,47 @@ static batch *context_batch(tg_context *ctx)
 }
 
 static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end,
-                     size_t grid_sides, size_t grid_strips)
+                     size_t room, size_t grid_sides, size_t grid_strips)
 {
-    if (b->part_count == MAX_PARTS || b->slots_used + count > BATCH) flush_batch(b);
+    /* A batch with grid parts keeps GRID_PART slots free at its end, for the
+     * rest of one that runs out of room (set_up_the_rest). */
+    size_t slots = grid_sides || b->has_grid ? BATCH - GRID_PART : BATCH;
+    if (b->part_count == MAX_PARTS || b->slots_used + room > slots) flush_batch(b);
+    b->has_grid |= grid_sides != 0;
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
     b->parts[b->part_count++] =
-        (part){first, count, v_first, v_end, b->slots_used, 0, 0, d->ctx->cull, grid_sides, grid_strips};
-    b->slots_used += count;
+        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, 0};
+    b->slots_used += room;
+}
+
+/* Item slots for a grid part of `count` triangles: twice the largest share
+ * kept in the last batch (from outside at full detail, a few in a hundred)
+ * and GRID_SPARE more, so that it rarely runs out; all of them until a
+ * batch of this frame has been seen. At least 2, so it always advances.
+ * From outside a batch then holds some ten times as many triangles, and a
+ * frame has a tenth of the phases (17% faster at 500x500, 2 threads). */
+#define GRID_SPARE 64
+static size_t grid_room(const batch *b, size_t count)
+{
+    if (!b->grid_seen) return count;
+    double want = (double)count * b->grid_kept * 2.0 + GRID_SPARE;
+    return want < (double)count ? (size_t)want : count;
 }
 
 int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
+    if (!d->ctx->batch_open) b->grid_seen = 0;
     size_t per_part = GRID_PART / (2 * sides) ? GRID_PART / (2 * sides) : 1;  /* whole strips */
     for (size_t r = 0; r + 1 < rings; r += per_part) {
         size_t strips = rings - 1 - r < per_part ? rings - 1 - r : per_part;
         size_t v_first = first_vertex + r * sides;
-        add_part(b, d, first_triangle + 2 * sides * r, 2 * sides * strips, v_first, v_first + (strips + 1) * sides, sides,
-                 strips);
+        size_t count = 2 * sides * strips;
+        add_part(b, d, first_triangle + 2 * sides * r, count, v_first, v_first + (strips + 1) * sides,
+                 grid_room(b, count), sides, strips);
     }
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;
@@ -622,7 +741,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
-        add_part(b, d, t, count, v_first, v_end, 0, 0);
+        add_part(b, d, t, count, v_first, v_end, count, 0, 0);
     }
     if (f) f->end_part = b->part_count;
     if (!d->ctx->batch_open) flush_batch(b);
@@ -634,6 +753,7 @@ void tg_begin_batch(tg_context *ctx)
     if (ctx->batch_open) return;
     ctx->batch_open = 1;
     ctx->batch_generation = tg_next_generation(ctx);
+    if (ctx->batch_scratch.data) ((batch *)ctx->batch_scratch.data)->grid_seen = 0;
     ctx->batch_positions = NULL;
 }
 
