@@ -9,6 +9,7 @@
 #include "3dgen/model.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
+#include "render/pipeline.h"
 
 static uint32_t next_random(uint32_t *s)
 {
@@ -334,6 +335,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
 /* Draws every chunk of the wall at full detail, in index order, as grids
  * (tg_draw_grid_part) or through their indices, in one batch, with the
  * frame's camera and lights as tg_render_main set them. */
+enum { INDEXED, GRIDS, BOUNDED_GRIDS };
 static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color background)
 {
     tg_clear(ctx, background);
@@ -342,9 +344,12 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
         if (c->first_triangle >= t->wall_triangles) continue;
-        int rc = as_grids ? tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle)
-                          : tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle,
-                                              c->triangle_count);
+        size_t rings = (size_t)c->segments + 1;
+        int rc = as_grids == BOUNDED_GRIDS ? tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, rings,
+                                                                       c->first_triangle, c->centre, c->radius)
+                 : as_grids == GRIDS ? tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, rings, c->first_triangle)
+                                     : tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count,
+                                                         c->first_triangle, c->triangle_count);
         assert_int_equal(rc, 0);
     }
     tg_end_batch(ctx);
@@ -354,8 +359,10 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
  * the very pixels and counts that drawing them through their indices does:
  * from outside (where most quads fall between pixel centres), from inside
  * (the near plane cutting the wall: clipped triangles), on one thread and
- * on three, and when parts run out of item room and are resumed. And the
- * wall's indices are the grid's: tube.c and the grid agree. */
+ * on three, and when parts run out of item room and are resumed; and so
+ * do grids that give a bounding sphere (tg_draw_grid_part_bounded, the
+ * clip-plane tests left out where the sphere is inside). And the wall's
+ * indices are the grid's: tube.c and the grid agree. */
 static void test_grid_draws_match_indexed_draws(void **state)
 {
     (void)state;
@@ -400,16 +407,18 @@ static void test_grid_draws_match_indexed_draws(void **state)
         if (k == 8) view = close;
         ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera and lights */
-        draw_wall(ctx, t, 0, style.background);
+        draw_wall(ctx, t, INDEXED, style.background);
         memcpy(indexed, d.fb.color, pixels * 4);
         tg_frame_stats before = ctx->stats;
-        size_t rounds = ctx->batch_rounds;
-        draw_wall(ctx, t, 1, style.background);
-        resumed += ctx->batch_rounds - rounds;
-        assert_memory_equal(d.fb.color, indexed, pixels * 4);
-        assert_int_equal(ctx->stats.submitted, before.submitted);
-        assert_int_equal(ctx->stats.drawn, before.drawn);
-        assert_int_equal(ctx->stats.fragments, before.fragments);
+        for (int way = GRIDS; way <= BOUNDED_GRIDS; way++) {
+            size_t rounds = ctx->batch_rounds;
+            draw_wall(ctx, t, way, style.background);
+            resumed += ctx->batch_rounds - rounds;
+            assert_memory_equal(d.fb.color, indexed, pixels * 4);
+            assert_int_equal(ctx->stats.submitted, before.submitted);
+            assert_int_equal(ctx->stats.drawn, before.drawn);
+            assert_int_equal(ctx->stats.fragments, before.fragments);
+        }
         assert_true(before.drawn > 1000);
     }
     /* Inside views after outside ones: grid parts ran out of the room the
@@ -418,6 +427,50 @@ static void test_grid_draws_match_indexed_draws(void **state)
     ctx->executor = (tg_executor){0};
     tg_pool_destroy(pool);
     free(indexed);
+    digestive_free(&d);
+}
+
+/* tg_sphere_inside is sound: wherever it says a chunk's sphere is inside
+ * the clip planes, every vertex of the chunk, through the vertex stage,
+ * has outcode 0; from outside it says so of most chunks, and near the
+ * frame's edges and from inside (the near plane cutting the tube) of
+ * some but not all. */
+static void test_sphere_inside_means_no_vertex_is_clipped(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 200, 200);
+    tg_context *ctx = &d.ctx;
+    const tg_tube *t = &d.tube;
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    for (int k = 0; k < 8; k++) {
+        tg_view view = tg_view_start();
+        if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        if (k == 1) view.zoom = 3;  /* the model overflows the frame */
+        if (k == 2) view.rotate[1] = 50;  /* and the guard band too */
+        if (k == 2) view.zoom = 60;
+        if (k == 5) view.at = 600, view.turn[0] = 80;
+        if (k == 6) view.at = 1800.5, view.look_back = 1;
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera */
+        tg_transform xf = tg_transform_for(ctx);
+        tg_clip_planes planes;
+        tg_clip_planes_for(ctx, &planes);
+        size_t inside = 0, clipped = 0;
+        for (size_t i = 0; i < t->chunk_count; i++) {
+            const tg_chunk *c = &t->chunks[i];
+            if (!tg_sphere_inside(ctx, c->centre, c->radius)) continue;
+            inside++;
+            for (size_t v = c->first_vertex; v < c->first_vertex + c->vertex_count; v++) {
+                const float *p = t->mesh.positions + 3 * v;
+                tg_clip_vertex clip;
+                tg_vertex_position(&xf, tg_v3(p[0], p[1], p[2]), &clip);
+                clipped += tg_outcode(&planes, &clip) != 0;
+            }
+        }
+        assert_int_equal(clipped, 0);
+        if (k == 0 || k == 3) assert_true(inside * 10 > t->chunk_count * 9);
+        if (k == 2 || k >= 4) assert_true(inside > 0 && inside < t->chunk_count);
+    }
     digestive_free(&d);
 }
 
@@ -431,6 +484,7 @@ int main(void)
         cmocka_unit_test(test_inner_wall_culled_only_from_outside),
         cmocka_unit_test(test_inner_wall_culling_keeps_the_image),
         cmocka_unit_test(test_grid_draws_match_indexed_draws),
+        cmocka_unit_test(test_sphere_inside_means_no_vertex_is_clipped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

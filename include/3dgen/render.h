@@ -238,6 +238,12 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
  * not read when the draw is batched (the same pixels, less memory read). */
 int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
                       size_t first_triangle);
+/* The same for a grid whose vertices all lie within `radius` of `centre`:
+ * where that sphere is inside the clip volume (tg_sphere_inside), its
+ * vertices are not tested against the clip planes one by one (the same
+ * pixels, less work). */
+int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
+                              size_t first_triangle, tg_vec3 centre, float radius);
 /* A part whose vertices and triangles are not written yet: fill(data, job)
  * writes them (and nothing another fill reads or writes) before they are
  * read, and returns how many of the part's triangles it wrote, from the
@@ -274,6 +280,10 @@ int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius);
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */
 int tg_sphere_visible(const tg_context *ctx, tg_vec3 centre, float radius);
+/* 1 if every point within `radius` of `centre`, taken through the vertex
+ * stage's float arithmetic, lands inside all the clip planes (the near and
+ * far planes and the guard band): no vertex there needs clipping. */
+int tg_sphere_inside(const tg_context *ctx, tg_vec3 centre, float radius);
 /* A convex polygon (GL_POLYGON; a quad is n = 4), drawn as a fan. */
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n);
 /* GL_LINES: segment i joins v[2i] and v[2i+1]. Lines are not lit. */

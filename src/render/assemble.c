@@ -117,7 +117,7 @@ size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
  * the draw is a grid (tg_draw_grid_part) of rings of that many vertices,
  * which the batch draws without reading its indices; 0 if not. */
 static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, size_t grid_sides)
+                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, size_t grid_sides, int inside)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -135,7 +135,7 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     ctx->stats.submitted += triangle_count;
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
     if (tg_use_batches(ctx) &&
-        (grid_sides ? tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle)
+        (grid_sides ? tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle, inside)
                     : tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)))
         return 0;
     if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
@@ -153,21 +153,33 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, 0);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, 0, 0);
+}
+
+static int draw_grid(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
+                     size_t first_triangle, int inside)
+{
+    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2) return -1;
+    size_t n = (size_t)sides, grid = n <= TG_GRID_MAX_SIDES && mesh->positions ? n : 0;
+    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, grid, inside);
 }
 
 int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
                       size_t first_triangle)
 {
-    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2) return -1;
-    size_t n = (size_t)sides, grid = n <= TG_GRID_MAX_SIDES && mesh->positions ? n : 0;
-    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, grid);
+    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, 0);
+}
+
+int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
+                              size_t first_triangle, tg_vec3 centre, float radius)
+{
+    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, tg_sphere_inside(ctx, centre, radius));
 }
 
 int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                              size_t first_triangle, size_t triangle_count, tg_fill fill)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, 0);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, 0, 0);
 }
 
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)

@@ -80,6 +80,7 @@ typedef struct part {
      * quad) and sets `stopped`. */
     size_t grid_sides, grid_strips, first_quad, stop;
     int stopped;
+    int inside;                    /* a grid part wholly inside the clip planes (tg_cache_transform_run) */
 } part;
 
 typedef struct range { size_t first, end; } range;
@@ -255,12 +256,13 @@ static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], c
 
 /* The ring of `sides` vertices from `first` through the vertex stage, into
  * one of the set-up task's two rings (the same bits as the cache's). */
-static void transform_ring(const mesh_draw *d, size_t first, size_t sides, screen_vertex *screen, window_depth *depth)
+static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int inside, screen_vertex *screen,
+                           window_depth *depth)
 {
     screen_run run;
     for (size_t begin = 0; begin < sides; begin += TG_VERTEX_RUN) {
         size_t n = sides - begin < TG_VERTEX_RUN ? sides - begin : TG_VERTEX_RUN;
-        tg_cache_transform_run(d, first + begin, n, &run);
+        tg_cache_transform_run(d, first + begin, n, inside, &run);
         for (size_t k = 0; k < n; k++) {
             screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
             depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
@@ -297,11 +299,11 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
     window_depth depth[2][TG_GRID_MAX_SIDES];
     size_t items = 0, quads = 0;
     p->stopped = 0;
-    transform_ring(d, p->v_first, n, screen[0], depth[0]);
+    transform_ring(d, p->v_first, n, p->inside, screen[0], depth[0]);
     for (size_t r = 0; r < p->grid_strips; r++) {
         const int lo = (int)(r & 1), hi = !lo;  /* ring r, ring r + 1 */
         const size_t base = p->v_first + r * n;
-        transform_ring(d, base + n, n, screen[hi], depth[hi]);
+        transform_ring(d, base + n, n, p->inside, screen[hi], depth[hi]);
         for (size_t k = r ? 0 : p->first_quad; k < n; k++, quads++) {
             if (items + 2 > p->room) {
                 p->stopped = 1, p->stop = quads;
@@ -677,7 +679,7 @@ static batch *context_batch(tg_context *ctx)
 }
 
 static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end,
-                     size_t room, size_t grid_sides, size_t grid_strips)
+                     size_t room, size_t grid_sides, size_t grid_strips, int inside)
 {
     /* A batch with grid parts keeps GRID_PART slots free at its end, for the
      * rest of one that runs out of room (set_up_the_rest). */
@@ -688,7 +690,7 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
     b->parts[b->part_count++] =
-        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, 0};
+        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, 0, inside};
     b->slots_used += room;
 }
 
@@ -706,7 +708,8 @@ static size_t grid_room(const batch *b, size_t count)
     return want < (double)count ? (size_t)want : count;
 }
 
-int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle)
+int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle,
+                         int inside)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
@@ -717,7 +720,7 @@ int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t
         size_t v_first = first_vertex + r * sides;
         size_t count = 2 * sides * strips;
         add_part(b, d, first_triangle + 2 * sides * r, count, v_first, v_first + (strips + 1) * sides,
-                 grid_room(b, count), sides, strips);
+                 grid_room(b, count), sides, strips, inside);
     }
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;
@@ -741,7 +744,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
-        add_part(b, d, t, count, v_first, v_end, count, 0, 0);
+        add_part(b, d, t, count, v_first, v_end, count, 0, 0, 0);
     }
     if (f) f->end_part = b->part_count;
     if (!d->ctx->batch_open) flush_batch(b);

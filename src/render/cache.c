@@ -68,7 +68,7 @@ void tg_cache_transform(mesh_draw *d, size_t i)
  * vertex (at full detail a frame transforms a million). A vertex already
  * done in this draw is done again, to the same bits. */
 #define RUN TG_VERTEX_RUN
-void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, screen_run *out)
+void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int inside, screen_run *out)
 {
     tg_clip_run clip;
     const float *positions = d->mesh->positions + 3 * first;
@@ -78,7 +78,8 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, screen_r
         positions = memcpy(last, positions, 3 * n * sizeof(float));
     }
     tg_vertex_positions(&d->xf, positions, &clip);
-    tg_outcodes(&d->planes, &clip, out->code);
+    if (inside) memset(out->code, 0, sizeof out->code);
+    else tg_outcodes(&d->planes, &clip, out->code);
     tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
 }
 
@@ -91,7 +92,7 @@ void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)
     screen_run run;
     for (size_t begin = first; begin < end; begin += RUN) {
         size_t n = end - begin < RUN ? end - begin : RUN;
-        tg_cache_transform_run(d, begin, n, &run);
+        tg_cache_transform_run(d, begin, n, 0, &run);
         for (size_t k = 0; k < n; k++) {
             screen_vertex *s = &d->screen[begin + k];
             s->generation = d->generation;

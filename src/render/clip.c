@@ -125,6 +125,40 @@ int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex
  * left plane w + x >= 0 is (row 3 + row 0) . (p, 1) >= 0. A sphere wholly on
  * the outer side of one plane gives no fragment. The test is loose by 0.1%
  * and a little more so float rounding can only keep a sphere, never drop it. */
+/* Each clip plane as a function of the object point p: the plane's
+ * coefficients (a, b, c, e) times the rows of mvp give q . (p, 1). Over the
+ * sphere its least value is q . (centre, 1) - radius |q_xyz|. The vertex
+ * stage computes it in float, a row of mvp in four roundings and the
+ * plane's sum in four more, so that it is off by at most 8.1 u (u = 2^-24)
+ * times the sum of |coefficient| |term| over the terms: the sphere must
+ * clear every plane by twice that (MARGIN), in exact arithmetic, for each
+ * vertex's float distance to be >= 0 (tg_outcode's test). The doubles here
+ * add errors a billion times smaller. NaN anywhere fails the test. */
+#define MARGIN 1e-6
+int tg_sphere_inside(const tg_context *ctx, tg_vec3 c, float radius)
+{
+    tg_transform xf = tg_transform_for(ctx);
+    tg_clip_planes planes;
+    tg_clip_planes_for(ctx, &planes);
+    const float *e = xf.mvp.m;  /* row r, column j at e[4 j + r] */
+    const double centre[3] = {c.x, c.y, c.z}, r = radius;
+    if (!(r >= 0)) return 0;
+    for (int i = 0; i < TG_CLIP_PLANES; i++) {
+        const float coef[4] = {planes.p[i].a, planes.p[i].b, planes.p[i].c, planes.p[i].e};
+        double q[4] = {0, 0, 0, 0}, size = 0;
+        for (int row = 0; row < 4; row++) {
+            double terms = fabs((double)e[12 + row]);
+            for (int j = 0; j < 4; j++) q[j] += (double)coef[row] * e[4 * j + row];
+            for (int j = 0; j < 3; j++) terms += fabs((double)e[4 * j + row]) * (fabs(centre[j]) + r);
+            size += fabs((double)coef[row]) * terms;
+        }
+        double least = q[0] * centre[0] + q[1] * centre[1] + q[2] * centre[2] + q[3] -
+                       r * sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+        if (!(least > MARGIN * size)) return 0;
+    }
+    return 1;
+}
+
 int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
 {
     tg_mat4 m = tg_mat4_mul(ctx->projection, ctx->modelview);

@@ -72,7 +72,9 @@ typedef struct screen_run {
     int32_t sx[TG_VERTEX_RUN], sy[TG_VERTEX_RUN];
     double z[TG_VERTEX_RUN], inv_w[TG_VERTEX_RUN];
 } screen_run;
-void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, screen_run *out);
+/* inside: the caller knows every one of the vertices is inside the clip
+ * planes (tg_sphere_inside), so their codes are 0 without a test. */
+void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int inside, screen_run *out);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
 /* The same for many vertices (faces[k] for vertices[k]), lit in runs;
@@ -109,7 +111,8 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
 /* The same for the strips between `rings` rings of `sides` vertices from
  * first_vertex (tg_draw_grid_part), 3 <= sides <= TG_GRID_MAX_SIDES. */
 #define TG_GRID_MAX_SIDES 512
-int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle);
+int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle,
+                         int inside);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 

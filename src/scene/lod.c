@@ -507,7 +507,9 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
             if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, inner_culled, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
-            else if (is_grid(t, c)) rc = tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle);
+            else if (is_grid(t, c))
+                rc = tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1,
+                                               c->first_triangle, c->centre, c->radius);
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         ctx->cull = own_cull;
