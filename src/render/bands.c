@@ -43,10 +43,10 @@
 /* Triangles per grid part, in whole strips. A grid part transforms its
  * first and last rings, which its neighbours transform too: at 360 sides
  * it has 5 strips, and a tube's chunk of 9 strips transforms 11 rings
- * (with PART, 2 strips a part, 15). Whole chunks (4 PART) were faster
- * still from outside but 10% slower inside, with fewer parts to share. */
+ * (with PART, 2 strips a part, 15). Twice as many strips are used where a
+ * batch holds many parts (strips_per_part). */
 #define GRID_PART (2 * PART)
-#define BATCH (16 * PART)    /* triangle slots per batch (6 MB of them) */
+#define BATCH (16 * PART)    /* triangle slots per batch (some 15 MB of them) */
 #define MAX_PARTS (BATCH / 64 + 64)
 /* Rows per raster task: whole tile rows, so that a tile's dirty mark is
  * one task's (occlusion.c). Two of them: inside the tube a triangle spans
@@ -105,7 +105,7 @@ typedef struct batch {
      * (submitted, drawn) do not depend on the frame before. */
     double grid_kept, kept_now;
     int grid_seen, seen_now;
-    int has_grid;
+    size_t spare;            /* slots kept free at the end: the largest part that may run out of room */
     item *items;             /* BATCH slots */
     tg_triangle *pieces;     /* clipped triangles' pieces */
     size_t piece_count, piece_capacity;
@@ -596,7 +596,7 @@ static size_t drawable_end(const batch *b)
 
 /* A grid part that ran out of room, its items drawn, becomes the quads it
  * did not set up, and these are set up and lit, in the slots kept free at
- * the batch's end: all of them fit there. */
+ * the batch's end (b->spare): all of them fit there. */
 static void set_up_the_rest(batch *b, size_t index)
 {
     part *p = &b->parts[index];
@@ -655,7 +655,7 @@ static void flush_batch(batch *b)
     b->part_count = 0;
     b->slots_used = 0;
     b->piece_count = 0;
-    b->has_grid = 0;
+    b->spare = 0;
 }
 
 /* The batch lives in the context's batch scratch, so that a frame's chunks
@@ -681,11 +681,11 @@ static batch *context_batch(tg_context *ctx)
 static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end,
                      size_t room, size_t grid_sides, size_t grid_strips, int inside)
 {
-    /* A batch with grid parts keeps GRID_PART slots free at its end, for the
-     * rest of one that runs out of room (set_up_the_rest). */
-    size_t slots = grid_sides || b->has_grid ? BATCH - GRID_PART : BATCH;
-    if (b->part_count == MAX_PARTS || b->slots_used + room > slots) flush_batch(b);
-    b->has_grid |= grid_sides != 0;
+    /* Room for the rest of any part that may run out of room, kept free at
+     * the batch's end (set_up_the_rest). */
+    size_t may_run_out = room < count ? count : 0, spare = may_run_out > b->spare ? may_run_out : b->spare;
+    if (b->part_count == MAX_PARTS || b->slots_used + room + spare > BATCH) flush_batch(b), spare = may_run_out;
+    b->spare = spare;
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
@@ -708,13 +708,25 @@ static size_t grid_room(const batch *b, size_t count)
     return want < (double)count ? (size_t)want : count;
 }
 
+/* Where set-up keeps few of a grid's triangles (from outside at full
+ * detail), a batch holds dozens of parts, and parts of twice the strips
+ * share out as well while transforming fewer rings twice: 6-7% faster
+ * there. Where it keeps many (inside), a batch holds only a few parts, and
+ * the smaller ones share out better between the threads. */
+#define FEW_KEPT 0.2
+static size_t strips_per_part(const batch *b, size_t sides)
+{
+    size_t strips = GRID_PART / (2 * sides) ? GRID_PART / (2 * sides) : 1;
+    return b->grid_seen && b->grid_kept < FEW_KEPT ? 2 * strips : strips;
+}
+
 int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle,
                          int inside)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
     if (!d->ctx->batch_open) b->grid_seen = 0;
-    size_t per_part = GRID_PART / (2 * sides) ? GRID_PART / (2 * sides) : 1;  /* whole strips */
+    size_t per_part = strips_per_part(b, sides);
     for (size_t r = 0; r + 1 < rings; r += per_part) {
         size_t strips = rings - 1 - r < per_part ? rings - 1 - r : per_part;
         size_t v_first = first_vertex + r * sides;
