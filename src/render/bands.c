@@ -254,39 +254,49 @@ static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], c
     return 1;
 }
 
-/* The ring of `sides` vertices from `first` through the vertex stage, into
- * one of the set-up task's two rings (the same bits as the cache's). */
-static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int inside, screen_vertex *screen,
-                           window_depth *depth)
+/* One of a grid set-up task's two rings: its vertices through the vertex
+ * stage (the same bits as the cache's), and where each lies among the
+ * pixel centres (cell_of). */
+typedef struct ring {
+    screen_vertex screen[TG_GRID_MAX_SIDES];
+    window_depth depth[TG_GRID_MAX_SIDES];
+    int32_t cell_x[TG_GRID_MAX_SIDES], cell_y[TG_GRID_MAX_SIDES];
+} ring;
+
+/* A snapped coordinate's place among pixel centres (i + 1/2): twice the
+ * number of the last centre at or before it, plus 1 if it is on that
+ * centre. A span of coordinates holds no centre exactly when all of them
+ * have the same even cell: then their least is not on a centre and their
+ * greatest is before the next (tg_holds_centre's test, taken apart per
+ * vertex). A vertex outside a clip plane gets the odd cell 1. */
+static int32_t cell_of(int32_t v, unsigned code)
+{
+    const int32_t positive = (int32_t)4 << 24;  /* beyond the snap limit, a multiple of TG_SUBPIXEL_ONE */
+    int32_t t = v - TG_SUBPIXEL_ONE / 2 + positive;
+    return code ? 1 : (t >> TG_SUBPIXEL_BITS) * 2 + ((t & (TG_SUBPIXEL_ONE - 1)) == 0);
+}
+
+/* The ring of `sides` vertices from `first` through the vertex stage. */
+static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int inside, ring *out)
 {
     screen_run run;
     for (size_t begin = 0; begin < sides; begin += TG_VERTEX_RUN) {
         size_t n = sides - begin < TG_VERTEX_RUN ? sides - begin : TG_VERTEX_RUN;
         tg_cache_transform_run(d, first + begin, n, inside, &run);
         for (size_t k = 0; k < n; k++) {
-            screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
-            depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
+            out->screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
+            out->depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
+            out->cell_x[begin + k] = cell_of(run.sx[k], run.code[k]);
+            out->cell_y[begin + k] = cell_of(run.sy[k], run.code[k]);
         }
     }
 }
 
 /* Do the four corners of a quad, all inside the clip volume, span no pixel
- * centre? Then neither of its triangles does (each one's box lies in the
- * quad's), and set-up would drop both: one test for the two. From outside
- * at full detail that is most quads. (tg_box_holds_centre's loop over
- * 64-bit copies of the four, tried in its place, was 13% slower there.) */
-static int quad_between_centres(const screen_vertex *a, const screen_vertex *b, const screen_vertex *c,
-                                const screen_vertex *d)
-{
-    if (a->code | b->code | c->code | d->code) return 0;
-    int32_t x_lo = a->sx < b->sx ? a->sx : b->sx, x_hi = a->sx < b->sx ? b->sx : a->sx;
-    int32_t y_lo = a->sy < b->sy ? a->sy : b->sy, y_hi = a->sy < b->sy ? b->sy : a->sy;
-    x_lo = c->sx < x_lo ? c->sx : x_lo, x_hi = c->sx > x_hi ? c->sx : x_hi;
-    x_lo = d->sx < x_lo ? d->sx : x_lo, x_hi = d->sx > x_hi ? d->sx : x_hi;
-    y_lo = c->sy < y_lo ? c->sy : y_lo, y_hi = c->sy > y_hi ? c->sy : y_hi;
-    y_lo = d->sy < y_lo ? d->sy : y_lo, y_hi = d->sy > y_hi ? d->sy : y_hi;
-    return !(tg_holds_centre(x_lo, x_hi) && tg_holds_centre(y_lo, y_hi));
-}
+ * centre in x, or none in y? Then neither of its triangles covers one (each
+ * one's box lies in the quad's), and set-up would drop both: one test for
+ * the two. From outside at full detail that is most quads. */
+static int quad_between_centres(int32_t a, int32_t b, int32_t c, int32_t d) { return ((a ^ b) | (a ^ c) | (a ^ d) | (a & 1)) == 0; }
 
 /* A grid part: its rings transformed one after the other, each strip's
  * quads (a, b, c), (a, c, d) set up in the mesh's own order, from a = ring r
@@ -295,26 +305,27 @@ static int quad_between_centres(const screen_vertex *a, const screen_vertex *b, 
 static size_t set_up_grid(mesh_draw *d, part *p, item *out)
 {
     const size_t n = p->grid_sides;
-    screen_vertex screen[2][TG_GRID_MAX_SIDES];
-    window_depth depth[2][TG_GRID_MAX_SIDES];
+    ring rings[2];
     size_t items = 0, quads = 0;
     p->stopped = 0;
-    transform_ring(d, p->v_first, n, p->inside, screen[0], depth[0]);
+    transform_ring(d, p->v_first, n, p->inside, &rings[0]);
     for (size_t r = 0; r < p->grid_strips; r++) {
-        const int lo = (int)(r & 1), hi = !lo;  /* ring r, ring r + 1 */
+        const ring *lo = &rings[r & 1], *hi = &rings[!(r & 1)];  /* ring r, ring r + 1 */
         const size_t base = p->v_first + r * n;
-        transform_ring(d, base + n, n, p->inside, screen[hi], depth[hi]);
+        transform_ring(d, base + n, n, p->inside, &rings[!(r & 1)]);
         for (size_t k = r ? 0 : p->first_quad; k < n; k++, quads++) {
             if (items + 2 > p->room) {
                 p->stopped = 1, p->stop = quads;
                 return items;
             }
             size_t k1 = k + 1 == n ? 0 : k + 1;
+            if (quad_between_centres(lo->cell_x[k], lo->cell_x[k1], hi->cell_x[k1], hi->cell_x[k]) ||
+                quad_between_centres(lo->cell_y[k], lo->cell_y[k1], hi->cell_y[k1], hi->cell_y[k]))
+                continue;
             const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
             const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
-            const screen_vertex *a = &screen[lo][k], *b = &screen[lo][k1], *c = &screen[hi][k1], *e = &screen[hi][k];
-            if (quad_between_centres(a, b, c, e)) continue;
-            const window_depth *za = &depth[lo][k], *zb = &depth[lo][k1], *zc = &depth[hi][k1], *ze = &depth[hi][k];
+            const screen_vertex *a = &lo->screen[k], *b = &lo->screen[k1], *c = &hi->screen[k1], *e = &hi->screen[k];
+            const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
             items += (size_t)set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c},
                                              (const window_depth *[3]){za, zb, zc}, &out[items]);
             items += (size_t)set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e},
