@@ -173,7 +173,10 @@ int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
 int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
                               size_t first_triangle, tg_vec3 centre, float radius)
 {
-    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, tg_sphere_inside(ctx, centre, radius));
+    /* Inside, the vertex stage also leaves out the snap's clamp, which the
+     * guard band keeps idle unless it or the viewport is set very wide. */
+    int inside = tg_window_within_snap_limit(ctx) && tg_sphere_inside(ctx, centre, radius);
+    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, inside);
 }
 
 int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,

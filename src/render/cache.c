@@ -73,14 +73,19 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int insi
     tg_clip_run clip;
     const float *positions = d->mesh->positions + 3 * first;
     float last[3 * RUN];
-    if (n < RUN) {  /* a short run, padded with the origin */
+    if (n < RUN) {  /* a short run, padded with the origin, or if inside with its first point (inside too) */
         memset(last, 0, sizeof last);
         positions = memcpy(last, positions, 3 * n * sizeof(float));
+        for (size_t k = n; inside && k < RUN; k++) memcpy(last + 3 * k, positions, 3 * sizeof(float));
     }
     tg_vertex_positions(&d->xf, positions, &clip);
-    if (inside) memset(out->code, 0, sizeof out->code);
-    else tg_outcodes(&d->planes, &clip, out->code);
-    tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
+    if (inside) {
+        memset(out->code, 0, sizeof out->code);
+        tg_window_snapped_inside(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
+    } else {
+        tg_outcodes(&d->planes, &clip, out->code);
+        tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
+    }
 }
 
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)

@@ -73,7 +73,8 @@ typedef struct screen_run {
     double z[TG_VERTEX_RUN], inv_w[TG_VERTEX_RUN];
 } screen_run;
 /* inside: the caller knows every one of the vertices is inside the clip
- * planes (tg_sphere_inside), so their codes are 0 without a test. */
+ * planes (tg_sphere_inside), so their codes are 0 without a test, and that
+ * tg_window_within_snap_limit holds (tg_window_snapped_inside). */
 void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int inside, screen_run *out);
 /* Lights the faces (TG_FACE_*) of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);

@@ -175,6 +175,12 @@ tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v);
  * the outcode is 0). */
 void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
                        double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
+/* The same for a run whose every point is inside the clip planes (w > 0,
+ * x and y within the guard band) when tg_window_within_snap_limit holds:
+ * the clamp could change nothing, and is left out (15% less time). */
+int tg_window_within_snap_limit(const tg_context *ctx);
+void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
+                              int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* setup.c, in two phases so that a triangle covering no pixel costs no
  * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
  * biases, bounding box; 0 if nothing can be covered), then attributes.

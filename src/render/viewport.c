@@ -12,6 +12,8 @@
  */
 #include "pipeline.h"
 
+#include <math.h>
+
 /* The viewport's numbers, as the formulas above use them. */
 typedef struct window_map { double half_w, x0, half_h, y0, height; } window_map;
 
@@ -49,6 +51,37 @@ tg_window_vertex tg_to_window(const tg_context *ctx, const tg_clip_vertex *v)
     out.front = v->v + TG_FRONT_R;
     out.back = v->v + TG_BACK_R;
     return out;
+}
+
+/* tg_snap for a coordinate known to be well inside the snap limit (and a
+ * number): the clamp would change nothing, so it is left out. */
+static inline int32_t snap_unclamped(double coordinate)
+{
+    double s = coordinate * TG_SUBPIXEL_ONE + 0.5;
+    int32_t t = (int32_t)s;  /* towards zero... */
+    return t - ((double)t > s); /* ...so this is floor(s) */
+}
+
+int tg_window_within_snap_limit(const tg_context *ctx)
+{
+    const tg_viewport *vp = &ctx->viewport;
+    double g = ctx->guard_band + 1.0, h = (double)ctx->fb->height;  /* a pixel more for rounding at the planes */
+    double ends[4] = {vp->x - g, (double)vp->x + vp->width + g, h - ((double)vp->y + vp->height + g), h - (vp->y - g)};
+    for (int i = 0; i < 4; i++)
+        if (!(fabs(ends[i]) * TG_SUBPIXEL_ONE < TG_SNAP_LIMIT / 2)) return 0;
+    return 1;
+}
+
+void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
+                              int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN])
+{
+    const window_map m = map_of(ctx);
+    for (int i = 0; i < TG_VERTEX_RUN; i++) {
+        inv_w[i] = 1.0 / (double)run->w[i];
+        sx[i] = snap_unclamped(window_x(&m, run->x[i], inv_w[i]));
+        sy[i] = snap_unclamped(window_y(&m, run->y[i], inv_w[i]));
+        z[i] = window_z(ctx, run->z[i], inv_w[i]);
+    }
 }
 
 void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
