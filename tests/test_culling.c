@@ -468,6 +468,14 @@ static void test_sphere_inside_means_no_vertex_is_clipped(void **state)
             }
         }
         assert_int_equal(clipped, 0);
+        /* And the default guard band keeps the snap's clamp idle inside the
+         * planes (tg_window_snapped_inside), but one wider than the snap
+         * limit does not. */
+        assert_true(tg_window_within_snap_limit(ctx));
+        double band = ctx->guard_band;
+        ctx->guard_band = 70000;
+        assert_false(tg_window_within_snap_limit(ctx));
+        ctx->guard_band = band;
         if (k == 0 || k == 3) assert_true(inside * 10 > t->chunk_count * 9);
         if (k == 2 || k >= 4) assert_true(inside > 0 && inside < t->chunk_count);
     }
