@@ -120,11 +120,6 @@ int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex
     return 1;
 }
 
-/* Culling (an optimisation that may never change a pixel): a plane of the
- * view volume is a row combination of M = projection * modelview, e.g. the
- * left plane w + x >= 0 is (row 3 + row 0) . (p, 1) >= 0. A sphere wholly on
- * the outer side of one plane gives no fragment. The test is loose by 0.1%
- * and a little more so float rounding can only keep a sphere, never drop it. */
 /* Each clip plane as a function of the object point p: the plane's
  * coefficients (a, b, c, e) times the rows of mvp give q . (p, 1). Over the
  * sphere its least value is q . (centre, 1) - radius |q_xyz|. The vertex
@@ -159,6 +154,11 @@ int tg_sphere_inside(const tg_context *ctx, tg_vec3 c, float radius)
     return 1;
 }
 
+/* Culling (an optimisation that may never change a pixel): a plane of the
+ * view volume is a row combination of M = projection * modelview, e.g. the
+ * left plane w + x >= 0 is (row 3 + row 0) . (p, 1) >= 0. A sphere wholly on
+ * the outer side of one plane gives no fragment. The test is loose by 0.1%
+ * and a little more so float rounding can only keep a sphere, never drop it. */
 int tg_sphere_visible(const tg_context *ctx, tg_vec3 c, float radius)
 {
     tg_mat4 m = tg_mat4_mul(ctx->projection, ctx->modelview);
