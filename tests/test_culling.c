@@ -361,8 +361,9 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
  * (the near plane cutting the wall: clipped triangles), on one thread and
  * on three, and when parts run out of item room and are resumed; and so
  * do grids that give a bounding sphere (tg_draw_grid_part_bounded, the
- * clip-plane tests left out where the sphere is inside). And the wall's
- * indices are the grid's: tube.c and the grid agree. */
+ * clip-plane tests left out where the sphere is inside), with each way of
+ * lighting. And the wall's indices are the grid's: tube.c and the grid
+ * agree. */
 static void test_grid_draws_match_indexed_draws(void **state)
 {
     (void)state;
@@ -424,6 +425,26 @@ static void test_grid_draws_match_indexed_draws(void **state)
     /* Inside views after outside ones: grid parts ran out of the room the
      * outside shares gave them, and were resumed (bands.c). */
     assert_true(resumed > 0);
+    /* Grid parts light their vertices themselves: the same colours with
+     * one-sided lighting (the thesis's preset), flat shading, no lighting,
+     * and normals as colours, from outside and from inside the wall. */
+    for (int k = 0; k < 8; k++) {
+        tg_style other = tg_style_for(k % 4 == 0 ? TG_PRESET_SEED : TG_PRESET_DEFAULT);
+        other.lod = 0;
+        other.stage = k % 4 == 1 ? TG_STAGE_FLAT : k % 4 == 2 ? TG_STAGE_UNLIT : k % 4 == 3 ? TG_STAGE_NORMALS : TG_STAGE_FINAL;
+        tg_view view = tg_view_start();
+        if (k < 4) view.kind = TG_VIEW_LEFT;
+        else view = close;
+        ctx->executor = tg_pool_executor(pool);
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &other), 0);
+        draw_wall(ctx, t, INDEXED, other.background);
+        memcpy(indexed, d.fb.color, pixels * 4);
+        size_t drawn = ctx->stats.drawn;
+        draw_wall(ctx, t, BOUNDED_GRIDS, other.background);
+        assert_memory_equal(d.fb.color, indexed, pixels * 4);
+        assert_int_equal(ctx->stats.drawn, drawn);
+        assert_true(drawn > 1000);
+    }
     ctx->executor = (tg_executor){0};
     tg_pool_destroy(pool);
     free(indexed);

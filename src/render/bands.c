@@ -8,7 +8,7 @@
  *
  *   0. vertices: the parts' fills run (tg_draw_mesh_part_filled), then
  *                their vertex ranges, merged, transformed in blocks (but
- *                for grid parts, below);
+ *                for grid parts, which do theirs in phase 1);
  *   1. set-up:   each part's triangles set up, in order, into the part's own
  *                slots, with the faces each vertex is wanted lit for marked
  *                in mesh_draw.wanted (vertices whose triangles cover no
@@ -17,15 +17,19 @@
  *                between rings of a tube) transforms its rings here, one
  *                after the other into the task's own two rings, and makes
  *                its quads' triangles from them: no index is read, and no
- *                vertex goes through the cache's arrays. Most of its quads
+ *                vertex goes through the cache's arrays; it lights the
+ *                vertices of its kept triangles itself, strip by strip,
+ *                and sets up their colours (READY). Most of its quads
  *                cover no pixel centre, so it is given item slots for the
  *                share that the last batch kept (grid_room); if they run
  *                out, it stops, and after the parts up to it are drawn
  *                the rest of it is set up in slots kept free for that;
- *   2. lighting: the wanted vertices, each once, in blocks of the ranges;
+ *   2. lighting: the wanted vertices, each once, in blocks of the ranges
+ *                (of the parts that are not grids);
  *   3. (serial)  the few triangles that need clipping clipped, their
- *                vertices lit already;
- *   4. colours:  each part's triangles take their vertices' colours;
+ *                vertices lit already (a grid part's: lit here, as met);
+ *   4. colours:  each part's triangles take their vertices' colours (a
+ *                grid part's have them already);
  *   5. pixels:   the triangles sorted into stripes of 32 rows (in order), and
  *                each stripe drawn by one task, so that its part of the
  *                depth and colour buffers stays in the core's cache.
@@ -55,7 +59,8 @@
 #define STRIPE_ROWS (2 * TG_TILE)
 #define VERTEX_BLOCK 2048
 
-enum { SKIP, SET_UP, CLIPPED };
+/* READY: a grid part's, its colours set up in phase 1 already */
+enum { SKIP, SET_UP, CLIPPED, READY };
 
 typedef struct item {
     tg_triangle t;
@@ -111,10 +116,9 @@ typedef struct batch {
     size_t piece_count, piece_capacity;
     filled fills[MAX_PARTS]; /* phase 0's first tasks: every fill has its parts here */
     size_t fill_count;
-    range *blocks;           /* every part's vertex ranges in blocks: phase 2's tasks */
+    range *blocks;           /* the vertex ranges of the parts that are not grid parts, in blocks: phase 0's and 2's tasks */
     size_t block_count, block_capacity;
-    range *transform;        /* those of the parts that are not grid parts: phase 0's tasks */
-    size_t transform_count, transform_capacity;
+    int blocks_ok;           /* 0: out of memory for them */
     const tg_triangle **binned;  /* phase 5: the triangles of stripe s are binned[bin[s] .. bin[s + 1]) */
     size_t *bin, bin_slots, binned_capacity;
     size_t *fragments;           /* phase 5: counted per stripe (one task each), summed after */
@@ -131,15 +135,16 @@ static int by_first(const void *a, const void *b)
     return x->first < y->first ? -1 : (x->first > y->first);
 }
 
-/* The parts' vertex ranges (those of grid parts too, or not), merged
- * (neighbouring chunks share a ring) and cut into blocks: no vertex is in
- * two blocks. 0, or -1 out of memory (*blocks untouched). */
-static int blocks_of(const batch *b, int with_grids, range **blocks, size_t *count, size_t *capacity)
+/* The vertex ranges of the parts that are not grid parts (which do their
+ * own vertices), merged (neighbouring chunks share a ring) and cut into
+ * blocks: no vertex is in two blocks. 0, or -1 out of memory (*blocks
+ * untouched). */
+static int blocks_of(const batch *b, range **blocks, size_t *count, size_t *capacity)
 {
     range merged[MAX_PARTS];
     size_t n = 0;
     for (size_t i = 0; i < b->part_count; i++)
-        if (with_grids || !b->parts[i].grid_sides) merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
+        if (!b->parts[i].grid_sides) merged[n++] = (range){b->parts[i].v_first, b->parts[i].v_end};
     qsort(merged, n, sizeof *merged, by_first);
     size_t m = 0;
     for (size_t i = 0; i < n; i++) {
@@ -168,9 +173,9 @@ static int blocks_of(const batch *b, int with_grids, range **blocks, size_t *cou
  * transforms the vertices now, and lighting goes by the parts' ranges. */
 static void vertex_blocks(batch *b)
 {
-    if (blocks_of(b, 1, &b->blocks, &b->block_count, &b->block_capacity) != 0) b->block_count = 0;
-    if (blocks_of(b, 0, &b->transform, &b->transform_count, &b->transform_capacity) != 0) {
-        b->transform_count = 0;
+    b->blocks_ok = blocks_of(b, &b->blocks, &b->block_count, &b->block_capacity) == 0;
+    if (!b->blocks_ok) {
+        b->block_count = 0;
         for (size_t i = 0; i < b->part_count; i++)
             if (!b->parts[i].grid_sides)
                 for (size_t v = b->parts[i].v_first; v < b->parts[i].v_end; v++)
@@ -205,7 +210,7 @@ static void transform_block(void *data, size_t task)
 {
     batch *b = data;
     mesh_draw *d = b->d;
-    tg_cache_transform_block(d, b->transform[task].first, b->transform[task].end);
+    tg_cache_transform_block(d, b->blocks[task].first, b->blocks[task].end);
 }
 
 /* ---- phase 1: set-up ---- */
@@ -228,17 +233,15 @@ static int hidden(const mesh_draw *d, const tg_triangle *t, const window_depth *
 }
 
 /* Sets up triangle idx, its vertices v (from the vertex stage) and, read
- * only if it covers a pixel centre, w, into *it; 1 if it is kept (set up,
- * or to be clipped), 0 if it shows nowhere. */
+ * only if it covers a pixel centre, w, into *it; 1 if it is kept (SET_UP,
+ * or CLIPPED: clipped in phase 3), 0 if it shows nowhere. */
 static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], const screen_vertex *const v[3],
                            const window_depth *const w[3], item *it)
 {
     if (v[0]->code & v[1]->code & v[2]->code) return 0;  /* wholly outside one plane */
     for (int k = 0; k < 3; k++) it->idx[k] = idx[k];
-    if (v[0]->code | v[1]->code | v[2]->code) {  /* clipped in phase 3, its vertices lit in phase 2 for both faces */
+    if (v[0]->code | v[1]->code | v[2]->code) {
         it->kind = CLIPPED;
-        for (int k = 0; k < 3; k++)
-            for (size_t f = 0; f < 2; f++) atomic_store_explicit(&d->wanted[2 * idx[k] + f], 1, memory_order_relaxed);
         return 1;
     }
     int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
@@ -247,20 +250,36 @@ static int set_up_triangle(mesh_draw *d, const part *p, const uint32_t idx[3], c
     if (hidden(d, &it->t, w)) return 0;  /* behind what an earlier batch drew: not even lit */
     it->kind = SET_UP;
     for (int k = 0; k < 3; k++) it->z[k] = w[k]->z, it->inv_w[k] = w[k]->inv_w;
-    size_t face = it->front ? 0 : 1;
-    for (int k = 0; k < 3; k++)  /* a load first: most are wanted already, by a neighbouring triangle */
-        if (!atomic_load_explicit(&d->wanted[2 * idx[k] + face], memory_order_relaxed))
-            atomic_store_explicit(&d->wanted[2 * idx[k] + face], 1, memory_order_relaxed);  /* another part may store its 1 too */
     return 1;
 }
 
+/* Marks the faces a kept triangle's vertices are to be lit for in phase 2:
+ * the face it shows, or both when it is clipped (in phase 3). */
+static void mark_wanted(mesh_draw *d, const item *it)
+{
+    for (int k = 0; k < 3; k++)
+        for (size_t f = 0; f < 2; f++) {
+            if (it->kind == SET_UP && f != (it->front ? 0u : 1u)) continue;
+            _Atomic unsigned char *w = &d->wanted[2 * it->idx[k] + f];
+            /* a load first: most are wanted already, by a neighbouring triangle */
+            if (!atomic_load_explicit(w, memory_order_relaxed)) atomic_store_explicit(w, 1, memory_order_relaxed);
+        }
+}
+
 /* One of a grid set-up task's two rings: its vertices through the vertex
- * stage (the same bits as the cache's), and where each lies among the
- * pixel centres (cell_of). */
+ * stage (the same bits as the cache's), where each lies among the pixel
+ * centres (cell_of), and the colours of those its kept triangles show,
+ * lit here rather than in phase 2 (ring_lighting). */
 typedef struct ring {
+    size_t first;                          /* its first vertex in the mesh */
     screen_vertex screen[TG_GRID_MAX_SIDES];
     window_depth depth[TG_GRID_MAX_SIDES];
     int32_t cell_x[TG_GRID_MAX_SIDES], cell_y[TG_GRID_MAX_SIDES];
+    unsigned char lit[TG_GRID_MAX_SIDES];  /* TG_FACE_* bits: wanted, then lit */
+    unsigned char bad[TG_GRID_MAX_SIDES];  /* TG_FACE_* bits of colours that are not finite */
+    float color[TG_GRID_MAX_SIDES][2][4];  /* front and back */
+    uint32_t wanted[2][TG_GRID_MAX_SIDES]; /* per face: the vertices to light next */
+    size_t wanted_count[2];
 } ring;
 
 /* A snapped coordinate's place among pixel centres (i + 1/2): twice the
@@ -279,6 +298,10 @@ static int32_t cell_of(int32_t v, unsigned code)
 /* The ring of `sides` vertices from `first` through the vertex stage. */
 static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int inside, ring *out)
 {
+    out->first = first;
+    out->wanted_count[0] = out->wanted_count[1] = 0;
+    memset(out->lit, 0, sides);
+    memset(out->bad, 0, sides);
     screen_run run;
     for (size_t begin = 0; begin < sides; begin += TG_VERTEX_RUN) {
         size_t n = sides - begin < TG_VERTEX_RUN ? sides - begin : TG_VERTEX_RUN;
@@ -298,10 +321,84 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int i
  * the two. From outside at full detail that is most quads. */
 static int quad_between_centres(int32_t a, int32_t b, int32_t c, int32_t d) { return ((a ^ b) | (a ^ c) | (a ^ d) | (a & 1)) == 0; }
 
+/* ---- a grid part's colours, in its own set-up task ----
+ *
+ * A grid part lights the vertices of its kept triangles itself, strip by
+ * strip, in its two rings: no vertex is marked wanted, none goes through
+ * the lighting phase or the cache's records, and the colours are the same
+ * numbers (tg_cache_light_into). A vertex of the rings shared with the
+ * neighbouring parts is lit by each of them alike. */
+
+/* The ring and side of mesh vertex v, a corner of a quad between lo and hi. */
+static ring *ring_of(ring *lo, ring *hi, uint32_t v, size_t *side)
+{
+    ring *r = v >= hi->first ? hi : lo;
+    *side = v - r->first;
+    return r;
+}
+
+static void want_lit(ring *lo, ring *hi, const item *it)
+{
+    int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
+    for (int k = 0; k < 3; k++) {
+        size_t side;
+        ring *r = ring_of(lo, hi, it->idx[k], &side);
+        if (r->lit[side] & face) continue;
+        r->lit[side] |= (unsigned char)face;
+        r->wanted[face == TG_FACE_BACK][r->wanted_count[face == TG_FACE_BACK]++] = it->idx[k];
+    }
+}
+
+static void light_ring(const mesh_draw *d, ring *r)
+{
+    float colors[TG_GRID_MAX_SIDES][4];
+    unsigned char bad[TG_GRID_MAX_SIDES];
+    for (int f = 0; f < 2; f++) {
+        size_t n = r->wanted_count[f];
+        if (!n) continue;
+        tg_cache_light_into(d, r->wanted[f], n, f ? TG_FACE_BACK : TG_FACE_FRONT, colors, bad);
+        for (size_t k = 0; k < n; k++) {
+            size_t side = r->wanted[f][k] - r->first;
+            memcpy(r->color[side][f], colors[k], sizeof colors[k]);
+            if (bad[k]) r->bad[side] |= (unsigned char)(f ? TG_FACE_BACK : TG_FACE_FRONT);
+        }
+        r->wanted_count[f] = 0;
+    }
+}
+
+/* The kept triangles items[first, end) of a strip between lo and hi take
+ * their vertices' colours (tg_set_up_colors' numbers): READY, or SKIP where
+ * a colour they show is not finite. */
+static void colour_strip(mesh_draw *d, ring *lo, ring *hi, item *items, size_t first, size_t end)
+{
+    light_ring(d, lo);
+    light_ring(d, hi);
+    for (size_t i = first; i < end; i++) {
+        item *it = &items[i];
+        if (it->kind != SET_UP) continue;
+        int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
+        const float *colors[3][2];
+        int bad = 0;
+        for (int k = 0; k < 3; k++) {
+            size_t side;
+            ring *r = ring_of(lo, hi, it->idx[k], &side);
+            colors[k][0] = r->color[side][0], colors[k][1] = r->color[side][1];
+            bad |= r->bad[side] & face;
+        }
+        if (bad) {
+            it->kind = SKIP;
+            continue;
+        }
+        const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
+        tg_setup_attributes(d->ctx, &it->t, it->order, it->front, it->z, it->inv_w, colors, provoking);
+        it->kind = READY;
+    }
+}
+
 /* A grid part: its rings transformed one after the other, each strip's
  * quads (a, b, c), (a, c, d) set up in the mesh's own order, from a = ring r
- * side k, b = side k + 1, c = ring r + 1 side k + 1, d = ring r + 1 side k.
- * It stops before a quad that might not fit in its room. */
+ * side k, b = side k + 1, c = ring r + 1 side k + 1, d = ring r + 1 side k,
+ * and coloured. It stops before a quad that might not fit in its room. */
 static size_t set_up_grid(mesh_draw *d, part *p, item *out)
 {
     const size_t n = p->grid_sides;
@@ -309,14 +406,14 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
     size_t items = 0, quads = 0;
     p->stopped = 0;
     transform_ring(d, p->v_first, n, p->inside, &rings[0]);
-    for (size_t r = 0; r < p->grid_strips; r++) {
-        const ring *lo = &rings[r & 1], *hi = &rings[!(r & 1)];  /* ring r, ring r + 1 */
-        const size_t base = p->v_first + r * n;
-        transform_ring(d, base + n, n, p->inside, &rings[!(r & 1)]);
+    for (size_t r = 0; r < p->grid_strips && !p->stopped; r++) {
+        ring *lo = &rings[r & 1], *hi = &rings[!(r & 1)];  /* ring r, ring r + 1 */
+        const size_t base = p->v_first + r * n, strip_first = items;
+        transform_ring(d, base + n, n, p->inside, hi);
         for (size_t k = r ? 0 : p->first_quad; k < n; k++, quads++) {
             if (items + 2 > p->room) {
                 p->stopped = 1, p->stop = quads;
-                return items;
+                break;
             }
             size_t k1 = k + 1 == n ? 0 : k + 1;
             if (quad_between_centres(lo->cell_x[k], lo->cell_x[k1], hi->cell_x[k1], hi->cell_x[k]) ||
@@ -326,11 +423,14 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
             const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
             const screen_vertex *a = &lo->screen[k], *b = &lo->screen[k1], *c = &hi->screen[k1], *e = &hi->screen[k];
             const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
-            items += (size_t)set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c},
-                                             (const window_depth *[3]){za, zb, zc}, &out[items]);
-            items += (size_t)set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e},
-                                             (const window_depth *[3]){za, zc, ze}, &out[items]);
+            if (set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c}, (const window_depth *[3]){za, zb, zc},
+                                &out[items]))
+                if (out[items++].kind == SET_UP) want_lit(lo, hi, &out[items - 1]);
+            if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e}, (const window_depth *[3]){za, zc, ze},
+                                &out[items]))
+                if (out[items++].kind == SET_UP) want_lit(lo, hi, &out[items - 1]);
         }
+        colour_strip(d, lo, hi, out, strip_first, items);
     }
     return items;
 }
@@ -351,7 +451,7 @@ static void set_up_part(void *data, size_t task)
         if (!in_range(p, idx)) continue;
         const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
         const window_depth *w[3] = {&d->depth[idx[0]], &d->depth[idx[1]], &d->depth[idx[2]]};
-        n += (size_t)set_up_triangle(d, p, idx, v, w, &out[n]);
+        if (set_up_triangle(d, p, idx, v, w, &out[n])) mark_wanted(d, &out[n++]);
     }
     p->items = n;
 }
@@ -388,7 +488,8 @@ static void light_block(void *data, size_t task)
 /* Without phase 0's blocks (out of memory): the parts' ranges, here. */
 static void light_unblocked(batch *b)
 {
-    for (size_t i = 0; i < b->part_count; i++) light_wanted(b->d, b->parts[i].v_first, b->parts[i].v_end);
+    for (size_t i = 0; i < b->part_count; i++)
+        if (!b->parts[i].grid_sides) light_wanted(b->d, b->parts[i].v_first, b->parts[i].v_end);
 }
 
 /* ---- phase 3 (serial): clipping ---- */
@@ -444,6 +545,7 @@ static void colour_part(void *data, size_t task)
     for (size_t k = 0; k < p->items; k++) {
         item *it = &b->items[p->slot + k];
         if (it->kind == CLIPPED) drawn += it->pieces;
+        if (it->kind == READY) drawn++;
         if (it->kind != SET_UP) continue;
         const lit_vertex *v[3] = {&d->lit[it->idx[0]], &d->lit[it->idx[1]], &d->lit[it->idx[2]]};
         int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
@@ -466,7 +568,7 @@ static void each_triangle_of(batch *b, size_t part_index, void (*fn)(batch *, co
     const part *p = &b->parts[part_index];
     for (size_t k = 0; k < p->items; k++) {
         const item *it = &b->items[p->slot + k];
-        if (it->kind == SET_UP) fn(b, &it->t, key);
+        if (it->kind == SET_UP || it->kind == READY) fn(b, &it->t, key);
         else if (it->kind == CLIPPED)
             for (size_t j = 0; j < it->pieces; j++) fn(b, &b->pieces[it->piece0 + j], key);
     }
@@ -622,7 +724,6 @@ static void set_up_the_rest(batch *b, size_t index)
     b->first_part = index;
     set_up_part(b, 0);
     note_kept(b, p);
-    light_wanted(b->d, p->v_first, p->v_end);
 }
 
 /* The share the next batch's grid parts are given room for: the largest
@@ -645,13 +746,13 @@ static void flush_batch(batch *b)
     const tg_context *ctx = b->d->ctx;
     run_fills(b);
     vertex_blocks(b);
-    tg_run_tasks(ctx, b->transform_count, transform_block, b);
+    tg_run_tasks(ctx, b->block_count, transform_block, b);
     b->first_part = 0;
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
     b->kept_now = 0, b->seen_now = 0;
     for (size_t i = 0; i < b->part_count; i++)
         if (b->parts[i].grid_sides) note_kept(b, &b->parts[i]);
-    if (b->block_count) tg_run_tasks(ctx, b->block_count, light_block, b);
+    if (b->blocks_ok) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
     for (;;) {
         b->end_part = drawable_end(b);
@@ -805,7 +906,6 @@ void tg_batch_release(tg_context *ctx)
     batch *b = s->data;
     free(b->pieces);
     free(b->blocks);
-    free(b->transform);
     free(b->bin);
     free(b->fragments);
     free(b->cells);

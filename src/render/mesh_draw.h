@@ -81,6 +81,10 @@ int tg_cache_light(mesh_draw *d, uint32_t vertex, int faces);
 /* The same for many vertices (faces[k] for vertices[k]), lit in runs;
  * scratch: room for 4 n uint32_t. */
 void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned char *faces, size_t n, uint32_t *scratch);
+/* The colours of vertices[0, n) for one face (TG_FACE_*), as those two
+ * would store them, into colors[k]; bad[k] = 1 where one is not finite. */
+void tg_cache_light_into(const mesh_draw *d, const uint32_t *vertices, size_t n, int face, float (*colors)[4],
+                         unsigned char *bad);
 /* The vertex's lighting record, reset if it belongs to an earlier draw. */
 lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t vertex);
 /* Clip coordinates and colours of a vertex (lit for both faces), for clipping. */
