@@ -349,20 +349,29 @@ static void want_lit(ring *lo, ring *hi, const item *it)
     }
 }
 
-static void light_ring(const mesh_draw *d, ring *r)
+/* The vertices both rings want lit, face by face, in one list each (so
+ * that the lighting's runs are full). */
+static void light_rings(const mesh_draw *d, ring *lo, ring *hi)
 {
-    float colors[TG_GRID_MAX_SIDES][4];
-    unsigned char bad[TG_GRID_MAX_SIDES];
+    uint32_t vertices[2 * TG_GRID_MAX_SIDES];
+    float colors[2 * TG_GRID_MAX_SIDES][4];
+    unsigned char bad[2 * TG_GRID_MAX_SIDES];
+    ring *both[2] = {lo, hi};
     for (int f = 0; f < 2; f++) {
-        size_t n = r->wanted_count[f];
+        size_t n = 0;
+        for (int r = 0; r < 2; r++) {
+            memcpy(vertices + n, both[r]->wanted[f], both[r]->wanted_count[f] * sizeof *vertices);
+            n += both[r]->wanted_count[f];
+        }
         if (!n) continue;
-        tg_cache_light_into(d, r->wanted[f], n, f ? TG_FACE_BACK : TG_FACE_FRONT, colors, bad);
+        tg_cache_light_into(d, vertices, n, f ? TG_FACE_BACK : TG_FACE_FRONT, colors, bad);
         for (size_t k = 0; k < n; k++) {
-            size_t side = r->wanted[f][k] - r->first;
+            size_t side;
+            ring *r = ring_of(lo, hi, vertices[k], &side);
             memcpy(r->color[side][f], colors[k], sizeof colors[k]);
             if (bad[k]) r->bad[side] |= (unsigned char)(f ? TG_FACE_BACK : TG_FACE_FRONT);
         }
-        r->wanted_count[f] = 0;
+        lo->wanted_count[f] = hi->wanted_count[f] = 0;
     }
 }
 
@@ -371,8 +380,7 @@ static void light_ring(const mesh_draw *d, ring *r)
  * a colour they show is not finite. */
 static void colour_strip(mesh_draw *d, ring *lo, ring *hi, item *items, size_t first, size_t end)
 {
-    light_ring(d, lo);
-    light_ring(d, hi);
+    light_rings(d, lo, hi);
     for (size_t i = first; i < end; i++) {
         item *it = &items[i];
         if (it->kind != SET_UP) continue;

@@ -223,26 +223,31 @@ void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned 
  * colors[k], and bad[k] = 1 where one is not finite: the very numbers
  * tg_cache_light and tg_cache_light_many would store, for a caller that
  * keeps them itself (bands.c's grid parts). */
+#define LANES_WORTH 6  /* vertices left over below which one at a time is cheaper than a padded run */
 void tg_cache_light_into(const mesh_draw *d, const uint32_t *vertices, size_t n, int face, float (*colors)[4],
                          unsigned char *bad)
 {
     const tg_context *ctx = d->ctx;
     const tg_lighting *L = &ctx->lighting;
     int back = face == TG_FACE_BACK, lit_as = L->two_sided ? back : 0;  /* one-sided: both faces lit as the front */
-    if (ctx->vertex_output == TG_VERTEX_NORMAL || !tg_light_runs_apply(L, lit_as)) {
-        for (size_t k = 0; k < n; k++) {
-            tg_clip_vertex out;
-            uint32_t i = vertices[k];
-            tg_vertex_colors(ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
-                             read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), face, &out);
-            const float *c = out.v + (back ? TG_BACK_R : TG_FRONT_R);
-            for (int j = 0; j < 4; j++) colors[k][j] = c[j];
-            bad[k] = !finite4(c);
-        }
-        return;
+    /* In runs where the lighting allows (tg_light_runs_apply), all of them
+     * unless a run would be mostly padding; the rest one at a time. */
+    size_t lanes = 0;
+    if (ctx->vertex_output != TG_VERTEX_NORMAL && tg_light_runs_apply(L, lit_as)) {
+        lanes = n / TG_LIGHT_RUN * TG_LIGHT_RUN;
+        if (n - lanes >= LANES_WORTH) lanes = n;
     }
-    for (size_t first = 0; first < n; first += TG_LIGHT_RUN) {
-        size_t count = n - first < TG_LIGHT_RUN ? n - first : TG_LIGHT_RUN;
+    for (size_t k = lanes; k < n; k++) {
+        tg_clip_vertex out;
+        uint32_t i = vertices[k];
+        tg_vertex_colors(ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
+                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), face, &out);
+        const float *c = out.v + (back ? TG_BACK_R : TG_FRONT_R);
+        for (int j = 0; j < 4; j++) colors[k][j] = c[j];
+        bad[k] = !finite4(c);
+    }
+    for (size_t first = 0; first < lanes; first += TG_LIGHT_RUN) {
+        size_t count = lanes - first < TG_LIGHT_RUN ? lanes - first : TG_LIGHT_RUN;
         tg_light_lanes in, out;
         for (size_t l = 0; l < TG_LIGHT_RUN; l++)  /* short runs: the last vertex again, its colour unused */
             load_lane(d, vertices[first + (l < count ? l : count - 1)], lit_as, &in, (int)l);
