@@ -129,6 +129,13 @@ lit_vertex *tg_cache_lit(mesh_draw *d, uint32_t i)
     return l;
 }
 
+/* The colours of vertex i for `faces`, lit alone (tg_vertex_colors). */
+static void colors_of(const mesh_draw *d, uint32_t i, int faces, tg_clip_vertex *out)
+{
+    tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
+                     read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), faces, out);
+}
+
 /* Lights the faces of a vertex not yet lit; 0 if any asked for is not finite. */
 int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
 {
@@ -136,8 +143,7 @@ int tg_cache_light(mesh_draw *d, uint32_t i, int faces)
     int missing = faces & ~l->lit;
     if (missing) {
         tg_clip_vertex out;
-        tg_vertex_colors(d->ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
-                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), missing, &out);
+        colors_of(d, i, missing, &out);
         for (int f = 0; f < 2; f++) {
             if (!(missing & (f ? TG_FACE_BACK : TG_FACE_FRONT))) continue;
             const float *c = out.v + (f ? TG_BACK_R : TG_FRONT_R);
@@ -164,16 +170,24 @@ static void load_lane(const mesh_draw *d, uint32_t i, int back_face, tg_light_la
     in->r[l] = c.r, in->g[l] = c.g, in->b[l] = c.b, in->a[l] = c.a;
 }
 
+/* One run of lanes: vertices[0, count), count <= TG_LIGHT_RUN, lit for
+ * the face `lit_as` into out. */
+static void light_one_run(const mesh_draw *d, const uint32_t *vertices, size_t count, int lit_as, tg_light_lanes *out)
+{
+    tg_light_lanes in;
+    for (size_t l = 0; l < TG_LIGHT_RUN; l++)  /* a short run: the last vertex again, its colour unused */
+        load_lane(d, vertices[l < count ? l : count - 1], lit_as, &in, (int)l);
+    tg_light_run(&d->ctx->lighting, lit_as, &in, out);
+}
+
 /* Lights vertices[0, n) for the face `lit_as` (one-sided lighting lights
  * both faces as the front) and stores the colours as faces[k] (bits). */
 static void light_lanes_of(mesh_draw *d, const uint32_t *vertices, const unsigned char *faces, size_t n, int lit_as)
 {
     for (size_t first = 0; first < n; first += TG_LIGHT_RUN) {
         size_t count = n - first < TG_LIGHT_RUN ? n - first : TG_LIGHT_RUN;
-        tg_light_lanes in, out;
-        for (size_t l = 0; l < TG_LIGHT_RUN; l++)  /* short runs: the last vertex again, its colour unused */
-            load_lane(d, vertices[first + (l < count ? l : count - 1)], lit_as, &in, (int)l);
-        tg_light_run(&d->ctx->lighting, lit_as, &in, &out);
+        tg_light_lanes out;
+        light_one_run(d, vertices + first, count, lit_as, &out);
         for (size_t l = 0; l < count; l++) {
             lit_vertex *v = &d->lit[vertices[first + l]];
             float c[4] = {out.r[l], out.g[l], out.b[l], out.a[l]};
@@ -239,19 +253,15 @@ void tg_cache_light_into(const mesh_draw *d, const uint32_t *vertices, size_t n,
     }
     for (size_t k = lanes; k < n; k++) {
         tg_clip_vertex out;
-        uint32_t i = vertices[k];
-        tg_vertex_colors(ctx, &d->xf, read3(d->mesh->positions, i, tg_v3(0, 0, 0)),
-                         read3(d->mesh->normals, i, tg_v3(0, 0, 1)), read_color(d->mesh->colors, i), face, &out);
+        colors_of(d, vertices[k], face, &out);
         const float *c = out.v + (back ? TG_BACK_R : TG_FRONT_R);
         for (int j = 0; j < 4; j++) colors[k][j] = c[j];
         bad[k] = !finite4(c);
     }
     for (size_t first = 0; first < lanes; first += TG_LIGHT_RUN) {
         size_t count = lanes - first < TG_LIGHT_RUN ? lanes - first : TG_LIGHT_RUN;
-        tg_light_lanes in, out;
-        for (size_t l = 0; l < TG_LIGHT_RUN; l++)  /* short runs: the last vertex again, its colour unused */
-            load_lane(d, vertices[first + (l < count ? l : count - 1)], lit_as, &in, (int)l);
-        tg_light_run(L, lit_as, &in, &out);
+        tg_light_lanes out;
+        light_one_run(d, vertices + first, count, lit_as, &out);
         for (size_t l = 0; l < count; l++) {
             float *c = colors[first + l];
             c[0] = out.r[l], c[1] = out.g[l], c[2] = out.b[l], c[3] = out.a[l];
