@@ -108,8 +108,8 @@ typedef struct batch {
      * last batch drawn that had grid parts (if grid_seen): their room. Only
      * a batch of the same tg_begin_batch counts, so that a frame's counts
      * (submitted, drawn) do not depend on the frame before. */
-    double grid_kept, kept_now;
-    int grid_seen, seen_now;
+    double grid_kept;
+    int grid_seen;
     size_t spare;            /* slots kept free at the end: the largest part that may run out of room */
     item *items;             /* BATCH slots */
     tg_triangle *pieces;     /* clipped triangles' pieces */
@@ -678,14 +678,12 @@ static void raster_stripe_unbinned(void *data, size_t task)
     for (size_t i = b->first_part; i < b->end_part; i++) each_triangle_of(b, i, raster_in_stripe, task);
 }
 
-/* The largest share of its triangles a grid part kept, for the rooms of
- * the next batch's grid parts. */
-static void note_kept(batch *b, const part *p)
+/* The share of the triangles it tried that a grid part kept; the largest
+ * of a batch gives the next batch's grid parts their room. */
+static double kept_share(const part *p)
 {
     size_t tried = p->stopped ? 2 * p->stop : p->count;
-    double kept = tried ? (double)p->items / (double)tried : 0.0;
-    if (kept > b->kept_now) b->kept_now = kept;
-    b->seen_now = 1;
+    return tried ? (double)p->items / (double)tried : 0.0;
 }
 
 /* Phases 3-5 for parts [first_part, end_part), set up and lit. */
@@ -731,7 +729,6 @@ static void set_up_the_rest(batch *b, size_t index)
     p->slot = b->slots_used, p->room = BATCH - b->slots_used;
     b->first_part = index;
     set_up_part(b, 0);
-    note_kept(b, p);
 }
 
 /* The share the next batch's grid parts are given room for: the largest
@@ -757,9 +754,9 @@ static void flush_batch(batch *b)
     tg_run_tasks(ctx, b->block_count, transform_block, b);
     b->first_part = 0;
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
-    b->kept_now = 0, b->seen_now = 0;
+    double kept = -1.0;  /* the largest share kept, if the batch has grid parts */
     for (size_t i = 0; i < b->part_count; i++)
-        if (b->parts[i].grid_sides) note_kept(b, &b->parts[i]);
+        if (b->parts[i].grid_sides && kept_share(&b->parts[i]) > kept) kept = kept_share(&b->parts[i]);
     if (b->blocks_ok) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
     for (;;) {
@@ -768,9 +765,10 @@ static void flush_batch(batch *b)
         size_t last = b->end_part - 1;
         if (!b->parts[last].grid_sides || !b->parts[last].stopped) break;
         set_up_the_rest(b, last);
+        if (kept_share(&b->parts[last]) > kept) kept = kept_share(&b->parts[last]);
         b->d->ctx->batch_rounds++;  /* the caller's context: no task runs now */
     }
-    if (b->seen_now) b->grid_kept = grid_estimate(b->grid_seen ? b->grid_kept : 0.0, b->kept_now), b->grid_seen = 1;
+    if (kept >= 0) b->grid_kept = grid_estimate(b->grid_seen ? b->grid_kept : 0.0, kept), b->grid_seen = 1;
     b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
     b->slots_used = 0;
