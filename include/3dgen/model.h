@@ -98,6 +98,12 @@ typedef struct tg_chunk {
     int first_of_path, last_of_path;
     float tube_radius;
     float ring_spacing;      /* the largest distance between its consecutive ring centres */
+    /* Where lod_ok: the largest distance between neighbouring vertices of a
+     * ring (sides k and k + 1, and the last and the first), and the largest
+     * length of the difference of their normals, so that what changes
+     * smoothly around a ring can be bounded between samples (lod.c's far
+     * side at full detail). */
+    float side_step, side_turn;
     tg_vec3 axis;            /* unit vector from its first ring centre to its last (0 if they meet) */
     /* +1 if its wall is seen counter-clockwise from outside the tube, -1
      * clockwise, and each ring lies wholly beyond the plane of the one

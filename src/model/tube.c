@@ -502,6 +502,27 @@ static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n
     }
 }
 
+/* tg_chunk.side_step and side_turn: chunk c's rings from vertex v0 on, n
+ * to a ring. Squares compared, one root each at the end; a little over,
+ * never under. */
+static void chunk_side_bounds(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
+{
+    double step2 = 0, turn2 = 0;
+    for (int r = 0; r <= c->segments; r++) {
+        const float *p = t->positions + 3 * (v0 + (size_t)r * n), *nm = t->normals + 3 * (v0 + (size_t)r * n);
+        for (size_t k = 0, j = n - 1; k < n; j = k++) {
+            double dp = 0, dn = 0;
+            for (int a = 0; a < 3; a++) {
+                double x = (double)p[3 * k + a] - p[3 * j + a], y = (double)nm[3 * k + a] - nm[3 * j + a];
+                dp += x * x, dn += y * y;
+            }
+            step2 = dp > step2 ? dp : step2;
+            turn2 = dn > turn2 ? dn : turn2;
+        }
+    }
+    c->side_step = (float)(sqrt(step2) * 1.0001), c->side_turn = (float)(sqrt(turn2) * 1.0001);
+}
+
 /* A chunk's bounding sphere (centred in its box, through its farthest
  * vertex) and what skipping its rings would cost. */
 static void finish_chunk(void *data, size_t task)
@@ -519,7 +540,7 @@ static void finish_chunk(void *data, size_t task)
         if (d2 > r2) r2 = d2;
     }
     c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
-    if (c->lod_ok) chunk_skip_errors(t, c, v0, (size_t)t->sides);
+    if (c->lod_ok) chunk_skip_errors(t, c, v0, (size_t)t->sides), chunk_side_bounds(t, c, v0, (size_t)t->sides);
 }
 
 /* How far ring r reaches along the unit vector n from its centre. */
