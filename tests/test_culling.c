@@ -346,7 +346,7 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
         if (c->first_triangle >= t->wall_triangles) continue;
         size_t rings = (size_t)c->segments + 1;
         int rc = as_grids == BOUNDED_GRIDS ? tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, rings,
-                                                                       c->first_triangle, c->centre, c->radius)
+                                                                       c->first_triangle, c->centre, c->radius, (tg_quad_arc){0, 0})
                  : as_grids == GRIDS ? tg_draw_grid_part(ctx, &t->mesh, c->first_vertex, t->sides, rings, c->first_triangle)
                                      : tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count,
                                                          c->first_triangle, c->triangle_count);
@@ -451,6 +451,90 @@ static void test_grid_draws_match_indexed_draws(void **state)
     digestive_free(&d);
 }
 
+/* The arc of quads chunk i leaves out in test_left_out_arcs_are_not_drawn:
+ * none, one, all but one, some through side 0, some not. */
+static tg_quad_arc test_arc(size_t i, size_t n)
+{
+    size_t counts[5] = {0, 1, n - 1, n / 2, n / 3};
+    return (tg_quad_arc){(i * 37) % n, counts[i % 5]};
+}
+
+/* Draws the wall as bounded grids with test_arc left out, or, through the
+ * indices, each strip's quads outside the arc as their own draws. */
+static void draw_wall_less_arcs(tg_context *ctx, const tg_tube *t, int as_grids, tg_color background)
+{
+    tg_clear(ctx, background);
+    ctx->stats = (tg_frame_stats){0, 0, 0};
+    size_t n = (size_t)t->sides;
+    tg_begin_batch(ctx);
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles) continue;
+        tg_quad_arc arc = test_arc(i, n);
+        if (as_grids) {
+            assert_int_equal(tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1,
+                                                       c->first_triangle, c->centre, c->radius, arc),
+                             0);
+            continue;
+        }
+        for (size_t r = 0; r < (size_t)c->segments; r++)
+            for (size_t k = 0; k < n; k++) {
+                if ((k + n - arc.first) % n < arc.count) continue;
+                assert_int_equal(tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count,
+                                                   c->first_triangle + 2 * (r * n + k), 2),
+                                 0);
+            }
+    }
+    tg_end_batch(ctx);
+}
+
+/* Quads left out of a grid (tg_draw_grid_part_bounded's left_out, whose
+ * ring vertices only they use are not transformed) are neither drawn nor
+ * counted: the same pixels and counts as drawing the other quads through
+ * their indices, from outside and from inside, on one thread and on
+ * three, filled and as outlines (drawn one triangle at a time). */
+static void test_left_out_arcs_are_not_drawn(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 300, 300);
+    tg_context *ctx = &d.ctx;
+    const tg_tube *t = &d.tube;
+    size_t pixels = (size_t)d.fb.width * d.fb.height;
+    uint8_t *indexed = malloc(pixels * 4);
+    assert_non_null(indexed);
+    tg_pool *pool = tg_pool_create(3);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    style.lod = 0;
+    for (int k = 0; k < 6; k++) {
+        tg_view view = tg_view_start();
+        if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        if (k == 1) view.rotate[0] = 40, view.zoom = 2;
+        if (k == 5) view.at = 600, view.turn[0] = 80;
+        ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera and lights */
+        if (k == 2) ctx->polygon_mode = TG_LINE;
+        draw_wall_less_arcs(ctx, t, 0, style.background);
+        memcpy(indexed, d.fb.color, pixels * 4);
+        tg_frame_stats before = ctx->stats;
+        draw_wall_less_arcs(ctx, t, 1, style.background);
+        ctx->polygon_mode = TG_FILL;
+        assert_memory_equal(d.fb.color, indexed, pixels * 4);
+        assert_int_equal(ctx->stats.submitted, before.submitted);
+        assert_int_equal(ctx->stats.drawn, before.drawn);
+        assert_int_equal(ctx->stats.fragments, before.fragments);
+        tg_clear(ctx, style.background);
+        size_t shown = 0;  /* pixels the wall covers (outlines are not counted as drawn) */
+        for (size_t i = 0; i < pixels; i++) shown += memcmp(d.fb.color + 4 * i, indexed + 4 * i, 4) != 0;
+        assert_true(shown > 1000);
+        assert_true(k == 2 || before.drawn > 1000);
+    }
+    ctx->executor = (tg_executor){0};
+    tg_pool_destroy(pool);
+    free(indexed);
+    digestive_free(&d);
+}
+
 /* tg_sphere_inside is sound: wherever it says a chunk's sphere is inside
  * the clip planes, every vertex of the chunk, through the vertex stage,
  * has outcode 0; from outside it says so of most chunks, and near the
@@ -513,6 +597,7 @@ int main(void)
         cmocka_unit_test(test_inner_wall_culled_only_from_outside),
         cmocka_unit_test(test_inner_wall_culling_keeps_the_image),
         cmocka_unit_test(test_grid_draws_match_indexed_draws),
+        cmocka_unit_test(test_left_out_arcs_are_not_drawn),
         cmocka_unit_test(test_sphere_inside_means_no_vertex_is_clipped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

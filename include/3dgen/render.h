@@ -238,12 +238,18 @@ int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex,
  * not read when the draw is batched (the same pixels, less memory read). */
 int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
                       size_t first_triangle);
+/* Quads left out of every strip of a grid: sides first, first + 1, ...,
+ * first + count - 1 (counted on past the last side from side 0). */
+typedef struct tg_quad_arc { size_t first, count; } tg_quad_arc;
 /* The same for a grid whose vertices all lie within `radius` of `centre`:
  * where that sphere is inside the clip volume (tg_sphere_inside), its
  * vertices are not tested against the clip planes one by one (the same
- * pixels, less work). */
+ * pixels, less work). The quads of `left_out` (count 0: none) are not
+ * drawn at all, nor counted as submitted, and the ring vertices only they
+ * use are not transformed: for a caller that knows they could only be
+ * culled or hidden (the far side of a tube seen from outside). */
 int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                              size_t first_triangle, tg_vec3 centre, float radius);
+                              size_t first_triangle, tg_vec3 centre, float radius, tg_quad_arc left_out);
 /* A part whose vertices and triangles are not written yet: fill(data, job)
  * writes them (and nothing another fill reads or writes) before they are
  * read, and returns how many of the part's triangles it wrote, from the

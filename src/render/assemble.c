@@ -112,12 +112,24 @@ size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
     return written;
 }
 
+/* Is triangle t of a grid of rings of n vertices from first_triangle in a
+ * quad of the arc left out? */
+static int left_out(tg_quad_arc arc, size_t n, size_t first_triangle, size_t t)
+{
+    size_t k = (t - first_triangle) / 2 % n;
+    return (k + n - arc.first % n) % n < arc.count;
+}
+
+/* What a draw knows of a grid (tg_draw_grid_part): sides 0 if it is not
+ * one; `batched`: the batch may draw it without reading its indices;
+ * `inside`: tg_draw_grid_part_bounded's; `arc`: its quads left out. */
+typedef struct grid_shape { size_t sides; int batched, inside; tg_quad_arc arc; } grid_shape;
+static const grid_shape not_a_grid = {0, 0, 0, {0, 0}};
+
 /* The vertex stage runs over the whole vertex range first, in blocks (in
- * the batch's phase 0, or here), then the triangles are drawn. grid_sides:
- * the draw is a grid (tg_draw_grid_part) of rings of that many vertices,
- * which the batch draws without reading its indices; 0 if not. */
+ * the batch's phase 0, or here), then the triangles are drawn. */
 static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, size_t grid_sides, int inside)
+                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, grid_shape g)
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
@@ -132,18 +144,20 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
     mesh_draw d;
     if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
-    ctx->stats.submitted += triangle_count;
+    ctx->stats.submitted += triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
     d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    if (tg_use_batches(ctx) &&
-        (grid_sides ? tg_draw_batched_grid(&d, first_vertex, grid_sides, vertex_count / grid_sides, first_triangle, inside)
+    /* (a grid the batch cannot draw as one, with quads left out: one at a time) */
+    if (tg_use_batches(ctx) && (g.batched || !g.arc.count) &&
+        (g.batched ? tg_draw_batched_grid(&d, first_vertex, g.sides, vertex_count / g.sides, first_triangle, g.inside, g.arc)
                     : tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)))
         return 0;
+    tg_flush_batch(ctx);  /* what an open batch holds comes first */
     if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
     tg_cache_transform_range(&d, first_vertex, v_end);
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
         const uint32_t *idx = mesh->indices + 3 * t;
         if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
-            idx[1] >= v_end || idx[2] >= v_end)
+            idx[1] >= v_end || idx[2] >= v_end || (g.arc.count && left_out(g.arc, g.sides, first_triangle, t)))
             continue;
         draw_triangle(&d, idx);
     }
@@ -153,36 +167,38 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, 0, 0);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, not_a_grid);
 }
 
 static int draw_grid(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                     size_t first_triangle, int inside)
+                     size_t first_triangle, int inside, tg_quad_arc arc)
 {
-    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2) return -1;
-    size_t n = (size_t)sides, grid = n <= TG_GRID_MAX_SIDES && mesh->positions ? n : 0;
-    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, grid, inside);
+    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2 || arc.count >= (size_t)sides) return -1;
+    size_t n = (size_t)sides;
+    arc.first %= n;
+    grid_shape g = {n, n <= TG_GRID_MAX_SIDES && mesh->positions, inside, arc};
+    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, g);
 }
 
 int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
                       size_t first_triangle)
 {
-    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, 0);
+    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, 0, (tg_quad_arc){0, 0});
 }
 
 int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                              size_t first_triangle, tg_vec3 centre, float radius)
+                              size_t first_triangle, tg_vec3 centre, float radius, tg_quad_arc left_out)
 {
     /* Inside, the vertex stage also leaves out the snap's clamp, which the
      * guard band keeps idle unless it or the viewport is set very wide. */
     int inside = tg_window_within_snap_limit(ctx) && tg_sphere_inside(ctx, centre, radius);
-    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, inside);
+    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, inside, left_out);
 }
 
 int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                              size_t first_triangle, size_t triangle_count, tg_fill fill)
 {
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, 0, 0);
+    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, not_a_grid);
 }
 
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)

@@ -19,7 +19,9 @@
  *                its quads' triangles from them: no index is read, and no
  *                vertex goes through the cache's arrays; it lights the
  *                vertices of its kept triangles itself, strip by strip,
- *                and sets up their colours (READY). Most of its quads
+ *                and sets up their colours (READY); quads the caller
+ *                left out (tg_quad_arc) are passed over, and the ring
+ *                vertices only they use not transformed. Most of its quads
  *                cover no pixel centre, so it is given item slots for the
  *                share that the last batch kept (grid_room); if they run
  *                out, it stops, and after the parts up to it are drawn
@@ -82,8 +84,10 @@ typedef struct part {
      * between rings of grid_sides vertices from v_first (tg_draw_grid_part),
      * from quad first_quad of the first strip on. If its room runs out,
      * phase 1 stops before quad `stop` (counted from the part's first
-     * quad) and sets `stopped`. */
+     * quad) and sets `stopped`. The quads of `left_out` in each strip are
+     * not drawn (tg_draw_grid_part_bounded). */
     size_t grid_sides, grid_strips, first_quad, stop;
+    tg_quad_arc left_out;
     int stopped;
     int inside;                    /* a grid part wholly inside the clip planes (tg_cache_transform_run) */
 } part;
@@ -295,16 +299,12 @@ static int32_t cell_of(int32_t v, unsigned code)
     return code ? 1 : (t >> TG_SUBPIXEL_BITS) * 2 + ((t & (TG_SUBPIXEL_ONE - 1)) == 0);
 }
 
-/* The ring of `sides` vertices from `first` through the vertex stage. */
-static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int inside, ring *out)
+/* Sides [from, end) of the ring from vertex `first` through the vertex stage. */
+static void transform_sides(const mesh_draw *d, size_t first, size_t from, size_t end, int inside, ring *out)
 {
-    out->first = first;
-    out->wanted_count[0] = out->wanted_count[1] = 0;
-    memset(out->lit, 0, sides);
-    memset(out->bad, 0, sides);
     screen_run run;
-    for (size_t begin = 0; begin < sides; begin += TG_VERTEX_RUN) {
-        size_t n = sides - begin < TG_VERTEX_RUN ? sides - begin : TG_VERTEX_RUN;
+    for (size_t begin = from; begin < end; begin += TG_VERTEX_RUN) {
+        size_t n = end - begin < TG_VERTEX_RUN ? end - begin : TG_VERTEX_RUN;
         tg_cache_transform_run(d, first + begin, n, inside, &run);
         for (size_t k = 0; k < n; k++) {
             out->screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
@@ -313,6 +313,41 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, int i
             out->cell_y[begin + k] = cell_of(run.sy[k], run.code[k]);
         }
     }
+}
+
+/* The ring of `sides` vertices from `first` through the vertex stage, but
+ * for the sides that only the quads of `arc` use (those after its first
+ * and up to its last quad: from arc.first + 1 to arc.first + arc.count - 1,
+ * round the ring). */
+static void transform_ring(const mesh_draw *d, size_t first, size_t sides, tg_quad_arc arc, int inside, ring *out)
+{
+    out->first = first;
+    out->wanted_count[0] = out->wanted_count[1] = 0;
+    memset(out->lit, 0, sides);
+    memset(out->bad, 0, sides);
+    if (arc.count < 2) {
+        transform_sides(d, first, 0, sides, inside, out);
+        return;
+    }
+    size_t from = (arc.first + arc.count) % sides, to = arc.first;  /* the sides wanted: from ... to, round the ring */
+    if (from <= to) {
+        transform_sides(d, first, from, to + 1, inside, out);
+    } else {
+        transform_sides(d, first, 0, to + 1, inside, out);
+        transform_sides(d, first, from, sides, inside, out);
+    }
+}
+
+/* The quads of one strip not left out, in order: [0, n) less the arc, as
+ * at most two spans. */
+typedef struct quad_spans { size_t first[2], end[2]; int count; } quad_spans;
+
+static quad_spans spans_outside(tg_quad_arc arc, size_t n)
+{
+    size_t s = arc.first, e = arc.first + arc.count;
+    if (!arc.count) return (quad_spans){{0, 0}, {n, n}, 1};
+    if (e <= n) return (quad_spans){{0, e}, {s, n}, 2};
+    return (quad_spans){{e - n, 0}, {s, 0}, 1};
 }
 
 /* Do the four corners of a quad, all inside the clip volume, span no pixel
@@ -410,17 +445,19 @@ static void colour_strip(mesh_draw *d, ring *lo, ring *hi, item *items, size_t f
 static size_t set_up_grid(mesh_draw *d, part *p, item *out)
 {
     const size_t n = p->grid_sides;
+    const quad_spans spans = spans_outside(p->left_out, n);
     ring rings[2];
-    size_t items = 0, quads = 0;
+    size_t items = 0;
     p->stopped = 0;
-    transform_ring(d, p->v_first, n, p->inside, &rings[0]);
+    transform_ring(d, p->v_first, n, p->left_out, p->inside, &rings[0]);
     for (size_t r = 0; r < p->grid_strips && !p->stopped; r++) {
         ring *lo = &rings[r & 1], *hi = &rings[!(r & 1)];  /* ring r, ring r + 1 */
         const size_t base = p->v_first + r * n, strip_first = items;
-        transform_ring(d, base + n, n, p->inside, hi);
-        for (size_t k = r ? 0 : p->first_quad; k < n; k++, quads++) {
+        transform_ring(d, base + n, n, p->left_out, p->inside, hi);
+        for (int span = 0; span < spans.count && !p->stopped; span++)
+        for (size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span]; k < spans.end[span]; k++) {
             if (items + 2 > p->room) {
-                p->stopped = 1, p->stop = quads;
+                p->stopped = 1, p->stop = r * n + k - p->first_quad;  /* counted from the part's first quad */
                 break;
             }
             size_t k1 = k + 1 == n ? 0 : k + 1;
@@ -797,7 +834,7 @@ static batch *context_batch(tg_context *ctx)
 }
 
 static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, size_t v_first, size_t v_end,
-                     size_t room, size_t grid_sides, size_t grid_strips, int inside)
+                     size_t room, size_t grid_sides, size_t grid_strips, int inside, tg_quad_arc left_out)
 {
     /* Room for the rest of any part that may run out of room, kept free at
      * the batch's end (set_up_the_rest). */
@@ -808,7 +845,7 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
     b->parts[b->part_count++] =
-        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, 0, inside};
+        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, left_out, 0, inside};
     b->slots_used += room;
 }
 
@@ -839,7 +876,7 @@ static size_t strips_per_part(const batch *b, size_t sides)
 }
 
 int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle,
-                         int inside)
+                         int inside, tg_quad_arc left_out)
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
@@ -850,7 +887,7 @@ int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t
         size_t v_first = first_vertex + r * sides;
         size_t count = 2 * sides * strips;
         add_part(b, d, first_triangle + 2 * sides * r, count, v_first, v_first + (strips + 1) * sides,
-                 grid_room(b, count), sides, strips, inside);
+                 grid_room(b, count), sides, strips, inside, left_out);
     }
     if (!d->ctx->batch_open) flush_batch(b);
     return 1;
@@ -874,7 +911,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;
-        add_part(b, d, t, count, v_first, v_end, count, 0, 0, 0);
+        add_part(b, d, t, count, v_first, v_end, count, 0, 0, 0, (tg_quad_arc){0, 0});
     }
     if (f) f->end_part = b->part_count;
     if (!d->ctx->batch_open) flush_batch(b);

@@ -117,7 +117,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
  * first_vertex (tg_draw_grid_part), 3 <= sides <= TG_GRID_MAX_SIDES. */
 #define TG_GRID_MAX_SIDES 512
 int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t rings, size_t first_triangle,
-                         int inside);
+                         int inside, tg_quad_arc left_out);
 /* Frees the batch and what it holds (tg_context_free). */
 void tg_batch_release(tg_context *ctx);
 

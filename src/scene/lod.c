@@ -509,7 +509,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else if (is_grid(t, c))
                 rc = tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1,
-                                               c->first_triangle, c->centre, c->radius);
+                                               c->first_triangle, c->centre, c->radius, (tg_quad_arc){0, 0});
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         ctx->cull = own_cull;
