@@ -287,9 +287,9 @@ static void test_inner_wall_culled_only_from_outside(void **state)
  * the image: only pixels that a line of sight grazes exactly along the
  * silhouette may change (over the four external views and eight spun or
  * zoomed ones at 300x300: at most 2 pixels a view; one of them changes by
- * 10 levels), with the level of detail and at full detail alike. With the
- * level of detail the quads wholly on the far side are not even
- * submitted. Where an open end is in sight nothing is culled. */
+ * 10 levels), with the level of detail and at full detail alike. The
+ * quads wholly on the far side are not even submitted. Where an open end
+ * is in sight nothing is culled. */
 static void test_inner_wall_culling_keeps_the_image(void **state)
 {
     (void)state;
@@ -301,7 +301,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
     size_t n = (size_t)fb->width * fb->height;
     uint8_t *culled = malloc(n * 4);
     assert_non_null(culled);
-    int culled_views = 0;
+    int culled_views = 0, third_left_out = 0;
     for (int k = 0; k < 24; k++) {
         tg_view view = tg_view_start();
         view.kind = (tg_view_kind)(TG_VIEW_FRONT + k % 4);
@@ -319,7 +319,12 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         if (applies) {
             culled_views++;
             assert_true(drawn * 10 < ctx->stats.drawn * 7);
-            if (style.lod) assert_true(submitted * 20 < ctx->stats.submitted * 17);  /* the far side is not even submitted */
+            /* the far side is not even submitted; at full detail, where the
+             * far side is one arc of sides for a whole chunk (lod.c), less of
+             * it where chunks turn from the eye, but up to a third in views
+             * across the tube */
+            if (style.lod) assert_true(submitted * 20 < ctx->stats.submitted * 17);
+            else assert_true(submitted * 20 < ctx->stats.submitted * 19), third_left_out += submitted * 4 < ctx->stats.submitted * 3;
             assert_true(changed <= 2);
         } else {
             assert_int_equal(drawn, ctx->stats.drawn);  /* an open end in sight: nothing culled */
@@ -328,6 +333,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
         }
     }
     assert_true(culled_views >= 16);
+    assert_true(third_left_out >= 4);
     free(culled);
     digestive_free(&d);
 }
