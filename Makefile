@@ -194,10 +194,13 @@ run: $(BIN)
 	$(BIN) data/digestive.txt
 
 # The core must not reach outside the C standard library (C11's
-# <stdatomic.h> included: the batches' wanted-face bytes).
+# <stdatomic.h> included: the batches' wanted-face bytes). The one other
+# header is the compiler's own x86 intrinsics, in the vertex stage's wide
+# twin only (no library: the compiler turns them into instructions).
 check-core:
 	@! grep -n '#include <' $(CORE_SRC) src/render/*.h include/3dgen/*.h | \
-	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype|stdatomic)\.h>' \
+	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype|stdatomic)\.h>' | \
+	  grep -v -E '^src/render/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
 	  || (echo "core includes a non-standard header"; exit 1)
 
 clean:

@@ -541,6 +541,42 @@ static void test_left_out_arcs_are_not_drawn(void **state)
     digestive_free(&d);
 }
 
+/* Frames drawn with the vertex stage's wide twin (where the processor has
+ * it) and without are the same, bit for bit: full detail from outside,
+ * spun and zoomed, and from inside. */
+static void test_wide_vertex_stage_gives_the_same_frames(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 300, 300);
+    tg_context *ctx = &d.ctx;
+    size_t pixels = (size_t)d.fb.width * d.fb.height;
+    uint8_t *wide = malloc(pixels * 4);
+    assert_non_null(wide);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    style.lod = 0;
+    const int available = ctx->wide_vertex;
+    for (int k = 0; k < 4; k++) {
+        tg_view view = tg_view_start();
+        if (k == 0) view.kind = TG_VIEW_RIGHT;
+        if (k == 1) view.kind = TG_VIEW_FRONT, view.rotate[0] = 40, view.rotate[1] = 25, view.zoom = 2;
+        if (k == 2) view.at = 1250;
+        if (k == 3) view.at = 600, view.turn[0] = 80;
+        ctx->wide_vertex = available;
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        memcpy(wide, d.fb.color, pixels * 4);
+        size_t drawn = ctx->stats.drawn;
+        ctx->wide_vertex = 0;
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        assert_memory_equal(d.fb.color, wide, pixels * 4);
+        assert_int_equal(ctx->stats.drawn, drawn);
+        assert_true(drawn > 1000);
+    }
+    ctx->wide_vertex = available;
+    free(wide);
+    digestive_free(&d);
+}
+
 /* tg_sphere_inside is sound: wherever it says a chunk's sphere is inside
  * the clip planes, every vertex of the chunk, through the vertex stage,
  * has outcode 0; from outside it says so of most chunks, and near the
@@ -604,6 +640,7 @@ int main(void)
         cmocka_unit_test(test_inner_wall_culling_keeps_the_image),
         cmocka_unit_test(test_grid_draws_match_indexed_draws),
         cmocka_unit_test(test_left_out_arcs_are_not_drawn),
+        cmocka_unit_test(test_wide_vertex_stage_gives_the_same_frames),
         cmocka_unit_test(test_sphere_inside_means_no_vertex_is_clipped),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

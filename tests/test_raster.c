@@ -445,6 +445,55 @@ static void test_small_divisions_match_c(void **state)
             if (tg_divide_small(n, d) != n / d) fail_msg("%d / %d: %d, C says %d", (int)n, d, (int)tg_divide_small(n, d), (int)(n / d));
 }
 
+/* The vertex stage's wide twin (vertex_wide.c) gives the very bits of the
+ * scalar positions and window stage, where it is used (points in front of
+ * the eye, well within the snap limit): random points seen through
+ * several cameras, viewports and depth ranges, and points
+ * whose snapped coordinate falls exactly on a subpixel step (where a
+ * truncation and a floor part, left of the viewport). */
+static void test_wide_vertex_stage_matches_scalar(void **state)
+{
+    (void)state;
+    if (!tg_wide_vertex_available()) print_message("no wide vertex stage on this processor: its fallback is checked\n");
+    tg_framebuffer fb;
+    tg_framebuffer_init(&fb, 640, 480);
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    unsigned long seed = 7;
+    size_t steps = 0;
+    for (int c = 0; c < 24; c++) {
+        tg_vec3 eye = tg_v3(jitter(&seed, 50), jitter(&seed, 50), 60 + jitter(&seed, 20));
+        ctx.modelview = tg_look_at(eye, tg_v3(jitter(&seed, 5), jitter(&seed, 5), 0), tg_v3(0, 1, 0));
+        ctx.projection = tg_perspective(30 + c, 640.0 / 480.0, 1 + c, 300);
+        ctx.viewport = (tg_viewport){c % 3 * 17, c % 2 * 9, 640 - c % 3 * 40, 480 - c % 2 * 30};
+        ctx.depth_near = c % 4 == 3 ? 0.1 : 0.0, ctx.depth_far = c % 4 == 3 ? 0.7 : 1.0;
+        tg_transform xf = tg_transform_for(&ctx);
+        float positions[3 * TG_VERTEX_RUN];
+        for (int i = 0; i < TG_VERTEX_RUN; i++) {
+            float *p = positions + 3 * i;
+            p[0] = jitter(&seed, 25), p[1] = jitter(&seed, 25), p[2] = jitter(&seed, 10);
+            if (i % 4 == 1) p[0] = (float)(i / 4) / 16.0f - 4.0f, p[1] = 1.0f / 256.0f * (float)(i % 32), p[2] = 0;
+        }
+        int32_t sx[2][TG_VERTEX_RUN], sy[2][TG_VERTEX_RUN];
+        double z[2][TG_VERTEX_RUN], inv_w[2][TG_VERTEX_RUN];
+        tg_clip_run clip;
+        tg_vertex_positions(&xf, positions, &clip);
+        tg_window_snapped_inside(&ctx, &clip, sx[0], sy[0], z[0], inv_w[0]);
+        tg_vertex_window_wide(&ctx, &xf, positions, sx[1], sy[1], z[1], inv_w[1]);
+        for (int i = 0; i < TG_VERTEX_RUN; i++) {
+            assert_true(clip.w[i] > 0 && abs(sx[0][i]) < (1 << 23) && abs(sy[0][i]) < (1 << 23));  /* where the twin is used */
+            if (sx[0][i] % TG_SUBPIXEL_ONE == 0 || sy[0][i] % TG_SUBPIXEL_ONE == 0) steps++;
+        }
+        assert_memory_equal(sx[0], sx[1], sizeof sx[0]);
+        assert_memory_equal(sy[0], sy[1], sizeof sy[0]);
+        assert_memory_equal(z[0], z[1], sizeof z[0]);
+        assert_memory_equal(inv_w[0], inv_w[1], sizeof inv_w[0]);
+    }
+    assert_true(steps > 0);
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -461,6 +510,7 @@ int main(void)
         cmocka_unit_test(test_slow_motion_budget_and_rejections),
         cmocka_unit_test(test_batch_of_two_meshes),
         cmocka_unit_test(test_small_divisions_match_c),
+        cmocka_unit_test(test_wide_vertex_stage_matches_scalar),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

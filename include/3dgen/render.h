@@ -185,6 +185,7 @@ typedef struct tg_context {
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
+    int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;

@@ -54,6 +54,7 @@ void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
     ctx->vertex_output = TG_VERTEX_COLOR;
     ctx->top_left_rule = 1;
     ctx->guard_band = 4096.0;
+    ctx->wide_vertex = tg_wide_vertex_available();
 }
 
 void tg_context_free(tg_context *ctx)
