@@ -338,6 +338,22 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, tg_qu
     }
 }
 
+/* Asks for the positions transform_ring will read of the ring from vertex
+ * `first`, a cache line at a time. */
+static void prefetch_ring(const mesh_draw *d, size_t first, size_t sides, tg_quad_arc arc)
+{
+    const char *p = (const char *)(d->mesh->positions + 3 * first);
+    size_t from = 0, to = sides;  /* bytes [from, to) of the ring, and [0, wrap) */
+    size_t wrap = 0;
+    if (arc.count >= 2) {
+        size_t a = (arc.first + arc.count) % sides, b = arc.first + 1;  /* sides [a, b), round the ring */
+        if (a < b) from = a, to = b;
+        else from = a, to = sides, wrap = b;
+    }
+    for (size_t o = 12 * from; o < 12 * to; o += 64) TG_PREFETCH(p + o);
+    for (size_t o = 0; o < 12 * wrap; o += 64) TG_PREFETCH(p + o);
+}
+
 /* The quads of one strip not left out, in order: [0, n) less the arc, as
  * at most two spans. */
 typedef struct quad_spans { size_t first[2], end[2]; int count; } quad_spans;
@@ -372,13 +388,17 @@ static ring *ring_of(ring *lo, ring *hi, uint32_t v, size_t *side)
     return r;
 }
 
-static void want_lit(ring *lo, ring *hi, const item *it)
+static void want_lit(const mesh_draw *d, ring *lo, ring *hi, const item *it)
 {
     int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
     for (int k = 0; k < 3; k++) {
         size_t side;
         ring *r = ring_of(lo, hi, it->idx[k], &side);
         if (r->lit[side] & face) continue;
+        if (!r->lit[side]) {  /* its normal and colour, read when the strip is lit: asked for now */
+            if (d->mesh->normals) TG_PREFETCH(d->mesh->normals + 3 * (size_t)it->idx[k]);
+            if (d->mesh->colors) TG_PREFETCH(d->mesh->colors + 4 * (size_t)it->idx[k]);
+        }
         r->lit[side] |= (unsigned char)face;
         r->wanted[face == TG_FACE_BACK][r->wanted_count[face == TG_FACE_BACK]++] = it->idx[k];
     }
@@ -454,6 +474,7 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
         ring *lo = &rings[r & 1], *hi = &rings[!(r & 1)];  /* ring r, ring r + 1 */
         const size_t base = p->v_first + r * n, strip_first = items;
         transform_ring(d, base + n, n, p->left_out, p->inside, hi);
+        if (r + 1 < p->grid_strips) prefetch_ring(d, base + 2 * n, n, p->left_out);  /* transformed after this strip */
         for (int span = 0; span < spans.count && !p->stopped; span++)
         for (size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span]; k < spans.end[span]; k++) {
             if (items + 2 > p->room) {
@@ -470,10 +491,10 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
             const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
             if (set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c}, (const window_depth *[3]){za, zb, zc},
                                 &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(lo, hi, &out[items - 1]);
+                if (out[items++].kind == SET_UP) want_lit(d, lo, hi, &out[items - 1]);
             if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e}, (const window_depth *[3]){za, zc, ze},
                                 &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(lo, hi, &out[items - 1]);
+                if (out[items++].kind == SET_UP) want_lit(d, lo, hi, &out[items - 1]);
         }
         colour_strip(d, lo, hi, out, strip_first, items);
     }

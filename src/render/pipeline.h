@@ -113,6 +113,13 @@ static inline int64_t tg_edge_at(const tg_triangle *t, int i, int64_t px, int64_
     return (t->x[k] - t->x[j]) * (py - t->y[j]) - (t->y[k] - t->y[j]) * (px - t->x[j]);
 }
 
+/* A hint that the memory at p will be read soon: no effect on any result. */
+#if defined(__GNUC__) || defined(__clang__)
+#define TG_PREFETCH(p) __builtin_prefetch(p)
+#else
+#define TG_PREFETCH(p) ((void)(p))
+#endif
+
 /* Floor division for a positive divisor (C's / truncates towards zero). */
 static inline int64_t tg_floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
