@@ -270,6 +270,8 @@ static void mark_wanted(mesh_draw *d, const item *it)
         }
 }
 
+#define QUAD_BLOCK 16  /* quads tested at once for holding a pixel centre (quads_with_centres) */
+
 /* One of a grid set-up task's two rings: its vertices through the vertex
  * stage (the same bits as the cache's), where each lies among the pixel
  * centres (cell_of), and the colours of those its kept triangles show,
@@ -278,7 +280,7 @@ typedef struct ring {
     size_t first;                          /* its first vertex in the mesh */
     screen_vertex screen[TG_GRID_MAX_SIDES];
     window_depth depth[TG_GRID_MAX_SIDES];
-    int32_t cell_x[TG_GRID_MAX_SIDES], cell_y[TG_GRID_MAX_SIDES];
+    int32_t cell_x[TG_GRID_MAX_SIDES + QUAD_BLOCK], cell_y[TG_GRID_MAX_SIDES + QUAD_BLOCK];  /* [sides]: [0] again */
     unsigned char lit[TG_GRID_MAX_SIDES];  /* TG_FACE_* bits: wanted, then lit */
     unsigned char bad[TG_GRID_MAX_SIDES];  /* TG_FACE_* bits of colours that are not finite */
     float color[TG_GRID_MAX_SIDES][2][4];  /* front and back */
@@ -327,15 +329,19 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, tg_qu
     memset(out->bad, 0, sides);
     if (arc.count < 2) {
         transform_sides(d, first, 0, sides, inside, out);
-        return;
-    }
-    size_t from = (arc.first + arc.count) % sides, to = arc.first;  /* the sides wanted: from ... to, round the ring */
-    if (from <= to) {
-        transform_sides(d, first, from, to + 1, inside, out);
     } else {
-        transform_sides(d, first, 0, to + 1, inside, out);
-        transform_sides(d, first, from, sides, inside, out);
+        size_t from = (arc.first + arc.count) % sides, to = arc.first;  /* the sides wanted: from ... to, round the ring */
+        if (from <= to) {
+            transform_sides(d, first, from, to + 1, inside, out);
+        } else {
+            transform_sides(d, first, 0, to + 1, inside, out);
+            transform_sides(d, first, from, sides, inside, out);
+        }
     }
+    /* side 0 again after the last, for the last quad, and a block's worth
+     * more for quads_with_centres to read (their quads are not drawn) */
+    for (size_t k = sides; k < sides + QUAD_BLOCK; k++) out->cell_x[k] = out->cell_y[k] = 0;
+    out->cell_x[sides] = out->cell_x[0], out->cell_y[sides] = out->cell_y[0];
 }
 
 /* Asks for the positions transform_ring will read of the ring from vertex
@@ -369,8 +375,41 @@ static quad_spans spans_outside(tg_quad_arc arc, size_t n)
 /* Do the four corners of a quad, all inside the clip volume, span no pixel
  * centre in x, or none in y? Then neither of its triangles covers one (each
  * one's box lies in the quad's), and set-up would drop both: one test for
- * the two. From outside at full detail that is most quads. */
-static int quad_between_centres(int32_t a, int32_t b, int32_t c, int32_t d) { return ((a ^ b) | (a ^ c) | (a ^ d) | (a & 1)) == 0; }
+ * the two. From outside at full detail that is most quads. Their cells
+ * differ, or are odd, exactly when this is not 0. */
+static int32_t cells_apart(int32_t a, int32_t b, int32_t c, int32_t d) { return (a ^ b) | (a ^ c) | (a ^ d) | (a & 1); }
+
+/* pass[k] = 1 for the quads k of the strip between lo and hi (n sides)
+ * that may hold a pixel centre, and pass[k] = 0 for those between centres
+ * in x or in y: QUAD_BLOCK at a time, in loops of a fixed length that
+ * compilers vectorise (the rings' cells end with side 0 again). pass has
+ * room for n rounded up to the block. */
+static void quads_with_centres(const ring *lo, const ring *hi, size_t n, unsigned char *pass)
+{
+    for (size_t block = 0; block < n; block += QUAD_BLOCK)
+        for (size_t j = 0; j < QUAD_BLOCK; j++) {
+            size_t k = block + j;
+            int32_t x = cells_apart(lo->cell_x[k], lo->cell_x[k + 1], hi->cell_x[k + 1], hi->cell_x[k]);
+            int32_t y = cells_apart(lo->cell_y[k], lo->cell_y[k + 1], hi->cell_y[k + 1], hi->cell_y[k]);
+            pass[k] = (unsigned char)((x != 0) & (y != 0));
+        }
+}
+
+/* The first k in [k, end) with pass[k] set, else end: eight at a time
+ * over runs of quads between centres. */
+static size_t next_pass(const unsigned char *pass, size_t k, size_t end)
+{
+    for (;;) {
+        while (k + 8 <= end) {
+            uint64_t eight;
+            memcpy(&eight, pass + k, 8);
+            if (eight) break;
+            k += 8;
+        }
+        if (k >= end || pass[k]) return k;
+        k++;
+    }
+}
 
 /* ---- a grid part's colours, in its own set-up task ----
  *
@@ -467,6 +506,7 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
     const size_t n = p->grid_sides;
     const quad_spans spans = spans_outside(p->left_out, n);
     ring rings[2];
+    unsigned char pass[TG_GRID_MAX_SIDES + QUAD_BLOCK];
     size_t items = 0;
     p->stopped = 0;
     transform_ring(d, p->v_first, n, p->left_out, p->inside, &rings[0]);
@@ -475,16 +515,16 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
         const size_t base = p->v_first + r * n, strip_first = items;
         transform_ring(d, base + n, n, p->left_out, p->inside, hi);
         if (r + 1 < p->grid_strips) prefetch_ring(d, base + 2 * n, n, p->left_out);  /* transformed after this strip */
-        for (int span = 0; span < spans.count && !p->stopped; span++)
-        for (size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span]; k < spans.end[span]; k++) {
+        quads_with_centres(lo, hi, n, pass);
+        for (int span = 0; span < spans.count && !p->stopped; span++) {
+            size_t end = spans.end[span];
+            for (size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span];
+                 (k = next_pass(pass, k, end)) < end; k++) {
             if (items + 2 > p->room) {
                 p->stopped = 1, p->stop = r * n + k - p->first_quad;  /* counted from the part's first quad */
                 break;
             }
             size_t k1 = k + 1 == n ? 0 : k + 1;
-            if (quad_between_centres(lo->cell_x[k], lo->cell_x[k1], hi->cell_x[k1], hi->cell_x[k]) ||
-                quad_between_centres(lo->cell_y[k], lo->cell_y[k1], hi->cell_y[k1], hi->cell_y[k]))
-                continue;
             const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
             const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
             const screen_vertex *a = &lo->screen[k], *b = &lo->screen[k1], *c = &hi->screen[k1], *e = &hi->screen[k];
@@ -495,6 +535,7 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
             if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e}, (const window_depth *[3]){za, zc, ze},
                                 &out[items]))
                 if (out[items++].kind == SET_UP) want_lit(d, lo, hi, &out[items - 1]);
+            }
         }
         colour_strip(d, lo, hi, out, strip_first, items);
     }
