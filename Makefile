@@ -130,6 +130,7 @@ memcheck: $(BIN)
 	$$V $(BIN) render data/model3.txt --view right --preset seed --sides 36 -o $$O/b.png; \
 	$$V $(BIN) render data/model2.txt --stage overdraw --sides 24 -o $$O/c.png; \
 	$$V $(BIN) render data/model2.txt --layout -o $$O/d.png; \
+	$$V $(BIN) render data/digestive.txt --view right --lod off --threads 2 -o $$O/e.png; \
 	$$V $(BIN) fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
