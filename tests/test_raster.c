@@ -448,7 +448,8 @@ static void test_small_divisions_match_c(void **state)
 /* The vertex stage's wide twin (vertex_wide.c) gives the very bits of the
  * scalar positions and window stage, where it is used (points in front of
  * the eye, well within the snap limit): random points seen through
- * several cameras, viewports and depth ranges, and points
+ * several cameras, viewports and depth ranges, runs short of
+ * TG_VERTEX_RUN (the rest as the first point), and points
  * whose snapped coordinate falls exactly on a subpixel step (where a
  * truncation and a floor part, left of the viewport). */
 static void test_wide_vertex_stage_matches_scalar(void **state)
@@ -474,12 +475,16 @@ static void test_wide_vertex_stage_matches_scalar(void **state)
             p[0] = jitter(&seed, 25), p[1] = jitter(&seed, 25), p[2] = jitter(&seed, 10);
             if (i % 4 == 1) p[0] = (float)(i / 4) / 16.0f - 4.0f, p[1] = 1.0f / 256.0f * (float)(i % 32), p[2] = 0;
         }
+        /* every third run short: the rest is the first point's */
+        size_t n = c % 3 ? TG_VERTEX_RUN : (size_t)(c * 13) % TG_VERTEX_RUN + 1;
+        float padded[3 * TG_VERTEX_RUN];
+        for (size_t i = 0; i < TG_VERTEX_RUN; i++) memcpy(padded + 3 * i, positions + 3 * (i < n ? i : 0), 3 * sizeof(float));
         int32_t sx[2][TG_VERTEX_RUN], sy[2][TG_VERTEX_RUN];
         double z[2][TG_VERTEX_RUN], inv_w[2][TG_VERTEX_RUN];
         tg_clip_run clip;
-        tg_vertex_positions(&xf, positions, &clip);
+        tg_vertex_positions(&xf, padded, &clip);
         tg_window_snapped_inside(&ctx, &clip, sx[0], sy[0], z[0], inv_w[0]);
-        tg_vertex_window_wide(&ctx, &xf, positions, sx[1], sy[1], z[1], inv_w[1]);
+        tg_vertex_window_wide(&ctx, &xf, positions, n, sx[1], sy[1], z[1], inv_w[1]);
         for (int i = 0; i < TG_VERTEX_RUN; i++) {
             assert_true(clip.w[i] > 0 && abs(sx[0][i]) < (1 << 23) && abs(sy[0][i]) < (1 << 23));  /* where the twin is used */
             if (sx[0][i] % TG_SUBPIXEL_ONE == 0 || sy[0][i] % TG_SUBPIXEL_ONE == 0) steps++;

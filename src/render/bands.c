@@ -305,14 +305,17 @@ static int32_t cell_of(int32_t v, unsigned code)
 static void transform_sides(const mesh_draw *d, size_t first, size_t from, size_t end, int inside, ring *out)
 {
     screen_run run;
+    int32_t cx[TG_VERTEX_RUN], cy[TG_VERTEX_RUN];
     for (size_t begin = from; begin < end; begin += TG_VERTEX_RUN) {
         size_t n = end - begin < TG_VERTEX_RUN ? end - begin : TG_VERTEX_RUN;
         tg_cache_transform_run(d, first + begin, n, inside, &run);
+        for (size_t k = 0; k < TG_VERTEX_RUN; k++)  /* the whole run, a loop compilers vectorise */
+            cx[k] = cell_of(run.sx[k], run.code[k]), cy[k] = cell_of(run.sy[k], run.code[k]);
+        memcpy(out->cell_x + begin, cx, n * sizeof *cx);
+        memcpy(out->cell_y + begin, cy, n * sizeof *cy);
         for (size_t k = 0; k < n; k++) {
             out->screen[begin + k] = (screen_vertex){run.sx[k], run.sy[k], run.code[k], d->generation};
             out->depth[begin + k] = (window_depth){run.z[k], run.inv_w[k]};
-            out->cell_x[begin + k] = cell_of(run.sx[k], run.code[k]);
-            out->cell_y[begin + k] = cell_of(run.sy[k], run.code[k]);
         }
     }
 }

@@ -72,6 +72,11 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int insi
 {
     tg_clip_run clip;
     const float *positions = d->mesh->positions + 3 * first;
+    if (inside && d->ctx->wide_vertex) {  /* it pads a short run itself */
+        memset(out->code, 0, sizeof out->code);
+        tg_vertex_window_wide(d->ctx, &d->xf, positions, n, out->sx, out->sy, out->z, out->inv_w);
+        return;
+    }
     float last[3 * RUN];
     if (n < RUN) {  /* a short run, padded with the origin, or if inside with its first point (inside too) */
         memset(last, 0, sizeof last);
@@ -80,10 +85,6 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int insi
     }
     if (inside) {
         memset(out->code, 0, sizeof out->code);
-        if (d->ctx->wide_vertex) {
-            tg_vertex_window_wide(d->ctx, &d->xf, positions, out->sx, out->sy, out->z, out->inv_w);
-            return;
-        }
         tg_vertex_positions(&d->xf, positions, &clip);
         tg_window_snapped_inside(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
     } else {

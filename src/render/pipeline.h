@@ -190,9 +190,11 @@ void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int
                               int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside in
  * one pass, four vertices at a time, to the same bits, where the processor
- * can (tg_wide_vertex_available; elsewhere this is the two of them). */
+ * can (tg_wide_vertex_available; elsewhere this is the two of them), for
+ * the n <= TG_VERTEX_RUN points at `positions`; the outputs past them are
+ * those of the first point. */
 int tg_wide_vertex_available(void);
-void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float positions[3 * TG_VERTEX_RUN],
+void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
                            int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
                            double inv_w[TG_VERTEX_RUN]);
 /* setup.c, in two phases so that a triangle covering no pixel costs no

@@ -19,6 +19,8 @@
  * runs and this file holds only the fallbacks. */
 #include "pipeline.h"
 
+#include <string.h>
+
 #if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__)) && !defined(TG_NO_WIDE)
 #include <immintrin.h>
 
@@ -57,14 +59,20 @@ __attribute__((target("avx2"))) static __m128i snap4(const wide_map *m, __m256d 
 }
 
 __attribute__((target("avx2"))) void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf,
-                                                           const float positions[3 * TG_VERTEX_RUN],
+                                                           const float *positions, size_t n,
                                                            int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
                                                            double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN])
 {
     const float *e = xf->mvp.m;
     const wide_map m = wide_map_of(ctx);
-    for (int i = 0; i < TG_VERTEX_RUN; i += 4) {
+    float last[12];  /* a last group of fewer than four, padded with its first point */
+    for (size_t i = 0; i < TG_VERTEX_RUN; i += 4) {
         const float *p = positions + 3 * i;
+        if (i + 4 > n) {
+            size_t have = i < n ? n - i : 0;
+            for (size_t k = 0; k < 4; k++) memcpy(last + 3 * k, positions + 3 * (k < have ? i + k : 0), 3 * sizeof(float));
+            p = last;
+        }
         __m128 px = _mm_setr_ps(p[0], p[3], p[6], p[9]), py = _mm_setr_ps(p[1], p[4], p[7], p[10]),
                pz = _mm_setr_ps(p[2], p[5], p[8], p[11]);
         __m256d cx = _mm256_cvtps_pd(clip_row(e, 0, px, py, pz)), cy = _mm256_cvtps_pd(clip_row(e, 1, px, py, pz));
@@ -84,12 +92,14 @@ __attribute__((target("avx2"))) void tg_vertex_window_wide(const tg_context *ctx
 
 int tg_wide_vertex_available(void) { return 0; }
 
-void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float positions[3 * TG_VERTEX_RUN],
+void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
                            int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
                            double inv_w[TG_VERTEX_RUN])
 {
+    float padded[3 * TG_VERTEX_RUN];
+    for (size_t k = 0; k < TG_VERTEX_RUN; k++) memcpy(padded + 3 * k, positions + 3 * (k < n ? k : 0), 3 * sizeof(float));
     tg_clip_run clip;
-    tg_vertex_positions(xf, positions, &clip);
+    tg_vertex_positions(xf, padded, &clip);
     tg_window_snapped_inside(ctx, &clip, sx, sy, z, inv_w);
 }
 
