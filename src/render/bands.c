@@ -430,7 +430,10 @@ static ring *ring_of(ring *lo, ring *hi, uint32_t v, size_t *side)
     return r;
 }
 
-static void want_lit(const mesh_draw *d, ring *lo, ring *hi, const item *it)
+/* The mesh's normals and colours (either may be NULL), for prefetching. */
+typedef struct mesh_reads { const float *normals, *colors; } mesh_reads;
+
+static void want_lit(mesh_reads m, ring *lo, ring *hi, const item *it)
 {
     int face = it->front ? TG_FACE_FRONT : TG_FACE_BACK;
     for (int k = 0; k < 3; k++) {
@@ -438,8 +441,8 @@ static void want_lit(const mesh_draw *d, ring *lo, ring *hi, const item *it)
         ring *r = ring_of(lo, hi, it->idx[k], &side);
         if (r->lit[side] & face) continue;
         if (!r->lit[side]) {  /* its normal and colour, read when the strip is lit: asked for now */
-            if (d->mesh->normals) TG_PREFETCH(d->mesh->normals + 3 * (size_t)it->idx[k]);
-            if (d->mesh->colors) TG_PREFETCH(d->mesh->colors + 4 * (size_t)it->idx[k]);
+            if (m.normals) TG_PREFETCH(m.normals + 3 * (size_t)it->idx[k]);
+            if (m.colors) TG_PREFETCH(m.colors + 4 * (size_t)it->idx[k]);
         }
         r->lit[side] |= (unsigned char)face;
         r->wanted[face == TG_FACE_BACK][r->wanted_count[face == TG_FACE_BACK]++] = it->idx[k];
@@ -510,6 +513,7 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
     const quad_spans spans = spans_outside(p->left_out, n);
     ring rings[2];
     unsigned char pass[TG_GRID_MAX_SIDES + QUAD_BLOCK];
+    const mesh_reads reads = {d->mesh->normals, d->mesh->colors};
     size_t items = 0;
     p->stopped = 0;
     transform_ring(d, p->v_first, n, p->left_out, p->inside, &rings[0]);
@@ -534,10 +538,10 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
             const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
             if (set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c}, (const window_depth *[3]){za, zb, zc},
                                 &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(d, lo, hi, &out[items - 1]);
+                if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
             if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e}, (const window_depth *[3]){za, zc, ze},
                                 &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(d, lo, hi, &out[items - 1]);
+                if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
             }
         }
         colour_strip(d, lo, hi, out, strip_first, items);
