@@ -384,10 +384,13 @@ static int draw_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, fra
  * far side (far_side) cannot show, as with the level of detail; at full
  * detail the renderer is told to leave such quads out of a grid chunk
  * (tg_draw_grid_part_bounded), one arc of sides for all its rings, and
- * transforms only the ring vertices other quads use: from outside 13-37%
- * of the wall in the bench's views. Even a tiny far-side triangle that
+ * transforms only the ring vertices other quads use: from outside 27-42%
+ * of the wall in the bench's views. The margin is FULL_FAR_MARGIN, some 6
+ * degrees past the silhouette, not the level of detail's 14: at full
+ * detail a quad's sides turn by about a degree, and its faces lie that
+ * close to its vertices' normals. Even a tiny far-side triangle that
  * snapping to the subpixel grid turned front-facing could not show: the
- * eye is on the inner side of its plane, by 14 degrees and more, so every
+ * eye is on the inner side of its plane, by some 5 degrees and more, so every
  * line of sight to it crossed the wall's outer face nearer the eye first
  * (inner_wall.c's conditions: not through an open end), well in front of
  * it, and that face is drawn. Over 192 outside views (500x500, 300x300 and
@@ -400,10 +403,11 @@ static int draw_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, fra
  * vector towards the eye turns by at most twice the step over the
  * distance), which the chunk bounds (side_turn, side_step and its bounding
  * sphere). Every vertex lies within FAR_STEP / 2 sides of a sample, so two
- * neighbouring samples whose cosines are below -(FAR_MARGIN + FAR_STEP / 2
+ * neighbouring samples whose cosines are below -(FULL_FAR_MARGIN + FAR_STEP / 2
  * * L) vouch for every vertex between them. */
 #define FAR_STEP 8
 #define FAR_MAX_SAMPLES 128
+#define FULL_FAR_MARGIN 0.1
 
 /* Is vertex (p, n), n not 0, turned from the eye by a cosine below -margin? */
 static int turned_away(const double eye[3], const float *p, const float *n, double margin)
@@ -437,7 +441,7 @@ static tg_quad_arc far_arc(const tg_tube *t, const tg_chunk *c, const double eye
     double reach = sqrt(to_centre[0] * to_centre[0] + to_centre[1] * to_centre[1] + to_centre[2] * to_centre[2]) - c->radius;
     if (!(reach > 0.0)) return none;
     double L = (double)c->side_turn * 1.0001 + 1e-5 + 2.0 * c->side_step / reach;  /* 1e-5: normals are unit to float rounding */
-    double margin = FAR_MARGIN + FAR_STEP / 2 * L;
+    double margin = FULL_FAR_MARGIN + FAR_STEP / 2 * L;
     if (!(margin < 0.9)) return none;
     unsigned char far[FAR_MAX_SAMPLES], here[FAR_MAX_SAMPLES + 1];
     memset(far, 1, m);
