@@ -502,23 +502,30 @@ static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n
     }
 }
 
+/* The largest squared distance between neighbouring points of a ring of n
+ * (float triples), in float: each difference, square and sum is rounded
+ * once, a few parts in ten million, which the caller's margin covers. */
+static float ring_step2(const float *p, size_t n)
+{
+    float most = 0;
+    for (size_t k = 0, j = n - 1; k < n; j = k++) {
+        float x = p[3 * k] - p[3 * j], y = p[3 * k + 1] - p[3 * j + 1], z = p[3 * k + 2] - p[3 * j + 2];
+        float d2 = x * x + y * y + z * z;
+        most = d2 > most ? d2 : most;
+    }
+    return most;
+}
+
 /* tg_chunk.side_step and side_turn: chunk c's rings from vertex v0 on, n
- * to a ring. Squares compared, one root each at the end; a little over,
- * never under. */
+ * to a ring; a little over (a part in ten thousand), never under. */
 static void chunk_side_bounds(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
 {
-    double step2 = 0, turn2 = 0;
+    float step2 = 0, turn2 = 0;
     for (int r = 0; r <= c->segments; r++) {
-        const float *p = t->positions + 3 * (v0 + (size_t)r * n), *nm = t->normals + 3 * (v0 + (size_t)r * n);
-        for (size_t k = 0, j = n - 1; k < n; j = k++) {
-            double dp = 0, dn = 0;
-            for (int a = 0; a < 3; a++) {
-                double x = (double)p[3 * k + a] - p[3 * j + a], y = (double)nm[3 * k + a] - nm[3 * j + a];
-                dp += x * x, dn += y * y;
-            }
-            step2 = dp > step2 ? dp : step2;
-            turn2 = dn > turn2 ? dn : turn2;
-        }
+        size_t first = 3 * (v0 + (size_t)r * n);
+        float s = ring_step2(t->positions + first, n), u = ring_step2(t->normals + first, n);
+        step2 = s > step2 ? s : step2;
+        turn2 = u > turn2 ? u : turn2;
     }
     c->side_step = (float)(sqrt(step2) * 1.0001), c->side_turn = (float)(sqrt(turn2) * 1.0001);
 }
