@@ -524,24 +524,23 @@ static size_t set_up_grid(mesh_draw *d, part *p, item *out)
         if (r + 1 < p->grid_strips) prefetch_ring(d, base + 2 * n, n, p->left_out);  /* transformed after this strip */
         quads_with_centres(lo, hi, n, pass);
         for (int span = 0; span < spans.count && !p->stopped; span++) {
-            size_t end = spans.end[span];
-            for (size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span];
-                 (k = next_pass(pass, k, end)) < end; k++) {
-            if (items + 2 > p->room) {
-                p->stopped = 1, p->stop = r * n + k - p->first_quad;  /* counted from the part's first quad */
-                break;
-            }
-            size_t k1 = k + 1 == n ? 0 : k + 1;
-            const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
-            const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
-            const screen_vertex *a = &lo->screen[k], *b = &lo->screen[k1], *c = &hi->screen[k1], *e = &hi->screen[k];
-            const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
-            if (set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c}, (const window_depth *[3]){za, zb, zc},
-                                &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
-            if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e}, (const window_depth *[3]){za, zc, ze},
-                                &out[items]))
-                if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
+            size_t k = !r && p->first_quad > spans.first[span] ? p->first_quad : spans.first[span], end = spans.end[span];
+            for (; (k = next_pass(pass, k, end)) < end; k++) {
+                if (items + 2 > p->room) {
+                    p->stopped = 1, p->stop = r * n + k - p->first_quad;  /* counted from the part's first quad */
+                    break;
+                }
+                size_t k1 = k + 1 == n ? 0 : k + 1;
+                const uint32_t first[3] = {(uint32_t)(base + k), (uint32_t)(base + k1), (uint32_t)(base + n + k1)};
+                const uint32_t second[3] = {first[0], first[2], (uint32_t)(base + n + k)};
+                const screen_vertex *a = &lo->screen[k], *b = &lo->screen[k1], *c = &hi->screen[k1], *e = &hi->screen[k];
+                const window_depth *za = &lo->depth[k], *zb = &lo->depth[k1], *zc = &hi->depth[k1], *ze = &hi->depth[k];
+                if (set_up_triangle(d, p, first, (const screen_vertex *[3]){a, b, c},
+                                    (const window_depth *[3]){za, zb, zc}, &out[items]))
+                    if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
+                if (set_up_triangle(d, p, second, (const screen_vertex *[3]){a, c, e},
+                                    (const window_depth *[3]){za, zc, ze}, &out[items]))
+                    if (out[items++].kind == SET_UP) want_lit(reads, lo, hi, &out[items - 1]);
             }
         }
         colour_strip(d, lo, hi, out, strip_first, items);

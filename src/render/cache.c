@@ -83,12 +83,11 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int insi
         positions = memcpy(last, positions, 3 * n * sizeof(float));
         for (size_t k = n; inside && k < RUN; k++) memcpy(last + 3 * k, positions, 3 * sizeof(float));
     }
+    tg_vertex_positions(&d->xf, positions, &clip);
     if (inside) {
         memset(out->code, 0, sizeof out->code);
-        tg_vertex_positions(&d->xf, positions, &clip);
         tg_window_snapped_inside(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
     } else {
-        tg_vertex_positions(&d->xf, positions, &clip);
         tg_outcodes(&d->planes, &clip, out->code);
         tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
     }

@@ -380,25 +380,26 @@ static int draw_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, fra
 
 /* ---- full detail: the far side left out ----
  *
- * Where the inner face is culled, a quad whose four corners are all on the
- * far side (far_side) cannot show, as with the level of detail; at full
- * detail the renderer is told to leave such quads out of a grid chunk
- * (tg_draw_grid_part_bounded), one arc of sides for all its rings, and
- * transforms only the ring vertices other quads use: from outside 27-42%
- * of the wall in the bench's views. The margin is FULL_FAR_MARGIN, some 6
- * degrees past the silhouette, not the level of detail's 14: at full
- * detail a quad's sides turn by about a degree, and its faces lie that
- * close to its vertices' normals. Even a tiny far-side triangle that
- * snapping to the subpixel grid turned front-facing could not show: the
- * eye is on the inner side of its plane, by some 5 degrees and more, so every
- * line of sight to it crossed the wall's outer face nearer the eye first
- * (inner_wall.c's conditions: not through an open end), well in front of
- * it, and that face is drawn. Over 192 outside views (500x500, 300x300 and
- * 1000x1000, spun and zoomed) no pixel changed.
+ * Where the inner face is culled, a quad whose four corners are all turned
+ * away from the eye (turned_away) cannot show, as with the level of
+ * detail's far_side; at full detail the renderer is told to leave such
+ * quads out of a grid chunk (tg_draw_grid_part_bounded), one arc of sides
+ * for all its rings, and transforms only the ring vertices other quads
+ * use: from outside 27-42% of the wall in the bench's views. The margin is
+ * FULL_FAR_MARGIN, some 6 degrees past the silhouette, not the level of
+ * detail's 14: at full detail a quad's sides turn by about a degree, and
+ * its faces lie that close to its vertices' normals. Even a tiny far-side
+ * triangle that snapping to the subpixel grid turned front-facing could
+ * not show: the eye is on the inner side of its plane, by some 5 degrees
+ * and more, so every line of sight to it crossed the wall's outer face
+ * nearer the eye first (inner_wall.c's conditions: not through an open
+ * end), well in front of it, and that face is drawn. Over 192 outside
+ * views (500x500, 300x300 and 1000x1000, spun and zoomed) no pixel
+ * changed.
  *
  * The arc is found from every FAR_STEP-th vertex of each ring (the tube's
  * copy of them, read in order), not from all of them: between two
- * neighbouring vertices of a ring the cosine far_side tests changes by at
+ * neighbouring vertices of a ring the cosine turned_away tests changes by at
  * most L = |n' - n| + 2 |p' - p| / |eye - p| (unit normals n, n'; the unit
  * vector towards the eye turns by at most twice the step over the
  * distance), which the chunk bounds (side_turn, side_step and its bounding
