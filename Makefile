@@ -157,9 +157,9 @@ bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
 	BIN=$(BUILD)/3dgen sh bench/fly.sh
 ifeq ($(OSMESA),yes)
-	./$(BUILD)/osmesa-peer data/digestive.txt 20 right full
-	./$(BUILD)/osmesa-peer data/digestive.txt 20 right
-	./$(BUILD)/osmesa-peer data/digestive.txt 20 middle full
+	./$(BUILD)/osmesa-peer data/digestive.txt 50 right full
+	./$(BUILD)/osmesa-peer data/digestive.txt 50 right
+	./$(BUILD)/osmesa-peer data/digestive.txt 50 middle full
 else
 	@echo "peer comparison: OSMesa not installed (Debian: apt-get install libosmesa6-dev); skipped"
 endif
