@@ -484,11 +484,14 @@ static void draw_wall_less_arcs(tg_context *ctx, const tg_tube *t, int as_grids,
             continue;
         }
         for (size_t r = 0; r < (size_t)c->segments; r++)
-            for (size_t k = 0; k < n; k++) {
-                if ((k + n - arc.first) % n < arc.count) continue;
-                assert_int_equal(tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count,
-                                                   c->first_triangle + 2 * (r * n + k), 2),
-                                 0);
+            for (size_t k = 0; k < n;) {  /* each run of quads outside the arc as one draw */
+                size_t end = k;
+                while (end < n && (end + n - arc.first) % n >= arc.count) end++;
+                if (end > k)
+                    assert_int_equal(tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count,
+                                                       c->first_triangle + 2 * (r * n + k), 2 * (end - k)),
+                                     0);
+                k = end + 1;
             }
     }
     tg_end_batch(ctx);
