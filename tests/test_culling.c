@@ -361,6 +361,19 @@ static void draw_wall(tg_context *ctx, const tg_tube *t, int as_grids, tg_color 
     tg_end_batch(ctx);
 }
 
+/* View k of the grid tests: the four outside views (the front one spun
+ * and zoomed), then the start and three inside views along the tube. */
+static tg_view grid_test_view(int k)
+{
+    tg_view view = tg_view_start();
+    if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+    if (k == 1) view.rotate[0] = 40, view.zoom = 2;
+    if (k == 5) view.at = 600, view.turn[0] = 80;
+    if (k == 6) view.at = 1800.5, view.look_back = 1;
+    if (k == 7) view.at = 2400, view.turn[1] = -60;
+    return view;
+}
+
 /* A tube's chunks drawn as grids, without their indices being read, give
  * the very pixels and counts that drawing them through their indices does:
  * from outside (where most quads fall between pixel centres), from inside
@@ -405,13 +418,7 @@ static void test_grid_draws_match_indexed_draws(void **state)
     close.up = tg_v3(c2.x - close.eye.x, c2.y - close.eye.y, c2.z - close.eye.z);
     size_t resumed = 0;
     for (int k = 0; k < 9; k++) {
-        tg_view view = tg_view_start();
-        if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
-        if (k == 1) view.rotate[0] = 40, view.zoom = 2;
-        if (k == 5) view.at = 600, view.turn[0] = 80;
-        if (k == 6) view.at = 1800.5, view.look_back = 1;
-        if (k == 7) view.at = 2400, view.turn[1] = -60;
-        if (k == 8) view = close;
+        tg_view view = k == 8 ? close : grid_test_view(k);
         ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera and lights */
         draw_wall(ctx, t, INDEXED, style.background);
@@ -516,10 +523,7 @@ static void test_left_out_arcs_are_not_drawn(void **state)
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     style.lod = 0;
     for (int k = 0; k < 6; k++) {
-        tg_view view = tg_view_start();
-        if (k < 4) view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
-        if (k == 1) view.rotate[0] = 40, view.zoom = 2;
-        if (k == 5) view.at = 600, view.turn[0] = 80;
+        tg_view view = grid_test_view(k);
         ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);  /* the camera and lights */
         if (k == 2) ctx->polygon_mode = TG_LINE;
