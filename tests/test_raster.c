@@ -455,7 +455,7 @@ static void test_small_divisions_match_c(void **state)
 static void test_wide_vertex_stage_matches_scalar(void **state)
 {
     (void)state;
-    if (!tg_wide_vertex_available()) print_message("no wide vertex stage on this processor: its fallback is checked\n");
+    if (!tg_wide_vertex_available()) print_message("no wide vertex stage on this processor: the scalar padding is checked\n");
     tg_framebuffer fb;
     tg_framebuffer_init(&fb, 640, 480);
     tg_context ctx;
@@ -484,7 +484,7 @@ static void test_wide_vertex_stage_matches_scalar(void **state)
         tg_clip_run clip;
         tg_vertex_positions(&xf, padded, &clip);
         tg_window_snapped_inside(&ctx, &clip, sx[0], sy[0], z[0], inv_w[0]);
-        tg_vertex_window_wide(&ctx, &xf, positions, n, sx[1], sy[1], z[1], inv_w[1]);
+        tg_vertex_window_inside(&ctx, &xf, positions, n, sx[1], sy[1], z[1], inv_w[1]);  /* wide where it can be */
         for (int i = 0; i < TG_VERTEX_RUN; i++) {
             assert_true(clip.w[i] > 0 && abs(sx[0][i]) < (1 << 23) && abs(sy[0][i]) < (1 << 23));  /* where the twin is used */
             if (sx[0][i] % TG_SUBPIXEL_ONE == 0 || sy[0][i] % TG_SUBPIXEL_ONE == 0) steps++;

@@ -72,25 +72,19 @@ void tg_cache_transform_run(const mesh_draw *d, size_t first, size_t n, int insi
 {
     tg_clip_run clip;
     const float *positions = d->mesh->positions + 3 * first;
-    if (inside && d->ctx->wide_vertex) {  /* it pads a short run itself */
+    if (inside) {  /* it pads a short run itself */
         memset(out->code, 0, sizeof out->code);
-        tg_vertex_window_wide(d->ctx, &d->xf, positions, n, out->sx, out->sy, out->z, out->inv_w);
+        tg_vertex_window_inside(d->ctx, &d->xf, positions, n, out->sx, out->sy, out->z, out->inv_w);
         return;
     }
     float last[3 * RUN];
-    if (n < RUN) {  /* a short run, padded with the origin, or if inside with its first point (inside too) */
+    if (n < RUN) {  /* a short run, padded with the origin */
         memset(last, 0, sizeof last);
         positions = memcpy(last, positions, 3 * n * sizeof(float));
-        for (size_t k = n; inside && k < RUN; k++) memcpy(last + 3 * k, positions, 3 * sizeof(float));
     }
     tg_vertex_positions(&d->xf, positions, &clip);
-    if (inside) {
-        memset(out->code, 0, sizeof out->code);
-        tg_window_snapped_inside(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
-    } else {
-        tg_outcodes(&d->planes, &clip, out->code);
-        tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
-    }
+    tg_outcodes(&d->planes, &clip, out->code);
+    tg_window_snapped(d->ctx, &clip, out->sx, out->sy, out->z, out->inv_w);
 }
 
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end)

@@ -188,15 +188,15 @@ void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx
 int tg_window_within_snap_limit(const tg_context *ctx);
 void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
                               int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
-/* vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside in
- * one pass, four vertices at a time, to the same bits, where the processor
- * can (tg_wide_vertex_available; elsewhere this is the two of them), for
- * the n <= TG_VERTEX_RUN points at `positions`; the outputs past them are
- * those of the first point. */
+/* vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
+ * for the n <= TG_VERTEX_RUN points at `positions`, a run inside the clip
+ * volume; the outputs past them are those of the first point. Four
+ * vertices at a time, to the same bits, where ctx->wide_vertex is set (and
+ * tg_wide_vertex_available); else the scalar code. */
 int tg_wide_vertex_available(void);
-void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
-                           int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
-                           double inv_w[TG_VERTEX_RUN]);
+void tg_vertex_window_inside(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
+                             int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
+                             double inv_w[TG_VERTEX_RUN]);
 /* setup.c, in two phases so that a triangle covering no pixel costs no
  * lighting: geometry (snapped vertices: area, facing, culling, fill-rule
  * biases, bounding box; 0 if nothing can be covered), then attributes.

@@ -15,8 +15,8 @@
  * tests check against the scalar path (ctx->wide_vertex = 0).
  *
  * Built with AVX2 on x86-64 with GCC or Clang, and used only where the
- * processor has it (tg_wide_vertex_available); elsewhere the scalar code
- * runs and this file holds only the fallbacks. */
+ * processor has it (tg_wide_vertex_available, ctx->wide_vertex); elsewhere
+ * tg_vertex_window_inside runs the scalar code. */
 #include "pipeline.h"
 
 #include <string.h>
@@ -58,10 +58,9 @@ __attribute__((target("avx2"))) static __m128i snap4(const wide_map *m, __m256d 
     return _mm256_cvttpd_epi32(_mm256_round_pd(s, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
 }
 
-__attribute__((target("avx2"))) void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf,
-                                                           const float *positions, size_t n,
-                                                           int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
-                                                           double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN])
+__attribute__((target("avx2"))) static void wide_run(const tg_context *ctx, const tg_transform *xf, const float *positions,
+                                                    size_t n, int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN],
+                                                    double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN])
 {
     const float *e = xf->mvp.m;
     const wide_map m = wide_map_of(ctx);
@@ -88,19 +87,27 @@ __attribute__((target("avx2"))) void tg_vertex_window_wide(const tg_context *ctx
     }
 }
 
+#define WIDE_RUN 1
 #else
-
 int tg_wide_vertex_available(void) { return 0; }
+#endif
 
-void tg_vertex_window_wide(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
-                           int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
-                           double inv_w[TG_VERTEX_RUN])
+void tg_vertex_window_inside(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
+                             int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
+                             double inv_w[TG_VERTEX_RUN])
 {
+#ifdef WIDE_RUN
+    if (ctx->wide_vertex) {
+        wide_run(ctx, xf, positions, n, sx, sy, z, inv_w);
+        return;
+    }
+#endif
     float padded[3 * TG_VERTEX_RUN];
-    for (size_t k = 0; k < TG_VERTEX_RUN; k++) memcpy(padded + 3 * k, positions + 3 * (k < n ? k : 0), 3 * sizeof(float));
+    if (n < TG_VERTEX_RUN) {  /* a short run, padded with its first point (inside too) */
+        for (size_t k = 0; k < TG_VERTEX_RUN; k++) memcpy(padded + 3 * k, positions + 3 * (k < n ? k : 0), 3 * sizeof(float));
+        positions = padded;
+    }
     tg_clip_run clip;
-    tg_vertex_positions(xf, padded, &clip);
+    tg_vertex_positions(xf, positions, &clip);
     tg_window_snapped_inside(ctx, &clip, sx, sy, z, inv_w);
 }
-
-#endif
