@@ -132,10 +132,10 @@ int tg_clip_line(const tg_clip_planes *planes, tg_clip_vertex *a, tg_clip_vertex
 #define MARGIN 1e-6
 int tg_sphere_inside(const tg_context *ctx, tg_vec3 c, float radius)
 {
-    tg_transform xf = tg_transform_for(ctx);
+    const tg_mat4 mvp = tg_mat4_mul(ctx->projection, ctx->modelview);  /* as tg_transform_for makes it, without the normal matrix */
     tg_clip_planes planes;
     tg_clip_planes_for(ctx, &planes);
-    const float *e = xf.mvp.m;  /* row r, column j at e[4 j + r] */
+    const float *e = mvp.m;  /* row r, column j at e[4 j + r] */
     const double centre[3] = {c.x, c.y, c.z}, r = radius;
     if (!(r >= 0)) return 0;
     for (int i = 0; i < TG_CLIP_PLANES; i++) {
