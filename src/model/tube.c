@@ -47,6 +47,7 @@ typedef struct builder {
     tg_tube *t;
     size_t v, tri;            /* next vertex, next triangle */
     dvec3 *face_prev, *face_cur;  /* seed normals of the previous and this segment */
+    struct ring_stats *ring_stats;  /* shared ring vertices: one per ring (note_ring), else NULL */
 } builder;
 
 static dvec3 ring_point(const tg_ring *r, double c, double s)
@@ -158,6 +159,38 @@ static void run_tasks(const tg_tube_options *o, size_t n, tg_task_fn fn, void *d
         for (size_t i = 0; i < n; i++) fn(data, i);
 }
 
+/* What finish_chunk and the mesh's box need of a ring of shared vertices,
+ * taken from its stored floats as soon as they are written, while they are
+ * in the cache (a pass over the finished arrays for each of these cost the
+ * build a fifth of its time): its box, and ring_step2 of its positions and
+ * of its normals. The same floats in the same order give the same numbers,
+ * and minima and maxima are exact in any grouping. */
+typedef struct ring_stats { float min[3], max[3], step2, turn2; } ring_stats;
+
+static float ring_step2(const float *p, size_t n);
+
+static void note_ring(tg_tube *t, ring_stats *out, size_t v0, size_t n)
+{
+    const float *p = t->positions + 3 * v0;
+    for (int a = 0; a < 3; a++) out->min[a] = out->max[a] = p[a];
+    for (size_t k = 1; k < n; k++)
+        for (int a = 0; a < 3; a++) {
+            float x = p[3 * k + (size_t)a];
+            out->min[a] = x < out->min[a] ? x : out->min[a];
+            out->max[a] = x > out->max[a] ? x : out->max[a];
+        }
+    out->step2 = ring_step2(p, n);
+    out->turn2 = ring_step2(t->normals + 3 * v0, n);
+    for (int c = 0; c < 2; c++) {  /* tg_tube.coarse_*: every step-th vertex, v0 being a multiple of step */
+        size_t step = (size_t)t->coarse_step[c];
+        if (!t->coarse_positions[c]) continue;
+        for (size_t k = 0; k < n; k += step) {
+            memcpy(t->coarse_positions[c] + 3 * ((v0 + k) / step), t->positions + 3 * (v0 + k), 3 * sizeof(float));
+            memcpy(t->coarse_normals[c] + 3 * ((v0 + k) / step), t->normals + 3 * (v0 + k), 3 * sizeof(float));
+        }
+    }
+}
+
 /* Smooth normals, ring colours: one shared vertex per ring side. Ring i's
  * vertices and the quads to ring i+1 depend only on rings i-1, i and i+1,
  * so blocks of rings are built as separate tasks (on the caller's executor,
@@ -195,6 +228,7 @@ static void build_ring_block(void *data, size_t task)
             if (!ok[k]) normal[k] = smooth_normal_at(b, &job->rings[i], k, prev[k], here[k], next[k]);
             store_vertex(b->t, job->v_base + i * n + (size_t)k, here[k], normal[k], job->rings[i].rgb);
         }
+        note_ring(b->t, &b->ring_stats[job->v_base / n + i], job->v_base + i * n, n);
         if (i + 1 < job->m)
             for (size_t k = 0; k < n; k++) {
                 size_t k1 = (k + 1) % n, a = job->v_base + i * n + k, bb = job->v_base + i * n + k1;
@@ -345,25 +379,34 @@ static tg_bounds box_union(tg_bounds a, tg_bounds b)
 /* The whole mesh's box from boxes of blocks of vertices: minima and maxima
  * are exact, so any split gives the same box. */
 #define BOUNDS_BLOCK 65536
-typedef struct { const tg_tube *t; tg_bounds *block; } bounds_job;
+typedef struct { const tg_tube *t; size_t first; tg_bounds *block; } bounds_job;
 
 static void bound_block(void *data, size_t task)
 {
     const bounds_job *job = data;
-    size_t v0 = task * BOUNDS_BLOCK, v1 = v0 + BOUNDS_BLOCK < job->t->vertex_count ? v0 + BOUNDS_BLOCK : job->t->vertex_count;
-    job->block[task] = box_of(job->t, v0, v1);
+    size_t v0 = job->first + task * BOUNDS_BLOCK, end = job->t->vertex_count;
+    job->block[task] = box_of(job->t, v0, v0 + BOUNDS_BLOCK < end ? v0 + BOUNDS_BLOCK : end);
 }
 
-static int compute_bounds(tg_tube *t, const tg_tube_options *o)
+static tg_bounds ring_box(const ring_stats *r)
+{
+    return (tg_bounds){tg_v3(r->min[0], r->min[1], r->min[2]), tg_v3(r->max[0], r->max[1], r->max[2])};
+}
+
+/* The mesh's box: with ring stats, from the rings' boxes for the wall's
+ * shared vertices [0, wall_vertices) and from the vertices after them. */
+static int compute_bounds(tg_tube *t, const tg_tube_options *o, const ring_stats *rings, size_t wall_vertices)
 {
     t->bounds = (tg_bounds){tg_v3(0, 0, 0), tg_v3(0, 0, 0)};
-    size_t blocks = (t->vertex_count + BOUNDS_BLOCK - 1) / BOUNDS_BLOCK;
-    if (blocks == 0) return 0;
-    bounds_job job = {t, malloc(blocks * sizeof *job.block)};
+    size_t first = rings ? wall_vertices : 0, ring_count = rings ? wall_vertices / (size_t)t->sides : 0;
+    size_t blocks = (t->vertex_count - first + BOUNDS_BLOCK - 1) / BOUNDS_BLOCK;
+    if (blocks == 0 && ring_count == 0) return 0;
+    bounds_job job = {t, first, malloc((blocks ? blocks : 1) * sizeof *job.block)};
     if (!job.block) return -1;
     run_tasks(o, blocks, bound_block, &job);
-    t->bounds = job.block[0];
-    for (size_t i = 1; i < blocks; i++) t->bounds = box_union(t->bounds, job.block[i]);
+    t->bounds = ring_count ? ring_box(&rings[0]) : job.block[0];
+    for (size_t i = 1; i < ring_count; i++) t->bounds = box_union(t->bounds, ring_box(&rings[i]));
+    for (size_t i = ring_count ? 0 : 1; i < blocks; i++) t->bounds = box_union(t->bounds, job.block[i]);
     free(job.block);
     return 0;
 }
@@ -371,39 +414,20 @@ static int compute_bounds(tg_tube *t, const tg_tube_options *o)
 /* tg_tube.coarse_*: side steps 4 and 8 of the wall's shared ring vertices
  * (the level of detail's 90 and 45 sides of 360), when they divide the
  * side count; the copies cost an eighth and a quarter of the full arrays
- * and save the level of detail a gather per vertex. 0, or -1 out of memory. */
-#define COARSE_BLOCK 8192
-typedef struct { tg_tube *t; size_t count; } coarse_job;
-
-static void coarse_block(void *data, size_t task)
-{
-    const coarse_job *job = data;
-    const tg_tube *t = job->t;
-    size_t end = (task + 1) * COARSE_BLOCK < job->count ? (task + 1) * COARSE_BLOCK : job->count;
-    for (int k = 0; k < 2; k++) {
-        size_t step = (size_t)t->coarse_step[k];
-        if (!t->coarse_positions[k]) continue;
-        for (size_t j = task * COARSE_BLOCK; j < end && j < job->count / step; j++) {
-            memcpy(t->coarse_positions[k] + 3 * j, t->positions + 3 * j * step, 3 * sizeof(float));
-            memcpy(t->coarse_normals[k] + 3 * j, t->normals + 3 * j * step, 3 * sizeof(float));
-        }
-    }
-}
-
-static int build_coarse(tg_tube *t, const tg_tube_options *o, size_t wall_vertices)
+ * and save the level of detail a gather per vertex. Allocated here, before
+ * the wall is built; note_ring fills them. 0, or -1 out of memory. */
+static int allocate_coarse(tg_tube *t, const tg_tube_options *o, size_t wall_vertices)
 {
     static const int steps[2] = {4, 8};
     if (!shared_vertices(o)) return 0;
     for (int k = 0; k < 2; k++) {
         size_t count = wall_vertices / (size_t)steps[k];
-        if (t->sides % steps[k] != 0 || t->sides / steps[k] < TG_MIN_SIDES) continue;
+        if (o->sides % steps[k] != 0 || o->sides / steps[k] < TG_MIN_SIDES) continue;
         t->coarse_step[k] = steps[k];
         t->coarse_positions[k] = malloc((count ? count : 1) * 3 * sizeof(float));
         t->coarse_normals[k] = malloc((count ? count : 1) * 3 * sizeof(float));
         if (!t->coarse_positions[k] || !t->coarse_normals[k]) return -1;  /* tg_tube_free frees what there is */
     }
-    coarse_job job = {t, wall_vertices};  /* tasks by block of wall vertices: each fills its own entries */
-    run_tasks(o, (wall_vertices + COARSE_BLOCK - 1) / COARSE_BLOCK, coarse_block, &job);
     return 0;
 }
 
@@ -438,6 +462,7 @@ static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
 
 static void free_builder(builder *b)
 {
+    free(b->ring_stats);
     free(b->cosines);
     free(b->sines);
     free(b->face_prev);
@@ -516,28 +541,39 @@ static float ring_step2(const float *p, size_t n)
     return most;
 }
 
-/* tg_chunk.side_step and side_turn: chunk c's rings from vertex v0 on, n
- * to a ring; a little over (a part in ten thousand), never under. */
-static void chunk_side_bounds(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
+/* tg_chunk.side_step and side_turn from the ring stats of chunk c's
+ * rings: a little over (a part in ten thousand), never under. */
+static void chunk_side_bounds(tg_chunk *c, const ring_stats *rings)
 {
     float step2 = 0, turn2 = 0;
     for (int r = 0; r <= c->segments; r++) {
-        size_t first = 3 * (v0 + (size_t)r * n);
-        float s = ring_step2(t->positions + first, n), u = ring_step2(t->normals + first, n);
-        step2 = s > step2 ? s : step2;
-        turn2 = u > turn2 ? u : turn2;
+        step2 = rings[r].step2 > step2 ? rings[r].step2 : step2;
+        turn2 = rings[r].turn2 > turn2 ? rings[r].turn2 : turn2;
     }
     c->side_step = (float)(sqrt(step2) * 1.0001), c->side_turn = (float)(sqrt(turn2) * 1.0001);
 }
 
+/* A chunk's box: from its rings' stats where its rings share vertices. */
+static tg_bounds chunk_box(const tg_tube *t, const tg_chunk *c, const ring_stats *rings)
+{
+    if (!c->lod_ok || !rings) return box_of(t, c->first_vertex, c->first_vertex + c->vertex_count);
+    tg_bounds box = ring_box(&rings[0]);
+    for (int r = 1; r <= c->segments; r++) box = box_union(box, ring_box(&rings[r]));
+    return box;
+}
+
 /* A chunk's bounding sphere (centred in its box, through its farthest
  * vertex) and what skipping its rings would cost. */
+typedef struct { const tg_tube *t; const ring_stats *rings; } finish_job;
+
 static void finish_chunk(void *data, size_t task)
 {
-    const tg_tube *t = data;
+    const finish_job *job = data;
+    const tg_tube *t = job->t;
     tg_chunk *c = &t->chunks[task];
     size_t v0 = c->first_vertex, v1 = v0 + c->vertex_count;
-    tg_bounds box = box_of(t, v0, v1);
+    const ring_stats *rings = job->rings && c->lod_ok ? job->rings + v0 / (size_t)t->sides : NULL;
+    tg_bounds box = chunk_box(t, c, rings);
     c->centre = tg_v3_scale(tg_v3_add(box.min, box.max), 0.5f);
     float r2 = 0;  /* sqrt is monotonic: the root of the largest square is the largest distance */
     for (size_t i = v0; i < v1; i++) {
@@ -547,7 +583,7 @@ static void finish_chunk(void *data, size_t task)
         if (d2 > r2) r2 = d2;
     }
     c->radius = sqrtf(r2) * 1.0001f + 1e-6f;  /* a little over, never under */
-    if (c->lod_ok) chunk_skip_errors(t, c, v0, (size_t)t->sides), chunk_side_bounds(t, c, v0, (size_t)t->sides);
+    if (rings) chunk_skip_errors(t, c, v0, (size_t)t->sides), chunk_side_bounds(c, rings);
 }
 
 /* How far ring r reaches along the unit vector n from its centre. */
@@ -697,6 +733,15 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     }
     t->path_count = rings.path_total;
     t->sides = o->sides;
+    size_t wall_vertices = s.vertices - 4 * s.marks;
+    if (shared_vertices(o)) b.ring_stats = malloc((wall_vertices / (size_t)o->sides + 1) * sizeof *b.ring_stats);
+    if ((shared_vertices(o) && !b.ring_stats) || allocate_coarse(t, o, wall_vertices) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+        free_builder(&b);
+        tg_rings_free(&rings);
+        tg_tube_free(t);
+        return -1;
+    }
     for (size_t p = 0; p < rings.path_total; p++) {
         t->path_triangles[p] = b.tri;
         if (build_path(&b, rings.rings + rings.path_first[p], rings.path_count[p]) != 0) {
@@ -716,10 +761,12 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     if (b.tri > t->wall_triangles) add_chunk(t, mark_vertices, b.v, t->wall_triangles, b.tri);
     t->vertex_count = b.v;
     t->triangle_count = b.tri;
-    free_builder(&b);
     tg_rings_free(&rings);
-    run_tasks(o, t->chunk_count, finish_chunk, t);
-    if (compute_bounds(t, o) != 0 || build_coarse(t, o, mark_vertices) != 0) {
+    finish_job finish = {t, b.ring_stats};
+    run_tasks(o, t->chunk_count, finish_chunk, &finish);
+    int rc = compute_bounds(t, o, b.ring_stats, mark_vertices);
+    free_builder(&b);
+    if (rc != 0) {
         snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
         tg_tube_free(t);
         return -1;
