@@ -61,34 +61,36 @@ typedef struct tg_window_vertex {
 } tg_window_vertex;
 
 /* A triangle ready to rasterise: snapped vertices, counter-clockwise on the
- * image (positive area with y down), edge function coefficients. */
+ * image (positive area with y down), edge function coefficients. The
+ * fields the rows and spans of most triangles read come first, together
+ * (a batch's triangles outgrow the core's cache between set-up and the
+ * stripes: each line left unread is one fetch less per triangle). */
 typedef struct tg_triangle {
     int64_t x[3], y[3];        /* snapped, in 1/TG_SUBPIXEL_ONE pixels */
-    int64_t area2;             /* twice the area, > 0 */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
-    double z[3], inv_w[3];
+    int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
     /* Depth is linear in window space: z = z_0 + E_1 dz_1 + E_2 dz_2. A
      * span takes it at its first pixel, in fixed point TG_DEPTH_FRACTION
      * bits below the 24-bit buffer's unit, and adds depth_dx per pixel:
-     * exact integers, so a pixel's depth is the same stepped or computed. */
-    double dz[3];
-    int64_t depth_dx;
-    /* Most triangles: depth as an integer plane instead, its value at the
+     * exact integers, so a pixel's depth is the same stepped or computed.
+     * Most triangles: depth as an integer plane instead, its value at the
      * bounding box's first pixel (min_x, min_row) plus depth_dx per pixel
      * right and depth_dy per row down, rounded once here. (Not for slivers,
      * whose depth can change by more than the whole range from one pixel to
-     * the next: they take it per span as above.) */
+     * the next: they take it per span with dz below.) */
     int depth_plane;
-    int64_t depth_origin, depth_dy;
     /* Colours linear in screen space (when 1/w is nearly the same over
      * the triangle, perspective correction changes no level): an integer
      * plane like depth's, per channel, in units of 1/65536 of a level. */
     int affine;
+    int64_t depth_dx, depth_origin, depth_dy;
     int64_t color_origin[4], color_dx[4], color_dy[4];
-    float color[3][4];         /* colour of the visible face at each vertex */
     int flat;                  /* use color[0] everywhere */
     int front;                 /* front-facing */
-    int min_x, min_row, max_x, max_row;  /* pixel bounding box, inclusive, clamped */
+    int64_t area2;             /* twice the area, > 0 */
+    double z[3], inv_w[3];
+    double dz[3];
+    float color[3][4];         /* colour of the visible face at each vertex */
 } tg_triangle;
 
 /* v clamped to [-limit, limit], NaN to -limit: keeps fixed-point values
