@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench all test test-programs asan tsan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -153,6 +153,11 @@ $(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
 OSMESA := $(shell $(PKG) --exists osmesa 2>/dev/null && echo yes)
 $(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) $(shell $(PKG) --cflags osmesa) -o $@ $^ $(shell $(PKG) --libs osmesa) -lm -lpthread $(LDFLAGS)
+# The level of detail's accuracy over many inside views (a few minutes).
+$(BUILD)/lod-sweep: bench/lod_sweep.c $(LIBIMG) $(LIB)
+	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ -lm -lpthread $(LDFLAGS)
+lod-sweep: $(BUILD)/lod-sweep
+	@for m in data/digestive.txt data/digestive-3d.txt data/model2.txt data/model3.txt; do ./$(BUILD)/lod-sweep $$m $(SWEEP_ARGS) || exit 1; done
 bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
 	BIN=$(BUILD)/3dgen sh bench/fly.sh
