@@ -3,10 +3,14 @@
  *  - with as many ring sides as its size on screen needs, about one side
  *    per LOD_PIXELS pixels of circumference, from the full count down to a
  *    floor. With the eye inside the tube the wall has no silhouette, and
- *    LOD_PIXELS_INSIDE is coarser: over 548 inside views of each digestive
- *    model, looking forward, back and to both sides, at most 0.56% of
- *    pixels are then more than 2 levels off (0.33% at 8 pixels, which
- *    submits a third more triangles);
+ *    LOD_PIXELS_INSIDE is coarser. make lod-sweep (the eye at some 120
+ *    places along the path, looking round in steps of 60 degrees, level
+ *    and 60 up and down) finds at most 0.45% of pixels more than 2 levels
+ *    off in 2250 views of digestive, 0.89% of digestive-3d, 0.81% of
+ *    model2 and 0.18% of model3; at 16 pixels 0.32, 0.63, 0.77 and 0.18%,
+ *    with the middle of the path 7-11% slower; at 20 one view of model2
+ *    is 2.35% off. Sampled more finely, one view of digestive-3d looking
+ *    up into a highlight near the eye is 1.04% off (1.02% at 16);
  *  - with as many of its rings as keep them about RING_PIXELS apart on
  *    screen (from outside, the digestive model's 2733 rings are much closer
  *    than a pixel), or farther where the tube between them is smooth.
@@ -31,7 +35,7 @@
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
-#define LOD_PIXELS_INSIDE 16.0 /* the same with the eye inside the tube */
+#define LOD_PIXELS_INSIDE 18.0 /* the same with the eye inside the tube */
 /* Rings skipped (tg_chunk.skip_*): about RING_PIXELS apart on screen where
  * the skipped rings stray from the strips drawn instead by under
  * RING_NEAR pixels, and RING_PIXELS_SMOOTH apart where the tube is smooth
