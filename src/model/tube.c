@@ -161,10 +161,11 @@ static void run_tasks(const tg_tube_options *o, size_t n, tg_task_fn fn, void *d
 
 /* What finish_chunk and the mesh's box need of a ring of shared vertices,
  * taken from its stored floats as soon as they are written, while they are
- * in the cache (a pass over the finished arrays for each of these cost the
- * build a fifth of its time): its box, and ring_step2 of its positions and
- * of its normals. The same floats in the same order give the same numbers,
- * and minima and maxima are exact in any grouping. */
+ * in the cache (found in passes over the finished arrays, they made the
+ * build 5-10% slower): its box, ring_step2 of its positions and of its
+ * normals, and its entries in the coarse copies. The same floats in the
+ * same order give the same numbers, and minima and maxima are exact in any
+ * grouping. */
 typedef struct ring_stats { float min[3], max[3], step2, turn2; } ring_stats;
 
 static float ring_step2(const float *p, size_t n);
