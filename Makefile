@@ -153,7 +153,7 @@ $(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
 OSMESA := $(shell $(PKG) --exists osmesa 2>/dev/null && echo yes)
 $(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) $(shell $(PKG) --cflags osmesa) -o $@ $^ $(shell $(PKG) --libs osmesa) -lm -lpthread $(LDFLAGS)
-# The level of detail's accuracy over many inside views (a few minutes).
+# The level of detail's accuracy over many inside views (about a minute).
 $(BUILD)/lod-sweep: bench/lod_sweep.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ -lm -lpthread $(LDFLAGS)
 lod-sweep: $(BUILD)/lod-sweep

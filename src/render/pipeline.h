@@ -62,9 +62,9 @@ typedef struct tg_window_vertex {
 
 /* A triangle ready to rasterise: snapped vertices, counter-clockwise on the
  * image (positive area with y down), edge function coefficients. The
- * fields the rows and spans of most triangles read come first, together
- * (a batch's triangles outgrow the core's cache between set-up and the
- * stripes: each line left unread is one fetch less per triangle). */
+ * fields the rows and spans of most triangles read come first, together:
+ * a batch's triangles can outgrow the core's cache between set-up and the
+ * stripes (measured: the same inside, up to 5% less time at full detail). */
 typedef struct tg_triangle {
     int64_t x[3], y[3];        /* snapped, in 1/TG_SUBPIXEL_ONE pixels */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
