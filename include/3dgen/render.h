@@ -106,6 +106,9 @@ typedef struct tg_executor {
     void *pool;
     int threads;
 } tg_executor;
+/* Runs the n tasks on ex: through ex->run when it has one and there is more
+ * than one task, else in order on the caller's thread. */
+void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data);
 
 /* Per-frame scratch memory owned by the context (vertex results). */
 typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;

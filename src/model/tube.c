@@ -149,16 +149,6 @@ static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
     for (int k = 0; k < b->n; k++) out[k] = ring_point(r, b->cosines[k], b->sines[k]);
 }
 
-/* Tasks over all of a mesh's vertices or chunks, on the caller's executor
- * if it has one. Each task writes only its own results. */
-static void run_tasks(const tg_tube_options *o, size_t n, tg_task_fn fn, void *data)
-{
-    const tg_executor *ex = &o->executor;
-    if (ex->run && n > 1) ex->run(ex->pool, n, fn, data);
-    else
-        for (size_t i = 0; i < n; i++) fn(data, i);
-}
-
 /* What finish_chunk and the mesh's box need of a ring of shared vertices,
  * taken from its stored floats as soon as they are written, while they are
  * in the cache (found in passes over the finished arrays, they made the
@@ -248,7 +238,7 @@ static int build_shared(builder *b, const tg_ring *rings, size_t m)
     int *failed = calloc(tasks ? tasks : 1, sizeof *failed);
     if (!failed) return -1;
     shared_job job = {b, rings, m, b->v, b->tri, failed};
-    run_tasks(b->opt, tasks, build_ring_block, &job);
+    tg_executor_run(&b->opt->executor, tasks, build_ring_block, &job);
     int rc = 0;
     for (size_t i = 0; i < tasks; i++) rc |= failed[i];
     free(failed);
@@ -404,7 +394,7 @@ static int compute_bounds(tg_tube *t, const tg_tube_options *o, const ring_stats
     if (blocks == 0 && ring_count == 0) return 0;
     bounds_job job = {t, first, malloc((blocks ? blocks : 1) * sizeof *job.block)};
     if (!job.block) return -1;
-    run_tasks(o, blocks, bound_block, &job);
+    tg_executor_run(&o->executor, blocks, bound_block, &job);
     t->bounds = ring_count ? ring_box(&rings[0]) : job.block[0];
     for (size_t i = 1; i < ring_count; i++) t->bounds = box_union(t->bounds, ring_box(&rings[i]));
     for (size_t i = ring_count ? 0 : 1; i < blocks; i++) t->bounds = box_union(t->bounds, job.block[i]);
@@ -764,7 +754,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     t->triangle_count = b.tri;
     tg_rings_free(&rings);
     finish_job finish = {t, b.ring_stats};
-    run_tasks(o, t->chunk_count, finish_chunk, &finish);
+    tg_executor_run(&o->executor, t->chunk_count, finish_chunk, &finish);
     int rc = compute_bounds(t, o, b.ring_stats, mark_vertices);
     free_builder(&b);
     if (rc != 0) {

@@ -300,11 +300,7 @@ unsigned tg_next_generation(tg_context *ctx)
 
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data)
 {
-    if (ctx->executor.run && n > 1) {
-        ctx->executor.run(ctx->executor.pool, n, fn, data);
-        return;
-    }
-    for (size_t i = 0; i < n; i++) fn(data, i);
+    tg_executor_run(&ctx->executor, n, fn, data);
 }
 
 /* Scratch for the vertex cache, the matrices and the planes of one draw. */

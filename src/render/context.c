@@ -57,6 +57,15 @@ void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
     ctx->wide_vertex = tg_wide_vertex_available();
 }
 
+void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)
+{
+    if (ex->run && n > 1) {
+        ex->run(ex->pool, n, fn, data);
+        return;
+    }
+    for (size_t i = 0; i < n; i++) fn(data, i);
+}
+
 void tg_context_free(tg_context *ctx)
 {
     free(ctx->scratch.data);

@@ -568,14 +568,6 @@ static void far_arcs_task(void *data, size_t task)
     }
 }
 
-static void find_far_arcs(const tg_context *ctx, far_job *job)
-{
-    size_t tasks = (job->walls + FAR_TASK - 1) / FAR_TASK;
-    if (ctx->executor.run && tasks > 1) ctx->executor.run(ctx->executor.pool, tasks, far_arcs_task, job);
-    else
-        for (size_t i = 0; i < tasks; i++) far_arcs_task(job, i);
-}
-
 int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int inner_cull)
 {
     double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
@@ -613,7 +605,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
         eye_in_tube(ctx, copy.eye);
         if (arcs && wall_cull != TG_CULL_NONE) {
             far_job job = {t, order, walls, way, copy.eye, arcs};
-            find_far_arcs(ctx, &job);
+            tg_executor_run(&ctx->executor, (walls + FAR_TASK - 1) / FAR_TASK, far_arcs_task, &job);
         }
         tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
