@@ -320,27 +320,31 @@ static void transform_sides(const mesh_draw *d, size_t first, size_t from, size_
     }
 }
 
+/* At most two ranges [first, end) of a ring's sides or a strip's quads. */
+typedef struct index_ranges { size_t first[2], end[2]; int count; } index_ranges;
+
+/* The sides of a ring of n that quads outside `arc` use: all but those
+ * after its first and up to its last quad (arc.first + 1 to arc.first +
+ * arc.count - 1, round the ring), that is from arc.first + arc.count
+ * round to arc.first. arc.first < n. */
+static index_ranges sides_used(tg_quad_arc arc, size_t n)
+{
+    if (arc.count < 2) return (index_ranges){{0, 0}, {n, n}, 1};
+    size_t from = (arc.first + arc.count) % n, end = arc.first + 1;
+    if (from < end) return (index_ranges){{from, 0}, {end, 0}, 1};
+    return (index_ranges){{0, from}, {end, n}, 2};
+}
+
 /* The ring of `sides` vertices from `first` through the vertex stage, but
- * for the sides that only the quads of `arc` use (those after its first
- * and up to its last quad: from arc.first + 1 to arc.first + arc.count - 1,
- * round the ring). */
+ * for the sides that only the quads of `arc` use. */
 static void transform_ring(const mesh_draw *d, size_t first, size_t sides, tg_quad_arc arc, int inside, ring *out)
 {
     out->first = first;
     out->wanted_count[0] = out->wanted_count[1] = 0;
     memset(out->lit, 0, sides);
     memset(out->bad, 0, sides);
-    if (arc.count < 2) {
-        transform_sides(d, first, 0, sides, inside, out);
-    } else {
-        size_t from = (arc.first + arc.count) % sides, to = arc.first;  /* the sides wanted: from ... to, round the ring */
-        if (from <= to) {
-            transform_sides(d, first, from, to + 1, inside, out);
-        } else {
-            transform_sides(d, first, 0, to + 1, inside, out);
-            transform_sides(d, first, from, sides, inside, out);
-        }
-    }
+    const index_ranges used = sides_used(arc, sides);
+    for (int i = 0; i < used.count; i++) transform_sides(d, first, used.first[i], used.end[i], inside, out);
     /* side 0 again after the last, for the last quad, and a block's worth
      * more for quads_with_centres to read (their quads are not drawn) */
     for (size_t k = sides; k < sides + QUAD_BLOCK; k++) out->cell_x[k] = out->cell_y[k] = 0;
@@ -352,27 +356,19 @@ static void transform_ring(const mesh_draw *d, size_t first, size_t sides, tg_qu
 static void prefetch_ring(const mesh_draw *d, size_t first, size_t sides, tg_quad_arc arc)
 {
     const char *p = (const char *)(d->mesh->positions + 3 * first);
-    size_t from = 0, to = sides;  /* bytes [from, to) of the ring, and [0, wrap) */
-    size_t wrap = 0;
-    if (arc.count >= 2) {
-        size_t a = (arc.first + arc.count) % sides, b = arc.first + 1;  /* sides [a, b), round the ring */
-        if (a < b) from = a, to = b;
-        else from = a, to = sides, wrap = b;
-    }
-    for (size_t o = 12 * from; o < 12 * to; o += 64) TG_PREFETCH(p + o);
-    for (size_t o = 0; o < 12 * wrap; o += 64) TG_PREFETCH(p + o);
+    const index_ranges used = sides_used(arc, sides);
+    for (int i = 0; i < used.count; i++)
+        for (size_t o = 12 * used.first[i]; o < 12 * used.end[i]; o += 64) TG_PREFETCH(p + o);
 }
 
 /* The quads of one strip not left out, in order: [0, n) less the arc, as
  * at most two spans. */
-typedef struct quad_spans { size_t first[2], end[2]; int count; } quad_spans;
-
-static quad_spans spans_outside(tg_quad_arc arc, size_t n)
+static index_ranges spans_outside(tg_quad_arc arc, size_t n)
 {
     size_t s = arc.first, e = arc.first + arc.count;
-    if (!arc.count) return (quad_spans){{0, 0}, {n, n}, 1};
-    if (e <= n) return (quad_spans){{0, e}, {s, n}, 2};
-    return (quad_spans){{e - n, 0}, {s, 0}, 1};
+    if (!arc.count) return (index_ranges){{0, 0}, {n, n}, 1};
+    if (e <= n) return (index_ranges){{0, e}, {s, n}, 2};
+    return (index_ranges){{e - n, 0}, {s, 0}, 1};
 }
 
 /* Do the four corners of a quad, all inside the clip volume, span no pixel
@@ -510,7 +506,7 @@ static void colour_strip(mesh_draw *d, ring *lo, ring *hi, item *items, size_t f
 static size_t set_up_grid(mesh_draw *d, part *p, item *out)
 {
     const size_t n = p->grid_sides;
-    const quad_spans spans = spans_outside(p->left_out, n);
+    const index_ranges spans = spans_outside(p->left_out, n);
     ring rings[2];
     unsigned char pass[TG_GRID_MAX_SIDES + QUAD_BLOCK];
     const mesh_reads reads = {d->mesh->normals, d->mesh->colors};
