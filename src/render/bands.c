@@ -787,6 +787,12 @@ static double kept_share(const part *p)
     return tried ? (double)p->items / (double)tried : 0.0;
 }
 
+static double larger_kept(double kept, const part *p)
+{
+    double share = kept_share(p);
+    return share > kept ? share : kept;
+}
+
 /* Phases 3-5 for parts [first_part, end_part), set up and lit. */
 static void draw_set_up(batch *b)
 {
@@ -857,7 +863,7 @@ static void flush_batch(batch *b)
     tg_run_tasks(ctx, b->part_count, set_up_part, b);
     double kept = -1.0;  /* the largest share kept, if the batch has grid parts */
     for (size_t i = 0; i < b->part_count; i++)
-        if (b->parts[i].grid_sides && kept_share(&b->parts[i]) > kept) kept = kept_share(&b->parts[i]);
+        if (b->parts[i].grid_sides) kept = larger_kept(kept, &b->parts[i]);
     if (b->blocks_ok) tg_run_tasks(ctx, b->block_count, light_block, b);
     else light_unblocked(b);
     for (;;) {
@@ -866,7 +872,7 @@ static void flush_batch(batch *b)
         size_t last = b->end_part - 1;
         if (!b->parts[last].grid_sides || !b->parts[last].stopped) break;
         set_up_the_rest(b, last);
-        if (kept_share(&b->parts[last]) > kept) kept = kept_share(&b->parts[last]);
+        kept = larger_kept(kept, &b->parts[last]);
         b->d->ctx->batch_rounds++;  /* the caller's context: no task runs now */
     }
     if (kept >= 0) b->grid_kept = grid_estimate(b->grid_seen ? b->grid_kept : 0.0, kept), b->grid_seen = 1;
