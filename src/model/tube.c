@@ -156,21 +156,15 @@ static void ring_points(const builder *b, const tg_ring *r, dvec3 *out)
  * normals, and its entries in the coarse copies. The same floats in the
  * same order give the same numbers, and minima and maxima are exact in any
  * grouping. */
-typedef struct ring_stats { float min[3], max[3], step2, turn2; } ring_stats;
+typedef struct ring_stats { tg_bounds box; float step2, turn2; } ring_stats;
 
+static tg_bounds box_of(const tg_tube *t, size_t v0, size_t v1);
 static float ring_step2(const float *p, size_t n);
 
 static void note_ring(tg_tube *t, ring_stats *out, size_t v0, size_t n)
 {
-    const float *p = t->positions + 3 * v0;
-    for (int a = 0; a < 3; a++) out->min[a] = out->max[a] = p[a];
-    for (size_t k = 1; k < n; k++)
-        for (int a = 0; a < 3; a++) {
-            float x = p[3 * k + (size_t)a];
-            out->min[a] = x < out->min[a] ? x : out->min[a];
-            out->max[a] = x > out->max[a] ? x : out->max[a];
-        }
-    out->step2 = ring_step2(p, n);
+    out->box = box_of(t, v0, v0 + n);
+    out->step2 = ring_step2(t->positions + 3 * v0, n);
     out->turn2 = ring_step2(t->normals + 3 * v0, n);
     for (int c = 0; c < 2; c++) {  /* tg_tube.coarse_*: every step-th vertex, v0 being a multiple of step */
         size_t step = (size_t)t->coarse_step[c];
@@ -379,11 +373,6 @@ static void bound_block(void *data, size_t task)
     job->block[task] = box_of(job->t, v0, v0 + BOUNDS_BLOCK < end ? v0 + BOUNDS_BLOCK : end);
 }
 
-static tg_bounds ring_box(const ring_stats *r)
-{
-    return (tg_bounds){tg_v3(r->min[0], r->min[1], r->min[2]), tg_v3(r->max[0], r->max[1], r->max[2])};
-}
-
 /* The mesh's box: with ring stats, from the rings' boxes for the wall's
  * shared vertices [0, wall_vertices) and from the vertices after them. */
 static int compute_bounds(tg_tube *t, const tg_tube_options *o, const ring_stats *rings, size_t wall_vertices)
@@ -395,8 +384,8 @@ static int compute_bounds(tg_tube *t, const tg_tube_options *o, const ring_stats
     bounds_job job = {t, first, malloc((blocks ? blocks : 1) * sizeof *job.block)};
     if (!job.block) return -1;
     tg_executor_run(&o->executor, blocks, bound_block, &job);
-    t->bounds = ring_count ? ring_box(&rings[0]) : job.block[0];
-    for (size_t i = 1; i < ring_count; i++) t->bounds = box_union(t->bounds, ring_box(&rings[i]));
+    t->bounds = ring_count ? rings[0].box : job.block[0];
+    for (size_t i = 1; i < ring_count; i++) t->bounds = box_union(t->bounds, rings[i].box);
     for (size_t i = ring_count ? 0 : 1; i < blocks; i++) t->bounds = box_union(t->bounds, job.block[i]);
     free(job.block);
     return 0;
@@ -544,12 +533,13 @@ static void chunk_side_bounds(tg_chunk *c, const ring_stats *rings)
     c->side_step = (float)(sqrt(step2) * 1.0001), c->side_turn = (float)(sqrt(turn2) * 1.0001);
 }
 
-/* A chunk's box: from its rings' stats where its rings share vertices. */
+/* A chunk's box: from its rings' stats (NULL: its rings do not share
+ * vertices, or there are none) or from its vertices. */
 static tg_bounds chunk_box(const tg_tube *t, const tg_chunk *c, const ring_stats *rings)
 {
-    if (!c->lod_ok || !rings) return box_of(t, c->first_vertex, c->first_vertex + c->vertex_count);
-    tg_bounds box = ring_box(&rings[0]);
-    for (int r = 1; r <= c->segments; r++) box = box_union(box, ring_box(&rings[r]));
+    if (!rings) return box_of(t, c->first_vertex, c->first_vertex + c->vertex_count);
+    tg_bounds box = rings[0].box;
+    for (int r = 1; r <= c->segments; r++) box = box_union(box, rings[r].box);
     return box;
 }
 
