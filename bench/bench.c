@@ -118,12 +118,7 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
                 tg_style full = style;
                 full.lod = 0;
                 tg_render_main(&ctx, &scene, &view, &full);
-                for (size_t i = 0; i < 4 * n; i += 4) {
-                    int d = 0;
-                    for (int c = 0; c < 3; c++) d |= abs(lod_image[i + c] - fb.color[i + c]) > 2;
-                    differ += d;
-                }
-                differ = 100.0 * differ / (double)n;
+                differ = bench_percent_off(lod_image, fb.color, n);
                 free(lod_image);
             }
             struct rusage ru;

@@ -1,3 +1,4 @@
+#define _POSIX_C_SOURCE 200809L /* timing.h's clock_gettime */
 /* make lod-sweep: how far the level of detail moves the image from full
  * detail over many views from inside the tube, not only the bench's three.
  *
@@ -16,19 +17,9 @@
 #include "3dgen/model.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
+#include "timing.h"
 
 typedef struct { double worst, sum; int views; tg_view at_worst; } sweep_result;
-
-static double percent_off(const uint8_t *a, const uint8_t *b, size_t pixels)
-{
-    size_t off = 0;
-    for (size_t i = 0; i < 4 * pixels; i += 4) {
-        int d = 0;
-        for (int c = 0; c < 3; c++) d |= abs(a[i + c] - b[i + c]) > 2;
-        off += (size_t)d;
-    }
-    return 100.0 * (double)off / (double)pixels;
-}
 
 static void sweep_view(tg_context *ctx, const tg_scene *scene, tg_style style, const tg_view *view, uint8_t *lod_image,
                        sweep_result *r)
@@ -39,7 +30,7 @@ static void sweep_view(tg_context *ctx, const tg_scene *scene, tg_style style, c
     memcpy(lod_image, ctx->fb->color, 4 * pixels);
     style.lod = 0;
     tg_render_main(ctx, scene, view, &style);
-    double p = percent_off(lod_image, ctx->fb->color, pixels);
+    double p = bench_percent_off(lod_image, ctx->fb->color, pixels);
     r->sum += p;
     r->views++;
     if (p > r->worst || r->views == 1) r->worst = p, r->at_worst = *view;
