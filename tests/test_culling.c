@@ -550,7 +550,7 @@ static void test_left_out_arcs_are_not_drawn(void **state)
 
 /* Frames drawn with the vertex stage's wide twin (where the processor has
  * it) and without are the same, bit for bit: full detail from outside,
- * spun and zoomed, and from inside. */
+ * spun and zoomed, and from inside (the grid tests' views). */
 static void test_wide_vertex_stage_gives_the_same_frames(void **state)
 {
     (void)state;
@@ -563,12 +563,8 @@ static void test_wide_vertex_stage_gives_the_same_frames(void **state)
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     style.lod = 0;
     const int available = ctx->wide_vertex;
-    for (int k = 0; k < 4; k++) {
-        tg_view view = tg_view_start();
-        if (k == 0) view.kind = TG_VIEW_RIGHT;
-        if (k == 1) view.kind = TG_VIEW_FRONT, view.rotate[0] = 40, view.rotate[1] = 25, view.zoom = 2;
-        if (k == 2) view.at = 1250;
-        if (k == 3) view.at = 600, view.turn[0] = 80;
+    for (int k = 0; k < 8; k++) {
+        tg_view view = grid_test_view(k);
         ctx->wide_vertex = available;
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
         memcpy(wide, d.fb.color, pixels * 4);
