@@ -41,15 +41,32 @@ static inline uint8_t tg_unit_to_byte(float c)
     return (uint8_t)v;  /* truncating a non-negative value is floor */
 }
 
+/* ---- memory (src/render/context.c) ---- */
+/* Where the big arrays come from (the mesh, the framebuffer, the context's
+ * scratch), supplied by the caller like the executor: alloc(self, size) as
+ * malloc, release(self, p) as free (p may be NULL). NULL alloc: the C
+ * library's malloc and free. It decides only where memory lies, never what
+ * is drawn; 3dgen's programs pass one that asks the system for large pages
+ * (3dgen/pages.h). A block is released through the allocator that gave it. */
+typedef struct tg_allocator {
+    void *(*alloc)(void *self, size_t size);
+    void (*release)(void *self, void *p);
+    void *self;
+} tg_allocator;
+void *tg_alloc(const tg_allocator *a, size_t size);
+void tg_release(const tg_allocator *a, void *p);
+
 /* ---- framebuffer (src/render/framebuffer.c) ---- */
 typedef struct tg_framebuffer {
     int width, height;
     uint8_t *color;      /* RGBA8, width * height * 4; row 0 is the TOP row of the image */
     uint32_t *depth;     /* 24-bit window depth, 0 = near plane, TG_DEPTH_MAX = far */
     uint32_t *overdraw;  /* fragments received per pixel; NULL unless tg_framebuffer_count_overdraw */
+    tg_allocator allocator;  /* of color and depth (tg_framebuffer_init_with) */
 } tg_framebuffer;
 
 int tg_framebuffer_init(tg_framebuffer *fb, int width, int height);   /* 0, or -1 (size or memory) */
+int tg_framebuffer_init_with(tg_framebuffer *fb, int width, int height, tg_allocator allocator);
 int tg_framebuffer_resize(tg_framebuffer *fb, int width, int height); /* contents undefined after */
 int tg_framebuffer_count_overdraw(tg_framebuffer *fb);                /* allocate and zero the counter */
 void tg_framebuffer_free(tg_framebuffer *fb);
@@ -112,6 +129,10 @@ void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)
 
 /* Per-frame scratch memory owned by the context (vertex results). */
 typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
+/* A block of at least `need` bytes in s, from a: the old one if it is large
+ * enough, else a new one, whose contents are undefined. 0, or -1 (out of
+ * memory: s is unchanged). */
+int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need);
 
 /* Following one pixel through the pipeline (3dgen explain): when a context
  * has a probe, the fragment stage records every triangle fragment at that
@@ -188,6 +209,7 @@ typedef struct tg_context {
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
+    tg_allocator allocator;      /* of the scratch below: set before the first draw, then left alone */
     int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */

@@ -890,12 +890,9 @@ static batch *context_batch(tg_context *ctx)
     size_t head = (sizeof(batch) + 15) / 16 * 16;
     size_t need = head + (size_t)BATCH * sizeof(item);
     tg_scratch *s = &ctx->batch_scratch;
-    if (s->capacity < need) {
-        void *p = realloc(s->data, need);
-        if (!p) return NULL;
-        memset(p, 0, head);
-        s->data = p;
-        s->capacity = need;
+    if (s->capacity < need) {  /* the first batch of the context: its arrays are all NULL */
+        if (tg_scratch_reserve(s, &ctx->allocator, need) != 0) return NULL;
+        memset(s->data, 0, head);
     }
     batch *b = s->data;
     b->items = (item *)((char *)s->data + head);
@@ -1023,9 +1020,8 @@ void tg_batch_release(tg_context *ctx)
     free(b->fragments);
     free(b->cells);
     free(b->binned);
-    free(s->data);
-    s->data = NULL;
-    s->capacity = 0;
+    tg_release(&ctx->allocator, s->data);
+    *s = (tg_scratch){NULL, 0};
 }
 
 /* The batched path runs on one thread too (its tasks then run in order on

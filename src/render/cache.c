@@ -18,11 +18,8 @@ static int reserve_scratch(tg_context *ctx, size_t vertices)
     size_t need = vertices * entry_bytes();
     if (need <= ctx->scratch.capacity) return 0;
     tg_flush_batch(ctx);  /* a pending batch points into the arrays about to move */
-    void *p = realloc(ctx->scratch.data, need);
-    if (!p) return -1;
-    memset(p, 0, need);  /* generation 0: no entry belongs to a draw yet */
-    ctx->scratch.data = p;
-    ctx->scratch.capacity = need;
+    if (tg_scratch_reserve(&ctx->scratch, &ctx->allocator, need) != 0) return -1;
+    memset(ctx->scratch.data, 0, need);  /* generation 0: no entry belongs to a draw yet */
     return 0;
 }
 

@@ -66,13 +66,34 @@ void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)
     for (size_t i = 0; i < n; i++) fn(data, i);
 }
 
+void *tg_alloc(const tg_allocator *a, size_t size)
+{
+    return a->alloc ? a->alloc(a->self, size) : malloc(size);
+}
+
+void tg_release(const tg_allocator *a, void *p)
+{
+    if (a->alloc) a->release(a->self, p);
+    else free(p);
+}
+
+int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need)
+{
+    if (need <= s->capacity) return 0;
+    void *p = tg_alloc(a, need);  /* not realloc: nothing in the old block is kept, so nothing is copied */
+    if (!p) return -1;
+    tg_release(a, s->data);
+    s->data = p;
+    s->capacity = need;
+    return 0;
+}
+
 void tg_context_free(tg_context *ctx)
 {
-    free(ctx->scratch.data);
-    ctx->scratch.data = NULL;
-    ctx->scratch.capacity = 0;
+    tg_release(&ctx->allocator, ctx->scratch.data);
+    ctx->scratch = (tg_scratch){NULL, 0};
     tg_batch_release(ctx);
-    free(ctx->caller_scratch.data);
+    tg_release(&ctx->allocator, ctx->caller_scratch.data);
     ctx->caller_scratch = (tg_scratch){NULL, 0};
     free(ctx->occlusion.tile_max);
     free(ctx->occlusion.dirty);

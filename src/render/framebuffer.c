@@ -13,11 +13,17 @@ static int valid_size(int width, int height)
 
 int tg_framebuffer_init(tg_framebuffer *fb, int width, int height)
 {
+    return tg_framebuffer_init_with(fb, width, height, (tg_allocator){0});
+}
+
+int tg_framebuffer_init_with(tg_framebuffer *fb, int width, int height, tg_allocator allocator)
+{
     memset(fb, 0, sizeof *fb);
+    fb->allocator = allocator;
     if (!valid_size(width, height)) return -1;
     size_t n = (size_t)width * (size_t)height;
-    fb->color = malloc(n * 4u);
-    fb->depth = malloc(n * sizeof *fb->depth);
+    fb->color = tg_alloc(&allocator, n * 4u);
+    fb->depth = tg_alloc(&allocator, n * sizeof *fb->depth);
     if (!fb->color || !fb->depth) {
         tg_framebuffer_free(fb);
         return -1;
@@ -40,7 +46,7 @@ int tg_framebuffer_resize(tg_framebuffer *fb, int width, int height)
     if (width == fb->width && height == fb->height) return 0;
     int overdraw = fb->overdraw != NULL;
     tg_framebuffer fresh;
-    if (tg_framebuffer_init(&fresh, width, height) != 0) return -1;
+    if (tg_framebuffer_init_with(&fresh, width, height, fb->allocator) != 0) return -1;
     if (overdraw && tg_framebuffer_count_overdraw(&fresh) != 0) {
         tg_framebuffer_free(&fresh);
         return -1;
@@ -52,8 +58,8 @@ int tg_framebuffer_resize(tg_framebuffer *fb, int width, int height)
 
 void tg_framebuffer_free(tg_framebuffer *fb)
 {
-    free(fb->color);
-    free(fb->depth);
+    tg_release(&fb->allocator, fb->color);
+    tg_release(&fb->allocator, fb->depth);
     free(fb->overdraw);
     memset(fb, 0, sizeof *fb);
 }

@@ -495,12 +495,7 @@ static int frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, con
     size_t per_vertex = (3 + (t->mesh.normals ? 3 : 0) + (t->mesh.colors ? 4 : 0)) * sizeof(float);
     size_t need = vertices * per_vertex + triangles * 3 * sizeof(uint32_t) + 1;
     tg_scratch *s = &ctx->caller_scratch;
-    if (need > s->capacity) {
-        void *p = realloc(s->data, need);
-        if (!p) return -1;
-        s->data = p;
-        s->capacity = need;
-    }
+    if (tg_scratch_reserve(s, &ctx->allocator, need) != 0) return -1;
     float *next = s->data;
     f->positions = next, next += 3 * vertices;
     if (t->mesh.normals) f->normals = next, next += 3 * vertices;
