@@ -92,3 +92,25 @@ void tg_run_backwards(void *pool, size_t n, tg_task_fn fn, void *data)
     (void)pool;
     for (size_t i = n; i-- > 0;) fn(data, i);
 }
+
+static void *counted_alloc(void *self, size_t size)
+{
+    tg_counted_memory *m = self;
+    if (m->grant >= 0 && m->given >= m->grant) return NULL;
+    void *p = malloc(size);
+    if (p) m->given++, m->live++;
+    return p;
+}
+
+static void counted_release(void *self, void *p)
+{
+    tg_counted_memory *m = self;
+    if (p) m->live--;
+    free(p);
+}
+
+tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant)
+{
+    *m = (tg_counted_memory){0, 0, grant};
+    return (tg_allocator){counted_alloc, counted_release, m};
+}

@@ -22,4 +22,9 @@ char *tg_read_text(const char *path, size_t *size);
  * checking that results do not depend on the order tasks run in. */
 void tg_run_backwards(void *pool, size_t n, tg_task_fn fn, void *data);
 
+/* A tg_allocator over malloc that counts the blocks it has out, and refuses
+ * every block after the first `grant` (-1: none refused). */
+typedef struct tg_counted_memory { long live, given, grant; } tg_counted_memory;
+tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant);
+
 #endif

@@ -365,6 +365,42 @@ static void test_mesh_is_the_same_built_in_tasks(void **state)
     tg_centreline_free(&c);
 }
 
+/* The mesh's arrays come from the options' allocator and go back to it:
+ * the same mesh as malloc's, nothing left out after tg_tube_free, and a
+ * refused block at any point ends the build with the message, nothing
+ * kept. */
+static void test_mesh_arrays_come_from_the_allocator(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model2.txt");
+    tg_tube_options o = tg_tube_defaults(&c);
+    tg_tube plain = build(&c, o);
+    tg_counted_memory m;
+    o.allocator = tg_counting_allocator(&m, -1);
+    tg_tube counted = build(&c, o);
+    assert_true(m.live >= 4);  /* positions, normals, colours, indices, and the coarse copies */
+    assert_memory_equal(plain.positions, counted.positions, plain.vertex_count * 3 * sizeof(float));
+    assert_memory_equal(plain.normals, counted.normals, plain.vertex_count * 3 * sizeof(float));
+    assert_memory_equal(plain.colors, counted.colors, plain.vertex_count * 4 * sizeof(float));
+    assert_memory_equal(plain.indices, counted.indices, plain.triangle_count * 3 * sizeof(uint32_t));
+    const long blocks = m.given;
+    tg_tube_free(&counted);
+    assert_int_equal(m.live, 0);
+    char expected[100];
+    snprintf(expected, sizeof expected, "out of memory for a mesh of %zu triangles", plain.triangle_count);
+    for (long grant = 0; grant < blocks; grant++) {
+        o.allocator = tg_counting_allocator(&m, grant);
+        tg_tube t;
+        tg_error err;
+        assert_int_equal(tg_tube_build(&c, &o, &t, &err), -1);
+        assert_string_equal(err.message, expected);
+        assert_int_equal(m.live, 0);
+        assert_null(t.positions);
+    }
+    tg_tube_free(&plain);
+    tg_centreline_free(&c);
+}
+
 /* tg_chunk.outward: a straight tube winds one way seen from outside, in
  * every chunk; a bend tighter than the tube is wide folds, and its chunks
  * are not vouched for (src/scene/inner_wall.c relies on both). */
@@ -470,6 +506,7 @@ int main(void)
         cmocka_unit_test(test_sharp_bend_gets_a_rounded_corner),
         cmocka_unit_test(test_culling_chunks_cover_the_mesh),
         cmocka_unit_test(test_mesh_is_the_same_built_in_tasks),
+        cmocka_unit_test(test_mesh_arrays_come_from_the_allocator),
         cmocka_unit_test(test_chunks_know_their_outside),
         cmocka_unit_test(test_coarse_copies_are_the_vertices),
     };

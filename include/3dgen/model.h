@@ -75,10 +75,11 @@ typedef struct tg_tube_options {
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
+    tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
 } tg_tube_options;
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise;
- * smooth outward normals; 360 sides; ring colours; marks on. */
+ * smooth outward normals; 360 sides; ring colours; marks on; one thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
@@ -141,6 +142,7 @@ typedef struct tg_tube {
      * apart each. NULL when not built. */
     int coarse_step[2];
     float *coarse_positions[2], *coarse_normals[2];
+    tg_allocator allocator;  /* the options', which gave the arrays above; tg_tube_free releases them through it */
 } tg_tube;
 
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *opt, tg_tube *out, tg_error *err);

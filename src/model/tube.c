@@ -37,6 +37,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
     o.marks = 1;
     o.sharp_bend = 120.0;
     o.executor = (tg_executor){NULL, NULL, 1};
+    o.allocator = (tg_allocator){0};
     return o;
 }
 
@@ -404,8 +405,8 @@ static int allocate_coarse(tg_tube *t, const tg_tube_options *o, size_t wall_ver
         size_t count = wall_vertices / (size_t)steps[k];
         if (o->sides % steps[k] != 0 || o->sides / steps[k] < TG_MIN_SIDES) continue;
         t->coarse_step[k] = steps[k];
-        t->coarse_positions[k] = malloc((count ? count : 1) * 3 * sizeof(float));
-        t->coarse_normals[k] = malloc((count ? count : 1) * 3 * sizeof(float));
+        t->coarse_positions[k] = tg_alloc(&t->allocator, (count ? count : 1) * 3 * sizeof(float));
+        t->coarse_normals[k] = tg_alloc(&t->allocator, (count ? count : 1) * 3 * sizeof(float));
         if (!t->coarse_positions[k] || !t->coarse_normals[k]) return -1;  /* tg_tube_free frees what there is */
     }
     return 0;
@@ -413,10 +414,10 @@ static int allocate_coarse(tg_tube *t, const tg_tube_options *o, size_t wall_ver
 
 static int allocate(tg_tube *t, mesh_size s)
 {
-    t->positions = malloc(s.vertices * 3 * sizeof(float));
-    t->normals = malloc(s.vertices * 3 * sizeof(float));
-    t->colors = malloc(s.vertices * 4 * sizeof(float));
-    t->indices = malloc(s.triangles * 3 * sizeof(uint32_t));
+    t->positions = tg_alloc(&t->allocator, s.vertices * 3 * sizeof(float));
+    t->normals = tg_alloc(&t->allocator, s.vertices * 3 * sizeof(float));
+    t->colors = tg_alloc(&t->allocator, s.vertices * 4 * sizeof(float));
+    t->indices = tg_alloc(&t->allocator, s.triangles * 3 * sizeof(uint32_t));
     t->chunks = malloc((s.chunks + 1) * sizeof *t->chunks);
     return t->positions && t->normals && t->colors && t->indices && t->chunks ? 0 : -1;
 }
@@ -675,6 +676,7 @@ static void build_marks(builder *b, const tg_ring *rings, size_t m)
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)
 {
     memset(t, 0, sizeof *t);
+    t->allocator = o->allocator;
     if (o->sides < TG_MIN_SIDES || o->sides > TG_MAX_SIDES) {
         snprintf(err->message, sizeof err->message, "expected a side count from %d to %d, found %d", TG_MIN_SIDES,
                  TG_MAX_SIDES, o->sides);
@@ -758,11 +760,12 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
 
 void tg_tube_free(tg_tube *t)
 {
-    for (int k = 0; k < 2; k++) free(t->coarse_positions[k]), free(t->coarse_normals[k]);
-    free(t->positions);
-    free(t->normals);
-    free(t->colors);
-    free(t->indices);
+    const tg_allocator *a = &t->allocator;
+    for (int k = 0; k < 2; k++) tg_release(a, t->coarse_positions[k]), tg_release(a, t->coarse_normals[k]);
+    tg_release(a, t->positions);
+    tg_release(a, t->normals);
+    tg_release(a, t->colors);
+    tg_release(a, t->indices);
     free(t->chunks);
     free(t->path_triangles);
     memset(t, 0, sizeof *t);
