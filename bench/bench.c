@@ -13,6 +13,7 @@
 
 #include "3dgen/model.h"
 #include "timing.h"
+#include "3dgen/pages.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
@@ -35,6 +36,7 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
     tg_tube_options topt = tg_tube_defaults(&line);
     tg_pool *build_pool = tg_pool_create(0);  /* the mesh is built on every core */
     topt.executor = tg_pool_executor(build_pool);
+    topt.allocator = tg_large_page_allocator();  /* as 3dgen builds it */
     double builds[7];
     tg_tube tube;
     for (int i = 0; i < 7; i++) {
@@ -67,9 +69,10 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
     for (int th = 0; th < (thread_counts[1] > 1 ? 2 : 1); th++) {
         style.lod = lod;
         tg_framebuffer fb;
-        tg_framebuffer_init(&fb, sizes[s][0], sizes[s][1]);
+        tg_framebuffer_init_with(&fb, sizes[s][0], sizes[s][1], tg_large_page_allocator());
         tg_context ctx;
         tg_context_init(&ctx, &fb);
+        ctx.allocator = fb.allocator;
         tg_pool *pool = tg_pool_create(thread_counts[th]);
         ctx.executor = tg_pool_executor(pool);
         /* The views take turns, ROUND frames each, so that a slow moment of

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "3dgen/model.h"
+#include "3dgen/pages.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 #include "timing.h"
@@ -57,6 +58,7 @@ int main(int argc, char **argv)
         return 1;
     }
     tg_tube_options options = tg_tube_defaults(&line);
+    options.allocator = tg_large_page_allocator();
     tg_tube tube;
     if (tg_tube_build(&line, &options, &tube, &err) != 0) {
         fprintf(stderr, "%s: %s\n", argv[1], err.message);
@@ -65,9 +67,10 @@ int main(int argc, char **argv)
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
     tg_framebuffer fb;
-    if (tg_framebuffer_init(&fb, width, height) != 0) return 1;
+    if (tg_framebuffer_init_with(&fb, width, height, tg_large_page_allocator()) != 0) return 1;
     tg_context ctx;
     tg_context_init(&ctx, &fb);
+    ctx.allocator = fb.allocator;
     tg_pool *pool = tg_pool_create(0);
     ctx.executor = tg_pool_executor(pool);
     uint8_t *lod_image = malloc((size_t)width * (size_t)height * 4);

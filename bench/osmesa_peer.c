@@ -15,6 +15,7 @@
 
 #include "3dgen/model.h"
 #include "timing.h"
+#include "3dgen/pages.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
@@ -74,6 +75,7 @@ int main(int argc, char **argv)
         return 1;
     }
     tg_tube_options o = tg_tube_defaults(&line);
+    o.allocator = tg_large_page_allocator();  /* both renderers read the same arrays */
     tg_tube tube;
     if (tg_tube_build(&line, &o, &tube, &err) != 0) return 1;
     tg_scene scene = tg_scene_make(&line, &tube);
@@ -86,9 +88,10 @@ int main(int argc, char **argv)
     else if (!strcmp(view_name, "middle")) view.at = (double)(line.paths[0].count / 2);
     enum { W = 500, H = 500 };
     tg_framebuffer fb;
-    tg_framebuffer_init(&fb, W, H);
+    tg_framebuffer_init_with(&fb, W, H, tg_large_page_allocator());
     tg_context ctx;
     tg_context_init(&ctx, &fb);
+    ctx.allocator = fb.allocator;
     tg_pool *pool = tg_pool_create(0);
     ctx.executor = tg_pool_executor(pool);
     OSMesaContext gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "3dgen/model.h"
+#include "3dgen/pages.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 #include "render/pipeline.h"
@@ -580,6 +581,50 @@ static void test_wide_vertex_stage_gives_the_same_frames(void **state)
     digestive_free(&d);
 }
 
+/* The big arrays' allocator decides where memory lies, never a pixel: a
+ * tube, framebuffer and context scratch from a counting allocator, and
+ * from the large-page one (3dgen/pages.h), give malloc's frames at full
+ * detail and at the default level of detail, from outside and inside; and
+ * every counted block goes back. */
+static void test_allocators_change_no_pixel(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 300, 300);
+    size_t bytes = (size_t)d.fb.width * d.fb.height * 4;
+    tg_counted_memory m;
+    const tg_allocator allocators[2] = {tg_counting_allocator(&m, -1), tg_large_page_allocator()};
+    for (int a = 0; a < 2; a++) {
+        tg_tube_options opt = tg_tube_defaults(&d.line);
+        opt.allocator = allocators[a];
+        tg_tube tube;
+        tg_error err;
+        assert_int_equal(tg_tube_build(&d.line, &opt, &tube, &err), 0);
+        tg_scene scene = tg_scene_make(&d.line, &tube);
+        tg_framebuffer fb;
+        assert_int_equal(tg_framebuffer_init_with(&fb, d.fb.width, d.fb.height, allocators[a]), 0);
+        tg_context ctx;
+        tg_context_init(&ctx, &fb);
+        ctx.allocator = allocators[a];
+        tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+        for (int lod = 0; lod < 2; lod++)
+            for (int k = 0; k < 8; k++) {
+                tg_view view = grid_test_view(k);
+                style.lod = lod;
+                assert_int_equal(tg_render_main(&d.ctx, &d.scene, &view, &style), 0);
+                assert_int_equal(tg_render_main(&ctx, &scene, &view, &style), 0);
+                assert_memory_equal(fb.color, d.fb.color, bytes);
+                assert_int_equal(ctx.stats.drawn, d.ctx.stats.drawn);
+            }
+        if (a == 0) assert_true(m.live >= 8);  /* the tube's, the framebuffer's two, the scratch */
+        tg_context_free(&ctx);
+        tg_framebuffer_free(&fb);
+        tg_tube_free(&tube);
+        if (a == 0) assert_int_equal(m.live, 0);
+    }
+    digestive_free(&d);
+}
+
 /* tg_sphere_inside is sound: wherever it says a chunk's sphere is inside
  * the clip planes, every vertex of the chunk, through the vertex stage,
  * has outcode 0; from outside it says so of most chunks, and near the
@@ -645,6 +690,7 @@ int main(void)
         cmocka_unit_test(test_left_out_arcs_are_not_drawn),
         cmocka_unit_test(test_wide_vertex_stage_gives_the_same_frames),
         cmocka_unit_test(test_sphere_inside_means_no_vertex_is_clipped),
+        cmocka_unit_test(test_allocators_change_no_pixel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

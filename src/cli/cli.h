@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "3dgen/model.h"
+#include "3dgen/pages.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
@@ -54,6 +55,12 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
 /* Builds the mesh of a loaded line with the options, on --threads threads;
  * on failure prints "WHO: message", frees the line and returns -1. */
 int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who);
+/* Where the command's big arrays come from: large pages (3dgen/pages.h)
+ * for view and fly, which draw many frames from one mesh; malloc for the
+ * commands that draw one frame or none, as the first touch of fresh large
+ * pages can cost them more than the pages save (a virtual machine that has
+ * handed its free memory back to the host: up to 0.3 s at full detail). */
+tg_allocator cli_allocator(const cli_options *o);
 tg_style cli_style(const cli_options *o);
 /* The view the options describe; -1 (with a message) if --at is outside the data. */
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);

@@ -104,12 +104,13 @@ static void *fly_worker(void *arg)
 {
     flight *fl = arg;
     tg_framebuffer fb;
-    if (tg_framebuffer_init(&fb, fl->o->width, fl->o->height) != 0) {
+    if (tg_framebuffer_init_with(&fb, fl->o->width, fl->o->height, cli_allocator(fl->o)) != 0) {
         report(fl, 0, "out of memory for a framebuffer");  /* 0: before any frame, so it is the one reported */
         return NULL;
     }
     tg_context ctx;
     tg_context_init(&ctx, &fb);  /* one thread: the frame is this worker's alone */
+    ctx.allocator = fb.allocator;
     for (long f; (f = claim_frame(fl)) != 0;) {
         char err[600];
         report(fl, f, fly_frame(fl, &ctx, f, err, sizeof err));

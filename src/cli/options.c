@@ -366,12 +366,19 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     return t;
 }
 
+tg_allocator cli_allocator(const cli_options *o)
+{
+    int many_frames = !strcmp(o->command, "view") || !strcmp(o->command, "fly");
+    return many_frames ? tg_large_page_allocator() : (tg_allocator){0};
+}
+
 int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who)
 {
     tg_error err;
     tg_tube_options t = cli_tube_options(o, line);
     tg_pool *pool = cli_pool(o);  /* the mesh is the same for any thread count */
     t.executor = tg_pool_executor(pool);
+    t.allocator = cli_allocator(o);
     int rc = tg_tube_build(line, &t, tube, &err);
     tg_pool_destroy(pool);
     if (rc != 0) {

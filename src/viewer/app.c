@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "3dgen/image.h"
+#include "3dgen/pages.h"
 #include "app.h"
 
 static int window_init(tg_window *w, const char *title, int x, int y, int width, int height)
@@ -14,8 +15,10 @@ static int window_init(tg_window *w, const char *title, int x, int y, int width,
     memset(w, 0, sizeof *w);
     w->window = SDL_CreateWindow(title, x, y, width, height, SDL_WINDOW_RESIZABLE);
     if (!w->window) return -1;
-    if (tg_framebuffer_init(&w->scene, width, height) != 0 || tg_framebuffer_init(&w->screen, width, height) != 0) return -1;
+    const tg_allocator big = tg_large_page_allocator();
+    if (tg_framebuffer_init_with(&w->scene, width, height, big) != 0 || tg_framebuffer_init(&w->screen, width, height) != 0) return -1;
     tg_context_init(&w->ctx, &w->scene);
+    w->ctx.allocator = big;
     return 0;
 }
 
