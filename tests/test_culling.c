@@ -538,6 +538,7 @@ static void test_left_out_arcs_are_not_drawn(void **state)
         assert_int_equal(ctx->stats.drawn, before.drawn);
         assert_int_equal(ctx->stats.fragments, before.fragments);
         tg_clear(ctx, style.background);
+        tg_complete_clear(ctx);  /* read before anything is drawn */
         size_t shown = 0;  /* pixels the wall covers (outlines are not counted as drawn) */
         for (size_t i = 0; i < pixels; i++) shown += memcmp(d.fb.color + 4 * i, indexed + 4 * i, 4) != 0;
         assert_true(shown > 1000);
@@ -578,6 +579,61 @@ static void test_wide_vertex_stage_gives_the_same_frames(void **state)
     }
     ctx->wide_vertex = available;
     free(wide);
+    digestive_free(&d);
+}
+
+/* tg_clear is deferred (the first batch's raster stripes clear their own
+ * rows) but never lost: frames drawn over a framebuffer of garbage are the
+ * frames drawn over a cleared one, from outside and inside, on one thread
+ * and on three, at a height that is not a whole number of stripes; and a
+ * clear followed by an empty batch, or by a line drawn on its own, leaves
+ * every other pixel cleared. */
+static void test_a_deferred_clear_is_never_lost(void **state)
+{
+    (void)state;
+    digestive d;
+    digestive_load(&d, 300, 290);
+    tg_context *ctx = &d.ctx;
+    size_t pixels = (size_t)d.fb.width * d.fb.height;
+    uint8_t *clean = malloc(pixels * 4);
+    assert_non_null(clean);
+    tg_pool *pool = tg_pool_create(3);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    for (int k = 0; k < 8; k++) {
+        tg_view view = grid_test_view(k);
+        style.lod = k % 3 != 0;
+        ctx->executor = k % 2 ? tg_pool_executor(pool) : (tg_executor){0};
+        tg_framebuffer_clear(&d.fb, (tg_color){0, 0, 0, 1});
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        memcpy(clean, d.fb.color, pixels * 4);
+        memset(d.fb.color, 0x5a, pixels * 4);
+        memset(d.fb.depth, 0, pixels * sizeof *d.fb.depth);  /* nearer than anything: would hide the whole frame */
+        assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
+        assert_memory_equal(d.fb.color, clean, pixels * 4);
+    }
+    ctx->executor = (tg_executor){0};
+    const tg_color bg = {0.2f, 0.4f, 0.6f, 1};
+    const uint8_t want[4] = {tg_unit_to_byte(bg.r), tg_unit_to_byte(bg.g), tg_unit_to_byte(bg.b), 255};
+    for (int line = 0; line < 2; line++) {
+        memset(d.fb.color, 0x5a, pixels * 4);
+        memset(d.fb.depth, 0, pixels * sizeof *d.fb.depth);
+        ctx->modelview = ctx->projection = tg_mat4_identity();
+        ctx->lighting.enabled = 0;
+        tg_clear(ctx, bg);
+        tg_begin_batch(ctx);
+        tg_end_batch(ctx);
+        const tg_vertex ends[2] = {{tg_v3(-1, 0.5f, 0), tg_v3(0, 0, 1), {1, 1, 1, 1}}, {tg_v3(1, 0.5f, 0), tg_v3(0, 0, 1), {1, 1, 1, 1}}};
+        if (line) tg_draw_lines(ctx, ends, 2);
+        size_t cleared = 0, deepest = 0;
+        for (size_t i = 0; i < pixels; i++) {
+            cleared += !memcmp(d.fb.color + 4 * i, want, 4);
+            deepest += d.fb.depth[i] == TG_DEPTH_MAX;
+        }
+        assert_int_equal(cleared, line ? pixels - (size_t)d.fb.width : pixels);  /* a line across: one pixel a column */
+        assert_int_equal(deepest, line ? pixels - (size_t)d.fb.width : pixels);
+    }
+    tg_pool_destroy(pool);
+    free(clean);
     digestive_free(&d);
 }
 
@@ -691,6 +747,7 @@ int main(void)
         cmocka_unit_test(test_wide_vertex_stage_gives_the_same_frames),
         cmocka_unit_test(test_sphere_inside_means_no_vertex_is_clipped),
         cmocka_unit_test(test_allocators_change_no_pixel),
+        cmocka_unit_test(test_a_deferred_clear_is_never_lost),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -224,14 +224,22 @@ typedef struct tg_context {
     tg_occlusion occlusion;
     tg_frame_stats stats;
     tg_scratch caller_scratch;   /* kept from frame to frame for the caller (the scene's frame mesh); freed with the context */
+    int clear_pending;           /* tg_clear's, to the colour below, not yet done */
+    tg_color clear_color;
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off. */
 void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
 void tg_context_free(tg_context *ctx);
-/* glClear of the context's framebuffer (tg_framebuffer_clear), in bands of
- * rows on its executor. */
+/* glClear of the context's framebuffer (tg_framebuffer_clear), deferred:
+ * the first batch drawn clears each stripe of rows in the stripe's own
+ * raster task, just before drawing into it, so that the rows are in the
+ * cache when the fragments come (at 1920x1080 inside the tube, 10-15% less
+ * time); any draw outside a batch, tg_end_batch and tg_complete_clear do
+ * what is left, in bands of rows on the executor. Until one of them, the
+ * framebuffer holds what it held. */
 void tg_clear(tg_context *ctx, tg_color clear);
+void tg_complete_clear(tg_context *ctx);
 /* glLightfv(GL_POSITION): the position is transformed by the current modelview. */
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 object_position);
 void tg_light_init(tg_light *light, int index);  /* GL defaults for GL_LIGHTi */

@@ -761,6 +761,7 @@ static void raster_stripe(void *data, size_t task)
     const tg_context *ctx = b->d->ctx;
     int r0 = (int)task * STRIPE_ROWS;
     size_t fragments = 0;
+    tg_clear_pending_rows(ctx, r0, r0 + STRIPE_ROWS);  /* the frame's first batch: its rows, now in the cache */
     for (size_t i = b->bin[task]; i < b->bin[task + 1]; i++)
         fragments += tg_rasterise_rows(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
     b->fragments[task] = fragments;
@@ -776,6 +777,7 @@ static void raster_in_stripe(batch *b, const tg_triangle *t, size_t stripe)
 static void raster_stripe_unbinned(void *data, size_t task)
 {
     batch *b = data;
+    tg_clear_pending_rows(b->d->ctx, (int)task * STRIPE_ROWS, (int)(task + 1) * STRIPE_ROWS);
     for (size_t i = b->first_part; i < b->end_part; i++) each_triangle_of(b, i, raster_in_stripe, task);
 }
 
@@ -801,14 +803,15 @@ static void draw_set_up(batch *b)
     int stripes = (ctx->fb->height + STRIPE_ROWS - 1) / STRIPE_ROWS;
     b->stripes = prepare_bins(b, stripes) == 0 ? stripes : 0;
     tg_run_tasks(ctx, b->end_part - b->first_part, colour_part, b);
+    tg_context *owner = b->d->ctx;  /* the caller's context, for what it keeps when no task runs */
     if (b->stripes && bin_stripes(b) == 0) {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe, b);
-        tg_context *stats_owner = b->d->ctx;  /* the caller's context: no task runs now */
-        for (size_t i = b->first_part; i < b->end_part; i++) stats_owner->stats.drawn += b->parts[i].drawn;
-        for (int s = 0; s < stripes; s++) stats_owner->stats.fragments += b->fragments[s];
+        for (size_t i = b->first_part; i < b->end_part; i++) owner->stats.drawn += b->parts[i].drawn;
+        for (int s = 0; s < stripes; s++) owner->stats.fragments += b->fragments[s];
     } else {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
     }
+    owner->clear_pending = 0;  /* every stripe's task has cleared its rows */
 }
 
 /* The end of the parts from first_part on that can be drawn now: up to and
@@ -1006,6 +1009,7 @@ void tg_end_batch(tg_context *ctx)
 {
     if (!ctx->batch_open) return;
     tg_flush_batch(ctx);
+    tg_complete_clear(ctx);  /* a batch with nothing drawn: what follows may read the framebuffer */
     ctx->batch_open = 0;
 }
 

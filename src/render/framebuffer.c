@@ -90,10 +90,23 @@ static void clear_band(void *data, size_t task)
 void tg_clear(tg_context *ctx, tg_color c)
 {
     ctx->occlusion.valid = 0;  /* the summary was of the depths just cleared */
-    clear_job job = {ctx->fb, c};
+    ctx->clear_pending = 1;
+    ctx->clear_color = c;
+}
+
+void tg_clear_pending_rows(const tg_context *ctx, int r0, int r1)
+{
+    if (ctx->clear_pending) clear_rows(ctx->fb, ctx->clear_color, r0, r1 < ctx->fb->height ? r1 : ctx->fb->height);
+}
+
+void tg_complete_clear(tg_context *ctx)
+{
+    if (!ctx->clear_pending) return;
+    ctx->clear_pending = 0;
+    clear_job job = {ctx->fb, ctx->clear_color};
     size_t bands = (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS;
     if (ctx->executor.run && bands > 1) ctx->executor.run(ctx->executor.pool, bands, clear_band, &job);
-    else tg_framebuffer_clear(ctx->fb, c);
+    else tg_framebuffer_clear(ctx->fb, job.c);
 }
 
 void tg_fill_rect(tg_framebuffer *fb, int x, int row, int width, int height, tg_color c)

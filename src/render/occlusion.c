@@ -104,6 +104,7 @@ void tg_occlusion_refresh(tg_context *ctx)
 void tg_occlusion_summarise(tg_context *ctx)
 {
     if (!usable(ctx)) return;
+    tg_complete_clear(ctx);  /* the summary is of the depths stored */
     tg_occlusion *o = &ctx->occlusion;
     const tg_framebuffer *fb = ctx->fb;
     if (!o->cols || o->cols != (fb->width + TILE - 1) / TILE || o->rows != (fb->height + TILE - 1) / TILE) return;

@@ -52,6 +52,7 @@ static void clip_span(int64_t e, int64_t step, double inv, int64_t *lo, int64_t 
 
 void tg_rasterise_triangle(tg_context *ctx, const tg_triangle *t)
 {
+    tg_complete_clear(ctx);  /* one triangle at a time: not in a stripe that clears its rows */
     if (ctx->slow) {  /* slow motion: the frame so far */
         if (ctx->slow->budget && ctx->slow->count >= ctx->slow->budget) return;
         ctx->slow->count++;

@@ -128,6 +128,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     /* On the path, unspun: inside the tube (an eye at a row's centre). */
     int inside = v->kind == TG_VIEW_INTERNAL && v->rotate[0] == 0 && v->rotate[1] == 0 && v->rotate[2] == 0;
     int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
+    tg_complete_clear(ctx);  /* for a frame with nothing drawn */
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
     if (st->stage == TG_STAGE_OVERDRAW) show_overdraw(fb);
     return rc;
