@@ -173,6 +173,23 @@ static void test_bad_command_lines(void **state)
     assert_true(S_ISDIR(st.st_mode));
 }
 
+/* The digestive model at full detail (a million mesh vertices) renders in
+ * under 120 MiB: the vertex cache's 77 MB of scratch comes from calloc, and
+ * as the wall is drawn as grids only the marks' part of it is touched (it
+ * was 158 MiB when the scratch was cleared by hand). Before the million
+ * rows below: the peak is the largest of all children so far. */
+static void test_full_detail_leaves_the_vertex_cache_untouched(void **state)
+{
+    (void)state;
+    char line[2048];
+    assert_int_equal(run("render data/digestive.txt --lod off --view right -o " OUT "/digestive.png", line, sizeof line), 0);
+    struct rusage ru;
+    assert_int_equal(getrusage(RUSAGE_CHILDREN, &ru), 0);
+    double mib = ru.ru_maxrss / 1024.0;
+    print_message("digestive at full detail: peak %.0f MiB\n", mib);
+    assert_true(mib < 120.0 * (SANITIZED ? 3 : 1));
+}
+
 /* A million rows load and render within the memory the README states
  * (about 230 bytes per mesh vertex all told): at 4 sides, 4 million vertices. */
 static void test_million_rows_within_stated_memory(void **state)
@@ -207,6 +224,7 @@ int main(void)
         cmocka_unit_test(test_corpus),
         cmocka_unit_test(test_made_here_long_line_sparse_file_directory),
         cmocka_unit_test(test_bad_command_lines),
+        cmocka_unit_test(test_full_detail_leaves_the_vertex_cache_untouched),
         cmocka_unit_test(test_million_rows_within_stated_memory),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

@@ -54,6 +54,10 @@ typedef struct tg_allocator {
     void *self;
 } tg_allocator;
 void *tg_alloc(const tg_allocator *a, size_t size);
+/* A block of zero bytes: calloc for the C library's allocator, which hands
+ * a large block over as fresh pages without writing them, so that the
+ * pages never used cost neither time nor memory; else alloc and memset. */
+void *tg_alloc_zeroed(const tg_allocator *a, size_t size);
 void tg_release(const tg_allocator *a, void *p);
 
 /* ---- framebuffer (src/render/framebuffer.c) ---- */
@@ -133,6 +137,8 @@ typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
  * enough, else a new one, whose contents are undefined. 0, or -1 (out of
  * memory: s is unchanged). */
 int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need);
+/* The same, a new block all zero bytes (tg_alloc_zeroed). */
+int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need);
 
 /* Following one pixel through the pipeline (3dgen explain): when a context
  * has a probe, the fragment stage records every triangle fragment at that

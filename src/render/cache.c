@@ -18,9 +18,11 @@ static int reserve_scratch(tg_context *ctx, size_t vertices)
     size_t need = vertices * entry_bytes();
     if (need <= ctx->scratch.capacity) return 0;
     tg_flush_batch(ctx);  /* a pending batch points into the arrays about to move */
-    if (tg_scratch_reserve(&ctx->scratch, &ctx->allocator, need) != 0) return -1;
-    memset(ctx->scratch.data, 0, need);  /* generation 0: no entry belongs to a draw yet */
-    return 0;
+    /* Zero bytes, generation 0: no entry belongs to a draw yet. At full
+     * detail the wall is drawn as grids and only the marks' entries are
+     * used: from calloc the rest of this 77 MB block (the digestive
+     * model) is never touched. */
+    return tg_scratch_reserve_zeroed(&ctx->scratch, &ctx->allocator, need);
 }
 
 /* The arrays, laid out for the scratch's capacity. */

@@ -71,22 +71,33 @@ void *tg_alloc(const tg_allocator *a, size_t size)
     return a->alloc ? a->alloc(a->self, size) : malloc(size);
 }
 
+void *tg_alloc_zeroed(const tg_allocator *a, size_t size)
+{
+    if (!a->alloc) return calloc(1, size ? size : 1);
+    void *p = a->alloc(a->self, size);
+    if (p) memset(p, 0, size);
+    return p;
+}
+
 void tg_release(const tg_allocator *a, void *p)
 {
     if (a->alloc) a->release(a->self, p);
     else free(p);
 }
 
-int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need)
+static int scratch_grow(tg_scratch *s, const tg_allocator *a, size_t need, int zeroed)
 {
     if (need <= s->capacity) return 0;
-    void *p = tg_alloc(a, need);  /* not realloc: nothing in the old block is kept, so nothing is copied */
+    void *p = zeroed ? tg_alloc_zeroed(a, need) : tg_alloc(a, need);  /* not realloc: nothing in the old block is kept */
     if (!p) return -1;
     tg_release(a, s->data);
     s->data = p;
     s->capacity = need;
     return 0;
 }
+
+int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 0); }
+int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 1); }
 
 void tg_context_free(tg_context *ctx)
 {
