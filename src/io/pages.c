@@ -36,9 +36,11 @@ static void *large_alloc(void *self, size_t size)
     if (size < HUGE_PAGE) return malloc(size);
     void *p = NULL;
     if (posix_memalign(&p, HUGE_PAGE, size) != 0) return NULL;
-    /* Only the whole 2 MiB pages: the tail stays in small pages, so that a
-     * block takes no more memory than malloc's would. The advice may be
-     * refused; the block works the same in small pages. */
+    /* Only the whole 2 MiB pages: the tail stays in small pages, so that it
+     * is not rounded up. A block used only in part still takes whole 2 MiB
+     * pages where it is touched (7 MB more for a full-detail frame at
+     * 500x500, mostly the batch's item slots). The advice may be refused;
+     * the block works the same in small pages. */
     (void)madvise(p, size / HUGE_PAGE * HUGE_PAGE, MADV_HUGEPAGE);
     return p;
 }
