@@ -104,9 +104,7 @@ void tg_complete_clear(tg_context *ctx)
     if (!ctx->clear_pending) return;
     ctx->clear_pending = 0;
     clear_job job = {ctx->fb, ctx->clear_color};
-    size_t bands = (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS;
-    if (ctx->executor.run && bands > 1) ctx->executor.run(ctx->executor.pool, bands, clear_band, &job);
-    else tg_framebuffer_clear(ctx->fb, job.c);
+    tg_executor_run(&ctx->executor, (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS, clear_band, &job);
 }
 
 void tg_fill_rect(tg_framebuffer *fb, int x, int row, int width, int height, tg_color c)
