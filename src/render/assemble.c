@@ -37,7 +37,6 @@ void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const t
 void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking,
                       tg_emit_fn emit, void *sink)
 {
-    if (!emit) tg_complete_clear(ctx);  /* drawn here and now */
     for (int i = 0; i < n; i++)
         if (!tg_is_finite_vertex(&v[i])) return;  /* GL leaves this undefined; we draw nothing */
     tg_clip_vertex clipped[TG_MAX_POLY];
@@ -215,7 +214,6 @@ void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)
 
 void tg_draw_lines(tg_context *ctx, const tg_vertex *v, int n)
 {
-    tg_complete_clear(ctx);
     tg_transform xf = tg_transform_for(ctx);
     tg_clip_planes planes;
     tg_clip_planes_for(ctx, &planes);

@@ -29,8 +29,9 @@ static void plot(const tg_context *ctx, const tg_window_vertex *a, const tg_wind
     tg_fragment(ctx, x, (int)row, a->z + t * (b->z - a->z), rgba);
 }
 
-void tg_rasterise_line(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b)
+void tg_rasterise_line(tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b)
 {
+    tg_complete_clear(ctx);  /* drawn here and now: not in a stripe that clears its rows */
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
     int64_t ax = tg_snap(a->x), ay = tg_snap(a->y), bx = tg_snap(b->x), by = tg_snap(b->y);
     int64_t dx = bx - ax, dy = by - ay;

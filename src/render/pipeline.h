@@ -292,6 +292,6 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
                           const int64_t step[3]);
 void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rgba[4]);
 /* line.c */
-void tg_rasterise_line(const tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b);
+void tg_rasterise_line(tg_context *ctx, const tg_window_vertex *a, const tg_window_vertex *b);
 
 #endif
