@@ -72,7 +72,6 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
         tg_framebuffer_init_with(&fb, sizes[s][0], sizes[s][1], tg_large_page_allocator());
         tg_context ctx;
         tg_context_init(&ctx, &fb);
-        ctx.allocator = fb.allocator;
         tg_pool *pool = tg_pool_create(thread_counts[th]);
         ctx.executor = tg_pool_executor(pool);
         /* The views take turns, ROUND frames each, so that a slow moment of

@@ -70,7 +70,6 @@ int main(int argc, char **argv)
     if (tg_framebuffer_init_with(&fb, width, height, tg_large_page_allocator()) != 0) return 1;
     tg_context ctx;
     tg_context_init(&ctx, &fb);
-    ctx.allocator = fb.allocator;
     tg_pool *pool = tg_pool_create(0);
     ctx.executor = tg_pool_executor(pool);
     uint8_t *lod_image = malloc((size_t)width * (size_t)height * 4);

@@ -91,7 +91,6 @@ int main(int argc, char **argv)
     tg_framebuffer_init_with(&fb, W, H, tg_large_page_allocator());
     tg_context ctx;
     tg_context_init(&ctx, &fb);
-    ctx.allocator = fb.allocator;
     tg_pool *pool = tg_pool_create(0);
     ctx.executor = tg_pool_executor(pool);
     OSMesaContext gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);

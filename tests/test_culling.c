@@ -660,8 +660,7 @@ static void test_allocators_change_no_pixel(void **state)
         tg_framebuffer fb;
         assert_int_equal(tg_framebuffer_init_with(&fb, d.fb.width, d.fb.height, allocators[a]), 0);
         tg_context ctx;
-        tg_context_init(&ctx, &fb);
-        ctx.allocator = allocators[a];
+        tg_context_init(&ctx, &fb);  /* its scratch from the framebuffer's allocator */
         tg_style style = tg_style_for(TG_PRESET_DEFAULT);
         for (int lod = 0; lod < 2; lod++)
             for (int k = 0; k < 8; k++) {

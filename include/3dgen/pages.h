@@ -4,7 +4,7 @@
  *   tg_allocator big = tg_large_page_allocator();
  *   options.allocator = big;              (tg_tube_build)
  *   tg_framebuffer_init_with(&fb, w, h, big);
- *   ctx.allocator = big;                  (before the first draw)
+ *   tg_context_init(&ctx, &fb);           (its scratch from big too)
  */
 #ifndef TG_PAGES_H
 #define TG_PAGES_H

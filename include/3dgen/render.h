@@ -215,7 +215,7 @@ typedef struct tg_context {
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
-    tg_allocator allocator;      /* of the scratch below: set before the first draw, then left alone */
+    tg_allocator allocator;      /* of the scratch below: the framebuffer's by default; set before the first draw, then left alone */
     int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
     tg_probe *probe;             /* NULL unless a pixel is being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
@@ -234,7 +234,8 @@ typedef struct tg_context {
     tg_color clear_color;
 } tg_context;
 
-/* GL's initial state, a viewport covering fb, depth test on, lighting off. */
+/* GL's initial state, a viewport covering fb, depth test on, lighting off;
+ * the scratch from fb's allocator. */
 void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
 void tg_context_free(tg_context *ctx);
 /* glClear of the context's framebuffer (tg_framebuffer_clear), deferred:

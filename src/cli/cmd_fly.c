@@ -110,7 +110,6 @@ static void *fly_worker(void *arg)
     }
     tg_context ctx;
     tg_context_init(&ctx, &fb);  /* one thread: the frame is this worker's alone */
-    ctx.allocator = fb.allocator;
     for (long f; (f = claim_frame(fl)) != 0;) {
         char err[600];
         report(fl, f, fly_frame(fl, &ctx, f, err, sizeof err));

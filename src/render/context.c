@@ -35,6 +35,7 @@ void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
 {
     memset(ctx, 0, sizeof *ctx);
     ctx->fb = fb;
+    ctx->allocator = fb->allocator;  /* the scratch from where the framebuffer's arrays came */
     ctx->modelview = tg_mat4_identity();
     ctx->projection = tg_mat4_identity();
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};

@@ -18,7 +18,6 @@ static int window_init(tg_window *w, const char *title, int x, int y, int width,
     const tg_allocator big = tg_large_page_allocator();
     if (tg_framebuffer_init_with(&w->scene, width, height, big) != 0 || tg_framebuffer_init(&w->screen, width, height) != 0) return -1;
     tg_context_init(&w->ctx, &w->scene);
-    w->ctx.allocator = big;
     return 0;
 }
 
