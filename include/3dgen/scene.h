@@ -74,8 +74,9 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod, int inside, 
  * depth test (src/scene/inner_wall.c); TG_CULL_NONE when that cannot be
  * shown. */
 tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *tube, int *way);
-/* The layout window: centreline in white, a yellow square at the camera. */
-void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
+/* The layout window: centreline in white, a yellow square at the camera;
+ * the seed preset's exactly as the thesis draws it. */
+void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);
 /* Row index (0-based, global) of the internal eye, rounded down. */
 size_t tg_view_row(const tg_scene *scene, const tg_view *view);
 

@@ -92,7 +92,7 @@ static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, siz
 {
     tg_view view = fl->view;
     view.at = (double)(f - 1) / fl->o->per_row;
-    if (fl->o->layout) tg_render_layout(ctx, fl->scene, &view);
+    if (fl->o->layout) tg_render_layout(ctx, fl->scene, &view, fl->style);
     else if (tg_render_main(ctx, fl->scene, &view, fl->style) != 0) return "out of memory while rendering";
     char name[4200];
     snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);

@@ -50,7 +50,7 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
     tg_pool *pool = cli_pool(o);
     ctx.executor = tg_pool_executor(pool);
     int rc = 0;
-    if (o->layout) tg_render_layout(&ctx, &scene, &view);
+    if (o->layout) tg_render_layout(&ctx, &scene, &view, &style);
     else rc = tg_render_main(&ctx, &scene, &view, &style);
     tg_context_free(&ctx);
     tg_pool_destroy(pool);

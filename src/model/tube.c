@@ -8,14 +8,16 @@
  *  - seed (thesis 4.7.4, program-facts.md): face normal (a - c) x (a - b),
  *    and each quad sends one normal for its four vertices, the normalised
  *    sum of the face normals of quads k-1 and k of this segment and the
- *    previous one. For data running like the sample models it points INTO
- *    the tube; reversed data flips it (the thesis's dark gullet).
+ *    NEXT one. For data running like the sample models it points INTO
+ *    the tube; reversed data flips it (the thesis's dark gullet). The last
+ *    segment of a path has no next one (see seed_normals_of_segment).
  *  - smooth: per ring vertex, along-the-tube x around-the-ring, turned to
  *    point away from the ring centre whatever the order of the rows.
  *
- * Reference marks (thesis 5.3.3): on every second segment a small white
- * patch just inside the wall, from 184 to 185 degrees, so that movement
- * along a smooth tube can be seen.
+ * Reference marks (thesis 5.3.3): small white patches just inside the wall
+ * so that movement along a smooth tube can be seen. With seed normals they
+ * are the thesis program's own (build_seed_marks); otherwise one patch from
+ * 184 to 185 degrees on every second segment.
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +28,11 @@
 
 #define MARK_FROM 184.0
 #define MARK_TO 185.0
+/* The thesis's own marks (build_seed_marks). */
+#define SEED_MARK_FIRST 181
+#define SEED_MARK_LAST 184
+#define SEED_MARK_SCALE 0.99
+#define SEED_PATCHES 5  /* quads a marked segment draws: four of its own, one left over */
 
 tg_tube_options tg_tube_defaults(const tg_centreline *c)
 {
@@ -47,7 +54,7 @@ typedef struct builder {
     double *cosines, *sines;  /* at 360 k / n degrees */
     tg_tube *t;
     size_t v, tri;            /* next vertex, next triangle */
-    dvec3 *face_prev, *face_cur;  /* seed normals of the previous and this segment */
+    dvec3 *face_cur, *face_next;  /* seed face normals of this segment and the next */
     struct ring_stats *ring_stats;  /* shared ring vertices: one per ring (note_ring), else NULL */
 } builder;
 
@@ -250,12 +257,36 @@ static void seed_face_normals(const builder *b, const tg_ring *r0, const tg_ring
     }
 }
 
-/* The normal the thesis sends with quad k of the current segment. */
+/* The normal the thesis sends with quad k of the current segment: the
+ * face normals of quads k-1 and k of this segment and the next, summed. */
 static dvec3 seed_quad_normal(const builder *b, int k)
 {
     int prev = (k + b->n - 1) % b->n;
-    dvec3 s = dv_add(dv_add(b->face_cur[prev], b->face_cur[k]), dv_add(b->face_prev[prev], b->face_prev[k]));
+    dvec3 s = dv_add(dv_add(b->face_cur[prev], b->face_cur[k]), dv_add(b->face_next[prev], b->face_next[k]));
     return dv_normalize(s);
+}
+
+/* b->face_cur and b->face_next for segment i (rings i, i+1) of a path of m
+ * rings; 0 if it has a next segment. After the last segment the thesis's
+ * reading loop runs once more at the end of the file and pairs the last
+ * row with itself, a segment of no area whose face normals are 0/0 = NaN;
+ * so the last segment's normals are NaN, which Mesa lights with the
+ * ambient term only (program-facts.md). Then -1: the caller stores a zero
+ * normal, which GL's lighting equation (and ours) also lights with the
+ * ambient term alone, and no NaN enters the mesh. */
+static int seed_normals_of_segment(builder *b, const tg_ring *rings, size_t m, size_t i, int first)
+{
+    if (first) seed_face_normals(b, &rings[i], &rings[i + 1], b->face_cur);
+    if (i + 2 >= m) return -1;
+    seed_face_normals(b, &rings[i + 1], &rings[i + 2], b->face_next);
+    return 0;
+}
+
+static void next_seed_segment(builder *b)
+{
+    dvec3 *swap = b->face_cur;
+    b->face_cur = b->face_next;
+    b->face_next = swap;
 }
 
 /* Seed normals or segment colours: each segment has its own vertices. */
@@ -264,19 +295,16 @@ static void build_segment(builder *b, const tg_ring *rings, size_t m, size_t i, 
     const tg_ring *r0 = &rings[i], *r1 = &rings[i + 1];
     const float *c0 = r0->rgb, *c1 = b->opt->ring_colors ? r1->rgb : r0->rgb;
     if (b->opt->normals == TG_NORMALS_SEED) {
-        seed_face_normals(b, r0, r1, b->face_cur);
-        if (first) memcpy(b->face_prev, b->face_cur, (size_t)b->n * sizeof *b->face_cur);
+        int defined = seed_normals_of_segment(b, rings, m, i, first) == 0;
         for (int k = 0; k < b->n; k++) {
-            dvec3 n = seed_quad_normal(b, k);
+            dvec3 n = defined ? seed_quad_normal(b, k) : dv(0, 0, 0);
             size_t a = emit_vertex(b, ring_vertex(b, r0, k), n, c0);
             size_t bb = emit_vertex(b, ring_vertex(b, r0, k + 1), n, c0);
             size_t c = emit_vertex(b, ring_vertex(b, r1, k + 1), n, c1);
             size_t d = emit_vertex(b, ring_vertex(b, r1, k), n, c1);
             emit_quad(b, a, bb, c, d);
         }
-        dvec3 *swap = b->face_prev;
-        b->face_prev = b->face_cur;
-        b->face_cur = swap;
+        next_seed_segment(b);
         return;
     }
     size_t base = b->v;
@@ -290,7 +318,7 @@ static void build_segment(builder *b, const tg_ring *rings, size_t m, size_t i, 
 
 /* The white patch on segment i, at 0.99 of the wall's inner radius (the
  * wall between ring vertices is at cos(180/n) of the ring radius). */
-static void build_mark(builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 seed_normal)
+static void build_mark(builder *b, const tg_ring *r0, const tg_ring *r1)
 {
     static const float white[3] = {1, 1, 1};
     double f = 0.99 * tg_cos_deg(180.0 / b->n);
@@ -298,7 +326,7 @@ static void build_mark(builder *b, const tg_ring *r0, const tg_ring *r1, dvec3 s
     double c1 = f * tg_cos_deg(MARK_TO), s1 = f * tg_sin_deg(MARK_TO);
     dvec3 mid = dv_add(dv_scale(r0->u, tg_cos_deg((MARK_FROM + MARK_TO) / 2)),
                        dv_scale(r0->v, tg_sin_deg((MARK_FROM + MARK_TO) / 2)));
-    dvec3 n = b->opt->normals == TG_NORMALS_SEED ? seed_normal : dv_normalize(mid);
+    dvec3 n = dv_normalize(mid);
     size_t a = emit_vertex(b, ring_point(r0, c0, s0), n, white);
     size_t bb = emit_vertex(b, ring_point(r0, c1, s1), n, white);
     size_t c = emit_vertex(b, ring_point(r1, c1, s1), n, white);
@@ -319,7 +347,7 @@ static mesh_size size_for(const tg_ring_list *rings, const tg_tube_options *o)
         s.chunks += (segments + TG_CHUNK_SEGMENTS - 1) / TG_CHUNK_SEGMENTS;
         s.vertices += shared_vertices(o) ? m * n : segments * n * (o->normals == TG_NORMALS_SEED ? 4 : 2);
         s.triangles += segments * n * 2;
-        if (o->marks) s.marks += segments / 2;
+        if (o->marks) s.marks += o->normals == TG_NORMALS_SEED ? SEED_PATCHES * (m / 2) : segments / 2;
     }
     s.vertices += 4 * s.marks;
     s.triangles += 2 * s.marks;
@@ -430,9 +458,9 @@ static int setup_builder(builder *b, const tg_tube_options *o, tg_tube *t)
     b->t = t;
     b->cosines = malloc((size_t)b->n * sizeof(double));
     b->sines = malloc((size_t)b->n * sizeof(double));
-    b->face_prev = malloc((size_t)b->n * sizeof(dvec3));
+    b->face_next = malloc((size_t)b->n * sizeof(dvec3));
     b->face_cur = malloc((size_t)b->n * sizeof(dvec3));
-    if (!b->cosines || !b->sines || !b->face_prev || !b->face_cur)
+    if (!b->cosines || !b->sines || !b->face_next || !b->face_cur)
         return -1;
     for (int k = 0; k < b->n; k++) {
         b->cosines[k] = tg_cos_deg(360.0 * k / b->n);
@@ -446,7 +474,7 @@ static void free_builder(builder *b)
     free(b->ring_stats);
     free(b->cosines);
     free(b->sines);
-    free(b->face_prev);
+    free(b->face_next);
     free(b->face_cur);
 }
 
@@ -657,20 +685,75 @@ static int build_path(builder *b, const tg_ring *rings, size_t m)
     return 0;
 }
 
-/* Marks after the wall, so the wall is triangles [0, wall_triangles). Seed
- * normals need the face normals again, per marked segment. */
+/* The thesis program's marks (program-facts.md, "Reference marks"), as it
+ * draws them. Its myblock computes, for wall quads i = 181..184 of every
+ * segment, a 1-degree patch at 0.99 of the radius, and on every even
+ * segment (1-based) draws the patch after each wall quad i with that
+ * quad's normal:
+ *  - i = 181..184: the four patches of this segment (181 to 185 degrees);
+ *  - i = 0..180: the patch variables still hold the previous (odd)
+ *    segment's last one, i = 184, drawn first with wall quad 0's normal
+ *    (its later copies fail the depth test GL_LESS);
+ *  - i = 185..359: copies of the i = 184 patch, which fail it too.
+ * A patch's vertices are a, (d.x, b.y, b.z), c, d (a typo in the second)
+ * with d on the next ring but at this ring's angle; the segment after the
+ * last (its normals undefined) is the last row paired with itself. Marks
+ * follow the wall, whose triangles are [0, wall_triangles). */
+
+/* Patch i (degrees, i to i + 1) of segment s of a path of m rings. */
+static void seed_patch(const tg_ring *rings, size_t m, size_t s, int i, dvec3 q[4])
+{
+    const tg_ring *r0 = &rings[s], *r1 = &rings[s + 1 < m ? s + 1 : s];
+    double f = SEED_MARK_SCALE, c0 = f * tg_cos_deg(i), s0 = f * tg_sin_deg(i);
+    double c1 = f * tg_cos_deg(i + 1), s1 = f * tg_sin_deg(i + 1);
+    dvec3 a = ring_point(r0, c0, s0), b = ring_point(r0, c1, s1), c = ring_point(r1, c1, s1);
+    /* d: ring n+1's radii along ring n's axes (its angle). */
+    double ru0 = sqrt(dv_dot(r0->u, r0->u)), rv0 = sqrt(dv_dot(r0->v, r0->v));
+    double ku = ru0 > 0 ? sqrt(dv_dot(r1->u, r1->u)) / ru0 : 0, kv = rv0 > 0 ? sqrt(dv_dot(r1->v, r1->v)) / rv0 : 0;
+    dvec3 d = dv_add(r1->centre, dv_add(dv_scale(r0->u, ku * c0), dv_scale(r0->v, kv * s0)));
+    q[0] = a, q[1] = dv(d.x, b.y, b.z), q[2] = c, q[3] = d;
+}
+
+/* The normal of wall quad at angle i (degrees) of the current segment
+ * (b->face_cur, b->face_next set), zero where it is undefined. */
+static dvec3 seed_wall_normal(const builder *b, int defined, int degrees)
+{
+    return defined ? seed_quad_normal(b, (int)((long)degrees * b->n / 360) % b->n) : dv(0, 0, 0);
+}
+
+static void emit_patch(builder *b, const dvec3 q[4], dvec3 n)
+{
+    static const float white[3] = {1, 1, 1};
+    size_t v[4];
+    for (int k = 0; k < 4; k++) v[k] = emit_vertex(b, q[k], n, white);
+    /* GL_QUADS: Mesa splits each quad as (v0, v1, v3), (v1, v2, v3), the
+     * split of GL's last provoking vertex; the typo makes the patch
+     * non-planar, so the split shows (0.03 mean difference otherwise). */
+    emit_quad(b, v[1], v[2], v[3], v[0]);
+}
+
+static void build_seed_marks(builder *b, const tg_ring *rings, size_t m)
+{
+    dvec3 q[4];
+    for (size_t s = 1; s < m; s += 2) {  /* 0-based odd: the thesis's even segments */
+        int defined = s + 1 < m && seed_normals_of_segment(b, rings, m, s, 1) == 0;
+        seed_patch(rings, m, s - 1, SEED_MARK_LAST, q);
+        emit_patch(b, q, seed_wall_normal(b, defined, 0));
+        for (int i = SEED_MARK_FIRST; i <= SEED_MARK_LAST; i++) {
+            seed_patch(rings, m, s, i, q);
+            emit_patch(b, q, seed_wall_normal(b, defined, i));
+        }
+    }
+}
+
+/* Otherwise one patch on every second segment. */
 static void build_marks(builder *b, const tg_ring *rings, size_t m)
 {
-    int k = (int)(MARK_FROM * b->n / 360.0);
-    for (size_t i = 1; i + 1 < m; i += 2) {
-        dvec3 n = dv(0, 0, 0);
-        if (b->opt->normals == TG_NORMALS_SEED) {
-            seed_face_normals(b, &rings[i - 1], &rings[i], b->face_prev);
-            seed_face_normals(b, &rings[i], &rings[i + 1], b->face_cur);
-            n = seed_quad_normal(b, k);
-        }
-        build_mark(b, &rings[i], &rings[i + 1], n);
+    if (b->opt->normals == TG_NORMALS_SEED) {
+        build_seed_marks(b, rings, m);
+        return;
     }
+    for (size_t i = 1; i + 1 < m; i += 2) build_mark(b, &rings[i], &rings[i + 1]);
 }
 
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)

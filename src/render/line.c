@@ -5,7 +5,11 @@
  * pixel for every pixel centre in the half-open span [start, end) of the
  * segment, so the segments of a monotonic polyline meet without a gap or a
  * double pixel; the minor coordinate is the exact integer line through the
- * snapped endpoints at that centre. Depth and colour are interpolated
+ * snapped endpoints at that centre. A line exactly between two pixels
+ * lights the one to its left (a steep line) or above it (a flat one), as
+ * Mesa's one-pixel-wide line rectangle with its top-left fill rule does:
+ * the GL diamond rule leaves that case open (GL 1.5 section 3.4.1), and
+ * the thesis's layout window draws its path on such lines. Depth and colour are interpolated
  * linearly along the segment and go through the usual depth test.
  */
 #include "pipeline.h"
@@ -48,6 +52,6 @@ void tg_rasterise_line(tg_context *ctx, const tg_window_vertex *a, const tg_wind
         int64_t c = p * one + half;
         int64_t off = (c - u0) * sign, len = du * sign;            /* both >= 0 */
         int64_t v = v0 + tg_floor_div(off * dv + len / 2, len);
-        plot(ctx, a, b, (double)off / (double)len, p, tg_floor_div(v, one), x_major);
+        plot(ctx, a, b, (double)off / (double)len, p, tg_floor_div(x_major ? v : v - 1, one), x_major);
     }
 }

@@ -134,35 +134,58 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     return rc;
 }
 
-/* The layout window (program-facts.md): gluPerspective(90, w/h, 0.1, 200),
- * the eye at (mid.x - 1.5 |mid.y - max.y|, mid.y, mid.z) looking at mid, no
- * lighting; white centreline, a yellow square of half-size 0.8 in the YZ
- * plane at the camera. For paths flat in y the thesis eye would sit on the
- * model, so the distance is at least what shows the whole box. Paths in 3D
- * (files without the thesis's angle column) are seen from a corner of their
- * box, so that depth shows; the marker then faces that eye. */
-void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
-{
-    tg_framebuffer *fb = ctx->fb;
-    tg_framebuffer_clear(fb, (tg_color){0, 0, 0, 1});
-    const tg_bounds *b = &s->centres;
-    tg_vec3 m = tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
-    double d = 1.5 * fabs(m.y - b->max.y);
-    double reach = 1.2 * tg_v3_length(tg_v3_sub(b->max, m)) + 0.8;
-    if (d < reach) d = reach;
-    int oblique = !s->line->has_angle;
-    tg_vec3 toward = oblique ? tg_v3_normalize(tg_v3(-0.75f, 0.45f, 0.5f)) : tg_v3(-1, 0, 0);
-    tg_vec3 eye = tg_v3_add(m, tg_v3_scale(toward, (float)d));
-    ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
-    ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, d > 100 ? 2 * d : 200);
-    ctx->modelview = tg_look_at(eye, m, tg_v3(0, 1, 0));
-    ctx->lighting.enabled = 0;
-    ctx->polygon_mode = TG_FILL;
-    ctx->shade = TG_SHADE_SMOOTH;
-    ctx->vertex_output = TG_VERTEX_COLOR;
+/* The layout window (program-facts.md, "Camera and windows"): no
+ * lighting, black, a white line between each pair of row centres and a
+ * yellow square at the main camera's eye.
+ *
+ * seed: exactly the thesis's window_display1. gluPerspective(90, w/h, 0.1,
+ * 200), the eye at (mid.x - 1.5 |mid.y - max.y|, mid.y, mid.z) looking at
+ * mid with up (0, 1, 0), depth test GL_LESS on, and the square of
+ * half-size 0.8 in the YZ plane drawn after the lines. In the External
+ * Right view the main eye is this very eye: the square lies in the eye's
+ * plane (w = 0) and the clipper removes it whole, as GL does.
+ *
+ * default: the same, but the eye far enough to show the whole box of the
+ * path and the main camera's eye (paths flat in y would put the thesis's
+ * eye on the model); paths in 3D (files without the thesis's angle column)
+ * are seen from a corner of their box, so that depth shows, with the
+ * square facing that eye and drawn over the lines, as a marker should. */
+typedef struct layout_frame {
+    tg_vec3 eye, toward;  /* the layout camera; toward: from mid to its eye */
+    double far;
+    float half;           /* the square's half-size */
+    int oblique, over_lines;
+} layout_frame;
 
-    const tg_color white = {1, 1, 1, 1}, yellow = {1, 1, 0, 1};
-    const tg_centreline *c = s->line;
+static tg_vec3 box_middle(const tg_bounds *b)
+{
+    return tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
+}
+
+static layout_frame layout_frame_for(const tg_scene *s, tg_preset preset, tg_vec3 main_eye)
+{
+    const tg_bounds *b = &s->centres;
+    tg_vec3 m = box_middle(b);
+    double d = 1.5 * fabs(m.y - b->max.y);
+    layout_frame f = {tg_v3_add(m, tg_v3((float)-d, 0, 0)), tg_v3(-1, 0, 0), 200, 0.8f, 0, 0};
+    if (preset == TG_PRESET_SEED) return f;
+    double box = tg_v3_length(tg_v3_sub(b->max, m)), reach = 1.2 * box + 0.8;
+    double eye = tg_v3_length(tg_v3_sub(main_eye, m));
+    if (eye > box) reach += 2.0 * (eye - box);  /* the main eye outside the box: in view, not on the lens */
+    if (d < reach) d = reach;
+    f.oblique = !s->line->has_angle;
+    f.toward = f.oblique ? tg_v3_normalize(tg_v3(-0.75f, 0.45f, 0.5f)) : tg_v3(-1, 0, 0);
+    f.eye = tg_v3_add(m, tg_v3_scale(f.toward, (float)d));
+    f.far = d > 100 ? 2 * d : 200;
+    /* The thesis's 0.8 suits its 10-unit models; larger ones get a marker that stays visible. */
+    f.half = reach * 0.04 > 0.8 ? (float)(reach * 0.04) : 0.8f;
+    f.over_lines = 1;
+    return f;
+}
+
+static void draw_centreline(tg_context *ctx, const tg_centreline *c)
+{
+    const tg_color white = {1, 1, 1, 1};
     for (size_t p = 0; p < c->path_count; p++)
         for (size_t i = c->paths[p].first + 1; i < c->paths[p].first + c->paths[p].count; i++) {
             tg_vertex seg[2] = {
@@ -171,19 +194,40 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
             };
             tg_draw_lines(ctx, seg, 2);
         }
-    tg_vec3 e = tg_view_camera(s, v).eye;
-    /* The thesis's 0.8 suits its 10-unit models; larger ones get a marker
-     * that stays visible. */
-    const float h = reach * 0.04 > 0.8 ? (float)(reach * 0.04) : 0.8f;
-    /* The square's two axes: Y and Z for the thesis, else across the view. */
-    tg_vec3 across = oblique ? tg_v3_normalize(tg_v3_cross(toward, tg_v3(0, 1, 0))) : tg_v3(0, 0, 1);
-    tg_vec3 upward = oblique ? tg_v3_normalize(tg_v3_cross(across, toward)) : tg_v3(0, 1, 0);
-    across = tg_v3_scale(across, h), upward = tg_v3_scale(upward, h);
+}
+
+/* The square at e: the thesis's corners (y + 0.8, z - 0.8), (y + 0.8,
+ * z + 0.8), (y - 0.8, z + 0.8), (y - 0.8, z - 0.8), or the same across the
+ * oblique view. */
+static void draw_marker(tg_context *ctx, const layout_frame *f, tg_vec3 e)
+{
+    const tg_color yellow = {1, 1, 0, 1};
+    tg_vec3 across = f->oblique ? tg_v3_normalize(tg_v3_cross(f->toward, tg_v3(0, 1, 0))) : tg_v3(0, 0, 1);
+    tg_vec3 upward = f->oblique ? tg_v3_normalize(tg_v3_cross(across, f->toward)) : tg_v3(0, 1, 0);
+    across = tg_v3_scale(across, f->half), upward = tg_v3_scale(upward, f->half);
     tg_vertex q[4] = {
-        {tg_v3_sub(tg_v3_sub(e, upward), across), toward, yellow}, {tg_v3_add(tg_v3_sub(e, upward), across), toward, yellow},
-        {tg_v3_add(tg_v3_add(e, upward), across), toward, yellow}, {tg_v3_sub(tg_v3_add(e, upward), across), toward, yellow},
+        {tg_v3_sub(tg_v3_add(e, upward), across), f->toward, yellow}, {tg_v3_add(tg_v3_add(e, upward), across), f->toward, yellow},
+        {tg_v3_add(tg_v3_sub(e, upward), across), f->toward, yellow}, {tg_v3_sub(tg_v3_sub(e, upward), across), f->toward, yellow},
     };
-    ctx->depth_test = 0;  /* the marker is drawn over the line, as a marker should */
+    int depth_test = ctx->depth_test;
+    if (f->over_lines) ctx->depth_test = 0;
     tg_draw_polygon(ctx, q, 4);
-    ctx->depth_test = 1;
+    ctx->depth_test = depth_test;
+}
+
+void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st)
+{
+    tg_framebuffer *fb = ctx->fb;
+    tg_framebuffer_clear(fb, (tg_color){0, 0, 0, 1});
+    tg_vec3 main_eye = tg_view_camera(s, v).eye;
+    layout_frame f = layout_frame_for(s, st->preset, main_eye);
+    ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
+    ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, f.far);
+    ctx->modelview = tg_look_at(f.eye, box_middle(&s->centres), tg_v3(0, 1, 0));
+    ctx->lighting.enabled = 0;
+    ctx->polygon_mode = TG_FILL;
+    ctx->shade = TG_SHADE_SMOOTH;
+    ctx->vertex_output = TG_VERTEX_COLOR;
+    draw_centreline(ctx, s->line);
+    draw_marker(ctx, &f, main_eye);
 }

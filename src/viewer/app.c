@@ -223,7 +223,7 @@ void tg_app_update(tg_app *app)
         v->layout_dirty = v->show_layout;
     }
     if (v->layout_dirty && app->layout_visible) {
-        tg_render_layout(&app->layout.ctx, &app->scene, &v->view);
+        tg_render_layout(&app->layout.ctx, &app->scene, &v->view, &v->style);
         memcpy(app->layout.screen.color, app->layout.scene.color, (size_t)app->layout.scene.width * app->layout.scene.height * 4);
         present(&app->layout);
         v->layout_dirty = 0;

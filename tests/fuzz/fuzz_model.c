@@ -37,7 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             view.kind = (tg_view_kind)(TG_VIEW_FRONT + (knobs >> 4 & 3));
             style.stage = (tg_stage)((knobs >> 1) % 7);
             tg_render_main(&ctx, &scene, &view, &style);
-            tg_render_layout(&ctx, &scene, &view);
+            tg_render_layout(&ctx, &scene, &view, &style);
             tg_context_free(&ctx);
             tg_framebuffer_free(&fb);
         }
