@@ -72,10 +72,11 @@ static void test_model2_vertices_follow_thesis_equations(void **state)
             }
         }
     if (worst > 3e-6) fail_msg("largest difference %g", worst);
-    /* One normal per quad, unit length, pointing into the tube for this data. */
+    /* One normal per quad, unit length, pointing into the tube for this
+     * data; the last segment's are the program's NaN, stored as zero. */
     for (size_t q = 0; q < 27 * 360; q++) {
         tg_vec3 n = normal(&t, 4 * q);
-        assert_true(fabsf(tg_v3_length(n) - 1) < 1e-5f);
+        assert_true(q < 26 * 360 ? fabsf(tg_v3_length(n) - 1) < 1e-5f : tg_v3_length(n) == 0.0f);
         for (int v = 1; v < 4; v++) assert_memory_equal(&t.normals[3 * (4 * q + v)], &t.normals[3 * 4 * q], 12);
     }
     tg_vec3 n0 = normal(&t, 0);  /* quad 0 of segment 0: the vertex is at +x */
@@ -86,7 +87,7 @@ static void test_model2_vertices_follow_thesis_equations(void **state)
 
 /* Rows in reverse order: the thesis normals flip (its dark gullet); smooth
  * normals point out of the tube either way. */
-static void check_outward(const tg_tube *t, const tg_centreline *c, int expect_out)
+static void check_outward(const tg_tube *t, const tg_centreline *c, int expect_out, size_t allowed)
 {
     (void)c;
     size_t n = t->wall_triangles * 3, outward = 0, total = 0;
@@ -96,12 +97,12 @@ static void check_outward(const tg_tube *t, const tg_centreline *c, int expect_o
          * is not stored; use the triangle's own centroid against the face. */
         tg_vec3 p = vertex(t, v), q = vertex(t, t->indices[i + 1]), r = vertex(t, t->indices[i + 2]);
         tg_vec3 face = tg_v3_cross(tg_v3_sub(q, p), tg_v3_sub(r, p));
-        if (tg_v3_length(face) < 1e-9f) continue;
+        if (tg_v3_length(face) < 1e-9f || tg_v3_length(normal(t, v)) == 0.0f) continue;  /* seed: the last segment */
         total++;
         outward += (tg_v3_dot(face, normal(t, v)) > 0) == (expect_out != 0);
     }
     assert_true(total > 0);
-    assert_int_equal(outward, total);
+    assert_int_equal(total - outward, allowed);
 }
 
 static void test_normals_orientation_for_both_row_orders(void **state)
@@ -138,11 +139,95 @@ static void test_normals_orientation_for_both_row_orders(void **state)
     tg_vec3 cb = tg_v3((float)rev.rows[0].x, (float)rev.rows[0].y, (float)rev.rows[0].z);
     assert_true(tg_v3_dot(na, tg_v3_sub(pa, ca)) < 0);  /* into the tube */
     assert_true(tg_v3_dot(nb, tg_v3_sub(pb, cb)) > 0);  /* reversed data: out of it */
-    check_outward(&a, &c, 0);
+    /* All but two quads (at 89 and 90 degrees) of each segment leading
+     * into one of Model 3's two mitre rows, where the next segment's faces
+     * turn the summed normal past the wall's plane: the thesis's normals
+     * do that too. */
+    check_outward(&a, &c, 0, 4);
     tg_tube_free(&a);
     tg_tube_free(&b);
     tg_centreline_free(&c);
     tg_centreline_free(&rev);
+}
+
+/* Face normal (a - c) x (a - b) of side k between rings r0 and r1 of the
+ * seed geometry, from the thesis's equations (program-facts.md). */
+static tg_vec3 thesis_face(const tg_row *r0, const tg_row *r1, int k)
+{
+    double pi = acos(-1.0), p[3][3];
+    const tg_row *rows[3] = {r0, r0, r1};
+    int phi[3] = {k, k + 1, k + 1};
+    for (int v = 0; v < 3; v++) {
+        double a = phi[v] * pi / 180, th = rows[v]->angle * pi / 180, r = rows[v]->major;
+        p[v][0] = rows[v]->x + r * cos(a), p[v][1] = rows[v]->y + r * sin(a) * cos(th), p[v][2] = rows[v]->z + r * sin(a) * sin(th);
+    }
+    double u[3] = {p[0][0] - p[2][0], p[0][1] - p[2][1], p[0][2] - p[2][2]};
+    double w[3] = {p[0][0] - p[1][0], p[0][1] - p[1][1], p[0][2] - p[1][2]};
+    double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    return tg_v3((float)(n[0] / len), (float)(n[1] / len), (float)(n[2] / len));
+}
+
+/* The seed normal of quad k of segment s is the normalised sum of the face
+ * normals of quads k-1 and k of segment s and of the NEXT segment s+1 (the
+ * thesis's myblock reads lines psn and psn+1 of its normals file). At the
+ * bends of Model 2 the previous and the next segment differ, so summing the
+ * previous one's would fail here. */
+static void test_seed_normals_sum_this_and_the_next_segment(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model2.txt");
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.normals = TG_NORMALS_SEED, o.ring_colors = 0, o.marks = 0;
+    tg_tube t = build(&c, o);
+    double worst = 0;
+    for (size_t s = 0; s + 1 < 27; s++)
+        for (int k = 0; k < 360; k++) {
+            int g = (k + 359) % 360;
+            tg_vec3 sum = tg_v3_add(tg_v3_add(thesis_face(&c.rows[s], &c.rows[s + 1], g), thesis_face(&c.rows[s], &c.rows[s + 1], k)),
+                                    tg_v3_add(thesis_face(&c.rows[s + 1], &c.rows[s + 2], g),
+                                              thesis_face(&c.rows[s + 1], &c.rows[s + 2], k)));
+            tg_vec3 d = tg_v3_sub(tg_v3_normalize(sum), normal(&t, (s * 360 + (size_t)k) * 4));
+            if (tg_v3_length(d) > worst) worst = tg_v3_length(d);
+        }
+    if (worst > 1e-5) fail_msg("largest difference %g", worst);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
+/* The thesis's marks: on every second segment (1-based even, counting the
+ * degenerate segment after the last row) five white quads: one left over
+ * from the segment before, 184 to 185 degrees, and its own four from 181 to
+ * 185 degrees, all at 0.99 of the radius. */
+static void test_seed_marks_are_the_programs(void **state)
+{
+    (void)state;
+    tg_centreline c = load("data/model2.txt");  /* 28 rows: 14 marked segments */
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.normals = TG_NORMALS_SEED, o.ring_colors = 0;
+    tg_tube t = build(&c, o);
+    assert_int_equal(t.triangle_count - t.wall_triangles, 14 * 5 * 2);
+    assert_int_equal(tg_tube_triangle_count(&c, &o), t.triangle_count);
+    size_t first = 27 * 360 * 4;  /* the marks' vertices follow the wall's */
+    assert_int_equal(t.vertex_count, first + 14 * 5 * 4);
+    double pi = acos(-1.0);
+    for (size_t q = 0; q < 14 * 5; q++) {
+        size_t s = 2 * (q / 5) + 1, own = q % 5;  /* 0-based segment of the thesis's even one */
+        size_t seg = own == 0 ? s - 1 : s;
+        int deg = own == 0 ? 184 : 180 + (int)own;
+        const tg_row *r = &c.rows[seg];
+        double a = deg * pi / 180, th = r->angle * pi / 180, f = 0.99 * r->major;
+        tg_vec3 expect = tg_v3((float)(r->x + f * cos(a)), (float)(r->y + f * sin(a) * cos(th)), (float)(r->z + f * sin(a) * sin(th)));
+        tg_vec3 got = vertex(&t, first + 4 * q);  /* a, the quad's first vertex */
+        assert_true(tg_v3_length(tg_v3_sub(got, expect)) < 1e-5f);
+        assert_true(t.colors[4 * (first + 4 * q)] == 1.0f && t.colors[4 * (first + 4 * q) + 1] == 1.0f);
+    }
+    /* The last marked segment is the degenerate one after row 28, and the
+     * left-over patch before it lies on the last real segment: no normals. */
+    assert_true(tg_v3_length(normal(&t, t.vertex_count - 1)) == 0.0f);
+    assert_true(tg_v3_length(normal(&t, first)) > 0.99f);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
 }
 
 static void test_counts_marks_and_colours(void **state)
@@ -499,6 +584,8 @@ int main(void)
         cmocka_unit_test(test_model2_vertices_follow_thesis_equations),
         cmocka_unit_test(test_chunks_know_what_skipping_rings_costs),
         cmocka_unit_test(test_normals_orientation_for_both_row_orders),
+        cmocka_unit_test(test_seed_normals_sum_this_and_the_next_segment),
+        cmocka_unit_test(test_seed_marks_are_the_programs),
         cmocka_unit_test(test_counts_marks_and_colours),
         cmocka_unit_test(test_mitre_at_right_angle),
         cmocka_unit_test(test_auto_rings_bisect_bends_and_do_not_intersect),
