@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -103,6 +103,15 @@ test-programs: $(TESTS) $(BIN) $(GEN)
 # counts (tests/check_determinism.sh lists the configurations).
 check-determinism:
 	bash tests/check_determinism.sh
+
+# The seed preset against the thesis program itself, run on Mesa under a
+# virtual X server (tests/check_thesis.sh): 16 views of the Appendix B and
+# C models and their 16 Layout windows, each within 0.1 of the original.
+# Needs ../shared/seed/thesis-src (or THESIS_SRC=...) and freeglut3-dev.
+$(BUILD)/thesis-compare: tests/thesis_compare.c $(LIBIMG) $(LIB)
+	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(PNG_LIBS) -lm $(LDFLAGS)
+check-thesis: $(BIN) $(BUILD)/thesis-compare
+	BIN=$(BIN) COMPARE=$(BUILD)/thesis-compare bash tests/check_thesis.sh
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
 # (make asan CC=clang for clang's).
