@@ -152,12 +152,49 @@ static void test_thread_count_changes_no_bit(void **state)
     free(stored_hashes);
 }
 
+/* Pixels of an RGB colour in a rendered PNG. */
+static long count_colour(const char *args, const char *name, int r, int g, int b)
+{
+    const char *bin = getenv("BIN") ? getenv("BIN") : "build/3dgen";
+    char cmd[1024], path[256], err[600];
+    snprintf(path, sizeof path, OUT "/%s.png", name);
+    snprintf(cmd, sizeof cmd, "%s render %s -o %s", bin, args, path);
+    assert_int_equal(system(cmd), 0);
+    tg_image img;
+    assert_int_equal(tg_png_read(path, &img, err, sizeof err), 0);
+    long n = 0;
+    for (long i = 0; i < (long)img.width * img.height; i++)
+        n += img.rgba[4 * i] == r && img.rgba[4 * i + 1] == g && img.rgba[4 * i + 2] == b;
+    tg_image_free(&img);
+    return n;
+}
+
+/* After External > Right the main camera's eye is the thesis Layout
+ * window's own eye: the yellow square lies in the plane of that eye and GL
+ * clips it away, so the thesis shows no marker there. The default preset's
+ * layout camera stands back far enough to show the path and a small marker
+ * (once, either preset was one yellow rectangle). */
+static void test_layout_marker_after_external_right(void **state)
+{
+    (void)state;
+    assert_int_equal(system("mkdir -p " OUT), 0);
+    long yellow = count_colour("data/model2.txt --preset seed --view right --layout", "layout-right-seed", 255, 255, 0);
+    long white = count_colour("data/model2.txt --preset seed --view right --layout", "layout-right-seed", 255, 255, 255);
+    assert_int_equal(yellow, 0);
+    assert_true(white > 300);
+    yellow = count_colour("data/model2.txt --view right --layout", "layout-right-default", 255, 255, 0);
+    white = count_colour("data/model2.txt --view right --layout", "layout-right-default", 255, 255, 255);
+    assert_true(yellow > 0 && yellow < 300 * 300 / 100);
+    assert_true(white > 200);
+}
+
 int main(void)
 {
     make_cases();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_views_match_goldens),
         cmocka_unit_test(test_thread_count_changes_no_bit),
+        cmocka_unit_test(test_layout_marker_after_external_right),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

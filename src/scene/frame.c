@@ -149,9 +149,10 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
  * path and the main camera's eye (paths flat in y would put the thesis's
  * eye on the model); paths in 3D (files without the thesis's angle column)
  * are seen from a corner of their box, so that depth shows, with the
- * square facing that eye and drawn over the lines, as a marker should. */
+ * square facing that eye and drawn over the lines, as a marker should,
+ * and nearer than mid it shrinks to keep the size it has at mid on screen. */
 typedef struct layout_frame {
-    tg_vec3 eye, toward;  /* the layout camera; toward: from mid to its eye */
+    tg_vec3 eye, middle, toward;  /* the layout camera, what it looks at, and from that to the eye */
     double far;
     float half;           /* the square's half-size */
     int oblique, over_lines;
@@ -167,7 +168,7 @@ static layout_frame layout_frame_for(const tg_scene *s, tg_preset preset, tg_vec
     const tg_bounds *b = &s->centres;
     tg_vec3 m = box_middle(b);
     double d = 1.5 * fabs(m.y - b->max.y);
-    layout_frame f = {tg_v3_add(m, tg_v3((float)-d, 0, 0)), tg_v3(-1, 0, 0), 200, 0.8f, 0, 0};
+    layout_frame f = {tg_v3_add(m, tg_v3((float)-d, 0, 0)), m, tg_v3(-1, 0, 0), 200, 0.8f, 0, 0};
     if (preset == TG_PRESET_SEED) return f;
     double box = tg_v3_length(tg_v3_sub(b->max, m)), reach = 1.2 * box + 0.8;
     double eye = tg_v3_length(tg_v3_sub(main_eye, m));
@@ -204,7 +205,12 @@ static void draw_marker(tg_context *ctx, const layout_frame *f, tg_vec3 e)
     const tg_color yellow = {1, 1, 0, 1};
     tg_vec3 across = f->oblique ? tg_v3_normalize(tg_v3_cross(f->toward, tg_v3(0, 1, 0))) : tg_v3(0, 0, 1);
     tg_vec3 upward = f->oblique ? tg_v3_normalize(tg_v3_cross(across, f->toward)) : tg_v3(0, 1, 0);
-    across = tg_v3_scale(across, f->half), upward = tg_v3_scale(upward, f->half);
+    float half = f->half;
+    if (f->over_lines) {  /* the size it has at mid wherever it is, so a near eye does not hide the path */
+        float depth = -tg_v3_dot(tg_v3_sub(e, f->eye), f->toward), mid = tg_v3_length(tg_v3_sub(f->middle, f->eye));
+        if (depth > 0 && mid > 0 && depth < mid) half *= depth / mid;
+    }
+    across = tg_v3_scale(across, half), upward = tg_v3_scale(upward, half);
     tg_vertex q[4] = {
         {tg_v3_sub(tg_v3_add(e, upward), across), f->toward, yellow}, {tg_v3_add(tg_v3_add(e, upward), across), f->toward, yellow},
         {tg_v3_add(tg_v3_sub(e, upward), across), f->toward, yellow}, {tg_v3_sub(tg_v3_sub(e, upward), across), f->toward, yellow},
@@ -223,7 +229,7 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, cons
     layout_frame f = layout_frame_for(s, st->preset, main_eye);
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
     ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, f.far);
-    ctx->modelview = tg_look_at(f.eye, box_middle(&s->centres), tg_v3(0, 1, 0));
+    ctx->modelview = tg_look_at(f.eye, f.middle, tg_v3(0, 1, 0));
     ctx->lighting.enabled = 0;
     ctx->polygon_mode = TG_FILL;
     ctx->shade = TG_SHADE_SMOOTH;
