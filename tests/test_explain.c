@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 
 #include "3dgen/image.h"
 
@@ -16,17 +17,43 @@
 
 static const char *bin(void) { return getenv("BIN") ? getenv("BIN") : "build/3dgen"; }
 
+/* The output (stdout and, with " 2>&1" in args, stderr) of the command in
+ * a malloc'd string, and its exit status. */
+static char *run_status(const char *args, int *status)
+{
+    size_t size = strlen(bin()) + strlen(args) + 2;
+    char *cmd = malloc(size);
+    assert_non_null(cmd);
+    snprintf(cmd, size, "%s %s", bin(), args);
+    FILE *p = popen(cmd, "r");
+    free(cmd);
+    assert_non_null(p);
+    size_t n = 0, capacity = 1 << 16;
+    char *buf = malloc(capacity);
+    assert_non_null(buf);
+    for (size_t got; (got = fread(buf + n, 1, capacity - 1 - n, p)) > 0;) {
+        n += got;
+        if (n == capacity - 1) {
+            buf = realloc(buf, capacity *= 2);
+            assert_non_null(buf);
+        }
+    }
+    buf[n] = 0;
+    int rc = pclose(p);
+    *status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    return buf;
+}
+
+/* The same for a command that must succeed; the last output stays valid
+ * until the next call. */
 static char *run(const char *args)
 {
-    char cmd[1024];
-    snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
-    FILE *p = popen(cmd, "r");
-    assert_non_null(p);
-    static char buf[1 << 16];
-    size_t n = fread(buf, 1, sizeof buf - 1, p);
-    buf[n] = 0;
-    assert_int_equal(pclose(p), 0);
-    return buf;
+    static char *last;
+    free(last);
+    int status;
+    last = run_status(args, &status);
+    assert_int_equal(status, 0);
+    return last;
 }
 
 /* The numbers of the JSON array after "key":[ */
@@ -115,11 +142,74 @@ static void test_text_report_names_every_stage(void **state)
         if (!strstr(text, stages[i])) fail_msg("the report lacks '%s'", stages[i]);
 }
 
+/* Several --pixel: one render, the reports those of the pixels alone, in
+ * the order given (a repeated pixel reported again); JSON as an array. */
+static void test_several_pixels_in_one_run(void **state)
+{
+    (void)state;
+    const char *camera = "explain data/model2.txt --at 4 --sides 24";
+    const char *pixels[] = {"250,250", "2,2", "250,250", "499,0"};
+    char args[512], *alone[4], *alone_text[4];
+    size_t json_size = 8, text_size = 8;
+    for (int i = 0; i < 4; i++) {
+        snprintf(args, sizeof args, "%s --pixel %s --json", camera, pixels[i]);
+        alone[i] = strdup(run(args));
+        snprintf(args, sizeof args, "%s --pixel %s", camera, pixels[i]);
+        alone_text[i] = strdup(run(args));
+        json_size += strlen(alone[i]) + 2, text_size += strlen(alone_text[i]) + 1;
+    }
+    char *json = calloc(1, json_size), *text = calloc(1, text_size);
+    strcat(json, "[\n");
+    for (int i = 0; i < 4; i++) {
+        assert_int_equal(alone[i][strlen(alone[i]) - 1], '\n');
+        alone[i][strlen(alone[i]) - 1] = 0;
+        strcat(strcat(json, alone[i]), i < 3 ? ",\n" : "\n");
+        strcat(strcat(text, i ? "\n" : ""), alone_text[i]);
+    }
+    strcat(json, "]\n");
+    snprintf(args, sizeof args, "%s --pixel %s --pixel %s --pixel %s --pixel %s --json", camera, pixels[0], pixels[1], pixels[2],
+             pixels[3]);
+    assert_string_equal(run(args), json);
+    snprintf(args, sizeof args, "%s --pixel %s --pixel %s --pixel %s --pixel %s", camera, pixels[0], pixels[1], pixels[2], pixels[3]);
+    assert_string_equal(run(args), text);
+    for (int i = 0; i < 4; i++) free(alone[i]), free(alone_text[i]);
+    free(json);
+    free(text);
+}
+
+static void test_pixel_limits(void **state)
+{
+    (void)state;
+    size_t size = 64 + 14 * 1025;
+    char *args = malloc(size);
+    assert_non_null(args);
+    strcpy(args, "explain data/model2.txt");
+    for (int i = 0; i < 1025; i++) strcat(args, " --pixel 1,2");
+    int status;
+    char *out = run_status(strcat(args, " 2>&1"), &status);
+    assert_int_equal(status, 2);
+    assert_string_equal(out, "3dgen explain: --pixel: expected at most 1024 pixels in one run, found more (see 3dgen explain --help)\n");
+    free(out);
+    strcpy(args, "explain data/model2.txt");
+    for (int i = 0; i < 1024; i++) strcat(args, " --pixel 1,2");
+    out = run_status(strcat(args, " --json"), &status);
+    assert_int_equal(status, 0);
+    assert_true(strncmp(out, "[\n{\"pixel\":[1,2]", 16) == 0);
+    free(out);
+    out = run_status("explain data/model2.txt --pixel 1,2 --pixel 500,3 2>&1", &status);
+    assert_int_equal(status, 2);
+    assert_string_equal(out, "3dgen explain: --pixel: expected X from 0 to 499 and Y from 0 to 499, found 500,3 (see 3dgen explain --help)\n");
+    free(out);
+    free(args);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_explain_matches_the_render),
         cmocka_unit_test(test_text_report_names_every_stage),
+        cmocka_unit_test(test_several_pixels_in_one_run),
+        cmocka_unit_test(test_pixel_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -140,10 +140,10 @@ int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need);
 /* The same, a new block all zero bytes (tg_alloc_zeroed). */
 int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need);
 
-/* Following one pixel through the pipeline (3dgen explain): when a context
- * has a probe, the fragment stage records every triangle fragment at that
- * pixel, in order, with the numbers it used. Filled by the same code that
- * renders; costs one test per fragment when absent. */
+/* Following pixels through the pipeline (3dgen explain): when a context
+ * has probes, the fragment stage records every triangle fragment at each
+ * followed pixel, in order, with the numbers it used. Filled by the same
+ * code that renders; costs one test per fragment when absent. */
 #define TG_PROBE_MAX 32
 typedef struct tg_fragment_record {
     size_t primitive;        /* mesh triangle index (or the call's polygon) */
@@ -162,14 +162,21 @@ typedef struct tg_fragment_record {
     int linear;              /* colours linear in screen space (1/w varies too little to matter) */
 } tg_fragment_record;
 
-typedef struct tg_probe {
+typedef struct tg_probe {    /* one followed pixel */
     int x, row;              /* the pixel, from the image's top-left */
-    size_t primitive;        /* set by assembly before each primitive */
-    int clipping;            /* set while a clipped primitive is rasterised */
     int count;               /* records kept (at most TG_PROBE_MAX) */
     int total;               /* fragments seen */
     tg_fragment_record record[TG_PROBE_MAX];
 } tg_probe;
+
+typedef struct tg_probes {
+    size_t primitive;        /* set by assembly before each primitive */
+    int clipping;            /* set while a clipped primitive is rasterised */
+    tg_probe *pixel;         /* the followed pixels, each once */
+    size_t count;
+    uint32_t *slot;          /* the framebuffer's width x height, row-major: 0 for a pixel
+                                not followed, else 1 + its index in pixel[] */
+} tg_probes;
 
 /* Slow motion (the viewer's T key): rasterise only the first `budget`
  * triangles that reach the rasteriser, and mark in `rejected` the pixels
@@ -217,7 +224,7 @@ typedef struct tg_context {
     tg_executor executor;
     tg_allocator allocator;      /* of the scratch below: the framebuffer's by default; set before the first draw, then left alone */
     int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
-    tg_probe *probe;             /* NULL unless a pixel is being explained */
+    tg_probes *probe;            /* NULL unless pixels are being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
     tg_scratch batch_scratch;    /* the batched path's set-up triangles (bands.c) */

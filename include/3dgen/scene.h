@@ -79,11 +79,15 @@ void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *vie
 /* Row index (0-based, global) of the internal eye, rounded down. */
 size_t tg_view_row(const tg_scene *scene, const tg_view *view);
 
-/* 3dgen explain: renders the view at width x height and reports how pixel
- * (x, row), counted from the top-left, came to be, as text or one JSON
- * object whose "final" member is the RGBA written. 0, or -1 out of memory. */
+/* 3dgen explain: renders the view at width x height once and reports how
+ * each of the n pixels (each inside the image, counted from the top-left)
+ * came to be, in the order given: as text, the reports separated by a blank
+ * line, or as JSON, one object per pixel whose "final" member is the RGBA
+ * written (several pixels: an array of them, one a line). 0, or -1 out of
+ * memory or for a pixel outside the image. */
 #include <stdio.h>
-int tg_explain(const tg_scene *scene, const tg_view *view, const tg_style *style, int width, int height, int x,
-               int row, int json, FILE *out, tg_executor executor);
+typedef struct tg_pixel { int x, row; } tg_pixel;
+int tg_explain(const tg_scene *scene, const tg_view *view, const tg_style *style, int width, int height,
+               const tg_pixel *pixels, size_t n, int json, FILE *out, tg_executor executor);
 
 #endif

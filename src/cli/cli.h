@@ -10,6 +10,9 @@
 #include "3dgen/scene.h"
 
 #define TG_VERSION "0.1.0"
+/* explain: how many --pixel options one run follows (each pixel keeps up
+ * to TG_PROBE_MAX fragment records, about 9 KB). */
+#define CLI_MAX_PIXELS 1024
 
 enum { EXIT_OK = 0, EXIT_INPUT = 1, EXIT_USAGE = 2 };
 
@@ -36,7 +39,9 @@ typedef struct cli_options {
     tg_stage stage;
     int per_row, every, path, frame_first, frame_last, frames_given;  /* fly */
     int threads;
-    int pixel_given, pixel[2], json;  /* explain */
+    size_t pixel_count;      /* explain: the --pixel options, in order */
+    tg_pixel pixel[CLI_MAX_PIXELS];
+    int json;
     int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int lod;                 /* --lod on|off */
     int inner_cull;          /* --inner-cull on|off */

@@ -252,7 +252,10 @@ static int apply(cli_options *o, const char *name, const char *value)
         double t2[2];
         if (parse_list(value, 2, 0, TG_MAX_SIZE - 1, t2) != 0 || t2[0] != (int)t2[0] || t2[1] != (int)t2[1])
             return cli_usage_error(o, "--pixel: expected X,Y in whole pixels from the top-left corner, found '%s'", value);
-        o->pixel[0] = (int)t2[0], o->pixel[1] = (int)t2[1], o->pixel_given = 1;
+        if (o->pixel_count == CLI_MAX_PIXELS)
+            return cli_usage_error(o, "--pixel: expected at most %d pixels in one run, found more", CLI_MAX_PIXELS);
+        o->pixel[o->pixel_count].x = (int)t2[0], o->pixel[o->pixel_count].row = (int)t2[1];
+        o->pixel_count++;
         return 0;
     }
     if (!strcmp(name, "--threads")) {

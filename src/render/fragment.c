@@ -186,15 +186,20 @@ void tg_fragment(const tg_context *ctx, int x, int row, double z, const float rg
     for (int k = 0; k < 4; k++) p[k] = tg_unit_to_byte(rgba[k]);
 }
 
-/* 3dgen explain: the numbers of this fragment, as used. */
-static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle *t, const int64_t e[3], int64_t z)
+/* 3dgen explain: the numbers of this fragment, as used, when its pixel is
+ * one of those followed (NULL when not, or when its records are full). */
+static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle *t, int x, int row, const int64_t e[3],
+                                        int64_t z)
 {
-    tg_probe *p = ctx->probe;
+    const tg_probes *probes = ctx->probe;
+    uint32_t slot = probes->slot[(size_t)row * (size_t)ctx->fb->width + (size_t)x];
+    if (slot == 0) return NULL;
+    tg_probe *p = &probes->pixel[slot - 1];
     p->total++;
     if (p->count == TG_PROBE_MAX) return NULL;
     tg_fragment_record *r = &p->record[p->count++];
-    r->primitive = p->primitive;
-    r->clipped = p->clipping;
+    r->primitive = probes->primitive;
+    r->clipped = probes->clipping;
     for (int i = 0; i < 3; i++) {
         r->x[i] = t->x[i], r->y[i] = t->y[i], r->bias[i] = t->bias[i], r->edge[i] = e[i];
         r->weight[i] = (double)e[i] / (double)t->area2;
@@ -218,7 +223,7 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
     int64_t back = x - x0;  /* to the span's first pixel */
     int64_t z = span_depth(t, x0, row, e[1] - back * step[1], e[2] - back * step[2]) + back * t->depth_dx;
     tg_fragment_record *record = NULL;
-    if (ctx->probe && x == ctx->probe->x && row == ctx->probe->row) record = probe_record(ctx, t, e, z);
+    if (ctx->probe) record = probe_record(ctx, t, x, row, e, z);
     if (!depth_stage(ctx, x, row, depth_from_fixed(z))) return;
     uint8_t *p = pixel(ctx, x, row);
     if (t->affine) {

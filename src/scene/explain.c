@@ -149,29 +149,11 @@ static const char *edge_verdict(const tg_fragment_record *r, int i)
     return r->bias[i] == 0 ? "on the edge, taken: a top or left edge" : "on the edge, left to the neighbour: not top or left";
 }
 
-int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, int width, int height, int x, int row,
-               int json, FILE *out, tg_executor executor)
+/* The report of one followed pixel, from its records. */
+static void report_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe, int json, FILE *out)
 {
-    tg_framebuffer fb;
-    if (tg_framebuffer_init(&fb, width, height) != 0) return -1;
-    tg_probe *pr = calloc(1, sizeof *pr);
-    if (!pr) {
-        tg_framebuffer_free(&fb);
-        return -1;
-    }
-    pr->x = x, pr->row = row;
-    tg_context ctx;
-    tg_context_init(&ctx, &fb);
-    ctx.executor = executor;
-    ctx.probe = pr;
-    if (tg_render_main(&ctx, s, view, style) != 0) {
-        tg_context_free(&ctx);
-        tg_framebuffer_free(&fb);
-        free(pr);
-        return -1;
-    }
-    const tg_probe *probe = pr;
-    const uint8_t *px = tg_framebuffer_pixel(&fb, x, row);
+    int x = probe->x, row = probe->row, width = ctx->fb->width, height = ctx->fb->height;
+    const uint8_t *px = tg_framebuffer_pixel(ctx->fb, x, row);
     int k = final_record(probe);
     const tg_fragment_record *r = k >= 0 ? &probe->record[k] : NULL;
     vertex_story v[3];
@@ -181,9 +163,9 @@ int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, in
     if (r) {
         const uint32_t *idx = s->tube->mesh.indices + 3 * r->primitive;
         tg_clip_planes planes;
-        tg_clip_planes_for(&ctx, &planes);
+        tg_clip_planes_for(ctx, &planes);
         for (int i = 0; i < 3; i++) {
-            tell_vertex(&ctx, &s->tube->mesh, idx[i], &v[i]);
+            tell_vertex(ctx, &s->tube->mesh, idx[i], &v[i]);
             codes[i] = tg_outcode(&planes, &v[i].clip);
         }
         locate(s->tube, r->primitive, &path, &segment, &side, &mark);
@@ -200,7 +182,7 @@ int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, in
             if (mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
             else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", r->primitive,
                          path + 1, segment + 1, segment + 1, segment + 2, side + 1, s->tube->sides);
-            for (int i = 0; i < 3; i++) text_vertex(out, i, &v[i], &ctx);
+            for (int i = 0; i < 3; i++) text_vertex(out, i, &v[i], ctx);
             unsigned any = codes[0] | codes[1] | codes[2];
             fprintf(out, "clipping: ");
             if (!any) fprintf(out, "none, every vertex inside the near and far planes and the guard band\n");
@@ -267,10 +249,54 @@ int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, in
                 }
             fprintf(out, "],\"color\":[%.9g,%.9g,%.9g,%.9g]", r->color[0], r->color[1], r->color[2], r->color[3]);
         }
-        fprintf(out, ",\"final\":[%u,%u,%u,%u]}\n", px[0], px[1], px[2], px[3]);
+        fprintf(out, ",\"final\":[%u,%u,%u,%u]}", px[0], px[1], px[2], px[3]);
+    }
+}
+
+/* The probes of the n pixels, each followed once however often it is
+ * asked for; 0, or -1 out of memory or for a pixel outside the image. */
+static int follow_pixels(tg_probes *probes, const tg_pixel *pixels, size_t n, int width, int height)
+{
+    for (size_t i = 0; i < n; i++)
+        if (pixels[i].x < 0 || pixels[i].x >= width || pixels[i].row < 0 || pixels[i].row >= height) return -1;
+    probes->pixel = calloc(n, sizeof *probes->pixel);
+    probes->slot = calloc((size_t)width * (size_t)height, sizeof *probes->slot);
+    if (!probes->pixel || !probes->slot) return -1;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t *slot = &probes->slot[(size_t)pixels[i].row * (size_t)width + (size_t)pixels[i].x];
+        if (*slot) continue;
+        tg_probe *p = &probes->pixel[probes->count++];
+        p->x = pixels[i].x, p->row = pixels[i].row;
+        *slot = (uint32_t)probes->count;
+    }
+    return 0;
+}
+
+int tg_explain(const tg_scene *s, const tg_view *view, const tg_style *style, int width, int height, const tg_pixel *pixels,
+               size_t n, int json, FILE *out, tg_executor executor)
+{
+    tg_framebuffer fb;
+    if (tg_framebuffer_init(&fb, width, height) != 0) return -1;
+    tg_probes probes = {0, 0, NULL, 0, NULL};
+    tg_context ctx;
+    tg_context_init(&ctx, &fb);
+    ctx.executor = executor;
+    ctx.probe = &probes;
+    int rc = follow_pixels(&probes, pixels, n, width, height);
+    if (rc == 0) rc = tg_render_main(&ctx, s, view, style);
+    if (rc == 0) {
+        if (json && n > 1) fputs("[\n", out);
+        for (size_t i = 0; i < n; i++) {
+            const tg_probe *p = &probes.pixel[probes.slot[(size_t)pixels[i].row * (size_t)width + (size_t)pixels[i].x] - 1];
+            if (i && !json) fputc('\n', out);  /* a blank line between text reports */
+            report_pixel(&ctx, s, p, json, out);
+            if (json) fputs(i + 1 < n ? ",\n" : "\n", out);
+        }
+        if (json && n > 1) fputs("]\n", out);
     }
     tg_context_free(&ctx);
     tg_framebuffer_free(&fb);
-    free(pr);
-    return 0;
+    free(probes.pixel);
+    free(probes.slot);
+    return rc == 0 ? 0 : -1;
 }
