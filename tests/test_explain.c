@@ -2,7 +2,8 @@
 /* 3dgen explain: on pixels inside and outside the tubes, near triangle
  * edges, covered by clipped triangles and on the background, the reported
  * final colour is the rendered pixel, the barycentric weights sum to one and
- * the reported triangle really covers the pixel. */
+ * the reported triangle really covers the pixel; several pixels in one run
+ * are reported as alone; the reports never print inf or nan. */
 #include "support.h"
 
 #include <math.h>
@@ -203,6 +204,32 @@ static void test_pixel_limits(void **state)
     free(args);
 }
 
+/* A vertex on the eye's plane (w = 0) has no device or window position:
+ * the reports say so with a reason instead of printing -inf. Pixel 0,0 of
+ * model2 from row 4 is covered by a triangle with such a vertex. */
+static void test_undefined_divide_has_a_reason(void **state)
+{
+    (void)state;
+    const char *json = run("explain data/model2.txt --at 4 --pixel 0,0 --json");
+    assert_non_null(strstr(json, "\"clip\":[-0.353553385,0.353553385,-0.201891422,0],\"ndc\":null,\"ndc_undefined\":\"w = 0\","
+                                 "\"window\":null,\"window_undefined\":\"w = 0\",\"snapped\":null,\"snapped_undefined\":\"w = 0\""));
+    assert_null(strstr(json, "inf"));
+    const char *text = run("explain data/model2.txt --at 4 --pixel 0,0");
+    assert_non_null(strstr(text, "    clip     (-0.353553, 0.353553, -0.201891, 0)\n    ndc      undefined (w = 0)\n"
+                                 "    window   undefined (w = 0)\n    snapped  undefined (w = 0)\n"));
+    assert_null(strstr(text, "inf"));
+}
+
+/* Every report of a 20x20 grid over inside and outside views of three
+ * models parses as strict JSON (tests/explain_json.py). */
+static void test_grid_reports_are_strict_json(void **state)
+{
+    (void)state;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "BIN='%s' python3 tests/explain_json.py", bin());
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -210,6 +237,8 @@ int main(void)
         cmocka_unit_test(test_text_report_names_every_stage),
         cmocka_unit_test(test_several_pixels_in_one_run),
         cmocka_unit_test(test_pixel_limits),
+        cmocka_unit_test(test_undefined_divide_has_a_reason),
+        cmocka_unit_test(test_grid_reports_are_strict_json),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

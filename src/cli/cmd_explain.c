@@ -31,7 +31,9 @@ int cmd_explain(int argc, char **argv)
                "  the snapped values, clipping, edge functions and the fill rule, lighting terms, the\n"
                "  depth test and the colour written.\n"
                "  Several --pixel (up to %d) are followed in one render and reported in the order given:\n"
-               "  text reports separated by a blank line, or with --json an array of the objects, one a line.\n",
+               "  text reports separated by a blank line, or with --json an array of the objects, one a line.\n"
+               "  A number with no value (the divide by w of a vertex with w = 0) is printed as\n"
+               "  'undefined (w = 0)', and in JSON as null beside NAME_undefined giving the reason.\n",
                CLI_MAX_PIXELS);
         return EXIT_OK;
     }

@@ -1,11 +1,13 @@
-/* 3dgen explain: one pixel's journey through the pipeline.
+/* 3dgen explain: pixels' journeys through the pipeline.
  *
- * The frame is rendered by tg_render_main with a probe on the pixel, so the
+ * The frame is rendered once by tg_render_main with a probe on each pixel
+ * asked about, so the
  * fragment numbers (snapped vertices, edge functions, weights, depth, the
  * depth test, the colour) are those the renderer used, recorded by the
  * fragment stage itself. The vertices of the winning triangle are then run
  * through the same vertex-stage functions (position, lighting with its terms,
  * divide and viewport, snap) to show every coordinate system in turn. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +20,8 @@ typedef struct vertex_story {
     tg_vec3 object, normal, eye, eye_normal;
     tg_clip_vertex clip;
     tg_window_vertex window;
+    double ndc[3];
+    const char *undefined;   /* why ndc, window and snapped are undefined (w = 0), or NULL */
     int64_t snapped[2];
     tg_light_terms front, back;
     int lit;
@@ -38,6 +42,10 @@ static void tell_vertex(tg_context *ctx, const tg_mesh *mesh, size_t index, vert
     if (ctx->normalize) v->eye_normal = tg_v3_normalize(v->eye_normal);
     tg_vertex_position(&xf, v->object, &v->clip);
     v->window = tg_to_window(ctx, &v->clip);
+    /* On the eye's plane the divide has no value; the clipper cuts such a
+     * vertex away (near plane) before anything uses it. */
+    v->undefined = v->clip.v[TG_CLIP_W] == 0.0f ? "w = 0" : NULL;
+    for (int i = 0; i < 3; i++) v->ndc[i] = v->clip.v[i] * v->window.inv_w;  /* as tg_to_window divides */
     v->snapped[0] = tg_snap(v->window.x);
     v->snapped[1] = tg_snap(v->window.y);
     const float *c = mesh->colors + 4 * index;
@@ -70,75 +78,245 @@ static int final_record(const tg_probe *p)
     return last;
 }
 
-static void print_color(FILE *f, const char *label, tg_color c)
+/* ---- Numbers and strings, as the two formats print them ----
+ *
+ * Every real number of the report goes through these, so that neither
+ * format ever shows inf or nan (which no JSON parser takes, RFC 8259 having
+ * no such numbers). A value the pipeline leaves undefined (the divide by w
+ * of a vertex on the eye's plane, w = 0, which the clipper replaces before
+ * anything uses it) or one that is not finite is printed as
+ * "undefined (REASON)" in the text and in JSON as null beside a member
+ * NAME_undefined holding the reason. */
+
+/* Why the n values cannot be printed: the caller's cause when it knows
+ * they are undefined, else what is wrong with the first one that is not
+ * finite; NULL when they are all numbers. */
+static const char *undefined_reason(const double *v, int n, const char *cause)
 {
-    fprintf(f, "%s(%.4f %.4f %.4f)", label, c.r, c.g, c.b);
+    if (cause) return cause;
+    for (int i = 0; i < n; i++)
+        if (!isfinite(v[i])) return isnan(v[i]) ? "not a number" : "infinite";
+    return NULL;
 }
 
-static void text_vertex(FILE *f, int i, const vertex_story *v, const tg_context *ctx)
+/* How the text prints a group of numbers: "(a, b, c)" and the like. */
+typedef struct number_style {
+    const char *open, *separator, *close;
+    int fixed;          /* %.*f, else %.*g */
+    int precision;
+} number_style;
+
+static const number_style POINT = {"(", ", ", ")", 0, 6};      /* object, eye, clip, ndc */
+static const number_style UNIT = {"(", ", ", ")", 1, 4};       /* normals */
+static const number_style RGB = {"(", " ", ")", 1, 4};         /* colours */
+static const number_style RGBA6 = {"(", " ", ")", 1, 6};
+
+/* The n values in the style, or "undefined (REASON)"; 1 if they were
+ * undefined. */
+static int text_numbers(FILE *f, const number_style *style, const double *v, int n, const char *cause)
 {
-    double iw = v->window.inv_w;
-    fprintf(f, "  vertex %d (mesh vertex %zu)\n", i, v->index);
-    fprintf(f, "    object   (%.6g, %.6g, %.6g)   normal (%.4f, %.4f, %.4f)\n", v->object.x, v->object.y, v->object.z,
-            v->normal.x, v->normal.y, v->normal.z);
-    fprintf(f, "    eye      (%.6g, %.6g, %.6g)   eye normal (%.4f, %.4f, %.4f)\n", v->eye.x, v->eye.y, v->eye.z,
-            v->eye_normal.x, v->eye_normal.y, v->eye_normal.z);
-    fprintf(f, "    clip     (%.6g, %.6g, %.6g, %.6g)\n", v->clip.v[0], v->clip.v[1], v->clip.v[2], v->clip.v[3]);
-    fprintf(f, "    ndc      (%.6g, %.6g, %.6g)\n", v->clip.v[0] * iw, v->clip.v[1] * iw, v->clip.v[2] * iw);
-    fprintf(f, "    window   (%.4f, %.4f, depth %.8f), image row y %.4f\n", v->window.x,
-            (double)ctx->fb->height - v->window.y, v->window.z, v->window.y);
-    fprintf(f, "    snapped  (%lld, %lld) in 1/%d pixel\n", (long long)v->snapped[0], (long long)v->snapped[1], TG_SUBPIXEL_ONE);
-    if (!v->lit) return;
-    for (int side = 0; side < 2; side++) {
-        const tg_light_terms *t = side ? &v->back : &v->front;
-        fprintf(f, "    lighting (%s face): ", side ? "back" : "front");
-        print_color(f, "emission + ambient ", t->base);
-        for (int l = 0; l < t->lights; l++) {
-            fprintf(f, "\n      light %d: attenuation %.4f spot %.4f N.L %.4f N.H %.4f  ", t->light[l].index,
-                    t->light[l].attenuation, t->light[l].spot, t->light[l].n_dot_l, t->light[l].n_dot_h);
-            print_color(f, "ambient ", t->light[l].ambient);
-            print_color(f, " diffuse ", t->light[l].diffuse);
-            print_color(f, " specular ", t->light[l].specular);
-        }
-        print_color(f, "\n      = ", t->result);
-        fprintf(f, " clamped to [0,1]\n");
+    const char *why = undefined_reason(v, n, cause);
+    if (why) {
+        fprintf(f, "undefined (%s)", why);
+        return 1;
     }
+    fputs(style->open, f);
+    for (int i = 0; i < n; i++)
+        fprintf(f, style->fixed ? "%s%.*f" : "%s%.*g", i ? style->separator : "", style->precision, v[i]);
+    fputs(style->close, f);
+    return 0;
+}
+
+static int text_number(FILE *f, double v, int fixed, int precision)
+{
+    const number_style style = {"", "", "", fixed, precision};
+    return text_numbers(f, &style, &v, 1, NULL);
+}
+
+static void text_color(FILE *f, const char *label, tg_color c)
+{
+    const double rgb[3] = {c.r, c.g, c.b};
+    fputs(label, f);
+    text_numbers(f, &RGB, rgb, 3, NULL);
+}
+
+/* A JSON string: quotes, backslashes and control bytes escaped. */
+static void json_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+        if (*p == '"' || *p == '\\') fprintf(f, "\\%c", *p);
+        else if (*p < 0x20 || *p == 0x7f) fprintf(f, "\\u%04x", *p);
+        else fputc(*p, f);
+    }
+    fputc('"', f);
+}
+
+/* "name":null,"name_undefined":"REASON" and 1 when the n values cannot be
+ * printed; else "name": and 0. */
+static int json_member(FILE *f, const char *name, const double *v, int n, const char *cause)
+{
+    const char *why = undefined_reason(v, n, cause);
+    if (!why) {
+        fprintf(f, "\"%s\":", name);
+        return 0;
+    }
+    fprintf(f, "\"%s\":null,\"%s_undefined\":", name, name);
+    json_string(f, why);
+    return 1;
+}
+
+/* "name":[a,b,...] with significant digits, or null with its reason. */
+static void json_numbers(FILE *f, const char *name, const double *v, int n, int digits, const char *cause)
+{
+    if (json_member(f, name, v, n, cause)) return;
+    fputc('[', f);
+    for (int i = 0; i < n; i++) fprintf(f, "%s%.*g", i ? "," : "", digits, v[i]);
+    fputc(']', f);
+}
+
+static void json_number(FILE *f, const char *name, double v, int digits)
+{
+    if (!json_member(f, name, &v, 1, NULL)) fprintf(f, "%.*g", digits, v);
+}
+
+/* Whole numbers cannot be undefined by themselves, but are when what they
+ * come from is (the snapped values of an undefined window position). */
+static void json_integers(FILE *f, const char *name, const int64_t *v, int n, const char *cause)
+{
+    if (cause) {
+        fprintf(f, "\"%s\":null,\"%s_undefined\":", name, name);
+        json_string(f, cause);
+        return;
+    }
+    fprintf(f, "\"%s\":[", name);
+    for (int i = 0; i < n; i++) fprintf(f, "%s%lld", i ? "," : "", (long long)v[i]);
+    fputc(']', f);
 }
 
 static void json_color(FILE *f, const char *name, tg_color c)
 {
-    fprintf(f, "\"%s\":[%.6g,%.6g,%.6g,%.6g]", name, c.r, c.g, c.b, c.a);
+    const double rgba[4] = {c.r, c.g, c.b, c.a};
+    json_numbers(f, name, rgba, 4, 6, NULL);
+}
+
+/* ---- A vertex of the triangle ---- */
+
+static void vec3_values(tg_vec3 a, double out[3]) { out[0] = a.x, out[1] = a.y, out[2] = a.z; }
+
+static void clip_values(const tg_clip_vertex *c, double out[4])
+{
+    for (int i = 0; i < 4; i++) out[i] = c->v[i];
+}
+
+static void text_lighting(FILE *f, const vertex_story *v)
+{
+    for (int side = 0; side < 2; side++) {
+        const tg_light_terms *t = side ? &v->back : &v->front;
+        fprintf(f, "    lighting (%s face): ", side ? "back" : "front");
+        text_color(f, "emission + ambient ", t->base);
+        for (int l = 0; l < t->lights; l++) {
+            fprintf(f, "\n      light %d: attenuation ", t->light[l].index);
+            text_number(f, t->light[l].attenuation, 1, 4);
+            fputs(" spot ", f);
+            text_number(f, t->light[l].spot, 1, 4);
+            fputs(" N.L ", f);
+            text_number(f, t->light[l].n_dot_l, 1, 4);
+            fputs(" N.H ", f);
+            text_number(f, t->light[l].n_dot_h, 1, 4);
+            text_color(f, "  ambient ", t->light[l].ambient);
+            text_color(f, " diffuse ", t->light[l].diffuse);
+            text_color(f, " specular ", t->light[l].specular);
+        }
+        text_color(f, "\n      = ", t->result);
+        fprintf(f, " clamped to [0,1]\n");
+    }
+}
+
+static void text_vertex(FILE *f, int i, const vertex_story *v, const tg_context *ctx)
+{
+    double object[3], normal[3], eye[3], eye_normal[3], clip[4];
+    vec3_values(v->object, object), vec3_values(v->normal, normal);
+    vec3_values(v->eye, eye), vec3_values(v->eye_normal, eye_normal);
+    clip_values(&v->clip, clip);
+    fprintf(f, "  vertex %d (mesh vertex %zu)\n", i, v->index);
+    fputs("    object   ", f);
+    text_numbers(f, &POINT, object, 3, NULL);
+    fputs("   normal ", f);
+    text_numbers(f, &UNIT, normal, 3, NULL);
+    fputs("\n    eye      ", f);
+    text_numbers(f, &POINT, eye, 3, NULL);
+    fputs("   eye normal ", f);
+    text_numbers(f, &UNIT, eye_normal, 3, NULL);
+    fputs("\n    clip     ", f);
+    text_numbers(f, &POINT, clip, 4, NULL);
+    fputs("\n    ndc      ", f);
+    text_numbers(f, &POINT, v->ndc, 3, v->undefined);
+    /* window x, y up, depth, then the image row the pipeline works in */
+    const double window[4] = {v->window.x, (double)ctx->fb->height - v->window.y, v->window.z, v->window.y};
+    const number_style XY = {"(", ", ", "", 1, 4}, DEPTH = {", depth ", "", ")", 1, 8}, ROW = {", image row y ", "", "", 1, 4};
+    fputs("\n    window   ", f);
+    if (!text_numbers(f, &XY, window, 2, v->undefined)) {
+        text_numbers(f, &DEPTH, window + 2, 1, NULL);
+        text_numbers(f, &ROW, window + 3, 1, NULL);
+    }
+    fputs("\n    snapped  ", f);
+    if (v->undefined) fprintf(f, "undefined (%s)\n", v->undefined);
+    else fprintf(f, "(%lld, %lld) in 1/%d pixel\n", (long long)v->snapped[0], (long long)v->snapped[1], TG_SUBPIXEL_ONE);
+    if (v->lit) text_lighting(f, v);
+}
+
+static void json_lighting(FILE *f, const vertex_story *v)
+{
+    for (int side = 0; side < 2; side++) {
+        const tg_light_terms *t = side ? &v->back : &v->front;
+        fprintf(f, ",\"lighting_%s\":{", side ? "back" : "front");
+        json_color(f, "emission_plus_ambient", t->base);
+        fprintf(f, ",\"lights\":[");
+        for (int l = 0; l < t->lights; l++) {
+            fprintf(f, "%s{\"light\":%d,", l ? "," : "", t->light[l].index);
+            json_number(f, "attenuation", t->light[l].attenuation, 6);
+            fputc(',', f);
+            json_number(f, "spot", t->light[l].spot, 6);
+            fputc(',', f);
+            json_number(f, "n_dot_l", t->light[l].n_dot_l, 6);
+            fputc(',', f);
+            json_number(f, "n_dot_h", t->light[l].n_dot_h, 6);
+            fputc(',', f);
+            json_color(f, "ambient", t->light[l].ambient);
+            fputc(',', f);
+            json_color(f, "diffuse", t->light[l].diffuse);
+            fputc(',', f);
+            json_color(f, "specular", t->light[l].specular);
+            fputc('}', f);
+        }
+        fprintf(f, "],");
+        json_color(f, "result", t->result);
+        fputc('}', f);
+    }
 }
 
 static void json_vertex(FILE *f, const vertex_story *v)
 {
-    double iw = v->window.inv_w;
-    fprintf(f, "{\"mesh_vertex\":%zu,\"object\":[%.9g,%.9g,%.9g],\"normal\":[%.9g,%.9g,%.9g],\"eye\":[%.9g,%.9g,%.9g],"
-               "\"clip\":[%.9g,%.9g,%.9g,%.9g],\"ndc\":[%.9g,%.9g,%.9g],\"window\":[%.9g,%.9g,%.9g],\"snapped\":[%lld,%lld]",
-            v->index, v->object.x, v->object.y, v->object.z, v->normal.x, v->normal.y, v->normal.z, v->eye.x, v->eye.y,
-            v->eye.z, v->clip.v[0], v->clip.v[1], v->clip.v[2], v->clip.v[3], v->clip.v[0] * iw, v->clip.v[1] * iw,
-            v->clip.v[2] * iw, v->window.x, v->window.y, v->window.z, (long long)v->snapped[0], (long long)v->snapped[1]);
-    if (v->lit) {
-        for (int side = 0; side < 2; side++) {
-            const tg_light_terms *t = side ? &v->back : &v->front;
-            fprintf(f, ",\"lighting_%s\":{", side ? "back" : "front");
-            json_color(f, "emission_plus_ambient", t->base);
-            fprintf(f, ",\"lights\":[");
-            for (int l = 0; l < t->lights; l++) {
-                fprintf(f, "%s{\"light\":%d,\"attenuation\":%.6g,\"spot\":%.6g,\"n_dot_l\":%.6g,\"n_dot_h\":%.6g,", l ? "," : "",
-                        t->light[l].index, t->light[l].attenuation, t->light[l].spot, t->light[l].n_dot_l, t->light[l].n_dot_h);
-                json_color(f, "ambient", t->light[l].ambient);
-                fputc(',', f);
-                json_color(f, "diffuse", t->light[l].diffuse);
-                fputc(',', f);
-                json_color(f, "specular", t->light[l].specular);
-                fputc('}', f);
-            }
-            fprintf(f, "],");
-            json_color(f, "result", t->result);
-            fputc('}', f);
-        }
-    }
+    double object[3], normal[3], eye[3], clip[4];
+    vec3_values(v->object, object), vec3_values(v->normal, normal), vec3_values(v->eye, eye);
+    clip_values(&v->clip, clip);
+    const double window[3] = {v->window.x, v->window.y, v->window.z};
+    fprintf(f, "{\"mesh_vertex\":%zu,", v->index);
+    json_numbers(f, "object", object, 3, 9, NULL);
+    fputc(',', f);
+    json_numbers(f, "normal", normal, 3, 9, NULL);
+    fputc(',', f);
+    json_numbers(f, "eye", eye, 3, 9, NULL);
+    fputc(',', f);
+    json_numbers(f, "clip", clip, 4, 9, NULL);
+    fputc(',', f);
+    json_numbers(f, "ndc", v->ndc, 3, 9, v->undefined);
+    fputc(',', f);
+    json_numbers(f, "window", window, 3, 9, v->undefined);
+    fputc(',', f);
+    json_integers(f, "snapped", v->snapped, 2, v->undefined);
+    if (v->lit) json_lighting(f, v);
     fputc('}', f);
 }
 
@@ -149,108 +327,189 @@ static const char *edge_verdict(const tg_fragment_record *r, int i)
     return r->bias[i] == 0 ? "on the edge, taken: a top or left edge" : "on the edge, left to the neighbour: not top or left";
 }
 
+/* ---- One pixel ---- */
+
+/* What the report of one pixel says, gathered from its probe. */
+typedef struct pixel_story {
+    const tg_probe *probe;
+    const uint8_t *written;             /* the RGBA in the framebuffer */
+    int winner;                         /* the record that wrote it, or -1 */
+    const tg_fragment_record *r;        /* that record, or NULL (the background) */
+    vertex_story v[3];
+    size_t path, segment, side;
+    int mark;
+    unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
+} pixel_story;
+
+static void tell_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe, pixel_story *p)
+{
+    memset(p, 0, sizeof *p);
+    p->probe = probe;
+    p->written = tg_framebuffer_pixel(ctx->fb, probe->x, probe->row);
+    p->winner = final_record(probe);
+    p->r = p->winner >= 0 ? &probe->record[p->winner] : NULL;
+    if (!p->r) return;
+    const uint32_t *idx = s->tube->mesh.indices + 3 * p->r->primitive;
+    tg_clip_planes planes;
+    tg_clip_planes_for(ctx, &planes);
+    for (int i = 0; i < 3; i++) {
+        tell_vertex(ctx, &s->tube->mesh, idx[i], &p->v[i]);
+        p->planes |= tg_outcode(&planes, &p->v[i].clip);
+    }
+    locate(s->tube, p->r->primitive, &p->path, &p->segment, &p->side, &p->mark);
+}
+
+static const char *colour_rule(const tg_fragment_record *r)
+{
+    if (r->flat) return "flat, the provoking vertex's";
+    if (r->linear)
+        return "Gouraud interpolation linear in screen space (1/w varies too little over this triangle for perspective to move a level)";
+    return "perspective-correct Gouraud interpolation (exact at the ends of 8-pixel runs, linear between)";
+}
+
+static void text_rasterised(FILE *out, const tg_fragment_record *r)
+{
+    fprintf(out, "rasterised triangle (snapped, counter-clockwise on the image), twice its area %lld:\n", (long long)r->area2);
+    for (int i = 0; i < 3; i++) {
+        const double px[2] = {(double)r->x[i] / TG_SUBPIXEL_ONE, (double)r->y[i] / TG_SUBPIXEL_ONE};
+        fprintf(out, "  (%lld, %lld) = ", (long long)r->x[i], (long long)r->y[i]);
+        text_numbers(out, &UNIT, px, 2, NULL);
+        fputs(" px, depth ", out);
+        text_number(out, r->vertex_z[i], 1, 8);
+        fputs(", 1/w ", out);
+        text_number(out, r->vertex_inv_w[i], 0, 6);
+        fprintf(out, "%s\n", r->front ? "" : " (back face)");
+    }
+}
+
+static void text_fragment(FILE *out, const pixel_story *p, int x, int row)
+{
+    const tg_fragment_record *r = p->r;
+    const tg_probe *probe = p->probe;
+    fprintf(out, "edge functions at the pixel centre (%lld, %lld):\n", (long long)(x * TG_SUBPIXEL_ONE + TG_SUBPIXEL_ONE / 2),
+            (long long)(row * TG_SUBPIXEL_ONE + TG_SUBPIXEL_ONE / 2));
+    for (int i = 0; i < 3; i++)
+        fprintf(out, "  E%d = %lld (bias %lld): %s\n", i, (long long)r->edge[i], (long long)r->bias[i], edge_verdict(r, i));
+    const number_style WEIGHTS = {"", " ", "", 1, 9}, SUM = {" (sum ", "", ")", 1, 12};
+    const double sum = r->weight[0] + r->weight[1] + r->weight[2];
+    fputs("barycentric weights E_i / area: ", out);
+    if (!text_numbers(out, &WEIGHTS, r->weight, 3, NULL)) text_numbers(out, &SUM, &sum, 1, NULL);
+    fputs("\ndepth: z = ", out);
+    text_number(out, r->z, 1, 9);
+    fprintf(out, " -> %u of %u; the buffer held %u: %s (GL_LESS)\n", r->depth, TG_DEPTH_MAX, r->depth_before,
+            r->passed ? "passed" : "failed");
+    for (int i = 0; i < probe->count; i++)
+        if (i != p->winner)
+            fprintf(out, "  fragment %d of triangle %zu: depth %u, %s\n", i + 1, probe->record[i].primitive, probe->record[i].depth,
+                    probe->record[i].passed ? "passed, later overwritten" : "lost the depth test");
+    fprintf(out, "colour: %s of the %s-face vertex colours", colour_rule(r), r->front ? "front" : "back");
+    for (int i = 0; i < 3; i++) {
+        const double rgb[3] = {r->vertex_color[i][0], r->vertex_color[i][1], r->vertex_color[i][2]};
+        fputc(' ', out);
+        text_numbers(out, &RGB, rgb, 3, NULL);
+    }
+    const double rgba[4] = {r->color[0], r->color[1], r->color[2], r->color[3]};
+    fputs("\n  = ", out);
+    text_numbers(out, &RGBA6, rgba, 4, NULL);
+    fputc('\n', out);
+}
+
+static void text_report(FILE *out, const tg_context *ctx, const tg_scene *s, const pixel_story *p)
+{
+    const tg_probe *probe = p->probe;
+    const tg_fragment_record *r = p->r;
+    int x = probe->x, row = probe->row, width = ctx->fb->width, height = ctx->fb->height;
+    const double centre[2] = {x + 0.5, row + 0.5};
+    const number_style CENTRE = {"(", ", ", ")", 1, 1};
+    fprintf(out, "pixel (%d, %d) from the top-left of a %dx%d image (window pixel (%d, %d), centre at ", x, row, width, height, x,
+            height - 1 - row);
+    text_numbers(out, &CENTRE, centre, 2, NULL);
+    fprintf(out, ")\n%d fragment%s reached it", probe->total, probe->total == 1 ? "" : "s");
+    if (!r) {
+        fprintf(out, "; none passed the depth test, so it keeps the background.\n");
+    } else {
+        fprintf(out, "; the last to pass the depth test, number %d, wrote it.\n\n", p->winner + 1);
+        if (p->mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
+        else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", r->primitive,
+                     p->path + 1, p->segment + 1, p->segment + 1, p->segment + 2, p->side + 1, s->tube->sides);
+        for (int i = 0; i < 3; i++) text_vertex(out, i, &p->v[i], ctx);
+        fprintf(out, "clipping: ");
+        if (!p->planes) fprintf(out, "none, every vertex inside the near and far planes and the guard band\n");
+        else {
+            fprintf(out, "the triangle crosses");
+            for (int k = 0; k < TG_CLIP_PLANES; k++)
+                if (p->planes & (1u << k)) fprintf(out, " %s", PLANE_NAMES[k]);
+            fprintf(out, "; this fragment comes from a piece of the clipped polygon, rasterised as:\n");
+        }
+        text_rasterised(out, r);
+        text_fragment(out, p, x, row);
+    }
+    const uint8_t *px = p->written;
+    fprintf(out, "final RGBA written: %u %u %u %u\n", px[0], px[1], px[2], px[3]);
+}
+
+static void json_fragment(FILE *out, const pixel_story *p)
+{
+    const tg_fragment_record *r = p->r;
+    fprintf(out, ",\"clipped\":%s,\"clip_planes\":[", p->planes ? "true" : "false");
+    int first = 1;
+    for (int k = 0; k < TG_CLIP_PLANES; k++)
+        if (p->planes & (1u << k)) {
+            if (!first) fputc(',', out);
+            json_string(out, PLANE_NAMES[k]);
+            first = 0;
+        }
+    fprintf(out, "],\"rasterised\":{\"snapped\":[[%lld,%lld],[%lld,%lld],[%lld,%lld]],\"area2\":%lld,\"front\":%s},",
+            (long long)r->x[0], (long long)r->y[0], (long long)r->x[1], (long long)r->y[1], (long long)r->x[2], (long long)r->y[2],
+            (long long)r->area2, r->front ? "true" : "false");
+    json_integers(out, "edges", r->edge, 3, NULL);
+    fputc(',', out);
+    json_integers(out, "bias", r->bias, 3, NULL);
+    fputc(',', out);
+    json_numbers(out, "weights", r->weight, 3, 17, NULL);
+    fputs(",\"depth\":{", out);
+    json_number(out, "z", r->z, 17);
+    fprintf(out, ",\"fixed\":%u,\"stored_before\":%u,\"passed\":%s},\"others\":[", r->depth, r->depth_before,
+            r->passed ? "true" : "false");
+    first = 1;
+    for (int i = 0; i < p->probe->count; i++)
+        if (i != p->winner) {
+            const tg_fragment_record *o = &p->probe->record[i];
+            fprintf(out, "%s{\"triangle\":%zu,\"depth\":%u,\"passed\":%s}", first ? "" : ",", o->primitive, o->depth,
+                    o->passed ? "true" : "false");
+            first = 0;
+        }
+    const double rgba[4] = {r->color[0], r->color[1], r->color[2], r->color[3]};
+    fputs("],", out);
+    json_numbers(out, "color", rgba, 4, 9, NULL);
+}
+
+static void json_report(FILE *out, const tg_context *ctx, const tg_scene *s, const pixel_story *p)
+{
+    const tg_fragment_record *r = p->r;
+    fprintf(out, "{\"pixel\":[%d,%d],\"size\":[%d,%d],\"fragments\":%d", p->probe->x, p->probe->row, ctx->fb->width, ctx->fb->height,
+            p->probe->total);
+    if (r) {
+        fprintf(out, ",\"triangle\":%zu,\"mark\":%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
+                r->primitive, p->mark ? "true" : "false", p->path + 1, p->segment + 1, p->side + 1, s->tube->sides);
+        for (int i = 0; i < 3; i++) {
+            if (i) fputc(',', out);
+            json_vertex(out, &p->v[i]);
+        }
+        fputc(']', out);
+        json_fragment(out, p);
+    }
+    const uint8_t *px = p->written;
+    fprintf(out, ",\"final\":[%u,%u,%u,%u]}", px[0], px[1], px[2], px[3]);
+}
+
 /* The report of one followed pixel, from its records. */
 static void report_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe, int json, FILE *out)
 {
-    int x = probe->x, row = probe->row, width = ctx->fb->width, height = ctx->fb->height;
-    const uint8_t *px = tg_framebuffer_pixel(ctx->fb, x, row);
-    int k = final_record(probe);
-    const tg_fragment_record *r = k >= 0 ? &probe->record[k] : NULL;
-    vertex_story v[3];
-    size_t path = 0, segment = 0, side = 0;
-    int mark = 0;
-    unsigned codes[3] = {0, 0, 0};
-    if (r) {
-        const uint32_t *idx = s->tube->mesh.indices + 3 * r->primitive;
-        tg_clip_planes planes;
-        tg_clip_planes_for(ctx, &planes);
-        for (int i = 0; i < 3; i++) {
-            tell_vertex(ctx, &s->tube->mesh, idx[i], &v[i]);
-            codes[i] = tg_outcode(&planes, &v[i].clip);
-        }
-        locate(s->tube, r->primitive, &path, &segment, &side, &mark);
-    }
-    double cx = x + 0.5, cy = row + 0.5;
-    if (!json) {
-        fprintf(out, "pixel (%d, %d) from the top-left of a %dx%d image (window pixel (%d, %d), centre at (%.1f, %.1f))\n", x,
-                row, width, height, x, height - 1 - row, cx, cy);
-        fprintf(out, "%d fragment%s reached it", probe->total, probe->total == 1 ? "" : "s");
-        if (!r) {
-            fprintf(out, "; none passed the depth test, so it keeps the background.\n");
-        } else {
-            fprintf(out, "; the last to pass the depth test, number %d, wrote it.\n\n", k + 1);
-            if (mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
-            else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", r->primitive,
-                         path + 1, segment + 1, segment + 1, segment + 2, side + 1, s->tube->sides);
-            for (int i = 0; i < 3; i++) text_vertex(out, i, &v[i], ctx);
-            unsigned any = codes[0] | codes[1] | codes[2];
-            fprintf(out, "clipping: ");
-            if (!any) fprintf(out, "none, every vertex inside the near and far planes and the guard band\n");
-            else {
-                fprintf(out, "the triangle crosses");
-                for (int p = 0; p < TG_CLIP_PLANES; p++)
-                    if (any & (1u << p)) fprintf(out, " %s", PLANE_NAMES[p]);
-                fprintf(out, "; this fragment comes from a piece of the clipped polygon, rasterised as:\n");
-            }
-            fprintf(out, "rasterised triangle (snapped, counter-clockwise on the image), twice its area %lld:\n", (long long)r->area2);
-            for (int i = 0; i < 3; i++)
-                fprintf(out, "  (%lld, %lld) = (%.4f, %.4f) px, depth %.8f, 1/w %.6g%s\n", (long long)r->x[i], (long long)r->y[i],
-                        (double)r->x[i] / TG_SUBPIXEL_ONE, (double)r->y[i] / TG_SUBPIXEL_ONE, r->vertex_z[i], r->vertex_inv_w[i],
-                        r->front ? "" : " (back face)");
-            fprintf(out, "edge functions at the pixel centre (%lld, %lld):\n", (long long)(x * TG_SUBPIXEL_ONE + TG_SUBPIXEL_ONE / 2),
-                    (long long)(row * TG_SUBPIXEL_ONE + TG_SUBPIXEL_ONE / 2));
-            for (int i = 0; i < 3; i++)
-                fprintf(out, "  E%d = %lld (bias %lld): %s\n", i, (long long)r->edge[i], (long long)r->bias[i], edge_verdict(r, i));
-            fprintf(out, "barycentric weights E_i / area: %.9f %.9f %.9f (sum %.12f)\n", r->weight[0], r->weight[1], r->weight[2],
-                    r->weight[0] + r->weight[1] + r->weight[2]);
-            fprintf(out, "depth: z = %.9f -> %u of %u; the buffer held %u: %s (GL_LESS)\n", r->z, r->depth, TG_DEPTH_MAX,
-                    r->depth_before, r->passed ? "passed" : "failed");
-            for (int i = 0; i < probe->count; i++)
-                if (i != k)
-                    fprintf(out, "  fragment %d of triangle %zu: depth %u, %s\n", i + 1, probe->record[i].primitive,
-                            probe->record[i].depth, probe->record[i].passed ? "passed, later overwritten" : "lost the depth test");
-            fprintf(out, "colour: %s of the %s-face vertex colours (%.4f %.4f %.4f) (%.4f %.4f %.4f) (%.4f %.4f %.4f)\n",
-                    r->flat     ? "flat, the provoking vertex's"
-                    : r->linear ? "Gouraud interpolation linear in screen space (1/w varies too little over this triangle for perspective to move a level)"
-                                : "perspective-correct Gouraud interpolation (exact at the ends of 8-pixel runs, linear between)",
-                    r->front ? "front" : "back",
-                    r->vertex_color[0][0], r->vertex_color[0][1], r->vertex_color[0][2], r->vertex_color[1][0],
-                    r->vertex_color[1][1], r->vertex_color[1][2], r->vertex_color[2][0], r->vertex_color[2][1], r->vertex_color[2][2]);
-            fprintf(out, "  = (%.6f %.6f %.6f %.6f)\n", r->color[0], r->color[1], r->color[2], r->color[3]);
-        }
-        fprintf(out, "final RGBA written: %u %u %u %u\n", px[0], px[1], px[2], px[3]);
-    } else {
-        fprintf(out, "{\"pixel\":[%d,%d],\"size\":[%d,%d],\"fragments\":%d", x, row, width, height, probe->total);
-        if (r) {
-            fprintf(out, ",\"triangle\":%zu,\"mark\":%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
-                    r->primitive, mark ? "true" : "false", path + 1, segment + 1, side + 1, s->tube->sides);
-            for (int i = 0; i < 3; i++) {
-                if (i) fputc(',', out);
-                json_vertex(out, &v[i]);
-            }
-            fprintf(out, "],\"clipped\":%s,\"clip_planes\":[", (codes[0] | codes[1] | codes[2]) ? "true" : "false");
-            int first = 1;
-            for (int p = 0; p < TG_CLIP_PLANES; p++)
-                if ((codes[0] | codes[1] | codes[2]) & (1u << p)) fprintf(out, "%s\"%s\"", first ? "" : ",", PLANE_NAMES[p]), first = 0;
-            fprintf(out, "],\"rasterised\":{\"snapped\":[[%lld,%lld],[%lld,%lld],[%lld,%lld]],\"area2\":%lld,\"front\":%s},",
-                    (long long)r->x[0], (long long)r->y[0], (long long)r->x[1], (long long)r->y[1], (long long)r->x[2],
-                    (long long)r->y[2], (long long)r->area2, r->front ? "true" : "false");
-            fprintf(out, "\"edges\":[%lld,%lld,%lld],\"bias\":[%lld,%lld,%lld],\"weights\":[%.17g,%.17g,%.17g],", (long long)r->edge[0],
-                    (long long)r->edge[1], (long long)r->edge[2], (long long)r->bias[0], (long long)r->bias[1], (long long)r->bias[2],
-                    r->weight[0], r->weight[1], r->weight[2]);
-            fprintf(out, "\"depth\":{\"z\":%.17g,\"fixed\":%u,\"stored_before\":%u,\"passed\":%s},\"others\":[", r->z, r->depth,
-                    r->depth_before, r->passed ? "true" : "false");
-            first = 1;
-            for (int i = 0; i < probe->count; i++)
-                if (i != k) {
-                    fprintf(out, "%s{\"triangle\":%zu,\"depth\":%u,\"passed\":%s}", first ? "" : ",", probe->record[i].primitive,
-                            probe->record[i].depth, probe->record[i].passed ? "true" : "false");
-                    first = 0;
-                }
-            fprintf(out, "],\"color\":[%.9g,%.9g,%.9g,%.9g]", r->color[0], r->color[1], r->color[2], r->color[3]);
-        }
-        fprintf(out, ",\"final\":[%u,%u,%u,%u]}", px[0], px[1], px[2], px[3]);
-    }
+    pixel_story p;
+    tell_pixel(ctx, s, probe, &p);
+    if (json) json_report(out, ctx, s, &p);
+    else text_report(out, ctx, s, &p);
 }
 
 /* The probes of the n pixels, each followed once however often it is
