@@ -26,14 +26,9 @@ if ! gcc -O2 -w "$THESIS_SRC/3dgen-capture.c" -o "$CAPTURE" -lglut -lGLU -lGL -l
   echo "check-thesis: the thesis program did not build (needs freeglut3-dev)"; exit 1
 fi
 
-for d in $(seq 141 190); do
-  if [ ! -e /tmp/.X11-unix/X$d ] && [ ! -e /tmp/.X$d-lock ]; then DISP=:$d; break; fi
-done
-Xvfb "$DISP" -screen 0 1024x768x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
-XPID=$!
+. tests/xvfb.sh
+start_xvfb 141 190 "$OUT/xvfb.log"
 trap 'kill $XPID 2>/dev/null' EXIT
-export DISPLAY=$DISP
-for _ in $(seq 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done
 export GALLIUM_DRIVER=llvmpipe  # Mesa's software rasteriser, as the thesis source's README
 
 # Each view: its name, the thesis program's actions (REF_ACTIONS: keys and

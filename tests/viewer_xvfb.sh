@@ -11,14 +11,9 @@ fail=0
 ok() { pass=$((pass + 1)); echo "ok: $1"; }
 bad() { fail=$((fail + 1)); echo "FAILED: $1"; }
 
-for d in $(seq 91 140); do
-  if [ ! -e /tmp/.X11-unix/X$d ] && [ ! -e /tmp/.X$d-lock ]; then DISP=:$d; break; fi
-done
-Xvfb "$DISP" -screen 0 1024x768x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
-XPID=$!
+. tests/xvfb.sh
+start_xvfb 91 140 "$OUT/xvfb.log"
 trap 'kill $XPID 2>/dev/null; kill $VPID 2>/dev/null' EXIT
-export DISPLAY=$DISP
-for _ in $(seq 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done
 
 # Same pixels (RGB) in the top ROWS rows of two images.
 same_rows() {
