@@ -38,7 +38,7 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis check-layers clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -112,6 +112,12 @@ $(BUILD)/thesis-compare: tests/thesis_compare.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(PNG_LIBS) -lm $(LDFLAGS)
 check-thesis: $(BIN) $(BUILD)/thesis-compare
 	BIN=$(BIN) COMPARE=$(BUILD)/thesis-compare bash tests/check_thesis.sh
+
+# The architecture's rules (tests/check_layers.py): no reference stage
+# includes the fast folder, and no circle of files calling each other (from
+# the objects' symbols). Not yet in .ci/run: the renderer still has one.
+check-layers: $(LIB)
+	python3 tests/check_layers.py $(BUILD)
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
 # (make asan CC=clang for clang's).
