@@ -2,6 +2,7 @@
  * and every error with its exact message and location. */
 #include "support.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "3dgen/model.h"
@@ -144,6 +145,57 @@ static void test_errors_in_structure(void **state)
     ERR(long_line, "t.txt:1:1: expected a line of at most 8192 bytes, found one of 8291 bytes");
 }
 
+/* Issue 21: what an adversarial try found. */
+static void test_numbers_separators_line_endings_and_spaces_are_named(void **state)
+{
+    (void)state;
+    char row[400];  /* 128 characters is the longest number; 129 is said to be too long */
+    snprintf(row, sizeof row, "0 0 0 0.5\n0 1.%0126d 0 0.5\n", 1);
+    tg_centreline c = parse_ok(row);
+    assert_true(c.rows[1].y == 1.0);
+    tg_centreline_free(&c);
+    snprintf(row, sizeof row, "0 0 0 0.5\n0 1.%0127d 0 0.5\n", 1);
+    ERR(row, "t.txt:2:3: expected a number of at most 128 characters, found one of 129");
+    snprintf(row, sizeof row, "%0200d 0 0 0.5\n0 1 0 0.5\n", 1);  /* the first line: data, not a header */
+    ERR(row, "t.txt:1:1: expected a number of at most 128 characters, found one of 200");
+    ERR("0;0;0;0.5\n0;1;0;0.5\n", "t.txt:1:2: expected white space or a comma between numbers, found ';'");
+    ERR("0 0 0 0.5\n0 1 0|0.5\n", "t.txt:2:6: expected white space or a comma between numbers, found '|'");
+    ERR("-.5:0:0:1\n", "t.txt:1:4: expected white space or a comma between numbers, found ':'");
+    ERR("0 0 0 0.5\r0 1 0 0.5\r", "t.txt:1:10: expected LF or CRLF line endings, found CR alone");
+    ERR("0 0 0 0.5\r\n0 1\r0 0.5\r\n", "t.txt:2:4: expected LF or CRLF line endings, found CR alone");
+    /* An old Mac file longer than a line may be is still named for its line endings. */
+    static char mac[3 * TG_MAX_LINE];
+    for (size_t i = 0; i + 1 < sizeof mac; i += 10) memcpy(mac + i, i % 20 ? "0 1 0 0.5\r" : "0 0 0 0.5\r", 10);
+    ERR(mac, "t.txt:1:10: expected LF or CRLF line endings, found CR alone");
+    ERR("0 0 0 0.5\n0\xc2\xa0" "1 0 0.5\n", "t.txt:2:2: expected white space or a comma, found a non-breaking space (UTF-8 C2 A0)");
+    ERR("0 0 0\xa0" "0.5\n0 1 0 0.5\n", "t.txt:1:6: expected white space or a comma, found a non-breaking space (Latin-1 byte A0)");
+    /* A0 inside a UTF-8 character (a-grave is C3 A0) is not a space; in a comment anything goes. */
+    ERR("0 0 0 0.5\n0 1 0 0.5\xc3\xa0\n", "t.txt:2:7: expected a number, found '0.5\xc3\xa0'");
+    c = parse_ok("# a comment may say caf\xc3\xa9, cr\xe8me or \xa0" "\n0 0 0 0.5\n0 1 0 0.5\n");
+    tg_centreline_free(&c);
+}
+
+/* Input text in a message never carries raw bytes: bytes that are not UTF-8,
+ * control characters and invisible characters are escaped. */
+static void test_messages_escape_what_they_quote(void **state)
+{
+    (void)state;
+    ERR("0 0 0 0.5\n0 1 \xff 0.5\n", "t.txt:2:5: expected a number, found '\\xff'");
+    ERR("0 0 0 0.5\n0 1 0 0.5\x7f\n", "t.txt:2:7: expected a number, found '0.5\\x7f'");
+    ERR("0 0 0 0.5\n0 1 \xe2\x80\x8b" "1 0.5\n", "t.txt:2:5: expected a number, found '\\xe2\\x80\\x8b1'");
+    ERR("0 0 0 0.5\n0 1 \xc3\xa9t\xc3\xa9 0.5\n", "t.txt:2:5: expected a number, found '\xc3\xa9t\xc3\xa9'");
+    ERR("0 0 0 0.5\n0 1 \xed\xb0\x80 0.5\n", "t.txt:2:5: expected a number, found '\\xed\\xb0\\x80'");  /* a surrogate */
+    ERR("X Y Z Radius\n\xc0\xaf 0 0 1\n", "t.txt:2:1: expected a number, found '\\xc0\\xaf'");  /* an overlong '/' */
+    /* Long tokens are shortened whole characters at a time, escapes included. */
+    ERR("0 0 0 0.5\n0 1 \xff\xff\xff\xff\xff\xff\xff\xff\xff\xff 0.5\n",
+        "t.txt:2:5: expected a number, found '\\xff\\xff\\xff\\xff\\xff\\xff\\xff\\xff...'");
+    tg_centreline c;
+    tg_error err;
+    assert_int_equal(tg_centreline_parse("1 2", 3, "bad\xffname.txt", &c, &err), -1);
+    assert_string_equal(err.message, "bad\\xffname.txt:1:1: expected 4, 7, 8 or 9 columns (x y z radius [r g b], or the "
+                                     "thesis's x y z angle radius r g b, or x y z angle major minor r g b), found 2");
+}
+
 static void test_load_reports_unreadable_file(void **state)
 {
     (void)state;
@@ -167,6 +219,8 @@ int main(void)
         cmocka_unit_test(test_numbers_are_parsed_exactly),
         cmocka_unit_test(test_errors_in_values),
         cmocka_unit_test(test_errors_in_structure),
+        cmocka_unit_test(test_numbers_separators_line_endings_and_spaces_are_named),
+        cmocka_unit_test(test_messages_escape_what_they_quote),
         cmocka_unit_test(test_load_reports_unreadable_file),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

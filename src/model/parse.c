@@ -14,6 +14,7 @@
  * and nothing half-built is returned. One pass, O(n) time and memory.
  */
 #include "3dgen/model.h"
+#include "3dgen/text.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -46,7 +47,9 @@ typedef struct parser {
 
 static int fail(parser *p, int column, const char *fmt, ...)
 {
-    int n = snprintf(p->err->message, sizeof p->err->message, "%s:%d:%d: ", p->name, p->line, column);
+    char name[400];
+    tg_escape_text(p->name, strlen(p->name), sizeof name, name, sizeof name);
+    int n = snprintf(p->err->message, sizeof p->err->message, "%s:%d:%d: ", name, p->line, column);
     va_list ap;
     va_start(ap, fmt);
     if (n >= 0 && (size_t)n < sizeof p->err->message)
@@ -55,11 +58,13 @@ static int fail(parser *p, int column, const char *fmt, ...)
     return -1;
 }
 
-/* A token quoted for a message, shortened if long. */
+/* A token quoted for a message, shortened if long, with any byte that would
+ * not show as itself escaped (tg_escape_text). */
 static const char *quoted(const token *t, char *buf, size_t size)
 {
-    size_t n = t->length < 24 ? t->length : 24;
-    snprintf(buf, size, "'%.*s%s'", (int)n, t->text, t->length > n ? "..." : "");
+    buf[0] = '\'';
+    tg_escape_text(t->text, t->length, 24, buf + 1, size - 2);
+    strcat(buf, "'");
     return buf;
 }
 
@@ -99,6 +104,7 @@ static int parse_number(const token *t, double *value)
         exp10 += eneg ? -e : e;
     }
     if (s != end) return -1;
+    if (t->length > TG_MAX_NUMBER) return -2;  /* said as such: the limit is not a typo */
     if (mantissa == 0) {
         *value = negative ? -0.0 : 0.0;
         return 0;
@@ -107,8 +113,7 @@ static int parse_number(const token *t, double *value)
         double m = (double)mantissa;
         *value = exp10 >= 0 ? m * pow10[exp10] : m / pow10[-exp10];
     } else {
-        char buf[128];
-        if (t->length >= sizeof buf) return -1;
+        char buf[TG_MAX_NUMBER + 1];
         memcpy(buf, t->text, t->length);
         buf[t->length] = 0;
         errno = 0;
@@ -117,6 +122,12 @@ static int parse_number(const token *t, double *value)
     }
     if (negative) *value = -*value;
     return 0;
+}
+
+int tg_parse_decimal(const char *text, size_t length, double *value)
+{
+    token t = {text, length, 0};
+    return parse_number(&t, value);
 }
 
 static int is_word(const token *t, const char *word)
@@ -131,13 +142,43 @@ static int is_word(const token *t, const char *word)
     return 1;
 }
 
+/* Where a number runs into a separator that is not one ("0;0;0;0.5"): the
+ * offset of that character, or 0. */
+static size_t foreign_separator(const token *t)
+{
+    size_t i = 0;
+    while (i < t->length && strchr("0123456789.+-eE", t->text[i])) i++;
+    return i > 0 && i < t->length && strchr(";:|", t->text[i]) ? i : 0;
+}
+
+static int separator_error(parser *p, const token *t, size_t k)
+{
+    return fail(p, t->column + (int)k, "expected white space or a comma between numbers, found '%c'", t->text[k]);
+}
+
+/* Before a row's column count is judged: "0;0;0;0.5" is one bad number,
+ * not a row of one column. */
+static int check_separators(parser *p, const token *tok, int count)
+{
+    for (int i = 0; i < count; i++) {
+        size_t k = foreign_separator(&tok[i]);
+        if (k) return separator_error(p, &tok[i], k);
+    }
+    return 0;
+}
+
 static int number_token(parser *p, const token *t, double *v)
 {
     char q[40];
-    if (parse_number(t, v) == 0 && *v - *v == 0.0) return 0;
-    if (is_word(t, "nan") || is_word(t, "inf") || is_word(t, "infinity") || parse_number(t, v) == 0)
+    int rc = parse_number(t, v);
+    if (rc == 0 && *v - *v == 0.0) return 0;
+    if (rc == -2)
+        return fail(p, t->column, "expected a number of at most %d characters, found one of %zu", TG_MAX_NUMBER, t->length);
+    if (is_word(t, "nan") || is_word(t, "inf") || is_word(t, "infinity") || rc == 0)
         return fail(p, t->column, "expected a finite number, found %s", quoted(t, q, sizeof q));
     if (t->length == 0) return fail(p, t->column, "expected a number, found an empty field");
+    size_t k = foreign_separator(t);
+    if (k) return separator_error(p, t, k);
     return fail(p, t->column, "expected a number, found %s", quoted(t, q, sizeof q));
 }
 
@@ -300,6 +341,7 @@ static int add_row(parser *p, const token *tok, int count, size_t line_length)
 {
     tg_centreline *c = p->out;
     if (count != p->columns) {
+        if (check_separators(p, tok, count) != 0) return -1;
         int column = count > p->columns ? tok[p->columns].column : (int)line_length + 1;
         return fail(p, column, "expected %d columns as on line %d, found %d", p->columns, p->columns_line, count);
     }
@@ -329,10 +371,16 @@ static int add_row(parser *p, const token *tok, int count, size_t line_length)
     return 0;
 }
 
+/* A first line is data, not a header, when its first token begins as a
+ * number does, so that "0;0;0;0.5" or a too-long number is reported as the
+ * bad number it is rather than as a header without an X column. */
 static int starts_with_number(const token *t)
 {
-    double v;
-    return parse_number(t, &v) == 0 || is_word(t, "nan") || is_word(t, "inf") || is_word(t, "infinity");
+    size_t i = 0;
+    if (i < t->length && (t->text[i] == '+' || t->text[i] == '-')) i++;
+    if (i < t->length && t->text[i] == '.') i++;
+    return (i < t->length && isdigit((unsigned char)t->text[i])) || is_word(t, "nan") || is_word(t, "inf") ||
+           is_word(t, "infinity");
 }
 
 static int content_line(parser *p, const token *tok, int count, size_t length)
@@ -341,17 +389,39 @@ static int content_line(parser *p, const token *tok, int count, size_t length)
         p->columns = count;
         p->columns_line = p->line;
         if (!starts_with_number(&tok[0])) return layout_by_header(p, tok, count);
+        if (check_separators(p, tok, count) != 0) return -1;
         if (layout_by_count(p, count, tok[0].column) != 0) return -1;
     }
     return add_row(p, tok, count, length);
 }
 
+/* The bytes of a line of n bytes (a long one's first TG_MAX_LINE + 1, so
+ * that a file with old Mac line endings, one long line, is named as such). */
 static int check_text(parser *p, const char *s, size_t n)
 {
-    for (size_t i = 0; i < n; i++) {
+    size_t scan = n > TG_MAX_LINE ? TG_MAX_LINE + 1 : n;
+    for (size_t i = 0; i < scan; i++) {
         unsigned char ch = (unsigned char)s[i];
+        if (ch == '\r' && i + 1 < n)  /* a CR is white space only at the end of a line */
+            return fail(p, (int)i + 1, "expected LF or CRLF line endings, found CR alone");
         if (ch < 32 && !is_space((char)ch))
             return fail(p, (int)i + 1, "expected text, found binary data (byte 0x%02x)", ch);
+    }
+    return 0;
+}
+
+/* Non-breaking spaces between values (pasted from a word processor or a web
+ * page) look like spaces but are not separators: named, not quoted. */
+static int check_spaces(parser *p, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n;) {
+        unsigned long code = 0;
+        size_t len = (unsigned char)s[i] >= 0x80 ? tg_utf8_sequence(s + i, n - i, &code) : 0;
+        if (len && code == 0xA0)
+            return fail(p, (int)i + 1, "expected white space or a comma, found a non-breaking space (UTF-8 C2 A0)");
+        if (!len && (unsigned char)s[i] == 0xA0)
+            return fail(p, (int)i + 1, "expected white space or a comma, found a non-breaking space (Latin-1 byte A0)");
+        i += len ? len : 1;
     }
     return 0;
 }
@@ -373,11 +443,12 @@ static int parse_lines(parser *p, const char *text, size_t size)
         const char *nl = memchr(start, '\n', size - pos);
         size_t length = nl ? (size_t)(nl - start) : size - pos;
         pos += length + (nl ? 1 : 0);
+        if (check_text(p, start, length) != 0) return -1;
         if (length > TG_MAX_LINE)
             return fail(p, 1, "expected a line of at most %d bytes, found one of %zu bytes", TG_MAX_LINE, length);
-        if (check_text(p, start, length) != 0) return -1;
         const char *hash = memchr(start, '#', length);
         size_t content = hash ? (size_t)(hash - start) : length;
+        if (check_spaces(p, start, content) != 0) return -1;
         int count = 0;
         if (tokenise(p, start, content, tok, &count) != 0) return -1;
         if (count == 0) {
@@ -421,14 +492,16 @@ int tg_centreline_parse(const char *text, size_t size, const char *name, tg_cent
 int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
 {
     memset(out, 0, sizeof *out);
+    char shown[400];  /* the name in messages, escaped as the parser's are */
+    tg_escape_text(path, strlen(path), sizeof shown, shown, sizeof shown);
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(err->message, sizeof err->message, "%s: cannot open: %s", path, strerror(errno));
+        snprintf(err->message, sizeof err->message, "%s: cannot open: %s", shown, strerror(errno));
         return -1;
     }
     /* A directory or unreadable device fails its first read. */
     if (getc(f) == EOF && ferror(f)) {
-        snprintf(err->message, sizeof err->message, "%s: cannot read: %s", path, strerror(errno));
+        snprintf(err->message, sizeof err->message, "%s: cannot read: %s", shown, strerror(errno));
         fclose(f);
         return -1;
     }
@@ -438,7 +511,7 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
         long end = ftell(f);
         if (end > (long)TG_MAX_FILE) {
             snprintf(err->message, sizeof err->message, "%s:1:1: expected a file of at most %u MiB, found one of %ld MiB",
-                     path, TG_MAX_FILE >> 20, end >> 20);
+                     shown, TG_MAX_FILE >> 20, end >> 20);
             fclose(f);
             return -1;
         }
@@ -451,7 +524,7 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
         if (n == cap) {
             if (cap >= TG_MAX_FILE) {
                 snprintf(err->message, sizeof err->message, "%s:1:1: expected a file of at most %u MiB, found a larger one",
-                         path, TG_MAX_FILE >> 20);
+                         shown, TG_MAX_FILE >> 20);
                 free(buf);
                 fclose(f);
                 return -1;
@@ -465,7 +538,7 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
     int read_error = ferror(f);
     fclose(f);
     if (!buf || read_error) {
-        snprintf(err->message, sizeof err->message, "%s: cannot read: %s", path, buf ? strerror(errno) : "out of memory");
+        snprintf(err->message, sizeof err->message, "%s: cannot read: %s", shown, buf ? strerror(errno) : "out of memory");
         free(buf);
         return -1;
     }
