@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "3dgen/image.h"
 #include "3dgen/model.h"
@@ -96,7 +97,8 @@ static void test_bad_usage(void **state)
            "3dgen render: -o: expected a file name ending in .png, found 'build/test-output/cli/a.jpg' (see 3dgen render --help)");
     expect("render data/model2.txt --view up -o " OUT "/a.png", 2,
            "3dgen render: --view: expected front, back, left or right, found 'up' (see 3dgen render --help)");
-    expect("render data/model2.txt --at 0 -o " OUT "/a.png", 2, "3dgen render: --at: expected a row number from 1, found '0' (see 3dgen render --help)");
+    expect("render data/model2.txt --at one -o " OUT "/a.png", 2,
+           "3dgen render: --at: expected a row number such as 4 or 4.5, found 'one' (see 3dgen render --help)");
     expect("render data/model2.txt --stage shiny -o " OUT "/a.png", 2,
            "3dgen render: --stage: expected wireframe, depth, normals, flat, unlit or overdraw, found 'shiny' (see 3dgen render --help)");
     expect("export data/model2.txt -o " OUT "/a.dxf", 2,
@@ -196,7 +198,7 @@ static void test_fly_frames(void **state)
     assert_int_equal(count_entries(OUT "/part", ".png"), 3);
     assert_true(exists(OUT "/part/frame-00004.png") && exists(OUT "/part/frame-00006.png") && exists(OUT "/part/frame-00008.png"));
     assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
-    expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames 20:30: expected frames from 1 to 25");
+    expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames: expected frames from 1 to 25, found 20:30");
     /* A frame that cannot be written stops the flythrough with its message
      * and a failing status: on one thread, right there. */
     assert_int_equal(system("rm -rf " OUT "/blocked && mkdir -p " OUT "/blocked/frame-00003.png"), 0);
@@ -291,6 +293,204 @@ static void check_export(const char *ext, size_t vertices, size_t triangles, con
     assert_string_equal(line, expect_line);
 }
 
+/* Issue 21: every numeric option reads numbers as model files do (decimal
+ * only); a value outside what the file holds is exit 1 whichever side it
+ * is on; options that would be ignored are refused. */
+static void test_options_read_numbers_as_files_do(void **state)
+{
+    (void)state;
+    remove(OUT "/a.png");
+    expect("render data/model2.txt --at 0x10 -o " OUT "/a.png", 2,
+           "3dgen render: --at: expected a row number such as 4 or 4.5, found '0x10' (see 3dgen render --help)");
+    expect("explain data/model2.txt --pixel 0x10,0x10", 2,
+           "3dgen explain: --pixel: expected X,Y in whole pixels from the top-left corner, found '0x10,0x10' (see 3dgen explain --help)");
+    expect("render data/model2.txt --sides 0x10 -o " OUT "/a.png", 2,
+           "3dgen render: --sides: expected a whole number from 3 to 3600, found '0x10' (see 3dgen render --help)");
+    expect("render data/model2.txt --threads ' 2' -o " OUT "/a.png", 2,
+           "3dgen render: --threads: expected a count from 1 to 256, found ' 2' (see 3dgen render --help)");
+    expect("render data/model2.txt --zoom inf -o " OUT "/a.png", 2,
+           "3dgen render: --zoom: expected a factor from 0.001 to 1000, found 'inf' (see 3dgen render --help)");
+    expect("render data/model2.txt --rotate 0x1p3,0,0 -o " OUT "/a.png", 2,
+           "3dgen render: --rotate: expected AX,AY,AZ in degrees, found '0x1p3,0,0' (see 3dgen render --help)");
+    expect("render data/model2.txt --sides 24.5 -o " OUT "/a.png", 2,
+           "3dgen render: --sides: expected a whole number from 3 to 3600, found '24.5' (see 3dgen render --help)");
+    expect("fly data/model2.txt -o " OUT " --per-row 0x4", 2,
+           "3dgen fly: --per-row: expected frames per row from 1 to 1000, found '0x4' (see 3dgen fly --help)");
+    /* A byte that is not UTF-8 is shown escaped, not sent to the terminal. */
+    expect("render data/model2.txt --zoom '\xff' -o " OUT "/a.png", 2,
+           "3dgen render: --zoom: expected a factor from 0.001 to 1000, found '\\xff' (see 3dgen render --help)");
+    expect("render 'bad\xffname.txt' -o " OUT "/a.png", 1, "bad\\xffname.txt: cannot open: No such file or directory");
+    /* Decimal numbers in any form a file may hold are fine. */
+    assert_int_equal(run("render data/model2.txt --at 4.50 --zoom +1.5e0 --sides 24.0 --size 40x30 -o " OUT "/decimal.png", NULL, 0), 0);
+    /* Row 0 and row 28 of a 28-row file: the same exit status and message. */
+    const char *range = "3dgen render: --at: expected a row from 1 to 27 (the camera aims at the next row), found ";
+    char message[256];
+    const char *rows[] = {"0", "28", "-2", "0.5", "27.5"};
+    for (int i = 0; i < 5; i++) {
+        char args[256];
+        snprintf(args, sizeof args, "render data/model2.txt --at %s -o " OUT "/a.png", rows[i]);
+        snprintf(message, sizeof message, "%s%s", range, rows[i]);
+        expect(args, 1, message);
+    }
+    expect("fly data/model2.txt -o " OUT " --path 0", 1, "3dgen fly: --path: expected a path from 1 to 1, found 0");
+    expect("fly data/model2.txt -o " OUT " --path 2", 1, "3dgen fly: --path: expected a path from 1 to 1, found 2");
+    expect("fly data/model3.txt -o " OUT " --per-row 2 --frames 0:3", 1, "3dgen fly: --frames: expected frames from 1 to 25, found 0:3");
+    expect("fly data/model3.txt -o " OUT " --frames 5:3", 2,
+           "3dgen fly: --frames: expected A:B, whole frame numbers with A <= B, found '5:3' (see 3dgen fly --help)");
+    /* The camera's coordinates have the file's limit, and say it. */
+    expect("render data/model2.txt --eye 1e8,0,0 --aim 0,0,0 -o " OUT "/a.png", 2,
+           "3dgen render: --eye: expected X,Y,Z each from -1e7 to 1e7, found '1e8,0,0' (see 3dgen render --help)");
+    expect("render data/model2.txt --eye 0,0,0 --aim 0,-1.5e7,0 -o " OUT "/a.png", 2,
+           "3dgen render: --aim: expected X,Y,Z each from -1e7 to 1e7, found '0,-1.5e7,0' (see 3dgen render --help)");
+    /* Options that would be ignored are refused. */
+    expect("render data/model2.txt --up 0,0,1 -o " OUT "/a.png", 2,
+           "3dgen render: --up: expected it with --eye and --aim, found no --eye (see 3dgen render --help)");
+    expect("render data/model2.txt --at 4 --up 0,0,1 -o " OUT "/a.png", 2,
+           "3dgen render: --up: expected it with --eye and --aim, found no --eye (see 3dgen render --help)");
+    expect("render data/model2.txt --stage depth --background 1,1,1 -o " OUT "/a.png", 2,
+           "3dgen render: --background and --stage depth: expected one of them (the depth stage has a fixed background), "
+           "found both (see 3dgen render --help)");
+    expect("fly data/model2.txt -o " OUT " --stage wireframe --background 1,1,1", 2,
+           "3dgen fly: --background and --stage wireframe: expected one of them (the wireframe stage has a fixed background), "
+           "found both (see 3dgen fly --help)");
+    expect("explain data/model2.txt --pixel 1,1 --background 0,0,1 --stage overdraw", 2,
+           "3dgen explain: --background and --stage overdraw: expected one of them (the overdraw stage has a fixed background), "
+           "found both (see 3dgen explain --help)");
+    assert_false(exists(OUT "/a.png"));
+    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+}
+
+static uint32_t pixel_at(const char *path, int x, int y)
+{
+    tg_image img;
+    char err[600];
+    assert_int_equal(tg_png_read(path, &img, err, sizeof err), 0);
+    const uint8_t *p = img.rgba + 4 * ((size_t)y * img.width + x);
+    uint32_t rgb = (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+    tg_image_free(&img);
+    return rgb;
+}
+
+/* --background paints the layout window too (by render and by fly); the
+ * stages that keep their own background's colour are refused above. */
+static void test_background_applies_to_layouts(void **state)
+{
+    (void)state;
+    assert_int_equal(run("render data/model2.txt --layout -o " OUT "/layout.png", NULL, 0), 0);
+    assert_int_equal(run("render data/model2.txt --layout --background 0,0,0 -o " OUT "/layout-black.png", NULL, 0), 0);
+    assert_same_image(OUT "/layout.png", OUT "/layout-black.png");  /* black is still the default */
+    assert_int_equal(pixel_at(OUT "/layout.png", 0, 0), 0x000000);
+    assert_int_equal(run("render data/model2.txt --layout --background 0,1,0 -o " OUT "/layout-green.png", NULL, 0), 0);
+    assert_int_equal(pixel_at(OUT "/layout-green.png", 0, 0), 0x00ff00);
+    assert_int_equal(system("rm -rf " OUT "/fly-layout && mkdir " OUT "/fly-layout"), 0);
+    assert_int_equal(run("fly data/model2.txt --layout --background 0,0,1 --frames 1:1 -o " OUT "/fly-layout", NULL, 0), 0);
+    assert_int_equal(pixel_at(OUT "/fly-layout/frame-00001.png", 0, 0), 0x0000ff);
+    /* A stage that draws on the background takes it. */
+    assert_int_equal(run("render data/model2.txt --view right --stage flat --background 0,1,0 -o " OUT "/flat.png", NULL, 0), 0);
+    assert_int_equal(pixel_at(OUT "/flat.png", 0, 0), 0x00ff00);
+}
+
+/* "-" reads the model from standard input (messages name it <stdin>); "--"
+ * ends the options, so a file may be called -x.txt. */
+static void test_standard_input_and_end_of_options(void **state)
+{
+    (void)state;
+    remove(OUT "/a.png");
+    remove(OUT "/a.ply");
+    assert_int_equal(run("info - < data/model2.txt", NULL, 0), 0);
+    char *out = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(strstr(out, "file:         <stdin>\n"));
+    assert_non_null(strstr(out, "rows:         28\n"));
+    free(out);
+    assert_int_equal(run("render - --size 64x48 -o " OUT "/stdin.png < data/model3.txt", NULL, 0), 0);
+    assert_int_equal(run("render data/model3.txt --size 64x48 -o " OUT "/file.png", NULL, 0), 0);
+    assert_same_image(OUT "/stdin.png", OUT "/file.png");
+    write_text(OUT "/bad-stdin.txt", "0 0 0 0.5\n0 1 zz 0.5\n");
+    expect("render - -o " OUT "/a.png < " OUT "/bad-stdin.txt", 1, "<stdin>:2:5: expected a number, found 'zz'");
+    expect("info - < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
+    expect("export - -o " OUT "/a.ply < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
+    expect("explain - --pixel 1,1 < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
+    expect("fly - -o " OUT " < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
+    assert_false(exists(OUT "/a.png") || exists(OUT "/a.ply"));
+    /* A model named -x.txt, after --. */
+    char top[4096], cmd[8192];
+    if (bin()[0] == '/') snprintf(top, sizeof top, "%s", bin());
+    else {
+        char cwd[2048];
+        assert_non_null(getcwd(cwd, sizeof cwd));
+        snprintf(top, sizeof top, "%s/%s", cwd, bin());
+    }
+    write_text(OUT "/-x.txt", "0 0 0 0.5\n0 1 0 0.5\n0 2 1 0.5\n");
+    snprintf(cmd, sizeof cmd, "cd " OUT " && '%s' info -- -x.txt > stdout.txt 2> stderr.txt", top);
+    int status = system(cmd);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    out = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(strstr(out, "file:         -x.txt\n"));
+    assert_non_null(strstr(out, "rows:         3\n"));
+    free(out);
+    snprintf(cmd, sizeof cmd, "cd " OUT " && '%s' info -x.txt > stdout.txt 2> stderr.txt", top);
+    status = system(cmd);
+    assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 2);  /* without --, an option */
+    expect("render -- " OUT "/-x.txt --size 8x8 -o " OUT "/a.png", 2,
+           "3dgen render: expected one model file, found a second: '--size' (see 3dgen render --help)");
+}
+
+/* A 9-column row may give a "major" radius smaller than its "minor": info
+ * still says the smallest radius first. */
+static void test_info_radii_in_order(void **state)
+{
+    (void)state;
+    write_text(OUT "/ellipse.txt", "0 0 0 0 0.3 0.6 1 1 1\n0 1 0 0 0.35 0.5 1 1 1\n");
+    assert_int_equal(run("info " OUT "/ellipse.txt", NULL, 0), 0);
+    char *out = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(strstr(out, "radius:       0.3 to 0.6\n"));
+    free(out);
+}
+
+/* Every option a command takes (its *_OPTIONS list in src/cli) is named in
+ * its --help. */
+static void test_help_lists_every_option(void **state)
+{
+    (void)state;
+    static const struct { const char *source, *list, *command; } commands[] = {
+        {"src/cli/cmd_render.c", "RENDER_OPTIONS", "render"}, {"src/cli/cmd_fly.c", "FLY_OPTIONS", "fly"},
+        {"src/cli/cmd_export.c", "EXPORT_OPTIONS", "export"}, {"src/cli/cmd_info.c", "INFO_OPTIONS", "info"},
+        {"src/cli/cmd_explain.c", "EXPLAIN_OPTIONS", "explain"}, {"src/cli/cmd_view.c", "VIEW_OPTIONS", "view"},
+    };
+    for (size_t c = 0; c < sizeof commands / sizeof commands[0]; c++) {
+        char *src = tg_read_text(commands[c].source, NULL);
+        assert_non_null(src);
+        char *at = strstr(src, commands[c].list);
+        assert_non_null(at);
+        char *end = strchr(at, ';');
+        assert_non_null(end);
+        *end = 0;
+        char words[2048] = "";  /* the string literal's pieces, joined */
+        for (char *q = strchr(at, '"'); q; q = strchr(q + 1, '"')) {
+            char *close = strchr(q + 1, '"');
+            assert_non_null(close);
+            strncat(words, q + 1, (size_t)(close - q - 1));
+            q = close;
+        }
+        char args[64];
+        snprintf(args, sizeof args, "%s --help", commands[c].command);
+        assert_int_equal(run(args, NULL, 0), 0);
+        char *help = tg_read_text(OUT "/stdout.txt", NULL);
+        int options = 0;
+        for (char *w = strtok(words, " "); w; w = strtok(NULL, " ")) {
+            if (!strcmp(w, "--output") || !strcmp(w, "FILE?")) continue;  /* -o's long form; the optional file */
+            char *hit = help;
+            size_t n = strlen(w);
+            while ((hit = strstr(hit, w)) && ((hit[n] >= 'a' && hit[n] <= 'z') || hit[n] == '-')) hit += n;
+            if (!hit) fail_msg("3dgen %s --help does not list %s", commands[c].command, w);
+            options++;
+        }
+        assert_true(options >= 5);
+        free(help);
+        free(src);
+    }
+}
+
 static void test_export_round_trips_through_python(void **state)
 {
     (void)state;
@@ -317,6 +517,11 @@ int main(void)
         cmocka_unit_test(test_fly_frames),
         cmocka_unit_test(test_fly_threads_same_frames),
         cmocka_unit_test(test_png_round_trip),
+        cmocka_unit_test(test_options_read_numbers_as_files_do),
+        cmocka_unit_test(test_background_applies_to_layouts),
+        cmocka_unit_test(test_standard_input_and_end_of_options),
+        cmocka_unit_test(test_info_radii_in_order),
+        cmocka_unit_test(test_help_lists_every_option),
         cmocka_unit_test(test_export_round_trips_through_python),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

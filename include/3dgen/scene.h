@@ -76,6 +76,8 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *tube, int lod, int inside, 
 tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *tube, int *way);
 /* The layout window: centreline in white, a yellow square at the camera. */
 void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view);
+/* The same on another background than the thesis's black (--background). */
+void tg_render_layout_on(tg_context *ctx, const tg_scene *scene, const tg_view *view, tg_color background);
 /* Row index (0-based, global) of the internal eye, rounded down. */
 size_t tg_view_row(const tg_scene *scene, const tg_view *view);
 

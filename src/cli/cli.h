@@ -62,9 +62,16 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
  * handed its free memory back to the host: up to 0.3 s at full detail). */
 tg_allocator cli_allocator(const cli_options *o);
 tg_style cli_style(const cli_options *o);
+/* The layout window's background: --background, else the thesis's black. */
+tg_color cli_layout_background(const cli_options *o);
 /* The view the options describe; -1 (with a message) if --at is outside the data. */
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);
 int cli_usage_error(const cli_options *o, const char *fmt, ...);
+/* An argument as messages quote it: escaped (3dgen/text.h), shortened. */
+#define CLI_SHOWN 256
+const char *cli_shown(const char *text, char buf[CLI_SHOWN]);
+/* The name messages give a model file: "<stdin>" for "-". */
+const char *cli_file_name(const cli_options *o);
 /* Checks that an output path can be written as a PNG: the .png extension
  * (else EXIT_USAGE) and an existing directory (else EXIT_INPUT). */
 int cli_check_png_output(const cli_options *o, const char *path);

@@ -13,7 +13,10 @@ int cmd_explain(int argc, char **argv)
     cli_options o;
     if (cli_parse(&o, "explain", argc, argv, 2, EXPLAIN_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen explain FILE --pixel X,Y [--json] [the camera and style options of 3dgen render]\n"
+        puts("usage: 3dgen explain FILE --pixel X,Y [--json] [options]\n"
+             "  options as in 3dgen render: --size --at --turn --look --view --zoom --rotate --eye --aim --up\n"
+             "  --fov --lod --preset --sides --geometry --normals --two-sided --marks --background --stage\n"
+             "  --fill-rule --threads. FILE - reads standard input; -- ends the options.\n"
              "  Follows the pixel at X,Y (from the top-left of the image, as in the PNG) through every\n"
              "  stage: the triangle, its vertices in object, eye, clip, device and window coordinates,\n"
              "  the snapped values, clipping, edge functions and the fill rule, lighting terms, the\n"

@@ -10,8 +10,9 @@ int cmd_export(int argc, char **argv)
     if (cli_parse(&o, "export", argc, argv, 2, EXPORT_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
         puts("usage: 3dgen export FILE -o OUT.obj|OUT.ply|OUT.stl [--preset default|seed] [--sides N]\n"
-             "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]\n"
-             "  OBJ with normals, binary PLY with per-vertex colours, binary STL.");
+             "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off] [--threads N]\n"
+             "  OBJ with normals, binary PLY with per-vertex colours, binary STL.\n"
+             "  FILE - reads standard input; -- ends the options.");
         return EXIT_OK;
     }
     if (!o.output) {
@@ -20,7 +21,8 @@ int cmd_export(int argc, char **argv)
     }
     int format = tg_export_format_for(o.output);
     if (format < 0) {
-        cli_usage_error(&o, "-o: expected a file name ending in .obj, .ply or .stl, found '%s'", o.output);
+        char shown[CLI_SHOWN];
+        cli_usage_error(&o, "-o: expected a file name ending in .obj, .ply or .stl, found '%s'", cli_shown(o.output, shown));
         return EXIT_USAGE;
     }
     int rc = cli_check_output_directory(&o, o.output);

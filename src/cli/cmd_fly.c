@@ -40,7 +40,9 @@ static void fly_help(void)
          "  --path P        which path of a network to fly (default 1)\n"
          "  --layout        write the layout window's frames instead\n"
          "  --threads N     frames drawn at once, one per thread (default: one per processor)\n"
-         "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
+         "  and, as in 3dgen render: --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides\n"
+         "  --geometry --normals --two-sided --marks --background --stage --fill-rule\n"
+         "FILE - reads standard input; -- ends the options.\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
 }
@@ -92,7 +94,7 @@ static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, siz
 {
     tg_view view = fl->view;
     view.at = (double)(f - 1) / fl->o->per_row;
-    if (fl->o->layout) tg_render_layout(ctx, fl->scene, &view);
+    if (fl->o->layout) tg_render_layout_on(ctx, fl->scene, &view, cli_layout_background(fl->o));
     else if (tg_render_main(ctx, fl->scene, &view, fl->style) != 0) return "out of memory while rendering";
     char name[4200];
     snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);
@@ -154,15 +156,15 @@ int cmd_fly(int argc, char **argv)
     tg_tube tube;
     if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
     rc = EXIT_OK;
-    if ((size_t)o.path > line.path_count) {
-        fprintf(stderr, "3dgen fly: --path %d: expected a path from 1 to %zu\n", o.path, line.path_count);
+    if (o.path < 1 || (size_t)o.path > line.path_count) {
+        fprintf(stderr, "3dgen fly: --path: expected a path from 1 to %zu, found %d\n", line.path_count, o.path);
         rc = EXIT_INPUT;
     }
     const tg_path *path = rc == EXIT_OK ? &line.paths[o.path - 1] : NULL;
     long total = path ? (long)(path->count - 2) * o.per_row + 1 : 0;
     long first = o.frames_given ? o.frame_first : 1, last = o.frames_given ? o.frame_last : total;
-    if (rc == EXIT_OK && (first > total || last > total)) {
-        fprintf(stderr, "3dgen fly: --frames %ld:%ld: expected frames from 1 to %ld\n", first, last, total);
+    if (rc == EXIT_OK && (first < 1 || last > total)) {  /* first <= last: cli_parse checked */
+        fprintf(stderr, "3dgen fly: --frames: expected frames from 1 to %ld, found %ld:%ld\n", total, first, last);
         rc = EXIT_INPUT;
     }
     tg_framebuffer probe;  /* the size must fit in memory once at least */

@@ -8,7 +8,9 @@ int cmd_info(int argc, char **argv)
     cli_options o;
     if (cli_parse(&o, "info", argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]");
+        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth]\n"
+             "       [--marks on|off] [--threads N]\n"
+             "  FILE - reads standard input; -- ends the options.");
         return EXIT_OK;
     }
     tg_centreline line;
@@ -17,13 +19,18 @@ int cmd_info(int argc, char **argv)
     tg_bounds b = tg_centreline_bounds(&line);
     double length = 0, rmin = line.rows[0].minor, rmax = line.rows[0].major;
     for (size_t p = 0; p < line.path_count; p++) length += tg_path_length(&line, &line.paths[p]);
+    /* Either radius of a 9-column row may be the larger: a "major" smaller
+     * than the "minor" is an ellipse turned a quarter, not an error. */
     for (size_t i = 0; i < line.row_count; i++) {
-        if (line.rows[i].minor < rmin) rmin = line.rows[i].minor;
-        if (line.rows[i].major > rmax) rmax = line.rows[i].major;
+        const tg_row *r = &line.rows[i];
+        double small = r->minor < r->major ? r->minor : r->major, large = r->minor < r->major ? r->major : r->minor;
+        if (small < rmin) rmin = small;
+        if (large > rmax) rmax = large;
     }
     const char *format = line.has_angle ? (line.has_minor ? "thesis revised (x y z angle major minor r g b)" : "thesis (x y z angle radius r g b)")
                                         : (line.has_color ? "x y z radius r g b" : "x y z radius");
-    printf("file:         %s\n", o.file);
+    char shown[CLI_SHOWN];
+    printf("file:         %s\n", cli_shown(cli_file_name(&o), shown));
     printf("format:       %s\n", format);
     printf("rows:         %zu\n", line.row_count);
     printf("paths:        %zu\n", line.path_count);

@@ -13,14 +13,15 @@ static void render_help(void)
 {
     puts("usage: 3dgen render FILE -o OUT.png [options]\n"
          "  --size WxH            image size (default 500x500; 300x300 with --layout)\n"
-         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start);\n"
-         "                        a fraction such as 4.5 puts the eye between rows\n"
+         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start),\n"
+         "                        K from 1 to the next-to-last row; a fraction such as 4.5\n"
+         "                        puts the eye between rows\n"
          "  --look front|back     view direction along the path\n"
          "  --turn YAW,PITCH      look around from the eye, degrees (as dragging in the viewer)\n"
          "  --view front|back|left|right   the thesis's external views\n"
          "  --zoom F              zoom factor (Zoom IN is 2, Zoom OUT 0.5)\n"
          "  --rotate AX,AY,AZ     spin the model about the world axes, degrees\n"
-         "  --eye X,Y,Z --aim X,Y,Z [--up X,Y,Z]   any other camera\n"
+         "  --eye X,Y,Z --aim X,Y,Z [--up X,Y,Z]   any other camera (each from -1e7 to 1e7)\n"
          "  --fov DEG             vertical field of view (default 90)\n"
          "  --layout              render the layout window instead\n"
          "  --preset default|seed seed reproduces the thesis program\n"
@@ -28,10 +29,13 @@ static void render_help(void)
          "  --lod on|off          fewer ring sides where the tube is small on screen (default on)\n"
          "  --inner-cull on|off   from outside: skip the wall's inner face where it\n"
          "                        can only be hidden (default on)\n"
-         "  --two-sided on|off  --marks on|off  --background R,G,B\n"
+         "  --two-sided on|off  --marks on|off\n"
+         "  --background R,G,B    0 to 1 each; the layout window's too (not with the wireframe,\n"
+         "                        depth or overdraw stage, whose backgrounds are fixed)\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
-         "  --threads N           worker threads (images are identical for any N)");
+         "  --threads N           worker threads (images are identical for any N)\n"
+         "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
 }
 
 /* Renders the options' image into fb. 0, or an exit code. */
@@ -50,7 +54,7 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
     tg_pool *pool = cli_pool(o);
     ctx.executor = tg_pool_executor(pool);
     int rc = 0;
-    if (o->layout) tg_render_layout(&ctx, &scene, &view);
+    if (o->layout) tg_render_layout_on(&ctx, &scene, &view, cli_layout_background(o));
     else rc = tg_render_main(&ctx, &scene, &view, &style);
     tg_context_free(&ctx);
     tg_pool_destroy(pool);

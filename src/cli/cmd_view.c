@@ -28,7 +28,10 @@ int cmd_view(int argc, char **argv, int first)
     cli_options o;
     if (cli_parse(&o, "view", argc, argv, first, VIEW_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen [view] [FILE] [--preset default|seed] [--sides N] [--geometry seed|auto] ...\n"
+        puts("usage: 3dgen [view] [FILE] [--preset default|seed] [--sides N] [--geometry seed|auto]\n"
+             "       [--normals seed|smooth] [--lod on|off] [--two-sided on|off] [--marks on|off]\n"
+             "       [--background R,G,B] [--threads N]\n"
+             "  FILE - reads standard input; -- ends the options.\n"
              "  Opens the main window and the layout window. With no FILE, the built-in\n"
              "  digestive model. Press H in the window for the keys.");
         return EXIT_OK;

@@ -13,6 +13,7 @@ static void usage(FILE *f)
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
+          "FILE may be - for standard input; -- ends the options (for a file named -x.txt).\n"
           "Run '3dgen <command> --help' for a command's options.\n",
           f);
 }
@@ -35,12 +36,16 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "export")) return cmd_export(argc, argv);
     if (!strcmp(cmd, "view")) return cmd_view(argc, argv, 2);
     if (!strcmp(cmd, "explain")) return cmd_explain(argc, argv);
-    /* `3dgen FILE` opens the viewer (and reports a file that will not load). */
+    /* `3dgen FILE` opens the viewer (and reports a file that will not load);
+     * so do `3dgen -` (standard input) and `3dgen -- FILE`. */
+    if (!strcmp(cmd, "-") || !strcmp(cmd, "--")) return cmd_view(argc, argv, 1);
     if (cmd[0] != '-') {
         FILE *f = fopen(cmd, "rb");
         if (f) fclose(f);
         if (f || strchr(cmd, '.') || strchr(cmd, '/')) return cmd_view(argc, argv, 1);
     }
-    fprintf(stderr, "3dgen: unknown command '%s' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)\n", cmd);
+    char shown[CLI_SHOWN];
+    fprintf(stderr, "3dgen: unknown command '%s' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)\n",
+            cli_shown(cmd, shown));
     return EXIT_USAGE;
 }

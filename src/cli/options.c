@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "3dgen/text.h"
 #include "cli.h"
 
 int cli_usage_error(const cli_options *o, const char *fmt, ...)
@@ -20,23 +21,28 @@ int cli_usage_error(const cli_options *o, const char *fmt, ...)
     return -1;
 }
 
-static int parse_long(const char *s, long lo, long hi, long *out)
+const char *cli_shown(const char *text, char buf[CLI_SHOWN])
 {
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (errno || end == s || *end || v < lo || v > hi) return -1;
+    return tg_escape_text(text, strlen(text), CLI_SHOWN, buf, CLI_SHOWN);
+}
+
+/* Every number an option takes is read as centreline files read theirs
+ * (tg_parse_decimal): decimal only, so 0x10, inf, nan and " 5" are refused
+ * everywhere, not accepted by one option and refused by a file. */
+static int parse_double(const char *s, double lo, double hi, double *out)
+{
+    double v;
+    if (tg_parse_decimal(s, strlen(s), &v) != 0 || !(v >= lo && v <= hi)) return -1;
     *out = v;
     return 0;
 }
 
-static int parse_double(const char *s, double lo, double hi, double *out)
+/* A whole number: the same reading, and no fraction. */
+static int parse_long(const char *s, long lo, long hi, long *out)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(s, &end);
-    if (errno || end == s || *end || !(v >= lo && v <= hi)) return -1;
-    *out = v;
+    double v;
+    if (parse_double(s, (double)lo, (double)hi, &v) != 0 || v != floor(v)) return -1;
+    *out = (long)v;
     return 0;
 }
 
@@ -110,123 +116,130 @@ static int allowed_option(const char *allowed, const char *name)
 }
 
 static const char *const ON_OFF[] = {"off", "on"};
+static const char *const STAGE_NAMES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
 
 /* One option with its value; returns -1 after printing an error. */
 static int apply(cli_options *o, const char *name, const char *value)
 {
+    char buf[CLI_SHOWN];
+    const char *shown = cli_shown(value, buf);  /* the value as messages quote it */
     static const char *const LOOKS[] = {"front", "back"};
     static const char *const VIEWS[] = {"front", "back", "left", "right"};
     static const char *const PRESETS[] = {"default", "seed"};
     static const char *const GEOMETRIES[] = {"seed", "auto"};
     static const char *const NORMALS[] = {"seed", "smooth"};
-    static const char *const STAGES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
     double t[3];
     long n;
     int k;
     if (!strcmp(name, "-o") || !strcmp(name, "--output")) { o->output = value; return 0; }
     if (!strcmp(name, "--size")) {
         if (parse_size(value, &o->width, &o->height) != 0)
-            return cli_usage_error(o, "--size: expected WIDTHxHEIGHT from 1x1 to %dx%d, found '%s'", TG_MAX_SIZE, TG_MAX_SIZE, value);
+            return cli_usage_error(o, "--size: expected WIDTHxHEIGHT from 1x1 to %dx%d, found '%s'", TG_MAX_SIZE, TG_MAX_SIZE, shown);
         o->size_given = 1;
         return 0;
     }
     if (!strcmp(name, "--at")) {
-        if (parse_double(value, 1, 2e9, &o->at) != 0) return cli_usage_error(o, "--at: expected a row number from 1, found '%s'", value);
+        /* Which rows exist depends on the file: cli_view says (exit 1, as for any row the file lacks). */
+        if (parse_double(value, -1e300, 1e300, &o->at) != 0)
+            return cli_usage_error(o, "--at: expected a row number such as 4 or 4.5, found '%s'", shown);
         o->at_given = 1;
         return 0;
     }
     if (!strcmp(name, "--turn")) {
         double t2[2];
         if (parse_list(value, 2, -360, 360, t2) != 0 || t2[1] < -89 || t2[1] > 89)
-            return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees (pitch from -89 to 89), found '%s'", value);
+            return cli_usage_error(o, "--turn: expected YAW,PITCH in degrees (pitch from -89 to 89), found '%s'", shown);
         o->turn[0] = t2[0], o->turn[1] = t2[1];
         return 0;
     }
     if (!strcmp(name, "--look")) {
-        if ((k = parse_word(value, LOOKS, 2)) < 0) return cli_usage_error(o, "--look: expected front or back, found '%s'", value);
+        if ((k = parse_word(value, LOOKS, 2)) < 0) return cli_usage_error(o, "--look: expected front or back, found '%s'", shown);
         o->look_back = k;
         return 0;
     }
     if (!strcmp(name, "--view")) {
-        if ((k = parse_word(value, VIEWS, 4)) < 0) return cli_usage_error(o, "--view: expected front, back, left or right, found '%s'", value);
+        if ((k = parse_word(value, VIEWS, 4)) < 0) return cli_usage_error(o, "--view: expected front, back, left or right, found '%s'", shown);
         o->view_kind = (tg_view_kind)(TG_VIEW_FRONT + k);
         o->view_given = 1;
         return 0;
     }
     if (!strcmp(name, "--zoom")) {
-        if (parse_double(value, 0.001, 1000, &o->zoom) != 0) return cli_usage_error(o, "--zoom: expected a factor from 0.001 to 1000, found '%s'", value);
+        if (parse_double(value, 0.001, 1000, &o->zoom) != 0) return cli_usage_error(o, "--zoom: expected a factor from 0.001 to 1000, found '%s'", shown);
         return 0;
     }
     if (!strcmp(name, "--fov")) {
-        if (parse_double(value, 1, 179, &o->fovy) != 0) return cli_usage_error(o, "--fov: expected degrees from 1 to 179, found '%s'", value);
+        if (parse_double(value, 1, 179, &o->fovy) != 0) return cli_usage_error(o, "--fov: expected degrees from 1 to 179, found '%s'", shown);
         return 0;
     }
     if (!strcmp(name, "--rotate")) {
-        if (parse_triple(value, -1e6, 1e6, o->rotate) != 0) return cli_usage_error(o, "--rotate: expected AX,AY,AZ in degrees, found '%s'", value);
+        if (parse_triple(value, -1e6, 1e6, o->rotate) != 0) return cli_usage_error(o, "--rotate: expected AX,AY,AZ in degrees, found '%s'", shown);
         return 0;
     }
     if (!strcmp(name, "--eye") || !strcmp(name, "--aim") || !strcmp(name, "--up")) {
-        if (parse_triple(value, -1e7, 1e7, t) != 0) return cli_usage_error(o, "%s: expected X,Y,Z, found '%s'", name, value);
+        /* The limit of a file's coordinates (TG_MAX_COORD), said as the parser says it. */
+        if (parse_triple(value, -TG_MAX_COORD, TG_MAX_COORD, t) != 0)
+            return cli_usage_error(o, "%s: expected X,Y,Z each from -1e7 to 1e7, found '%s'", name, shown);
         if (name[2] == 'e') o->eye = vec(t), o->eye_given = 1;
         else if (name[2] == 'a') o->aim = vec(t), o->aim_given = 1;
         else o->up = vec(t), o->up_given = 1;
         return 0;
     }
     if (!strcmp(name, "--preset")) {
-        if ((k = parse_word(value, PRESETS, 2)) < 0) return cli_usage_error(o, "--preset: expected default or seed, found '%s'", value);
+        if ((k = parse_word(value, PRESETS, 2)) < 0) return cli_usage_error(o, "--preset: expected default or seed, found '%s'", shown);
         o->preset = (tg_preset)k;
         return 0;
     }
     if (!strcmp(name, "--sides")) {
         if (parse_long(value, TG_MIN_SIDES, TG_MAX_SIDES, &n) != 0)
-            return cli_usage_error(o, "--sides: expected a whole number from %d to %d, found '%s'", TG_MIN_SIDES, TG_MAX_SIDES, value);
+            return cli_usage_error(o, "--sides: expected a whole number from %d to %d, found '%s'", TG_MIN_SIDES, TG_MAX_SIDES, shown);
         o->sides = (int)n;
         return 0;
     }
     if (!strcmp(name, "--geometry")) {
-        if ((o->geometry = parse_word(value, GEOMETRIES, 2)) < 0) return cli_usage_error(o, "--geometry: expected seed or auto, found '%s'", value);
+        if ((o->geometry = parse_word(value, GEOMETRIES, 2)) < 0) return cli_usage_error(o, "--geometry: expected seed or auto, found '%s'", shown);
         return 0;
     }
     if (!strcmp(name, "--normals")) {
-        if ((o->normals = parse_word(value, NORMALS, 2)) < 0) return cli_usage_error(o, "--normals: expected seed or smooth, found '%s'", value);
+        if ((o->normals = parse_word(value, NORMALS, 2)) < 0) return cli_usage_error(o, "--normals: expected seed or smooth, found '%s'", shown);
         return 0;
     }
     if (!strcmp(name, "--lod") || !strcmp(name, "--inner-cull")) {
-        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, value);
+        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, shown);
         if (name[2] == 'l') o->lod = k;
         else o->inner_cull = k;
         return 0;
     }
     if (!strcmp(name, "--two-sided") || !strcmp(name, "--marks")) {
-        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, value);
+        if ((k = parse_word(value, ON_OFF, 2)) < 0) return cli_usage_error(o, "%s: expected on or off, found '%s'", name, shown);
         if (name[2] == 't') o->two_sided = k;
         else o->marks = k;
         return 0;
     }
     if (!strcmp(name, "--background")) {
-        if (parse_triple(value, 0, 1, t) != 0) return cli_usage_error(o, "--background: expected R,G,B from 0 to 1, found '%s'", value);
+        if (parse_triple(value, 0, 1, t) != 0) return cli_usage_error(o, "--background: expected R,G,B from 0 to 1, found '%s'", shown);
         o->background = (tg_color){(float)t[0], (float)t[1], (float)t[2], 1};
         o->background_given = 1;
         return 0;
     }
     if (!strcmp(name, "--stage")) {
-        if ((k = parse_word(value, STAGES, 7)) < 0)
-            return cli_usage_error(o, "--stage: expected wireframe, depth, normals, flat, unlit or overdraw, found '%s'", value);
+        if ((k = parse_word(value, STAGE_NAMES, 7)) < 0)
+            return cli_usage_error(o, "--stage: expected wireframe, depth, normals, flat, unlit or overdraw, found '%s'", shown);
         o->stage = (tg_stage)k;
         return 0;
     }
     if (!strcmp(name, "--every")) {
-        if (parse_long(value, 1, 1000000, &n) != 0) return cli_usage_error(o, "--every: expected a whole number from 1 to 1000000, found '%s'", value);
+        if (parse_long(value, 1, 1000000, &n) != 0) return cli_usage_error(o, "--every: expected a whole number from 1 to 1000000, found '%s'", shown);
         o->every = (int)n;
         return 0;
     }
     if (!strcmp(name, "--per-row")) {
-        if (parse_long(value, 1, 1000, &n) != 0) return cli_usage_error(o, "--per-row: expected frames per row from 1 to 1000, found '%s'", value);
+        if (parse_long(value, 1, 1000, &n) != 0) return cli_usage_error(o, "--per-row: expected frames per row from 1 to 1000, found '%s'", shown);
         o->per_row = (int)n;
         return 0;
     }
     if (!strcmp(name, "--path")) {
-        if (parse_long(value, 1, 100000000L, &n) != 0) return cli_usage_error(o, "--path: expected a path number from 1, found '%s'", value);
+        if (parse_long(value, -2000000000L, 2000000000L, &n) != 0)  /* the range is the file's: cmd_fly checks it */
+            return cli_usage_error(o, "--path: expected a whole path number, found '%s'", shown);
         o->path = (int)n;
         return 0;
     }
@@ -234,29 +247,30 @@ static int apply(cli_options *o, const char *name, const char *value)
         const char *colon = strchr(value, ':');
         long a, b;
         char first[32];
-        if (!colon || (size_t)(colon - value) >= sizeof first) return cli_usage_error(o, "--frames: expected A:B, found '%s'", value);
+        if (!colon || (size_t)(colon - value) >= sizeof first) return cli_usage_error(o, "--frames: expected A:B, found '%s'", shown);
         memcpy(first, value, (size_t)(colon - value));
         first[colon - value] = 0;
-        if (parse_long(first, 1, 2000000000L, &a) != 0 || parse_long(colon + 1, 1, 2000000000L, &b) != 0 || b < a)
-            return cli_usage_error(o, "--frames: expected A:B with 1 <= A <= B, found '%s'", value);
+        /* Which frames exist depends on the file and --per-row: cmd_fly checks A and B against them. */
+        if (parse_long(first, -2000000000L, 2000000000L, &a) != 0 || parse_long(colon + 1, -2000000000L, 2000000000L, &b) != 0 || b < a)
+            return cli_usage_error(o, "--frames: expected A:B, whole frame numbers with A <= B, found '%s'", shown);
         o->frame_first = (int)a, o->frame_last = (int)b, o->frames_given = 1;
         return 0;
     }
     if (!strcmp(name, "--fill-rule")) {
         static const char *const RULES[] = {"none", "top-left"};
-        if ((k = parse_word(value, RULES, 2)) < 0) return cli_usage_error(o, "--fill-rule: expected top-left or none, found '%s'", value);
+        if ((k = parse_word(value, RULES, 2)) < 0) return cli_usage_error(o, "--fill-rule: expected top-left or none, found '%s'", shown);
         o->fill_rule = k;
         return 0;
     }
     if (!strcmp(name, "--pixel")) {
         double t2[2];
         if (parse_list(value, 2, 0, TG_MAX_SIZE - 1, t2) != 0 || t2[0] != (int)t2[0] || t2[1] != (int)t2[1])
-            return cli_usage_error(o, "--pixel: expected X,Y in whole pixels from the top-left corner, found '%s'", value);
+            return cli_usage_error(o, "--pixel: expected X,Y in whole pixels from the top-left corner, found '%s'", shown);
         o->pixel[0] = (int)t2[0], o->pixel[1] = (int)t2[1], o->pixel_given = 1;
         return 0;
     }
     if (!strcmp(name, "--threads")) {
-        if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
+        if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", shown);
         o->threads = (int)n;
         return 0;
     }
@@ -271,15 +285,21 @@ static int takes_value(const char *name)
 int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first, const char *allowed)
 {
     defaults(o, command);
+    char shown[CLI_SHOWN];
+    int options_ended = 0;  /* after "--" every argument is a file name, "-x.txt" too */
     for (int i = first; i < argc; i++) {
         const char *a = argv[i];
-        if (a[0] != '-' || a[1] == 0) {
-            if (o->file) return cli_usage_error(o, "expected one model file, found a second: '%s'", a);
+        if (!options_ended && !strcmp(a, "--")) {
+            options_ended = 1;
+            continue;
+        }
+        if (options_ended || a[0] != '-' || a[1] == 0) {  /* "-" alone: standard input */
+            if (o->file) return cli_usage_error(o, "expected one model file, found a second: '%s'", cli_shown(a, shown));
             o->file = a;
             continue;
         }
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { o->help = 1; continue; }
-        if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", a);
+        if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", cli_shown(a, shown));
         if (!strcmp(a, "--layout")) { o->layout = 1; continue; }
         if (!strcmp(a, "--json")) { o->json = 1; continue; }
         if (takes_value(a)) {
@@ -293,6 +313,10 @@ int cli_parse(cli_options *o, const char *command, int argc, char **argv, int fi
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
     if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
+    if (o->up_given && !o->eye_given) return cli_usage_error(o, "--up: expected it with --eye and --aim, found no --eye");
+    if (o->background_given && (o->stage == TG_STAGE_WIREFRAME || o->stage == TG_STAGE_DEPTH || o->stage == TG_STAGE_OVERDRAW))
+        return cli_usage_error(o, "--background and --stage %s: expected one of them (the %s stage has a fixed background), found both",
+                               STAGE_NAMES[o->stage], STAGE_NAMES[o->stage]);
     if (o->layout && !o->size_given) o->width = o->height = 300;
     return 0;
 }
@@ -307,6 +331,11 @@ tg_style cli_style(const cli_options *o)
     s.lod = o->lod;
     s.inner_cull = o->inner_cull;
     return s;
+}
+
+tg_color cli_layout_background(const cli_options *o)
+{
+    return o->background_given ? o->background : (tg_color){0, 0, 0, 1};
 }
 
 /* A number as the user would write it: 28, 4.5. */
@@ -335,9 +364,10 @@ int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
         return 0;
     }
     double at = o->at_given ? o->at - 1 : 0;   /* 0-based, maybe between rows */
-    size_t row = (size_t)floor(at);
+    int in_file = at >= 0 && at < (double)line->row_count;  /* else no row: said below, as for the last row */
+    size_t row = in_file ? (size_t)floor(at) : 0;
     int between = at != floor(at);
-    for (size_t p = 0; p < line->path_count && row < line->row_count; p++) {
+    for (size_t p = 0; p < line->path_count && in_file; p++) {
         const tg_path *path = &line->paths[p];
         if (row < path->first || row >= path->first + path->count) continue;
         /* The eye may go from the first row to the one before the last. */
@@ -389,21 +419,56 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
     return 0;
 }
 
+const char *cli_file_name(const cli_options *o) { return strcmp(o->file, "-") ? o->file : "<stdin>"; }
+
+/* FILE "-": the centreline from standard input, read whole (up to the
+ * parser's file limit) and parsed as "<stdin>". */
+static int load_stdin(tg_centreline *line, tg_error *err)
+{
+    size_t cap = 1 << 16, n = 0, got;
+    char *buf = malloc(cap);
+    while (buf && (got = fread(buf + n, 1, cap - n, stdin)) > 0) {
+        n += got;
+        if (n < cap) continue;
+        if (cap >= TG_MAX_FILE) {
+            snprintf(err->message, sizeof err->message, "<stdin>:1:1: expected a file of at most %u MiB, found a larger one",
+                     TG_MAX_FILE >> 20);
+            free(buf);
+            return -1;
+        }
+        char *bigger = realloc(buf, cap * 2);
+        if (!bigger) free(buf);
+        buf = bigger;
+        cap *= 2;
+    }
+    if (!buf || ferror(stdin)) {
+        snprintf(err->message, sizeof err->message, "<stdin>: cannot read: %s", buf ? strerror(errno) : "out of memory");
+        free(buf);
+        return -1;
+    }
+    int rc = tg_centreline_parse(buf, n, "<stdin>", line, err);
+    free(buf);
+    return rc;
+}
+
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
     tg_error err;
-    if (tg_centreline_load(o->file, line, &err) != 0) {
+    int rc = strcmp(o->file, "-") ? tg_centreline_load(o->file, line, &err) : load_stdin(line, &err);
+    if (rc != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }
-    return cli_build_tube(o, line, tube, o->file);
+    char shown[CLI_SHOWN];
+    return cli_build_tube(o, line, tube, cli_shown(cli_file_name(o), shown));
 }
 
 int cli_check_png_output(const cli_options *o, const char *path)
 {
     size_t n = strlen(path);
     if (n < 5 || strcmp(path + n - 4, ".png") != 0) {
-        cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", path);
+        char shown[CLI_SHOWN];
+        cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", cli_shown(path, shown));
         return EXIT_USAGE;
     }
     return cli_check_output_directory(o, path);
@@ -413,7 +478,8 @@ int cli_check_directory(const cli_options *o, const char *dir)
 {
     struct stat st;
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "3dgen %s: expected an existing directory, found no directory '%s'\n", o->command, dir);
+        char shown[CLI_SHOWN];
+        fprintf(stderr, "3dgen %s: expected an existing directory, found no directory '%s'\n", o->command, cli_shown(dir, shown));
         return EXIT_INPUT;
     }
     return EXIT_OK;

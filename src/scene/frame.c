@@ -143,8 +143,13 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
  * box, so that depth shows; the marker then faces that eye. */
 void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v)
 {
+    tg_render_layout_on(ctx, s, v, (tg_color){0, 0, 0, 1});
+}
+
+void tg_render_layout_on(tg_context *ctx, const tg_scene *s, const tg_view *v, tg_color background)
+{
     tg_framebuffer *fb = ctx->fb;
-    tg_framebuffer_clear(fb, (tg_color){0, 0, 0, 1});
+    tg_framebuffer_clear(fb, background);
     const tg_bounds *b = &s->centres;
     tg_vec3 m = tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
     double d = 1.5 * fabs(m.y - b->max.y);
