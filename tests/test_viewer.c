@@ -270,6 +270,28 @@ static void test_spin_fly_and_other_keys(void **state)
     assert_false(f->v.slow_motion);
 }
 
+/* Issue 21: 64 presses of '.' doubled the step past size_t to 0 triangles a
+ * tick, and ',' could not bring it back. It stops at TG_SLOW_STEP_MAX. */
+static void test_slow_motion_speed_is_clamped(void **state)
+{
+    fixture *f = *state;
+    tg_viewer_key(&f->v, 't');
+    for (int i = 0; i < 64; i++) tg_viewer_key(&f->v, '.');
+    assert_int_equal(f->v.slow_step, TG_SLOW_STEP_MAX);
+    assert_string_equal(f->v.message, "Slow motion: 1048576 triangles per tick (the most)");
+    size_t before = f->v.slow_budget;
+    tg_viewer_tick(&f->v, 1.0 / 30.0);
+    assert_int_equal(f->v.slow_budget - before, TG_SLOW_STEP_MAX);  /* the frame still grows */
+    tg_viewer_key(&f->v, ',');
+    assert_int_equal(f->v.slow_step, TG_SLOW_STEP_MAX / 2);
+    assert_string_equal(f->v.message, "Slow motion: 524288 triangles per tick");
+    for (int i = 0; i < 64; i++) tg_viewer_key(&f->v, ',');
+    assert_int_equal(f->v.slow_step, 1);
+    assert_string_equal(f->v.message, "Slow motion: 1 triangle per tick (the fewest)");
+    tg_viewer_key(&f->v, '.');
+    assert_int_equal(f->v.slow_step, 2);
+}
+
 static void test_drag_orbits_outside_and_looks_around_inside(void **state)
 {
     fixture *f = *state;
@@ -308,6 +330,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup(test_three_up_presses_put_the_eye_at_row_4, fresh),
+        cmocka_unit_test_setup(test_slow_motion_speed_is_clamped, fresh),
         cmocka_unit_test_setup(test_back_swaps_eye_and_aim_and_up_follows_it, fresh),
         cmocka_unit_test_setup(test_menu_items_do_what_the_thesis_says, fresh),
         cmocka_unit_test_setup(test_zoom_in_then_out_restores_the_view, fresh),

@@ -48,7 +48,7 @@ static const char *const HELP[] = {
     "drag           look around / orbit",
     "S              depth, normals, wireframe stages",
     "T              slow motion: fill triangle by triangle",
-    ", .            slow motion slower / faster",
+    ", .            slow motion slower / faster (1 to 2^20 a tick)",
     "P              save main and layout as PNG",
     "L              show or hide the layout window",
     "H F1           this help",

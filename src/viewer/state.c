@@ -239,10 +239,11 @@ void tg_viewer_key(tg_viewer *v, int key)
                                         : "Slow motion off");
         break;
     case ',': case '.': {
-        if (key == '.') v->slow_step *= 2;
-        else if (v->slow_step > 1) v->slow_step /= 2;
+        if (key == '.' && v->slow_step < TG_SLOW_STEP_MAX) v->slow_step *= 2;
+        else if (key == ',' && v->slow_step > 1) v->slow_step /= 2;
         char msg[64];
-        snprintf(msg, sizeof msg, "Slow motion: %zu triangles per tick", v->slow_step);
+        snprintf(msg, sizeof msg, "Slow motion: %zu triangle%s per tick%s", v->slow_step, v->slow_step == 1 ? "" : "s",
+                 v->slow_step == TG_SLOW_STEP_MAX ? " (the most)" : v->slow_step == 1 ? " (the fewest)" : "");
         tg_viewer_say(v, msg);
         break;
     }

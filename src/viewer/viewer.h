@@ -86,9 +86,14 @@ typedef struct tg_viewer {
     int stage_index;           /* the stage views cycled by S */
     int slow_motion;           /* T: the frame fills triangle by triangle */
     size_t slow_budget;        /* triangles shown so far */
-    size_t slow_step;          /* triangles added per tick (< and > change it) */
+    size_t slow_step;          /* triangles added per tick (, and . change it), 1 to TG_SLOW_STEP_MAX */
     int slow_done;             /* the whole frame is drawn */
 } tg_viewer;
+
+/* The most triangles slow motion adds in a tick: 2^20, 31 million a second,
+ * more than a whole frame of the digestive model at full detail. Doubling
+ * without a limit wrapped to 0 after 64 presses and froze the frame. */
+#define TG_SLOW_STEP_MAX ((size_t)1 << 20)
 
 void tg_viewer_init(tg_viewer *v, const tg_scene *scene, tg_style style, int width, int height);
 void tg_viewer_key(tg_viewer *v, int key);
