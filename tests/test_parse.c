@@ -165,7 +165,7 @@ static void test_numbers_separators_line_endings_and_spaces_are_named(void **sta
     ERR("0 0 0 0.5\r\n0 1\r0 0.5\r\n", "t.txt:2:4: expected LF or CRLF line endings, found CR alone");
     /* An old Mac file longer than a line may be is still named for its line endings. */
     static char mac[3 * TG_MAX_LINE];
-    for (size_t i = 0; i + 1 < sizeof mac; i += 10) memcpy(mac + i, i % 20 ? "0 1 0 0.5\r" : "0 0 0 0.5\r", 10);
+    for (size_t i = 0; i + 10 < sizeof mac; i += 10) memcpy(mac + i, i % 20 ? "0 1 0 0.5\r" : "0 0 0 0.5\r", 10);
     ERR(mac, "t.txt:1:10: expected LF or CRLF line endings, found CR alone");
     ERR("0 0 0 0.5\n0\xc2\xa0" "1 0 0.5\n", "t.txt:2:2: expected white space or a comma, found a non-breaking space (UTF-8 C2 A0)");
     ERR("0 0 0\xa0" "0.5\n0 1 0 0.5\n", "t.txt:1:6: expected white space or a comma, found a non-breaking space (Latin-1 byte A0)");
