@@ -147,8 +147,8 @@ static int is_word(const token *t, const char *word)
 static size_t foreign_separator(const token *t)
 {
     size_t i = 0;
-    while (i < t->length && strchr("0123456789.+-eE", t->text[i])) i++;
-    return i > 0 && i < t->length && strchr(";:|", t->text[i]) ? i : 0;
+    while (i < t->length && t->text[i] && strchr("0123456789.+-eE", t->text[i])) i++;  /* (no NUL: check_text) */
+    return i > 0 && i < t->length && t->text[i] && strchr(";:|", t->text[i]) ? i : 0;
 }
 
 static int separator_error(parser *p, const token *t, size_t k)
