@@ -30,7 +30,7 @@ static void render_help(void)
          "  --inner-cull on|off   from outside: skip the wall's inner face where it\n"
          "                        can only be hidden (default on)\n"
          "  --two-sided on|off  --marks on|off\n"
-         "  --background R,G,B    0 to 1 each; the layout window's too (not with the wireframe,\n"
+         "  --background R,G,B    0 to 1 each, --layout images too (not with the wireframe,\n"
          "                        depth or overdraw stage, whose backgrounds are fixed)\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
