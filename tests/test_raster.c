@@ -158,7 +158,7 @@ static void test_random_triangles_stay_inside_framebuffer(void **state)
     assert_non_null(over);
     memset(color, 0xA5, n * 4 + 2 * GUARD);
     for (size_t i = 0; i < n + 2 * GUARD; i++) depth[i] = 0x5A5A5A5Au;
-    tg_framebuffer fb = {FW, FH, color + GUARD, depth + GUARD, over + GUARD};
+    tg_framebuffer fb = {.width = FW, .height = FH, .color = color + GUARD, .depth = depth + GUARD, .overdraw = over + GUARD};
     tg_framebuffer_clear(&fb, (tg_color){0, 0, 0, 1});
     tg_context ctx;
     tg_context_init(&ctx, &fb);

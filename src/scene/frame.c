@@ -135,7 +135,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
 }
 
 /* The layout window (program-facts.md, "Camera and windows"): no
- * lighting, black, a white line between each pair of row centres and a
+ * lighting, black (or the caller's --background), a white line between each pair of row centres and a
  * yellow square at the main camera's eye.
  *
  * seed: exactly the thesis's window_display1. gluPerspective(90, w/h, 0.1,
@@ -221,10 +221,10 @@ static void draw_marker(tg_context *ctx, const layout_frame *f, tg_vec3 e)
     ctx->depth_test = depth_test;
 }
 
-void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st)
+void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st, tg_color background)
 {
     tg_framebuffer *fb = ctx->fb;
-    tg_framebuffer_clear(fb, (tg_color){0, 0, 0, 1});
+    tg_framebuffer_clear(fb, background);
     tg_vec3 main_eye = tg_view_camera(s, v).eye;
     layout_frame f = layout_frame_for(s, st->preset, main_eye);
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
