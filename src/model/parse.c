@@ -14,6 +14,7 @@
  * and nothing half-built is returned. One pass, O(n) time and memory.
  */
 #include "3dgen/model.h"
+#include "precision.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -296,6 +297,25 @@ static int field_value(parser *p, const token *tok, int f, double *v)
     return 0;
 }
 
+/* Radii and centres that float, in which the mesh is made, cannot hold. */
+static int check_precision(parser *p, const token *tok, const tg_row *r)
+{
+    static const int radius_fields[] = {F_RADIUS, F_MAJOR, F_MINOR};
+    char least[200], q[40];
+    for (int k = 0; k < 3; k++) {
+        int i = p->field_column[radius_fields[k]];
+        double radius = radius_fields[k] == F_MINOR ? r->minor : r->major;
+        if (i < 0 || radius >= tg_least_radius(r->x, r->y, r->z)) continue;
+        tg_least_radius_text(r->x, r->y, r->z, least, sizeof least);
+        return fail(p, tok[i].column, "expected %s, found %s", least, quoted(&tok[i], q, sizeof q));
+    }
+    if (p->out->row_count > p->path_start && tg_centres_merge_in_float(r - 1, r))
+        return fail(p, tok[p->field_column[F_X]].column,
+                    "expected a centre apart from the previous row's (line %d) in single precision, found one that rounds "
+                    "to the same point", r[-1].line);
+    return 0;
+}
+
 static int add_row(parser *p, const token *tok, int count, size_t line_length)
 {
     tg_centreline *c = p->out;
@@ -325,6 +345,7 @@ static int add_row(parser *p, const token *tok, int count, size_t line_length)
             return fail(p, tok[p->field_column[F_X]].column,
                         "expected a centre different from the previous row's (line %d), found the same point", prev->line);
     }
+    if (check_precision(p, tok, r) != 0) return -1;
     c->row_count++;
     return 0;
 }

@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "precision.h"
 #include "rings.h"
 
 #define MARK_FROM 184.0
@@ -682,6 +683,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
                  TG_MAX_SIDES, o->sides);
         return -1;
     }
+    if (tg_check_precision(c, err) != 0) return -1;  /* files are checked as read; this is for code */
     tg_ring_list rings;
     if (make_rings(c, o, &rings) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
