@@ -34,7 +34,9 @@ typedef struct tg_style {
     tg_preset preset;
     int two_sided;
     int specular;
-    int fit_far;          /* far plane fitted to the model (default) or the thesis's 200 */
+    int fit_camera;       /* 1 (default): external views framed on the model's bounding sphere,
+                             near and far planes from its size and the eye's distance, so any
+                             units give the same image; 0: the thesis's placement, 0.1 and 200 */
     tg_color background;
     tg_stage stage;
     int top_left_rule;    /* 0 only for the classroom exercise: shared edges drawn twice */
@@ -48,6 +50,8 @@ typedef struct tg_scene {
     const tg_centreline *line;
     const tg_tube *tube;
     tg_bounds centres;    /* bounding box of the row centres (the thesis's min/max/mid) */
+    tg_vec3 sphere_centre;/* a sphere holding every mesh vertex: the middle of their box ... */
+    double sphere_radius; /* ... and its half diagonal (of the centres' box without a tube) */
 } tg_scene;
 
 typedef struct tg_camera { tg_vec3 eye, aim, up; } tg_camera;
@@ -60,6 +64,11 @@ tg_tube_options tg_preset_tube_options(tg_preset preset, const tg_centreline *li
 
 /* Eye, aim and up of a view (program-facts.md, "Camera and windows"). */
 tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
+/* The camera a style gives a view in an image of aspect width / height: with
+ * fit_camera, an external view looks at the bounding sphere's centre from
+ * where the whole sphere fits the narrower field of view with a margin;
+ * otherwise, and for the other views, tg_view_camera's. */
+tg_camera tg_style_camera(const tg_scene *scene, const tg_view *view, const tg_style *style, double aspect);
 /* Renders the main window's image into ctx->fb, whose overdraw counter is
  * allocated here for the overdraw stage. Returns 0, or -1 out of memory. */
 int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);

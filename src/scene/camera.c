@@ -6,6 +6,11 @@
  * eye and the aim along the centreline between rows.
  * External: the aim at the middle of the centres' bounding box, up (0,1,0),
  * and the eye in front of, behind, left or right of the model.
+ *
+ * The thesis's external distances suit its models of about 10 units; the
+ * default preset instead frames the model's bounding sphere from the same
+ * four sides (tg_style_camera), so a model in metres or micrometres, or one
+ * with no height, is seen whole.
  */
 #include "3dgen/scene.h"
 
@@ -13,7 +18,21 @@
 
 tg_scene tg_scene_make(const tg_centreline *line, const tg_tube *tube)
 {
-    tg_scene s = {line, tube, tg_centreline_bounds(line)};
+    tg_scene s = {line, tube, tg_centreline_bounds(line), tg_v3(0, 0, 0), 0};
+    const tg_bounds *b = tube ? &tube->bounds : &s.centres;
+    double lo[3] = {b->min.x, b->min.y, b->min.z}, hi[3] = {b->max.x, b->max.y, b->max.z};
+    double centre[3], reach = 0, shift = 0;
+    for (int k = 0; k < 3; k++) {
+        double half = (hi[k] - lo[k]) / 2;
+        centre[k] = lo[k] + half;
+        reach += half * half;
+    }
+    s.sphere_centre = tg_v3((float)centre[0], (float)centre[1], (float)centre[2]);
+    /* The centre rounded to float moves by shift; the radius grows by it so
+     * that every vertex stays inside. */
+    double moved[3] = {s.sphere_centre.x - centre[0], s.sphere_centre.y - centre[1], s.sphere_centre.z - centre[2]};
+    for (int k = 0; k < 3; k++) shift += moved[k] * moved[k];
+    s.sphere_radius = sqrt(reach) + sqrt(shift);
     return s;
 }
 
@@ -68,6 +87,40 @@ static tg_camera external_camera(const tg_scene *s, tg_view_kind kind)
     default: c.eye = tg_v3(m.x - side, m.y, m.z); break;
     }
     return c;
+}
+
+/* The thesis's four sides: the direction from the model to the eye. */
+static tg_vec3 external_side(tg_view_kind kind)
+{
+    switch (kind) {
+    case TG_VIEW_FRONT: return tg_v3(0, 0, -1);
+    case TG_VIEW_BACK: return tg_v3(0, 0, 1);
+    case TG_VIEW_LEFT: return tg_v3(1, 0, 0);
+    default: return tg_v3(-1, 0, 0);
+    }
+}
+
+/* The whole bounding sphere in view: at distance D its silhouette's half
+ * angle is asin(R / D), so D = margin R / sin(h) for the narrower half field
+ * of view h (before zoom; zooming in then crops, as a lens would). */
+#define FRAME_MARGIN 1.05
+static tg_camera framed_camera(const tg_scene *s, const tg_view *v, double aspect)
+{
+    double half = v->fovy / 2.0;
+    double t = tg_sin_deg(half) / tg_cos_deg(half);
+    if (aspect < 1) t *= aspect;
+    double distance = FRAME_MARGIN * s->sphere_radius * sqrt(1 + t * t) / t;
+    tg_vec3 m = s->sphere_centre, side = external_side(v->kind);
+    tg_camera c = {m, m, tg_v3(0, 1, 0)};
+    c.eye = tg_v3((float)(m.x + side.x * distance), (float)(m.y + side.y * distance), (float)(m.z + side.z * distance));
+    return c;
+}
+
+tg_camera tg_style_camera(const tg_scene *s, const tg_view *v, const tg_style *st, double aspect)
+{
+    int external = v->kind != TG_VIEW_INTERNAL && v->kind != TG_VIEW_CUSTOM;
+    if (!st->fit_camera || !external) return tg_view_camera(s, v);
+    return framed_camera(s, v, aspect);
 }
 
 /* Looking around: the view direction turned by yaw about the camera's up

@@ -8,11 +8,6 @@
 
 #include <math.h>
 
-static tg_vec3 bounds_corner(const tg_bounds *b, int i)
-{
-    return tg_v3(i & 1 ? b->max.x : b->min.x, i & 2 ? b->max.y : b->min.y, i & 4 ? b->max.z : b->min.z);
-}
-
 /* gluPerspective with the field of view narrowed by the zoom factor:
  * cot(fov'/2) = zoom * cot(fov/2). */
 static tg_mat4 projection(const tg_view *v, double aspect, double n, double f)
@@ -22,16 +17,62 @@ static tg_mat4 projection(const tg_view *v, double aspect, double n, double f)
     return tg_frustum(-top * aspect, top * aspect, -top, top, n, f);
 }
 
-/* The far plane: the thesis's 200, or just past the farthest mesh corner. */
-static double far_plane(const tg_style *st, const tg_scene *s, tg_vec3 eye)
+static tg_mat4 model_spin(const tg_view *v)
 {
-    if (!st->fit_far) return 200.0;
-    double far = 0;
-    for (int i = 0; i < 8; i++) {
-        double d = tg_v3_length(tg_v3_sub(bounds_corner(&s->tube->bounds, i), eye));
-        if (d > far) far = d;
+    tg_mat4 m = tg_rotate((float)v->rotate[0], 1, 0, 0);
+    m = tg_mat4_mul(m, tg_rotate((float)v->rotate[1], 0, 1, 0));
+    return tg_mat4_mul(m, tg_rotate((float)v->rotate[2], 0, 0, 1));
+}
+
+/* The smallest tube radius of the rows the internal eye can be nearest:
+ * those of the segment it is on and of the next, which it looks along. */
+static double radius_at_eye(const tg_scene *s, const tg_view *v)
+{
+    const tg_path *p = &s->line->paths[v->path];
+    size_t first = v->at > 0 ? (size_t)floor(v->at) : 0, last = first + 2;
+    if (last > p->count - 1) last = p->count - 1;
+    double r = -1;
+    for (size_t i = first; i <= last; i++) {
+        const tg_row *row = &s->line->rows[p->first + i];
+        double ri = row->minor < row->major ? row->minor : row->major;
+        if (r < 0 || ri < r) r = ri;
     }
-    return far * 1.01 + 1.0;
+    return r;
+}
+
+/* How much farther than the near plane's depth the frustum's corners are. */
+static double corner_factor(const tg_view *v, double aspect)
+{
+    double half = v->fovy / 2.0;
+    double t = tg_sin_deg(half) / tg_cos_deg(half) / (v->zoom > 0 ? v->zoom : 1.0);
+    return sqrt(1 + t * t * (1 + aspect * aspect));
+}
+
+/* Near and far planes. seed: the thesis's 0.1 and 200, which suit its
+ * 10-unit models only. Fitted, so any units give the same image: inside
+ * the tube, the wall is at least the tube's radius from the eye, so a near
+ * plane whose corners are a quarter of that away never cuts it; outside,
+ * the near plane is just short of the model's bounding sphere (centre
+ * spun with the model), or a thousandth of its radius with the eye in it;
+ * the far plane is just past the sphere. */
+static void depth_range(const tg_style *st, const tg_scene *s, const tg_view *v, tg_vec3 eye, double aspect,
+                        int inside, double range[2])
+{
+    if (!st->fit_camera) {
+        range[0] = 0.1, range[1] = 200.0;
+        return;
+    }
+    tg_mat4 spin = model_spin(v);
+    tg_vec3 centre = tg_mat4_apply_point(&spin, s->sphere_centre);
+    double R = s->sphere_radius, corner = corner_factor(v, aspect);
+    double dx = (double)centre.x - eye.x, dy = (double)centre.y - eye.y, dz = (double)centre.z - eye.z;
+    double distance = sqrt(dx * dx + dy * dy + dz * dz);
+    range[1] = (distance + R) * 1.01;
+    if (inside) range[0] = 0.25 * radius_at_eye(s, v) / corner;
+    else {
+        range[0] = 0.9 * (distance - R) / corner;
+        if (range[0] < 1e-3 * R) range[0] = 1e-3 * R;
+    }
 }
 
 static void set_lights(tg_context *ctx, const tg_style *st)
@@ -58,13 +99,6 @@ static void set_lights(tg_context *ctx, const tg_style *st)
     }
     /* At the eye: position (0,0,0,1) given with the modelview of gluLookAt. */
     L->light[0].position = (tg_vec4){0, 0, 0, 1};
-}
-
-static tg_mat4 model_spin(const tg_view *v)
-{
-    tg_mat4 m = tg_rotate((float)v->rotate[0], 1, 0, 0);
-    m = tg_mat4_mul(m, tg_rotate((float)v->rotate[1], 0, 1, 0));
-    return tg_mat4_mul(m, tg_rotate((float)v->rotate[2], 0, 0, 1));
 }
 
 /* Depth stage: the z-buffer as grey, stretched over the range present
@@ -118,15 +152,17 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     tg_color bg = st->stage == TG_STAGE_WIREFRAME ? (tg_color){0, 0, 0, 1} : st->background;
     tg_clear(ctx, bg);
     ctx->stats = (tg_frame_stats){0, 0, 0};
-    tg_camera cam = tg_view_camera(s, v);
+    double aspect = (double)fb->width / fb->height, range[2];
+    tg_camera cam = tg_style_camera(s, v, st, aspect);
+    /* On the path, unspun: inside the tube (an eye at a row's centre). */
+    int inside = v->kind == TG_VIEW_INTERNAL && v->rotate[0] == 0 && v->rotate[1] == 0 && v->rotate[2] == 0;
+    depth_range(st, s, v, cam.eye, aspect, inside, range);
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
-    ctx->projection = projection(v, (double)fb->width / fb->height, 0.1, far_plane(st, s, cam.eye));
+    ctx->projection = projection(v, aspect, range[0], range[1]);
     ctx->modelview = tg_look_at(cam.eye, cam.aim, cam.up);
     set_lights(ctx, st);
     ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
     configure_stage(ctx, st);
-    /* On the path, unspun: inside the tube (an eye at a row's centre). */
-    int inside = v->kind == TG_VIEW_INTERNAL && v->rotate[0] == 0 && v->rotate[1] == 0 && v->rotate[2] == 0;
     int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
     tg_complete_clear(ctx);  /* for a frame with nothing drawn */
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);

@@ -8,7 +8,8 @@
  *
  * default: the same head-light, but two-sided lighting so the inside and the
  * outside are both shaded, smooth outward normals, each ring its own colour,
- * a modest highlight, and a far plane fitted to the model.
+ * a modest highlight, and a camera fitted to the model: external views framed
+ * on its bounding sphere, near and far planes from its size (src/scene/frame.c).
  */
 #include "3dgen/scene.h"
 
@@ -23,12 +24,12 @@ tg_style tg_style_for(tg_preset preset)
     if (preset == TG_PRESET_SEED) {
         s.two_sided = 0;
         s.specular = 0;
-        s.fit_far = 0;
+        s.fit_camera = 0;
         s.background = (tg_color){0, 0, 0, 1};
     } else {
         s.two_sided = 1;
         s.specular = 1;
-        s.fit_far = 1;
+        s.fit_camera = 1;
         s.background = (tg_color){0.06f, 0.07f, 0.10f, 1};
     }
     return s;
