@@ -3,14 +3,15 @@
  * (coordinates and radii, made here) give the same external images, whole
  * and centred, and a full inside view; a tube with no height shows in the
  * left and right views; the near and far planes follow the model (the
- * seed preset keeps the thesis's 0.1 and 200); radii that float cannot hold
- * are refused. */
+ * seed preset keeps the thesis's 0.1 and 200); a camera that cannot be
+ * oriented and radii that float cannot hold are refused with exact messages. */
 #include "support.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include "3dgen/image.h"
@@ -80,6 +81,14 @@ static int run(const char *args, char *first_line, size_t size)
     }
     free(err);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+static void expect(const char *args, int status, const char *message)
+{
+    char line[1024];
+    int got = run(args, line, sizeof line);
+    if (got != status || strcmp(line, message) != 0)
+        fail_msg("3dgen %s\n  exit %d, expected %d\n  stderr '%s'\n  expected '%s'", args, got, status, line, message);
 }
 
 static void render(const char *file, const char *view_args, const char *png, tg_image *img)
@@ -192,7 +201,7 @@ static void test_inside_view_at_every_scale(void **state)
 
 /* A tube in the XZ plane: the thesis's side eyes would stand on its middle
  * (1.5 times a half-height of 0); the default preset shows it, the seed
- * preset keeps the thesis's camera. */
+ * preset says why it cannot. */
 static void test_flat_tube_in_side_views(void **state)
 {
     (void)state;
@@ -212,6 +221,11 @@ static void test_flat_tube_in_side_views(void **state)
         if (t.count < (long)SIZE * SIZE / 100) fail_msg("%s: %ld tube pixels, expected at least 1%%", png, t.count);
         tg_image_free(&img);
     }
+    expect("render " OUT "/flat.txt --preset seed --view left -o " OUT "/flat-seed.png", 1,
+           "3dgen render: --view left: expected a model with a height for the thesis camera of --preset seed, found one "
+           "with no extent in y (the default preset shows it)");
+    struct stat st;
+    assert_int_not_equal(stat(OUT "/flat-seed.png", &st), 0);
 }
 
 /* Near and far planes from the projection glFrustum makes:
@@ -286,6 +300,41 @@ static void test_near_and_far_follow_the_model(void **state)
     }
 }
 
+/* gluLookAt cannot orient these: refused before anything is read or written. */
+static void test_degenerate_camera_refused(void **state)
+{
+    (void)state;
+    expect("render data/model2.txt --eye 1,2,3 --aim 1,2,3 -o " OUT "/same.png", 2,
+           "3dgen render: --eye and --aim: expected two different points, found 1,2,3 and 1,2,3 (see 3dgen render --help)");
+    expect("render data/model2.txt --eye 0,0,0 --aim 1e-30,0,0 -o " OUT "/same.png", 2,
+           "3dgen render: --eye and --aim: expected two different points, found 0,0,0 and 1e-30,0,0 (see 3dgen render "
+           "--help)");
+    expect("explain data/model2.txt --pixel 1,1 --eye 5,5,5 --aim 5,5,5", 2,
+           "3dgen explain: --eye and --aim: expected two different points, found 5,5,5 and 5,5,5 (see 3dgen explain "
+           "--help)");
+    expect("render data/model2.txt --eye 0,-10,0 --aim 0,5,0 --up 0,-2,0 -o " OUT "/same.png", 2,
+           "3dgen render: --up: expected a direction not parallel to the view from --eye to --aim, found 0,-2,0 (see 3dgen "
+           "render --help)");
+    expect("render data/model2.txt --eye 0,0,0 --aim 3,4,0 --up 3,4.0001,0 -o " OUT "/same.png", 2,
+           "3dgen render: --up: expected a direction not parallel to the view from --eye to --aim, found 3,4.0001,0 (see "
+           "3dgen render --help)");
+    expect("render data/model2.txt --eye 0,0,0 --aim 0,5,0 --up 0,0,0 -o " OUT "/same.png", 2,
+           "3dgen render: --up: expected a direction, found 0,0,0 (see 3dgen render --help)");
+    struct stat st;
+    assert_int_not_equal(stat(OUT "/same.png", &st), 0);
+    /* Without --up, the default (0, 1, 0) gives way when the view is vertical;
+     * a few degrees off the view direction is a camera like any other. */
+    expect("render data/model2.txt --eye 0,-10,0 --aim 0,5,0 -o " OUT "/vertical.png", 0, "");
+    expect("render data/model2.txt --eye 0,0,0 --aim 3,4,0 --up 3,4.5,0 -o " OUT "/tilted.png", 0, "");
+    tg_camera ok = {tg_v3(0, 0, 0), tg_v3(1, 0, 0), tg_v3(0, 1, 0)};
+    assert_false(tg_camera_eye_at_aim(ok));
+    assert_false(tg_camera_up_along_view(ok));
+    tg_camera same = {tg_v3(2, 2, 2), tg_v3(2, 2, 2), tg_v3(0, 1, 0)};
+    assert_true(tg_camera_eye_at_aim(same));
+    tg_camera along = {tg_v3(0, 0, 0), tg_v3(0, 0, 5), tg_v3(0, 0, -1)};
+    assert_true(tg_camera_up_along_view(along));
+}
+
 /* A centreline made by code gets the parser's rules at tg_tube_build,
  * naming the row's line. */
 static void test_tube_build_refuses_radii_float_cannot_hold(void **state)
@@ -319,6 +368,7 @@ int main(void)
         cmocka_unit_test(test_inside_view_at_every_scale),
         cmocka_unit_test(test_flat_tube_in_side_views),
         cmocka_unit_test(test_near_and_far_follow_the_model),
+        cmocka_unit_test(test_degenerate_camera_refused),
         cmocka_unit_test(test_tube_build_refuses_radii_float_cannot_hold),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

@@ -69,6 +69,11 @@ tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);
  * where the whole sphere fits the narrower field of view with a margin;
  * otherwise, and for the other views, tg_view_camera's. */
 tg_camera tg_style_camera(const tg_scene *scene, const tg_view *view, const tg_style *style, double aspect);
+/* Cameras gluLookAt cannot orient: no view direction (the eye at the aim,
+ * or too close to it for single precision), or up along the view direction
+ * (within about 0.01 degrees, or up of length 0). */
+int tg_camera_eye_at_aim(tg_camera c);
+int tg_camera_up_along_view(tg_camera c);
 /* Renders the main window's image into ctx->fb, whose overdraw counter is
  * allocated here for the overdraw stage. Returns 0, or -1 out of memory. */
 int tg_render_main(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style);

@@ -28,6 +28,7 @@ typedef struct cli_options {
     double rotate[3];
     int eye_given, aim_given, up_given;
     tg_vec3 eye, aim, up;
+    const char *eye_text, *aim_text, *up_text;  /* as given, for messages */
     int layout;
     tg_preset preset;
     int sides, geometry, two_sided, marks, normals;  /* -1: the preset decides */

@@ -167,9 +167,9 @@ static int apply(cli_options *o, const char *name, const char *value)
     }
     if (!strcmp(name, "--eye") || !strcmp(name, "--aim") || !strcmp(name, "--up")) {
         if (parse_triple(value, -1e7, 1e7, t) != 0) return cli_usage_error(o, "%s: expected X,Y,Z, found '%s'", name, value);
-        if (name[2] == 'e') o->eye = vec(t), o->eye_given = 1;
-        else if (name[2] == 'a') o->aim = vec(t), o->aim_given = 1;
-        else o->up = vec(t), o->up_given = 1;
+        if (name[2] == 'e') o->eye = vec(t), o->eye_given = 1, o->eye_text = value;
+        else if (name[2] == 'a') o->aim = vec(t), o->aim_given = 1, o->aim_text = value;
+        else o->up = vec(t), o->up_given = 1, o->up_text = value;
         return 0;
     }
     if (!strcmp(name, "--preset")) {
@@ -263,6 +263,20 @@ static int apply(cli_options *o, const char *name, const char *value)
     return cli_usage_error(o, "unknown option '%s'", name);
 }
 
+/* A camera gluLookAt can orient: a view direction, and an up across it. */
+static int check_camera(const cli_options *o)
+{
+    if (!o->eye_given) return 0;
+    tg_camera c = {o->eye, o->aim, o->up_given ? o->up : tg_v3(0, 1, 0)};
+    if (tg_camera_eye_at_aim(c))
+        return cli_usage_error(o, "--eye and --aim: expected two different points, found %s and %s", o->eye_text, o->aim_text);
+    if (!o->up_given) return 0;  /* the default up gives way to another when parallel */
+    if (tg_v3_dot(o->up, o->up) == 0) return cli_usage_error(o, "--up: expected a direction, found %s", o->up_text);
+    if (tg_camera_up_along_view(c))
+        return cli_usage_error(o, "--up: expected a direction not parallel to the view from --eye to --aim, found %s", o->up_text);
+    return 0;
+}
+
 static int takes_value(const char *name)
 {
     return strcmp(name, "--layout") != 0 && strcmp(name, "--json") != 0 && strcmp(name, "--help") != 0 && strcmp(name, "-h") != 0;
@@ -293,6 +307,7 @@ int cli_parse(cli_options *o, const char *command, int argc, char **argv, int fi
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
     if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
+    if (check_camera(o) != 0) return -1;
     if (o->layout && !o->size_given) o->width = o->height = 300;
     return 0;
 }
@@ -316,6 +331,21 @@ static const char *cli_number(double x, char buf[32])
     return buf;
 }
 
+/* The thesis's left and right eyes stand 1.5 half-heights from the model's
+ * middle: with no height they stand on it, and see nothing. */
+static int check_thesis_side(const cli_options *o, const tg_centreline *line, const tg_view *v)
+{
+    static const char *const SIDE_NAMES[] = {"front", "back", "left", "right"};
+    if (o->preset != TG_PRESET_SEED) return 0;
+    tg_scene scene = tg_scene_make(line, NULL);
+    if (!tg_camera_eye_at_aim(tg_view_camera(&scene, v))) return 0;
+    fprintf(stderr,
+            "3dgen %s: --view %s: expected a model with a height for the thesis camera of --preset seed, found one with "
+            "no extent in y (the default preset shows it)\n",
+            o->command, SIDE_NAMES[v->kind - TG_VIEW_FRONT]);
+    return -1;
+}
+
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
 {
     *v = tg_view_start();
@@ -326,7 +356,7 @@ int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
     for (int i = 0; i < 3; i++) v->rotate[i] = o->rotate[i];
     if (o->view_given) {
         v->kind = o->view_kind;
-        return 0;
+        return check_thesis_side(o, line, v);
     }
     if (o->eye_given) {
         v->kind = TG_VIEW_CUSTOM;

@@ -14,6 +14,7 @@
  */
 #include "3dgen/scene.h"
 
+#include <float.h>
 #include <math.h>
 
 tg_scene tg_scene_make(const tg_centreline *line, const tg_tube *tube)
@@ -121,6 +122,26 @@ tg_camera tg_style_camera(const tg_scene *s, const tg_view *v, const tg_style *s
     int external = v->kind != TG_VIEW_INTERNAL && v->kind != TG_VIEW_CUSTOM;
     if (!st->fit_camera || !external) return tg_view_camera(s, v);
     return framed_camera(s, v, aspect);
+}
+
+int tg_camera_eye_at_aim(tg_camera c)
+{
+    /* gluLookAt normalises aim - eye in float: a length whose square is
+     * below FLT_MIN has no direction left. */
+    tg_vec3 f = tg_v3_sub(c.aim, c.eye);
+    return !(tg_v3_dot(f, f) >= FLT_MIN);
+}
+
+int tg_camera_up_along_view(tg_camera c)
+{
+    /* In double, so the test itself neither underflows nor rounds. */
+    double f[3] = {(double)c.aim.x - c.eye.x, (double)c.aim.y - c.eye.y, (double)c.aim.z - c.eye.z};
+    double u[3] = {c.up.x, c.up.y, c.up.z};
+    double x[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]};
+    double ff = f[0] * f[0] + f[1] * f[1] + f[2] * f[2], uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    double xx = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    /* sin^2 of the angle between them, against sin^2(0.01 degrees). */
+    return !(uu > 0) || xx <= 3.0462e-8 * ff * uu;
 }
 
 /* Looking around: the view direction turned by yaw about the camera's up
