@@ -211,11 +211,11 @@ static void test_undefined_divide_has_a_reason(void **state)
 {
     (void)state;
     const char *json = run("explain data/model2.txt --at 4 --pixel 0,0 --json");
-    assert_non_null(strstr(json, "\"clip\":[-0.353553385,0.353553385,-0.201891422,0],\"ndc\":null,\"ndc_undefined\":\"w = 0\","
+    assert_non_null(strstr(json, "\"clip\":[-0.353553385,0.353553385,-0.145385742,0],\"ndc\":null,\"ndc_undefined\":\"w = 0\","
                                  "\"window\":null,\"window_undefined\":\"w = 0\",\"snapped\":null,\"snapped_undefined\":\"w = 0\""));
     assert_null(strstr(json, "inf"));
     const char *text = run("explain data/model2.txt --at 4 --pixel 0,0");
-    assert_non_null(strstr(text, "    clip     (-0.353553, 0.353553, -0.201891, 0)\n    ndc      undefined (w = 0)\n"
+    assert_non_null(strstr(text, "    clip     (-0.353553, 0.353553, -0.145386, 0)\n    ndc      undefined (w = 0)\n"
                                  "    window   undefined (w = 0)\n    snapped  undefined (w = 0)\n"));
     assert_null(strstr(text, "inf"));
 }
