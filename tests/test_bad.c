@@ -214,7 +214,12 @@ static void test_million_rows_within_stated_memory(void **state)
     /* At the default 360 sides the mesh would be too large: a clear refusal. */
     status = run("render " OUT "/million.txt -o " OUT "/million.png", line, sizeof line);
     assert_int_equal(status, 1);
-    assert_string_equal(line, OUT "/million.txt: expected a mesh of at most 32000000 vertices, found 361999996: use --sides 31 or fewer");
+    assert_string_equal(line, OUT "/million.txt: expected a mesh of at most 32000000 vertices, found at least 360000000 (1000000 rows "
+                              "at --sides 360): use --sides 32 or fewer");
+    /* Past the rows' lower bound, the exact mesh with its marks and corners. */
+    status = run("render " OUT "/million.txt --sides 32 -o " OUT "/million.png", line, sizeof line);
+    assert_int_equal(status, 1);
+    assert_string_equal(line, OUT "/million.txt: expected a mesh of at most 32000000 vertices, found 33999996: use --sides 30 or fewer");
     remove(OUT "/million.txt");
 }
 

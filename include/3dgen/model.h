@@ -56,6 +56,16 @@ typedef struct tg_centreline {
  * messages. 0 on success; -1 with err filled and *out empty otherwise. */
 int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err);
 int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err);
+/* The rows a valid file's text holds (its lines with content, less a
+ * header), counted without storing any: a file with errors may hold fewer,
+ * and its parse fails. */
+size_t tg_centreline_rows_in(const char *text, size_t size);
+/* As tg_centreline_load, and before any row is stored, check(self, rows,
+ * err) with the rows tg_centreline_rows_in counts: if it returns non-zero
+ * (with err filled), so does the load, having taken no more memory than
+ * the file's text. The check can refuse a job too big for its limits. */
+typedef int (*tg_rows_check)(void *self, size_t rows, tg_error *err);
+int tg_centreline_load_checked(const char *path, tg_rows_check check, void *self, tg_centreline *out, tg_error *err);
 void tg_centreline_free(tg_centreline *c);
 
 typedef struct tg_bounds { tg_vec3 min, max; } tg_bounds;
@@ -67,6 +77,12 @@ double tg_path_length(const tg_centreline *c, const tg_path *p);
 typedef enum { TG_GEOMETRY_SEED, TG_GEOMETRY_AUTO } tg_geometry;
 typedef enum { TG_NORMALS_SEED, TG_NORMALS_SMOOTH } tg_normals;
 
+/* What a mesh will take, known before any of its memory is: from `rows`
+ * rows, `rings` rings and the vertices and triangles; `bytes` is about all
+ * the build holds at its peak (tg_tube_bytes). */
+typedef struct tg_mesh_need { size_t rows, rings, vertices, triangles, bytes; } tg_mesh_need;
+size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangles);
+
 typedef struct tg_tube_options {
     tg_geometry geometry;
     tg_normals normals;
@@ -76,6 +92,11 @@ typedef struct tg_tube_options {
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
     tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
+    /* Called with the mesh's size before any of its memory is taken (NULL:
+     * none): non-zero, with err filled, refuses the build, as a caller's
+     * memory limit does. */
+    int (*check)(void *self, const tg_mesh_need *need, tg_error *err);
+    void *check_self;
 } tg_tube_options;
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise;

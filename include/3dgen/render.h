@@ -238,6 +238,10 @@ typedef struct tg_context {
  * the scratch from fb's allocator. */
 void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
 void tg_context_free(tg_context *ctx);
+/* About the most memory a context and its framebuffer take drawing a mesh
+ * of that many vertices and triangles at width x height (for a caller's
+ * memory limit, before anything is allocated). */
+size_t tg_context_bytes(size_t vertices, size_t triangles, int width, int height);
 /* glClear of the context's framebuffer (tg_framebuffer_clear), deferred:
  * the first batch drawn clears each stripe of rows in the stripe's own
  * raster task, just before drawing into it, so that the rows are in the

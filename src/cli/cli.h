@@ -13,6 +13,10 @@
 
 enum { EXIT_OK = 0, EXIT_INPUT = 1, EXIT_USAGE = 2 };
 
+/* --threads: at most this many (a worker, its stack and, for fly, its own
+ * framebuffer each). */
+#define TG_MAX_THREADS 64
+
 typedef struct cli_options {
     const char *command;
     const char *file;
@@ -40,8 +44,21 @@ typedef struct cli_options {
     int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int lod;                 /* --lod on|off */
     int inner_cull;          /* --inner-cull on|off */
+    size_t max_memory;       /* --max-memory, in bytes */
+    int max_memory_given;
     int help;
 } cli_options;
+
+/* A job's memory checks (memory.c): before the rows are stored and before
+ * the mesh is built. own_message: the refusal is a whole line, not one to
+ * put after the file's name. */
+typedef struct cli_job { const cli_options *o; int own_message; } cli_job;
+int cli_rows_check(void *self, size_t rows, tg_error *err);
+int cli_mesh_check(void *self, const tg_mesh_need *mesh, tg_error *err);
+/* --max-memory SIZE (512M, 8G): -1 after a usage error. */
+int cli_apply_max_memory(cli_options *o, const char *value);
+/* Three quarters of the physical memory (4 GiB where it cannot be read). */
+size_t cli_default_max_memory(void);
 
 /* Parses argv[first..] for `command`; `allowed` lists its options (and
  * FILE? when the model file may be left out). On a usage error prints one

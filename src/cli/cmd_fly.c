@@ -25,7 +25,7 @@
 /* zlib level 1 without row filters (src/io/png.c): the fastest writing that
  * still compresses a frame about ten times. */
 #define PNG_LEVEL 1
-#define MAX_WORKERS 64
+#define MAX_WORKERS TG_MAX_THREADS
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
@@ -39,7 +39,8 @@ static void fly_help(void)
          "  --frames A:B    only frames A to B (numbering unchanged), to split the work\n"
          "  --path P        which path of a network to fly (default 1)\n"
          "  --layout        write the layout window's frames instead\n"
-         "  --threads N     frames drawn at once, one per thread (default: one per processor)\n"
+         "  --threads N     frames drawn at once, one per thread (default: one per processor, at most 64)\n"
+         "  --max-memory SIZE   refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
          "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");

@@ -31,7 +31,8 @@ static void render_help(void)
          "  --two-sided on|off  --marks on|off  --background R,G,B\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
-         "  --threads N           worker threads (images are identical for any N)");
+         "  --threads N           worker threads, 1 to 64 (images are identical for any N)\n"
+         "  --max-memory SIZE     refuse a job needing more (512M, 8G; default 3/4 of the memory)");
 }
 
 /* Renders the options' image into fb. 0, or an exit code. */

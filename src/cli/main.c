@@ -13,6 +13,8 @@ static void usage(FILE *f)
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
+          "Every command takes --max-memory SIZE (512M, 8G; default three quarters of the\n"
+          "memory): a job that would need more is refused before it takes any.\n"
           "Run '3dgen <command> --help' for a command's options.\n",
           f);
 }

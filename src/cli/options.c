@@ -256,7 +256,8 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--threads")) {
-        if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
+        if (parse_long(value, 1, TG_MAX_THREADS, &n) != 0)
+            return cli_usage_error(o, "--threads: expected a count from 1 to %d, found '%s'", TG_MAX_THREADS, value);
         o->threads = (int)n;
         return 0;
     }
@@ -279,6 +280,11 @@ int cli_parse(cli_options *o, const char *command, int argc, char **argv, int fi
             continue;
         }
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { o->help = 1; continue; }
+        if (!strcmp(a, "--max-memory")) {  /* every command's */
+            if (i + 1 >= argc) return cli_usage_error(o, "%s: expected a value, found the end of the command", a);
+            if (cli_apply_max_memory(o, argv[++i]) != 0) return -1;
+            continue;
+        }
         if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", a);
         if (!strcmp(a, "--layout")) { o->layout = 1; continue; }
         if (!strcmp(a, "--json")) { o->json = 1; continue; }
@@ -379,10 +385,13 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
     tg_pool *pool = cli_pool(o);  /* the mesh is the same for any thread count */
     t.executor = tg_pool_executor(pool);
     t.allocator = cli_allocator(o);
+    cli_job job = {o, 0};
+    t.check = cli_mesh_check, t.check_self = &job;
     int rc = tg_tube_build(line, &t, tube, &err);
     tg_pool_destroy(pool);
     if (rc != 0) {
-        fprintf(stderr, "%s: %s\n", who, err.message);
+        if (job.own_message) fprintf(stderr, "%s\n", err.message);
+        else fprintf(stderr, "%s: %s\n", who, err.message);
         tg_centreline_free(line);
         return -1;
     }
@@ -392,7 +401,8 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
     tg_error err;
-    if (tg_centreline_load(o->file, line, &err) != 0) {
+    cli_job job = {o, 0};
+    if (tg_centreline_load_checked(o->file, cli_rows_check, &job, line, &err) != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }

@@ -394,7 +394,49 @@ static int parse_lines(parser *p, const char *text, size_t size)
     return 0;
 }
 
-int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err)
+/* Content lines hold a row or the header: any but the blank and the
+ * comment lines. */
+static int has_content(const char *s, size_t n)
+{
+    size_t i = 0;
+    while (i < n && is_space(s[i])) i++;
+    return i < n && s[i] != '#';
+}
+
+/* The rows of a valid file, and the line of the row after the first
+ * `limit` (0 if there is none). */
+static size_t count_rows(const char *text, size_t size, size_t limit, int *line_over)
+{
+    size_t rows = 0, pos = 0;
+    int first = 1, line = 0;
+    *line_over = 0;
+    while (pos < size) {
+        line++;
+        const char *start = text + pos;
+        const char *nl = memchr(start, '\n', size - pos);
+        size_t length = nl ? (size_t)(nl - start) : size - pos;
+        pos += length + (nl ? 1 : 0);
+        if (!has_content(start, length)) continue;
+        if (first) {  /* a header names the columns and is no row */
+            first = 0;
+            size_t i = 0;
+            while (i < length && is_space(start[i])) i++;
+            token t = {start + i, 0, 1};
+            while (i < length && !is_space(start[i]) && start[i] != ',' && start[i] != '#') i++, t.length++;
+            if (t.length && !starts_with_number(&t)) continue;
+        }
+        if (rows++ == limit) *line_over = line;
+    }
+    return rows;
+}
+
+size_t tg_centreline_rows_in(const char *text, size_t size)
+{
+    int line;
+    return count_rows(text, size, (size_t)-1, &line);
+}
+
+static int parse_reserving(const char *text, size_t size, const char *name, size_t reserve, tg_centreline *out, tg_error *err)
 {
     memset(out, 0, sizeof *out);
     parser p = {0};
@@ -408,6 +450,15 @@ int tg_centreline_parse(const char *text, size_t size, const char *name, tg_cent
         fail(&p, 1, "expected centreline rows, found an empty file");
         return -1;
     }
+    /* The rows take their exact room at once: growing by doubling would
+     * hold up to twice as much, and the old and the new block together for
+     * a moment. A file over the row limit is stopped at its row. */
+    if (reserve > TG_MAX_ROWS) reserve = TG_MAX_ROWS;
+    if (reserve && grow((void **)&out->rows, &p.row_capacity, reserve, sizeof *out->rows) != 0) {
+        p.line = 1;
+        fail(&p, 1, "expected to find memory for %zu rows, found none", reserve);
+        return -1;
+    }
     if (parse_lines(&p, text, size) != 0) {
         tg_centreline_free(out);
         return -1;
@@ -418,9 +469,42 @@ int tg_centreline_parse(const char *text, size_t size, const char *name, tg_cent
     return 0;
 }
 
-int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
+int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err)
 {
-    memset(out, 0, sizeof *out);
+    return parse_reserving(text, size, name, tg_centreline_rows_in(text, size), out, err);
+}
+
+/* The first block of a file, where a text format shows itself: a NUL byte,
+ * or more than an eighth of control bytes other than white space, is
+ * binary data, said before the rest is read (/dev/zero is endless). */
+#define TEXT_PROBE 4096
+static int looks_binary(const char *name, const char *s, size_t n, tg_error *err)
+{
+    size_t controls = 0, first = n;
+    if (n >= 2 && ((unsigned char)s[0] == 0xFF || (unsigned char)s[0] == 0xFE) && ((unsigned char)s[1] ^ (unsigned char)s[0]) == 0x01)
+        return 0;  /* UTF-16's byte order mark: the parser names it */
+    for (size_t i = 0; i < n; i++) {
+        unsigned char ch = (unsigned char)s[i];
+        int control = (ch < 32 && !is_space((char)ch) && ch != '\n') || ch == 127;
+        if (ch == 0) { first = i; controls = n; break; }
+        if (control && first == n) first = i;
+        controls += (size_t)control;
+    }
+    if (controls == 0 || controls * 8 <= n) return 0;
+    int line = 1, column = 1;
+    for (size_t i = 0; i < first; i++) {
+        if (s[i] == '\n') line++, column = 1;
+        else column++;
+    }
+    snprintf(err->message, sizeof err->message, "%s:%d:%d: expected a text centreline file, found binary data (byte 0x%02x)",
+             name, line, column, (unsigned char)s[first]);
+    return 1;
+}
+
+/* Reads a whole file of at most TG_MAX_FILE bytes into *text: where its size
+ * can be told, into one block of that size; else in doubling blocks. */
+static int read_file(const char *path, char **text, size_t *size, tg_error *err)
+{
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(err->message, sizeof err->message, "%s: cannot open: %s", path, strerror(errno));
@@ -434,8 +518,9 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
     }
     /* Say at once when a file is over the limit (a 1 GB file of zeros is not
      * read first); where the size cannot be told, the read below checks. */
+    long end = 0;
     if (fseek(f, 0, SEEK_END) == 0) {
-        long end = ftell(f);
+        end = ftell(f);
         if (end > (long)TG_MAX_FILE) {
             snprintf(err->message, sizeof err->message, "%s:1:1: expected a file of at most %u MiB, found one of %ld MiB",
                      path, TG_MAX_FILE >> 20, end >> 20);
@@ -444,22 +529,33 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
         }
     }
     rewind(f);
-    size_t cap = 1 << 16, n = 0, got;
+    /* + 1: the end of the file shows as a short read */
+    size_t cap = end > 0 ? (size_t)end + 1 : (size_t)1 << 16, n = 0, got;
     char *buf = malloc(cap);
-    while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
+    int probed = 0;
+    while (buf && (got = fread(buf + n, 1, (probed || cap < TEXT_PROBE ? cap : TEXT_PROBE) - n, f)) > 0) {
         n += got;
+        if (!probed && (n == TEXT_PROBE || n == cap)) {
+            probed = 1;
+            if (looks_binary(path, buf, n, err)) {
+                free(buf);
+                fclose(f);
+                return -1;
+            }
+        }
         if (n == cap) {
-            if (cap >= TG_MAX_FILE) {
+            if (cap > TG_MAX_FILE) {
                 snprintf(err->message, sizeof err->message, "%s:1:1: expected a file of at most %u MiB, found a larger one",
                          path, TG_MAX_FILE >> 20);
                 free(buf);
                 fclose(f);
                 return -1;
             }
-            char *bigger = realloc(buf, cap * 2);
+            size_t bigger_cap = cap * 2 > (size_t)TG_MAX_FILE + 1 ? (size_t)TG_MAX_FILE + 1 : cap * 2;
+            char *bigger = realloc(buf, bigger_cap);
             if (!bigger) { free(buf); buf = NULL; break; }
             buf = bigger;
-            cap *= 2;
+            cap = bigger_cap;
         }
     }
     int read_error = ferror(f);
@@ -469,9 +565,40 @@ int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
         free(buf);
         return -1;
     }
-    int rc = tg_centreline_parse(buf, n, path, out, err);
-    free(buf);
+    if (!probed && looks_binary(path, buf, n, err)) {
+        free(buf);
+        return -1;
+    }
+    *text = buf;
+    *size = n;
+    return 0;
+}
+
+int tg_centreline_load_checked(const char *path, tg_rows_check check, void *self, tg_centreline *out, tg_error *err)
+{
+    memset(out, 0, sizeof *out);
+    char *text;
+    size_t size;
+    if (read_file(path, &text, &size, err) != 0) return -1;
+    int line_over;
+    size_t rows = count_rows(text, size, TG_MAX_ROWS, &line_over);
+    if (line_over) {  /* said before any row is stored */
+        snprintf(err->message, sizeof err->message, "%s:%d:1: expected at most %u rows, found more", path, line_over, TG_MAX_ROWS);
+        free(text);
+        return -1;
+    }
+    if (check && check(self, rows, err) != 0) {
+        free(text);
+        return -1;
+    }
+    int rc = parse_reserving(text, size, path, rows, out, err);
+    free(text);
     return rc;
+}
+
+int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
+{
+    return tg_centreline_load_checked(path, NULL, NULL, out, err);
 }
 
 void tg_centreline_free(tg_centreline *c)

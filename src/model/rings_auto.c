@@ -148,6 +148,18 @@ static void rings_for_points(const point *pts, size_t n, tg_ring *rings)
     set_ring(&rings[n - 1], &pts[n - 1], t, R, t);
 }
 
+size_t tg_rings_auto_count(const tg_centreline *c, double sharp_bend, size_t *per_path)
+{
+    double cos_sharp = tg_cos_deg(sharp_bend);
+    size_t total = 0;
+    for (size_t p = 0; p < c->path_count; p++) {
+        size_t n = path_points(c, &c->paths[p], cos_sharp, NULL);
+        if (per_path) per_path[p] = n;
+        total += n;
+    }
+    return total;
+}
+
 int tg_rings_auto(const tg_centreline *c, double sharp_bend, tg_ring_list *out)
 {
     double cos_sharp = tg_cos_deg(sharp_bend);

@@ -38,6 +38,8 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
     o.sharp_bend = 120.0;
     o.executor = (tg_executor){NULL, NULL, 1};
     o.allocator = (tg_allocator){0};
+    o.check = NULL;
+    o.check_self = NULL;
     return o;
 }
 
@@ -329,6 +331,22 @@ static mesh_size size_for(const tg_ring_list *rings, const tg_tube_options *o)
 static int make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *rings)
 {
     return o->geometry == TG_GEOMETRY_SEED ? tg_rings_seed(c, rings) : tg_rings_auto(c, o->sharp_bend, rings);
+}
+
+/* Each path's ring count (in path_count, path_total and count; the rest
+ * left empty), as make_rings would make them. */
+static int count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *counts)
+{
+    memset(counts, 0, sizeof *counts);
+    counts->path_count = malloc((c->path_count ? c->path_count : 1) * sizeof *counts->path_count);
+    if (!counts->path_count) return -1;
+    counts->path_total = c->path_count;
+    if (o->geometry == TG_GEOMETRY_AUTO) {
+        counts->count = tg_rings_auto_count(c, o->sharp_bend, counts->path_count);
+        return 0;
+    }
+    for (size_t p = 0; p < c->path_count; p++) counts->path_count[p] = c->paths[p].count, counts->count += c->paths[p].count;
+    return 0;
 }
 
 size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
@@ -673,6 +691,42 @@ static void build_marks(builder *b, const tg_ring *rings, size_t m)
     }
 }
 
+/* The advice of a mesh over TG_MAX_VERTICES: the sides that would fit, or,
+ * when not even the fewest do, that the file has too many rows. */
+static void too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, tg_error *err)
+{
+    mesh_size s = size_for(counts, o);
+    size_t marks = 4 * s.marks;  /* the marks' vertices are the same at any side count */
+    size_t per_side = (s.vertices - marks + (size_t)o->sides - 1) / (size_t)o->sides;
+    size_t fit = marks < TG_MAX_VERTICES && per_side ? (TG_MAX_VERTICES - marks) / per_side : 0;
+    if (fit >= TG_MIN_SIDES) {
+        snprintf(err->message, sizeof err->message, "expected a mesh of at most %u vertices, found %zu: use --sides %zu or fewer",
+                 TG_MAX_VERTICES, s.vertices, fit);
+        return;
+    }
+    tg_tube_options fewest = *o;
+    fewest.sides = TG_MIN_SIDES;
+    mesh_size least = size_for(counts, &fewest);
+    char also[80] = "";
+    if (o->sides != TG_MIN_SIDES) snprintf(also, sizeof also, " and %zu even at --sides %d", least.vertices, TG_MIN_SIDES);
+    snprintf(err->message, sizeof err->message,
+             "expected a mesh of at most %u vertices, found %zu at --sides %d%s, the fewest: too many rows "
+             "(%zu rows make %zu rings with the rounded corners; about %.0f such rows fit)",
+             TG_MAX_VERTICES, s.vertices, o->sides, also, rows, counts->count,
+             (double)rows * TG_MAX_VERTICES / (double)least.vertices);
+}
+
+size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangles)
+{
+    /* The rows, the rings, and per vertex its position, normal and colour
+     * (40 bytes) and the coarse copies for the level of detail (9 bytes);
+     * three indices a triangle; a chunk per TG_CHUNK_SEGMENTS rings. */
+    double bytes = (double)rows * sizeof(tg_row) + (double)rings * (sizeof(tg_ring) + sizeof(ring_stats)) +
+                   (double)vertices * 49.0 + (double)triangles * 3 * sizeof(uint32_t) +
+                   ((double)rings / TG_CHUNK_SEGMENTS + 2) * sizeof(tg_chunk);
+    return bytes < (double)((size_t)-1 / 2) ? (size_t)bytes : (size_t)-1 / 2;
+}
+
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)
 {
     memset(t, 0, sizeof *t);
@@ -682,19 +736,27 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
                  TG_MAX_SIDES, o->sides);
         return -1;
     }
-    tg_ring_list rings;
-    if (make_rings(c, o, &rings) != 0) {
+    /* The mesh's size from the rings' count, before the rings or the mesh
+     * take any memory. */
+    tg_ring_list counts;
+    if (count_rings(c, o, &counts) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
         return -1;
     }
-    mesh_size s = size_for(&rings, o);
+    mesh_size s = size_for(&counts, o);
+    size_t ring_total = counts.count;
     if (s.vertices > TG_MAX_VERTICES || s.triangles > ((size_t)-1) / 16) {
-        size_t per_side = s.vertices / (size_t)o->sides + 1;
-        size_t fit = TG_MAX_VERTICES / per_side;
-        snprintf(err->message, sizeof err->message,
-                 "expected a mesh of at most %u vertices, found %zu: use --sides %zu or fewer", TG_MAX_VERTICES, s.vertices,
-                 fit < TG_MIN_SIDES ? (size_t)TG_MIN_SIDES : fit);
-        tg_rings_free(&rings);
+        too_many_vertices(&counts, c->row_count, o, err);
+        free(counts.path_count);
+        return -1;
+    }
+    free(counts.path_count);
+    tg_mesh_need need = {c->row_count, ring_total, s.vertices, s.triangles, 0};
+    need.bytes = tg_tube_bytes(need.rows, need.rings, need.vertices, need.triangles);
+    if (o->check && o->check(o->check_self, &need, err) != 0) return -1;
+    tg_ring_list rings;
+    if (make_rings(c, o, &rings) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory building the rings");
         return -1;
     }
     builder b;

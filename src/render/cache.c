@@ -334,3 +334,14 @@ void tg_set_up_colors(mesh_draw *d, tg_triangle *t, const uint32_t idx[3], const
     const float *provoking[2] = {colors[2][0], colors[2][1]};  /* GL_TRIANGLES: the last vertex */
     tg_setup_attributes(d->ctx, t, order, front, z, inv_w, colors, provoking);
 }
+
+size_t tg_context_bytes(size_t vertices, size_t triangles, int width, int height)
+{
+    /* The framebuffer (colour and depth), the vertex cache's entries, a frame's copy of the mesh at its
+     * level of detail (position, normal, colour and indices, all of it at
+     * full detail), and the batch of set-up triangles (some 15 MB). */
+    double pixels = (double)width * (double)height;
+    double bytes = pixels * 8.0 + (double)vertices * (double)entry_bytes() + (double)vertices * 40.0 +
+                   (double)triangles * 12.0 + 16.0 * 1024 * 1024;
+    return bytes < (double)((size_t)-1 / 2) ? (size_t)bytes : (size_t)-1 / 2;
+}
