@@ -161,6 +161,7 @@ lod-sweep: $(BUILD)/lod-sweep
 bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
 	BIN=$(BUILD)/3dgen sh bench/fly.sh
+	BIN=$(BUILD)/3dgen sh bench/limits.sh
 ifeq ($(OSMESA),yes)
 	./$(BUILD)/osmesa-peer data/digestive.txt 50 right full
 	./$(BUILD)/osmesa-peer data/digestive.txt 50 right

@@ -140,6 +140,13 @@ typedef struct tg_chunk {
      * of length), in normal (the length of the difference of unit
      * normals, about the angle) and in colour (0..1, any channel). */
     float skip_offset[TG_CHUNK_SKIP_LEVELS], skip_turn[TG_CHUNK_SKIP_LEVELS], skip_colour[TG_CHUNK_SKIP_LEVELS];
+    /* 1 if an earlier wall chunk has exactly the same triangles: the same
+     * vertex positions, bit for bit, joined by the same indices (a path
+     * going back and forth over itself). It has the same sphere and so is
+     * drawn after that one, and with the depth test on and depth writes
+     * every fragment of it fails (GL_LESS at equal depth): lod.c leaves it
+     * out, so that such a path costs per distinct chunk, not per row. */
+    int repeats;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

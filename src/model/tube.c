@@ -499,6 +499,9 @@ static double stray(const float *a, const float *b, const float *q, double f)
  * with every step-th ring (its first and last always, as lod.c does). */
 static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
 {
+    /* Rings of fewer sides than samples: each vertex once (the samples
+     * j * n / SKIP_SAMPLES are every vertex, some of them again). */
+    size_t samples = n < SKIP_SAMPLES ? n : SKIP_SAMPLES;
     for (int level = 0; level < TG_CHUNK_SKIP_LEVELS; level++) {
         int step = 2 << level;
         double offset = 0, turn = 0, colour = 0;
@@ -506,8 +509,8 @@ static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n
             int e = a + step < c->segments ? a + step : c->segments;
             for (int q = a + 1; q < e; q++) {
                 double f = (double)(q - a) / (double)(e - a);
-                for (size_t j = 0; j < SKIP_SAMPLES; j++) {
-                    size_t k = j * n / SKIP_SAMPLES, va = v0 + (size_t)a * n + k, ve = v0 + (size_t)e * n + k,
+                for (size_t j = 0; j < samples; j++) {
+                    size_t k = j * n / samples, va = v0 + (size_t)a * n + k, ve = v0 + (size_t)e * n + k,
                            vq = v0 + (size_t)q * n + k;
                     double o = stray(t->positions + 3 * va, t->positions + 3 * ve, t->positions + 3 * vq, f);
                     double u = stray(t->normals + 3 * va, t->normals + 3 * ve, t->normals + 3 * vq, f);
@@ -727,6 +730,52 @@ size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangle
     return bytes < (double)((size_t)-1 / 2) ? (size_t)bytes : (size_t)-1 / 2;
 }
 
+/* ---- chunks that repeat an earlier one (tg_chunk.repeats) ---- */
+
+static int same_triangles(const tg_tube *t, const tg_chunk *a, const tg_chunk *b)
+{
+    if (a->vertex_count != b->vertex_count || a->triangle_count != b->triangle_count) return 0;
+    if (memcmp(t->positions + 3 * a->first_vertex, t->positions + 3 * b->first_vertex, 3 * a->vertex_count * sizeof(float)) != 0)
+        return 0;
+    const uint32_t *ia = t->indices + 3 * a->first_triangle, *ib = t->indices + 3 * b->first_triangle;
+    for (size_t k = 0; k < 3 * a->triangle_count; k++)
+        if (ia[k] - a->first_vertex != ib[k] - b->first_vertex) return 0;
+    return 1;
+}
+
+/* A chunk's key: its sphere and sizes, which equal chunks share. */
+static uint64_t chunk_key(const tg_chunk *c)
+{
+    float f[4] = {c->centre.x, c->centre.y, c->centre.z, c->radius};
+    uint32_t bits[4];
+    memcpy(bits, f, sizeof bits);
+    uint64_t h = 1469598103934665603u;  /* FNV-1a over the words */
+    for (int i = 0; i < 4; i++) h = (h ^ bits[i]) * 1099511628211u;
+    h = (h ^ (uint64_t)c->vertex_count) * 1099511628211u;
+    return (h ^ (uint64_t)c->triangle_count) * 1099511628211u;
+}
+
+/* Chunks are looked up by key in an open-addressed table; candidates are
+ * compared in full, so a shared key never marks different chunks. Without
+ * memory for the table nothing is marked, which only costs time. */
+static void mark_repeated_chunks(tg_tube *t)
+{
+    size_t slots = 16;
+    while (slots < 2 * t->chunk_count) slots *= 2;
+    size_t *table = calloc(slots, sizeof *table);  /* chunk index + 1; 0 empty */
+    if (!table) return;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles) continue;  /* the marks' chunk */
+        size_t s = (size_t)(chunk_key(c) & (slots - 1));
+        for (; table[s]; s = (s + 1) & (slots - 1))
+            if (same_triangles(t, &t->chunks[table[s] - 1], c)) break;
+        if (table[s]) c->repeats = 1;
+        else table[s] = i + 1;
+    }
+    free(table);
+}
+
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)
 {
     memset(t, 0, sizeof *t);
@@ -811,6 +860,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     tg_executor_run(&o->executor, t->chunk_count, finish_chunk, &finish);
     int rc = compute_bounds(t, o, b.ring_stats, mark_vertices);
     free_builder(&b);
+    mark_repeated_chunks(t);
     if (rc != 0) {
         snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
         tg_tube_free(t);

@@ -518,6 +518,7 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
         if (c->first_triangle >= t->wall_triangles || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
+        if (c->repeats && ctx->depth_test && ctx->depth_write) continue;  /* hidden by the chunk it repeats */
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
         order[n++] = (chunk_order){sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius, i};
     }
