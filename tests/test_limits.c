@@ -119,6 +119,13 @@ static void test_twenty_million_rows_refused_in_twice_the_file(void **state)
     write_keep();
     expect(limit, "render " OUT "/twenty-million.txt -o " OUT "/out.png", 1, message);
     assert_output_untouched();
+    /* One row more is over the row limit, said at that row, also before any is stored. */
+    FILE *f = fopen(OUT "/twenty-million.txt", "ab");
+    assert_non_null(f);
+    fputs("0 0 0 1\n", f);
+    fclose(f);
+    expect(limit, "info " OUT "/twenty-million.txt", 1,
+           OUT "/twenty-million.txt:20000001:1: expected at most 20000000 rows, found more");
     remove(OUT "/twenty-million.txt");
 }
 
