@@ -307,7 +307,7 @@ static void test_options_read_numbers_as_files_do(void **state)
     expect("render data/model2.txt --sides 0x10 -o " OUT "/a.png", 2,
            "3dgen render: --sides: expected a whole number from 3 to 3600, found '0x10' (see 3dgen render --help)");
     expect("render data/model2.txt --threads ' 2' -o " OUT "/a.png", 2,
-           "3dgen render: --threads: expected a count from 1 to 256, found ' 2' (see 3dgen render --help)");
+           "3dgen render: --threads: expected a count from 1 to 64, found ' 2' (see 3dgen render --help)");
     expect("render data/model2.txt --zoom inf -o " OUT "/a.png", 2,
            "3dgen render: --zoom: expected a factor from 0.001 to 1000, found 'inf' (see 3dgen render --help)");
     expect("render data/model2.txt --rotate 0x1p3,0,0 -o " OUT "/a.png", 2,

@@ -37,7 +37,8 @@ static void render_help(void)
          "                        depth or overdraw stage, whose backgrounds are fixed)\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
-         "  --threads N           worker threads (images are identical for any N)\n"
+         "  --threads N           worker threads, 1 to 64 (images are identical for any N)\n"
+         "  --max-memory SIZE     refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
          "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
 }
 

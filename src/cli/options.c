@@ -273,7 +273,8 @@ static int apply(cli_options *o, const char *name, const char *value)
         return 0;
     }
     if (!strcmp(name, "--threads")) {
-        if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", shown);
+        if (parse_long(value, 1, TG_MAX_THREADS, &n) != 0)
+            return cli_usage_error(o, "--threads: expected a count from 1 to %d, found '%s'", TG_MAX_THREADS, shown);
         o->threads = (int)n;
         return 0;
     }
@@ -316,6 +317,11 @@ int cli_parse(cli_options *o, const char *command, int argc, char **argv, int fi
             continue;
         }
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { o->help = 1; continue; }
+        if (!strcmp(a, "--max-memory")) {  /* every command's */
+            if (i + 1 >= argc) return cli_usage_error(o, "%s: expected a value, found the end of the command", a);
+            if (cli_apply_max_memory(o, argv[++i]) != 0) return -1;
+            continue;
+        }
         if (!allowed_option(allowed, a)) return cli_usage_error(o, "unknown option '%s'", cli_shown(a, shown));
         if (!strcmp(a, "--layout")) { o->layout = 1; continue; }
         if (!strcmp(a, "--json")) { o->json = 1; continue; }
@@ -442,10 +448,13 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
     tg_pool *pool = cli_pool(o);  /* the mesh is the same for any thread count */
     t.executor = tg_pool_executor(pool);
     t.allocator = cli_allocator(o);
+    cli_job job = {o, 0};
+    t.check = cli_mesh_check, t.check_self = &job;
     int rc = tg_tube_build(line, &t, tube, &err);
     tg_pool_destroy(pool);
     if (rc != 0) {
-        fprintf(stderr, "%s: %s\n", who, err.message);
+        if (job.own_message) fprintf(stderr, "%s\n", err.message);
+        else fprintf(stderr, "%s: %s\n", who, err.message);
         tg_centreline_free(line);
         return -1;
     }
@@ -456,7 +465,7 @@ const char *cli_file_name(const cli_options *o) { return strcmp(o->file, "-") ? 
 
 /* FILE "-": the centreline from standard input, read whole (up to the
  * parser's file limit) and parsed as "<stdin>". */
-static int load_stdin(tg_centreline *line, tg_error *err)
+static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
 {
     size_t cap = 1 << 16, n = 0, got;
     char *buf = malloc(cap);
@@ -479,7 +488,7 @@ static int load_stdin(tg_centreline *line, tg_error *err)
         free(buf);
         return -1;
     }
-    int rc = tg_centreline_parse(buf, n, "<stdin>", line, err);
+    int rc = tg_centreline_parse_checked(buf, n, "<stdin>", cli_rows_check, job, line, err);
     free(buf);
     return rc;
 }
@@ -487,7 +496,9 @@ static int load_stdin(tg_centreline *line, tg_error *err)
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
     tg_error err;
-    int rc = strcmp(o->file, "-") ? tg_centreline_load(o->file, line, &err) : load_stdin(line, &err);
+    cli_job job = {o, 0};
+    int rc = strcmp(o->file, "-") ? tg_centreline_load_checked(o->file, cli_rows_check, &job, line, &err)
+                                  : load_stdin(line, &job, &err);
     if (rc != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;

@@ -46,6 +46,8 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
     o.sharp_bend = 120.0;
     o.executor = (tg_executor){NULL, NULL, 1};
     o.allocator = (tg_allocator){0};
+    o.check = NULL;
+    o.check_self = NULL;
     return o;
 }
 
@@ -360,6 +362,22 @@ static int make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_
     return o->geometry == TG_GEOMETRY_SEED ? tg_rings_seed(c, rings) : tg_rings_auto(c, o->sharp_bend, rings);
 }
 
+/* Each path's ring count (in path_count, path_total and count; the rest
+ * left empty), as make_rings would make them. */
+static int count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *counts)
+{
+    memset(counts, 0, sizeof *counts);
+    counts->path_count = malloc((c->path_count ? c->path_count : 1) * sizeof *counts->path_count);
+    if (!counts->path_count) return -1;
+    counts->path_total = c->path_count;
+    if (o->geometry == TG_GEOMETRY_AUTO) {
+        counts->count = tg_rings_auto_count(c, o->sharp_bend, counts->path_count);
+        return 0;
+    }
+    for (size_t p = 0; p < c->path_count; p++) counts->path_count[p] = c->paths[p].count, counts->count += c->paths[p].count;
+    return 0;
+}
+
 size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
 {
     tg_ring_list rings;
@@ -510,6 +528,9 @@ static double stray(const float *a, const float *b, const float *q, double f)
  * with every step-th ring (its first and last always, as lod.c does). */
 static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
 {
+    /* Rings of fewer sides than samples: each vertex once (the samples
+     * j * n / SKIP_SAMPLES are every vertex, some of them again). */
+    size_t samples = n < SKIP_SAMPLES ? n : SKIP_SAMPLES;
     for (int level = 0; level < TG_CHUNK_SKIP_LEVELS; level++) {
         int step = 2 << level;
         double offset = 0, turn = 0, colour = 0;
@@ -517,8 +538,8 @@ static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n
             int e = a + step < c->segments ? a + step : c->segments;
             for (int q = a + 1; q < e; q++) {
                 double f = (double)(q - a) / (double)(e - a);
-                for (size_t j = 0; j < SKIP_SAMPLES; j++) {
-                    size_t k = j * n / SKIP_SAMPLES, va = v0 + (size_t)a * n + k, ve = v0 + (size_t)e * n + k,
+                for (size_t j = 0; j < samples; j++) {
+                    size_t k = j * n / samples, va = v0 + (size_t)a * n + k, ve = v0 + (size_t)e * n + k,
                            vq = v0 + (size_t)q * n + k;
                     double o = stray(t->positions + 3 * va, t->positions + 3 * ve, t->positions + 3 * vq, f);
                     double u = stray(t->normals + 3 * va, t->normals + 3 * ve, t->normals + 3 * vq, f);
@@ -757,6 +778,88 @@ static void build_marks(builder *b, const tg_ring *rings, size_t m)
     for (size_t i = 1; i + 1 < m; i += 2) build_mark(b, &rings[i], &rings[i + 1]);
 }
 
+/* The advice of a mesh over TG_MAX_VERTICES: the sides that would fit, or,
+ * when not even the fewest do, that the file has too many rows. */
+static void too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, tg_error *err)
+{
+    mesh_size s = size_for(counts, o);
+    size_t marks = 4 * s.marks;  /* the marks' vertices are the same at any side count */
+    size_t per_side = (s.vertices - marks + (size_t)o->sides - 1) / (size_t)o->sides;
+    size_t fit = marks < TG_MAX_VERTICES && per_side ? (TG_MAX_VERTICES - marks) / per_side : 0;
+    if (fit >= TG_MIN_SIDES) {
+        snprintf(err->message, sizeof err->message, "expected a mesh of at most %u vertices, found %zu: use --sides %zu or fewer",
+                 TG_MAX_VERTICES, s.vertices, fit);
+        return;
+    }
+    tg_tube_options fewest = *o;
+    fewest.sides = TG_MIN_SIDES;
+    mesh_size least = size_for(counts, &fewest);
+    char also[80] = "";
+    if (o->sides != TG_MIN_SIDES) snprintf(also, sizeof also, " and %zu even at --sides %d", least.vertices, TG_MIN_SIDES);
+    snprintf(err->message, sizeof err->message,
+             "expected a mesh of at most %u vertices, found %zu at --sides %d%s, the fewest: too many rows "
+             "(%zu rows make %zu rings with the rounded corners; about %.0f such rows fit)",
+             TG_MAX_VERTICES, s.vertices, o->sides, also, rows, counts->count,
+             (double)rows * TG_MAX_VERTICES / (double)least.vertices);
+}
+
+size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangles)
+{
+    /* The rows, the rings, and per vertex its position, normal and colour
+     * (40 bytes) and the coarse copies for the level of detail (9 bytes);
+     * three indices a triangle; a chunk per TG_CHUNK_SEGMENTS rings. */
+    double bytes = (double)rows * sizeof(tg_row) + (double)rings * (sizeof(tg_ring) + sizeof(ring_stats)) +
+                   (double)vertices * 49.0 + (double)triangles * 3 * sizeof(uint32_t) +
+                   ((double)rings / TG_CHUNK_SEGMENTS + 2) * sizeof(tg_chunk);
+    return bytes < (double)((size_t)-1 / 2) ? (size_t)bytes : (size_t)-1 / 2;
+}
+
+/* ---- chunks that repeat an earlier one (tg_chunk.repeats) ---- */
+
+static int same_triangles(const tg_tube *t, const tg_chunk *a, const tg_chunk *b)
+{
+    if (a->vertex_count != b->vertex_count || a->triangle_count != b->triangle_count) return 0;
+    if (memcmp(t->positions + 3 * a->first_vertex, t->positions + 3 * b->first_vertex, 3 * a->vertex_count * sizeof(float)) != 0)
+        return 0;
+    const uint32_t *ia = t->indices + 3 * a->first_triangle, *ib = t->indices + 3 * b->first_triangle;
+    for (size_t k = 0; k < 3 * a->triangle_count; k++)
+        if (ia[k] - a->first_vertex != ib[k] - b->first_vertex) return 0;
+    return 1;
+}
+
+/* A chunk's key: its sphere and sizes, which equal chunks share. */
+static uint64_t chunk_key(const tg_chunk *c)
+{
+    float f[4] = {c->centre.x, c->centre.y, c->centre.z, c->radius};
+    uint32_t bits[4];
+    memcpy(bits, f, sizeof bits);
+    uint64_t h = 1469598103934665603u;  /* FNV-1a over the words */
+    for (int i = 0; i < 4; i++) h = (h ^ bits[i]) * 1099511628211u;
+    h = (h ^ (uint64_t)c->vertex_count) * 1099511628211u;
+    return (h ^ (uint64_t)c->triangle_count) * 1099511628211u;
+}
+
+/* Chunks are looked up by key in an open-addressed table; candidates are
+ * compared in full, so a shared key never marks different chunks. Without
+ * memory for the table nothing is marked, which only costs time. */
+static void mark_repeated_chunks(tg_tube *t)
+{
+    size_t slots = 16;
+    while (slots < 2 * t->chunk_count) slots *= 2;
+    size_t *table = calloc(slots, sizeof *table);  /* chunk index + 1; 0 empty */
+    if (!table) return;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles) continue;  /* the marks' chunk */
+        size_t s = (size_t)(chunk_key(c) & (slots - 1));
+        for (; table[s]; s = (s + 1) & (slots - 1))
+            if (same_triangles(t, &t->chunks[table[s] - 1], c)) break;
+        if (table[s]) c->repeats = 1;
+        else table[s] = i + 1;
+    }
+    free(table);
+}
+
 int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, tg_error *err)
 {
     memset(t, 0, sizeof *t);
@@ -767,19 +870,27 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
         return -1;
     }
     if (tg_check_precision(c, err) != 0) return -1;  /* files are checked as read; this is for code */
-    tg_ring_list rings;
-    if (make_rings(c, o, &rings) != 0) {
+    /* The mesh's size from the rings' count, before the rings or the mesh
+     * take any memory. */
+    tg_ring_list counts;
+    if (count_rings(c, o, &counts) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
         return -1;
     }
-    mesh_size s = size_for(&rings, o);
+    mesh_size s = size_for(&counts, o);
+    size_t ring_total = counts.count;
     if (s.vertices > TG_MAX_VERTICES || s.triangles > ((size_t)-1) / 16) {
-        size_t per_side = s.vertices / (size_t)o->sides + 1;
-        size_t fit = TG_MAX_VERTICES / per_side;
-        snprintf(err->message, sizeof err->message,
-                 "expected a mesh of at most %u vertices, found %zu: use --sides %zu or fewer", TG_MAX_VERTICES, s.vertices,
-                 fit < TG_MIN_SIDES ? (size_t)TG_MIN_SIDES : fit);
-        tg_rings_free(&rings);
+        too_many_vertices(&counts, c->row_count, o, err);
+        free(counts.path_count);
+        return -1;
+    }
+    free(counts.path_count);
+    tg_mesh_need need = {c->row_count, ring_total, s.vertices, s.triangles, 0};
+    need.bytes = tg_tube_bytes(need.rows, need.rings, need.vertices, need.triangles);
+    if (o->check && o->check(o->check_self, &need, err) != 0) return -1;
+    tg_ring_list rings;
+    if (make_rings(c, o, &rings) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory building the rings");
         return -1;
     }
     builder b;
@@ -834,6 +945,7 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     tg_executor_run(&o->executor, t->chunk_count, finish_chunk, &finish);
     int rc = compute_bounds(t, o, b.ring_stats, mark_vertices);
     free_builder(&b);
+    mark_repeated_chunks(t);
     if (rc != 0) {
         snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
         tg_tube_free(t);
