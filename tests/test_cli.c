@@ -147,8 +147,13 @@ static void test_version_help_info(void **state)
     (void)state;
     assert_int_equal(run("--version", NULL, 0), 0);
     char *out = tg_read_text(OUT "/stdout.txt", NULL);
-    assert_string_equal(out, "3dgen 0.1.0\n");
+    assert_string_equal(out, "3dgen 0.9.0\n");
     free(out);
+    /* The run-time version is the headers' and is made of their numbers. */
+    char numbers[32];
+    snprintf(numbers, sizeof numbers, "%d.%d.%d", TG_VERSION_MAJOR, TG_VERSION_MINOR, TG_VERSION_PATCH);
+    assert_string_equal(tg_version(), numbers);
+    assert_string_equal(TG_VERSION_STRING, numbers);
     const char *cmds[] = {"render --help", "fly --help", "export --help", "info --help", "--help"};
     for (int i = 0; i < 5; i++) {
         assert_int_equal(run(cmds[i], NULL, 0), 0);

@@ -1,5 +1,6 @@
 /* 3dgen/export.h - the tube mesh as OBJ (with normals), binary PLY (with
- * per-vertex colours) or binary STL, written whole or not at all. */
+ * per-vertex colours) or binary STL, written whole or not at all.
+ * Links against: the C standard library and libm (lib3dgen's file part). */
 #ifndef TG_EXPORT_H
 #define TG_EXPORT_H
 

@@ -3,6 +3,8 @@
  * Writing is all or nothing: the image goes to a temporary file beside the
  * target, which is renamed over it only once libpng and the C library have
  * reported success. Every failure is returned with a message, never ignored.
+ * Links against: libpng (and the zlib it uses); pkg-config's
+ * Requires.private brings them in for a static link.
  */
 #ifndef TG_IMAGE_H
 #define TG_IMAGE_H

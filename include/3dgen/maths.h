@@ -5,6 +5,7 @@
  * (given FLT_EVAL_METHOD == 0 and no FMA contraction; see docs/determinism.md).
  * Matrices are column-major, as in OpenGL: element (row r, column c) is
  * m[c * 4 + r].
+ * Links against: the C standard library and libm (sqrt) only.
  */
 #ifndef TG_MATHS_H
 #define TG_MATHS_H

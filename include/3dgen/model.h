@@ -6,7 +6,7 @@
  *   tg_tube_build(&line, &opt, &tube, &err);
  *   tg_draw_mesh(&ctx, &tube.mesh);
  *
- * C standard library only; no globals.
+ * C standard library only; no globals. Links against: libc and libm only.
  */
 #ifndef TG_MODEL_H
 #define TG_MODEL_H

@@ -5,6 +5,8 @@
  *   options.allocator = big;              (tg_tube_build)
  *   tg_framebuffer_init_with(&fb, w, h, big);
  *   tg_context_init(&ctx, &fb);           (its scratch from big too)
+ *
+ * Links against: the C library only (mmap and madvise on Linux).
  */
 #ifndef TG_PAGES_H
 #define TG_PAGES_H

@@ -1,5 +1,6 @@
 /* 3dgen/pool.h - a pool of worker threads for the renderer's tg_executor
- * (POSIX threads; on Windows, MinGW's winpthreads). Outside the core. */
+ * (POSIX threads; on Windows, MinGW's winpthreads). Outside the core.
+ * Links against: pthreads (-lpthread). */
 #ifndef TG_POOL_H
 #define TG_POOL_H
 

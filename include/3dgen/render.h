@@ -11,8 +11,24 @@
  *     tg_context_free(&ctx);  tg_framebuffer_free(&fb);
  *
  * All state is in these structs; the library has no globals. Depends on the
- * C standard library alone. The pipeline, stage by stage, is in src/render/
- * (see src/render/README.md and docs/pipeline.md).
+ * C standard library alone (links against libc and libm, for sqrt). The
+ * pipeline, stage by stage, is in src/render/ (see src/render/README.md and
+ * docs/pipeline.md).
+ *
+ * What a release promises (the version is in 3dgen/version.h):
+ *   - Within one MAJOR.MINOR, a given mesh drawn with a given context state
+ *     gives the same pixels (fb.color) and depths (fb.depth), bit for bit,
+ *     with every C11 compiler, optimisation level, CPU and thread count,
+ *     when the library is built as its Makefile builds it (-std=c11
+ *     -ffp-contract=off, never -ffast-math: README.md, "Determinism"). So
+ *     do the meshes of 3dgen/model.h and the views of 3dgen/scene.h.
+ *     Compare decoded pixels, not PNG files: their compressed bytes are
+ *     zlib's and may differ between zlib versions.
+ *   - A PATCH release never changes a pixel or a depth.
+ *   - A MINOR release changes images only where CHANGELOG.md says which.
+ *   - A PATCH release keeps the API and the ABI. Before 1.0 a MINOR release
+ *     may change structs such as tg_context, so a program is rebuilt
+ *     against each MINOR release, also one linked to lib3dgen.so.0.
  */
 #ifndef TG_RENDER_H
 #define TG_RENDER_H
@@ -21,6 +37,7 @@
 #include <stdint.h>
 
 #include "3dgen/maths.h"
+#include "3dgen/version.h"
 
 /* Largest framebuffer side. Keeps every snapped coordinate, guard band
  * included, inside the fixed-point range of the rasteriser (src/render/setup.c). */

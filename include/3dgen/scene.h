@@ -2,7 +2,7 @@
  * renderer: its cameras (internal, external, layout), its light set-up and
  * ours, and the teaching stage views. The command line and the viewer both
  * render through tg_render_main, so their images are the same.
- * C standard library only; no globals. */
+ * C standard library only; no globals. Links against: libc and libm only. */
 #ifndef TG_SCENE_H
 #define TG_SCENE_H
 

@@ -1,4 +1,5 @@
-/* 3dgen/sha256.h - SHA-256 (FIPS 180-4), for exact hashes of decoded pixels. */
+/* 3dgen/sha256.h - SHA-256 (FIPS 180-4), for exact hashes of decoded pixels.
+ * Links against: the C standard library only. */
 #ifndef TG_SHA256_H
 #define TG_SHA256_H
 

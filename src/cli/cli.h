@@ -9,7 +9,6 @@
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
-#define TG_VERSION "0.1.0"
 /* explain: how many --pixel options one run follows (each pixel keeps up
  * to TG_PROBE_MAX fragment records, about 9 KB). */
 #define CLI_MAX_PIXELS 1024

@@ -22,7 +22,7 @@ int main(int argc, char **argv)
     if (argc < 2) return cmd_view(argc, argv, 1);
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--version")) {
-        printf("3dgen %s\n", TG_VERSION);
+        printf("3dgen %s\n", tg_version());
         return EXIT_OK;
     }
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
