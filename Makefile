@@ -38,7 +38,52 @@ BIN  := $(BUILD)/3dgen
 
 GEN  := $(BUILD)/gen-digestive
 
-.PHONY: bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+# ---- the library as others install it (make lib, make install) ----
+# The version is written once, in include/3dgen/version.h.
+version_part = $(shell sed -n 's/^.define TG_VERSION_$(1) \([0-9][0-9]*\)$$/\1/p' include/3dgen/version.h)
+VERSION_MAJOR := $(call version_part,MAJOR)
+VERSION_MINOR := $(call version_part,MINOR)
+VERSION_PATCH := $(call version_part,PATCH)
+VERSION := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
+
+PREFIX     ?= /usr/local
+BINDIR     ?= $(PREFIX)/bin
+LIBDIR     ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+MANDIR     ?= $(PREFIX)/share/man
+DATADIR    ?= $(PREFIX)/share/3dgen
+INSTALL    ?= install
+
+# One installed library, lib3dgen, holds the core and the file part
+# (src/io: PNG, export, thread pool, large pages), because every public
+# header in include/3dgen/ is implemented by one or the other; the
+# viewer's parts have no public header and stay in the build. The static
+# one is made of the very objects build/3dgen is linked from; the shared one
+# of the same sources compiled again with -fPIC in $(BUILD)/pic/.
+DIST      := $(BUILD)/dist
+DIST_LIB  := $(DIST)/lib3dgen.a
+PIC_OBJ   := $(CORE_SRC:%.c=$(BUILD)/pic/%.o) $(IMAGE_SRC:%.c=$(BUILD)/pic/%.o)
+HEADERS   := $(wildcard include/3dgen/*.h)
+SAMPLES   := $(wildcard data/*.txt)
+EXE       := $(if $(filter Windows_NT,$(OS)),.exe)
+UNAME_S   := $(shell uname -s 2>/dev/null)
+# A shared library on ELF systems (lib3dgen.so.0 -> lib3dgen.so.0.9.0) and
+# macOS (lib3dgen.0.dylib, not tried here); static only on Windows.
+ifeq ($(UNAME_S),Darwin)
+SHLIB       := lib3dgen.$(VERSION).dylib
+SONAME      := lib3dgen.$(VERSION_MAJOR).dylib
+SHLINK      := lib3dgen.dylib
+SHLIB_FLAGS  = -dynamiclib -install_name $(LIBDIR)/$(SONAME) -compatibility_version $(VERSION_MAJOR).$(VERSION_MINOR) -current_version $(VERSION)
+else
+SHLIB       := lib3dgen.so.$(VERSION)
+SONAME      := lib3dgen.so.$(VERSION_MAJOR)
+SHLINK      := lib3dgen.so
+SHLIB_FLAGS  = -shared -Wl,-soname,$(SONAME) -Wl,-z,defs
+endif
+SHARED ?= $(if $(EXE),no,yes)
+DIST_SHLIB := $(if $(filter yes,$(SHARED)),$(DIST)/$(SHLIB))
+
+.PHONY: lib install uninstall bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -71,6 +116,22 @@ $(LIBIMG): $(IMAGE_OBJ)
 $(LIBVIEW): $(VIEW_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
+
+# The installed libraries (make lib builds them, make install copies them).
+lib: $(DIST_LIB) $(DIST_SHLIB)
+
+$(DIST_LIB): $(CORE_OBJ) $(IMAGE_OBJ)
+	@mkdir -p $(dir $@)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STRICT) $(CFLAGS) -fPIC $(PNG_CFLAGS) -MMD -MP -c $< -o $@
+
+$(DIST)/$(SHLIB): $(PIC_OBJ)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(SHLIB_FLAGS) -o $@ $^ $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 $(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
@@ -218,8 +279,36 @@ check-core:
 	  grep -v -E '^src/render/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
 	  || (echo "core includes a non-standard header"; exit 1)
 
+# make install PREFIX=/usr DESTDIR=/tmp/pkg: every file lands under
+# DESTDIR/PREFIX, while 3dgen.pc names PREFIX alone (where they will be).
+install: $(BIN) $(DIST_LIB) $(DIST_SHLIB)
+	$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCLUDEDIR)/3dgen \
+	  $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DATADIR)/data
+	$(INSTALL) -m 755 $(BIN)$(EXE) $(DESTDIR)$(BINDIR)/3dgen$(EXE)
+	$(INSTALL) -m 644 man/3dgen.1 $(DESTDIR)$(MANDIR)/man1/3dgen.1
+	$(INSTALL) -m 644 $(DIST_LIB) $(DESTDIR)$(LIBDIR)/lib3dgen.a
+ifeq ($(SHARED),yes)
+	$(INSTALL) -m 755 $(DIST)/$(SHLIB) $(DESTDIR)$(LIBDIR)/$(SHLIB)
+	ln -sf $(SHLIB) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/$(SHLINK)
+endif
+	$(INSTALL) -m 644 $(HEADERS) $(DESTDIR)$(INCLUDEDIR)/3dgen/
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' \
+	  -e 's|@DATADIR@|$(DATADIR)|g' -e 's|@VERSION@|$(VERSION)|g' 3dgen.pc.in > $(DIST)/3dgen.pc
+	$(INSTALL) -m 644 $(DIST)/3dgen.pc $(DESTDIR)$(LIBDIR)/pkgconfig/3dgen.pc
+	$(INSTALL) -m 644 $(SAMPLES) $(DESTDIR)$(DATADIR)/data/
+
+# Removes what make install put there with the same PREFIX and DESTDIR,
+# and the folders that were 3dgen's alone.
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/3dgen$(EXE) $(DESTDIR)$(MANDIR)/man1/3dgen.1 \
+	  $(DESTDIR)$(LIBDIR)/lib3dgen.a $(DESTDIR)$(LIBDIR)/$(SHLIB) $(DESTDIR)$(LIBDIR)/$(SONAME) \
+	  $(DESTDIR)$(LIBDIR)/$(SHLINK) $(DESTDIR)$(LIBDIR)/pkgconfig/3dgen.pc
+	rm -f $(HEADERS:include/3dgen/%=$(DESTDIR)$(INCLUDEDIR)/3dgen/%) $(SAMPLES:data/%=$(DESTDIR)$(DATADIR)/data/%)
+	-rmdir $(DESTDIR)$(INCLUDEDIR)/3dgen $(DESTDIR)$(DATADIR)/data $(DESTDIR)$(DATADIR) 2>/dev/null
+
 clean:
 	rm -rf build build-*
 
--include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
 .SECONDARY:
