@@ -1,6 +1,8 @@
 # 3Dgen - a deterministic software renderer of tube models.
 #   make            build build/3dgen and build/lib3dgen.a
 #   make test       build and run every test
+#   make install PREFIX=/usr/local [DESTDIR=...]   the command, man page,
+#                   library (static and shared), headers, 3dgen.pc, sample data
 #   make CC=clang test BUILD=build-clang     the same with another compiler
 # Determinism rules (docs/determinism.md): -std=c11 -ffp-contract=off, never
 # -ffast-math, -Ofast or -march=native.
@@ -155,6 +157,7 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 test: check-core test-programs
 	@$(MAKE) --no-print-directory golden-matrix
 	BIN=$(BIN) bash tests/viewer_xvfb.sh
+	BUILD=$(BUILD) CC="$(CC)" MAKE="$(MAKE)" bash tests/install_test.sh
 	@echo "all test programs passed"
 
 test-programs: $(TESTS) $(BIN) $(GEN)
