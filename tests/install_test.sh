@@ -98,9 +98,14 @@ run_examples() {
 }
 
 # ---- statically: every library the .pc file names, nothing at run time ----
+# (-static links the C library in too, which macOS does not allow: there
+# only --static's list of libraries is checked.)
+STATIC=-static
+[ $SHARED = yes ] || STATIC=
 # shellcheck disable=SC2046
-if build_examples static $(pkg-config --static --cflags --libs 3dgen) -static; then
-  check "the static build needs no shared library" sh -c "! readelf -d '$T/pixel_test-static' 2>/dev/null | grep -q NEEDED"
+if build_examples static $(pkg-config --static --cflags --libs 3dgen) $STATIC; then
+  [ -z "$STATIC" ] ||
+    check "the static build needs no shared library" sh -c "! readelf -d '$T/pixel_test-static' 2>/dev/null | grep -q NEEDED"
   run_examples static
 fi
 
