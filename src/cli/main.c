@@ -13,7 +13,7 @@ static void usage(FILE *f)
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
-          "FILE may be - for standard input; -- ends the options (for a file named -x.txt).\n"
+          "FILE may be - for standard input; -- ends the options (for a file name that starts with a dash).\n"
           "Every command takes --max-memory SIZE (512M, 8G; default three quarters of the\n"
           "memory): a job that would need more is refused before it takes any.\n"
           "Run '3dgen <command> --help' for a command's options.\n",
@@ -25,7 +25,7 @@ int main(int argc, char **argv)
     if (argc < 2) return cmd_view(argc, argv, 1);
     const char *cmd = argv[1];
     if (!strcmp(cmd, "--version")) {
-        printf("3dgen %s\n", TG_VERSION);
+        printf("3dgen %s\n", tg_version());
         return EXIT_OK;
     }
     if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
