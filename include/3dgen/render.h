@@ -206,6 +206,13 @@ typedef struct tg_occlusion {
  * test). The caller zeroes it; the draws add to it. */
 typedef struct tg_frame_stats { size_t submitted, drawn, fragments; } tg_frame_stats;
 
+/* Which path a mesh draw takes (docs/pipeline.md, "Two paths"). The
+ * reference path draws one triangle at a time through the stage files
+ * alone: vertex and lighting, assembly, clipping, viewport, set-up,
+ * rasterisation, fragments. The fast path's batches, vertex cache,
+ * occlusion culling and wide lanes are its twins: the same bits. */
+typedef enum { TG_PIPELINE_FAST, TG_PIPELINE_REFERENCE } tg_pipeline;
+
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -224,6 +231,7 @@ typedef struct tg_context {
     tg_executor executor;
     tg_allocator allocator;      /* of the scratch below: the framebuffer's by default; set before the first draw, then left alone */
     int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
+    tg_pipeline pipeline;        /* TG_PIPELINE_FAST (the default) or TG_PIPELINE_REFERENCE */
     tg_probes *probe;            /* NULL unless pixels are being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;

@@ -41,6 +41,8 @@ typedef struct tg_style {
     int lod;              /* level of detail by screen size (src/scene/lod.c); 0 = full detail */
     int inner_cull;       /* from outside: the wall's inner face skipped where it must be hidden
                              (src/scene/inner_wall.c), at any detail; 0 draws it */
+    tg_pipeline pipeline; /* which path draws the tube (tg_render_main sets the context's): the
+                             same image either way (docs/pipeline.md, "Two paths") */
 } tg_style;
 
 /* What there is to look at. */

@@ -45,6 +45,7 @@ typedef struct cli_options {
     int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int lod;                 /* --lod on|off */
     int inner_cull;          /* --inner-cull on|off */
+    tg_pipeline pipeline;    /* --pipeline reference|fast */
     int help;
 } cli_options;
 

@@ -6,7 +6,7 @@
 
 static const char EXPLAIN_OPTIONS[] =
     "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --lod --preset --sides --geometry "
-    "--normals --two-sided --marks --background --stage --fill-rule --threads";
+    "--normals --two-sided --marks --background --stage --fill-rule --threads --pipeline";
 
 /* Every --pixel inside the image; else the message for the first outside. */
 static int pixels_inside(const cli_options *o)
@@ -33,7 +33,8 @@ int cmd_explain(int argc, char **argv)
                "  Several --pixel (up to %d) are followed in one render and reported in the order given:\n"
                "  text reports separated by a blank line, or with --json an array of the objects, one a line.\n"
                "  A number with no value (the divide by w of a vertex with w = 0) is printed as\n"
-               "  'undefined (w = 0)', and in JSON as null beside NAME_undefined giving the reason.\n",
+               "  'undefined (w = 0)', and in JSON as null beside NAME_undefined giving the reason.\n"
+               "  --pipeline reference|fast   the path that draws (the same records either way)\n",
                CLI_MAX_PIXELS);
         return EXIT_OK;
     }

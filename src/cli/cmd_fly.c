@@ -29,7 +29,7 @@
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
+    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --pipeline";
 
 static void fly_help(void)
 {
@@ -40,7 +40,7 @@ static void fly_help(void)
          "  --path P        which path of a network to fly (default 1)\n"
          "  --layout        write the layout window's frames instead\n"
          "  --threads N     frames drawn at once, one per thread (default: one per processor)\n"
-         "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
+         "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, --pipeline, ...)\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
 }

@@ -7,7 +7,7 @@
 #include "../viewer/app.h"
 #include "cli.h"
 
-static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads";
+static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads --pipeline";
 
 static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
@@ -30,7 +30,8 @@ int cmd_view(int argc, char **argv, int first)
     if (o.help) {
         puts("usage: 3dgen [view] [FILE] [--preset default|seed] [--sides N] [--geometry seed|auto] ...\n"
              "  Opens the main window and the layout window. With no FILE, the built-in\n"
-             "  digestive model. Press H in the window for the keys.");
+             "  digestive model. Press H in the window for the keys.\n"
+             "  --pipeline reference|fast   the path that draws (R switches it in the window)");
         return EXIT_OK;
     }
     tg_centreline line;

@@ -96,6 +96,7 @@ static void defaults(cli_options *o, const char *command)
     o->fill_rule = 1;
     o->lod = 1;
     o->inner_cull = 1;
+    o->pipeline = TG_PIPELINE_FAST;
     o->every = 1;
     o->path = 1;
     o->threads = 0;
@@ -258,6 +259,12 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->pixel_count++;
         return 0;
     }
+    if (!strcmp(name, "--pipeline")) {
+        static const char *const PIPELINES[] = {"fast", "reference"};
+        if ((k = parse_word(value, PIPELINES, 2)) < 0) return cli_usage_error(o, "--pipeline: expected reference or fast, found '%s'", value);
+        o->pipeline = k ? TG_PIPELINE_REFERENCE : TG_PIPELINE_FAST;
+        return 0;
+    }
     if (!strcmp(name, "--threads")) {
         if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
         o->threads = (int)n;
@@ -309,6 +316,7 @@ tg_style cli_style(const cli_options *o)
     s.top_left_rule = o->fill_rule;
     s.lod = o->lod;
     s.inner_cull = o->inner_cull;
+    s.pipeline = o->pipeline;
     return s;
 }
 

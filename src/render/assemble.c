@@ -126,6 +126,79 @@ static int left_out(tg_quad_arc arc, size_t n, size_t first_triangle, size_t t)
 typedef struct grid_shape { size_t sides; int batched, inside; tg_quad_arc arc; } grid_shape;
 static const grid_shape not_a_grid = {0, 0, 0, {0, 0}};
 
+/* ---- The reference path (ctx->pipeline == TG_PIPELINE_REFERENCE) ----
+ *
+ * One triangle at a time, in the order the draw lists them, through the
+ * stage files alone: its three vertices through the vertex stage and
+ * lighting (vertex.c, light.c), then clipping (clip.c), the viewport
+ * (viewport.c), set-up (setup.c), rasterisation (raster.c) and the
+ * fragments (fragment.c). No vertex cache, no batch, no wide lanes: the
+ * fast path must give the same bits (tests/test_pipeline.c). */
+
+/* Vertex i of a mesh as the vertex stage takes it (GL's defaults where the
+ * mesh has no array). */
+static tg_vertex mesh_vertex(const tg_mesh *mesh, size_t i)
+{
+    tg_vertex v = {tg_v3(0, 0, 0), tg_v3(0, 0, 1), {1, 1, 1, 1}};
+    if (mesh->positions) v.position = tg_v3(mesh->positions[3 * i], mesh->positions[3 * i + 1], mesh->positions[3 * i + 2]);
+    if (mesh->normals) v.normal = tg_v3(mesh->normals[3 * i], mesh->normals[3 * i + 1], mesh->normals[3 * i + 2]);
+    if (mesh->colors) {
+        const float *c = mesh->colors + 4 * i;
+        v.color = (tg_color){c[0], c[1], c[2], c[3]};
+    }
+    return v;
+}
+
+/* Triangle t of a grid of rings of n vertices from first_vertex, its
+ * triangles from first_triangle, formed as tg_draw_grid_part defines them:
+ * quad (a, b, c, d) between ring r side k and ring r + 1 is (a, b, c), (a, c, d). */
+static void grid_triangle(size_t n, size_t first_vertex, size_t first_triangle, size_t t, uint32_t idx[3])
+{
+    size_t q = t - first_triangle, r = q / 2 / n, k = q / 2 % n, k1 = k + 1 == n ? 0 : k + 1;
+    size_t ring = first_vertex + r * n, next = ring + n;
+    size_t a = ring + k, b = ring + k1, c = next + k1, d = next + k;
+    idx[0] = (uint32_t)a;
+    idx[1] = (uint32_t)(q % 2 ? c : b);
+    idx[2] = (uint32_t)(q % 2 ? d : c);
+}
+
+static void draw_reference_triangle(tg_context *ctx, const tg_transform *xf, const tg_clip_planes *planes,
+                                    const tg_mesh *mesh, const uint32_t idx[3], size_t primitive)
+{
+    tg_clip_vertex v[3];
+    for (int k = 0; k < 3; k++) {
+        tg_vertex in = mesh_vertex(mesh, idx[k]);
+        tg_vertex_stage(ctx, xf, in.position, in.normal, in.color, &v[k]);
+    }
+    if (ctx->probe) {
+        ctx->probe->primitive = primitive;
+        ctx->probe->clipping = (tg_outcode(planes, &v[0]) | tg_outcode(planes, &v[1]) | tg_outcode(planes, &v[2])) != 0;
+    }
+    tg_draw_clip_polygon(ctx, planes, v, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
+}
+
+static int draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                               size_t first_triangle, size_t triangle_count, const tg_fill *fill, grid_shape g)
+{
+    tg_flush_batch(ctx);  /* a fast draw's batch, if one is open, comes first */
+    ctx->stats.submitted += triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
+    if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
+    tg_transform xf = tg_transform_for(ctx);
+    tg_clip_planes planes;
+    tg_clip_planes_for(ctx, &planes);
+    size_t v_end = first_vertex + vertex_count;
+    for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
+        uint32_t idx[3];
+        if (g.sides) grid_triangle(g.sides, first_vertex, first_triangle, t, idx);
+        else memcpy(idx, mesh->indices + 3 * t, sizeof idx);
+        if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
+            idx[1] >= v_end || idx[2] >= v_end || (g.arc.count && left_out(g.arc, g.sides, first_triangle, t)))
+            continue;
+        draw_reference_triangle(ctx, &xf, &planes, mesh, idx, t);
+    }
+    return 0;
+}
+
 /* The vertex stage runs over the whole vertex range first, in blocks (in
  * the batch's phase 0, or here), then the triangles are drawn. */
 static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
@@ -133,6 +206,8 @@ static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, 
 {
     if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
     if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
+    if (ctx->pipeline == TG_PIPELINE_REFERENCE)
+        return draw_part_reference(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, fill, g);
     /* A vertex is transformed once per draw, or once per batch of draws
      * of the same mesh (and matrices): the cache is indexed by vertex, so
      * another mesh starts a new batch. */

@@ -56,6 +56,7 @@ void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
     ctx->top_left_rule = 1;
     ctx->guard_band = 4096.0;
     ctx->wide_vertex = tg_wide_vertex_available();
+    ctx->pipeline = TG_PIPELINE_FAST;
 }
 
 void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)

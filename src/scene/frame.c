@@ -125,6 +125,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     set_lights(ctx, st);
     ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
     configure_stage(ctx, st);
+    ctx->pipeline = st->pipeline;
     /* On the path, unspun: inside the tube (an eye at a row's centre). */
     int inside = v->kind == TG_VIEW_INTERNAL && v->rotate[0] == 0 && v->rotate[1] == 0 && v->rotate[2] == 0;
     int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);

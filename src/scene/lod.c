@@ -275,6 +275,7 @@ typedef struct copy_list {
     chunk_copy *copies;  /* one per chunk drawn, in order */
     size_t count;
     double eye[3];       /* in the tube's coordinates */
+    int reference;       /* the reference path: the far side's quads kept (far_side) */
 } copy_list;
 
 /* A wall vertex surely on the far side of the tube from the eye: its
@@ -337,7 +338,7 @@ static size_t copy_chunk(void *data, size_t job)
     }
     unsigned char far[FAR_VERTICES];
     size_t used = room.vertices - cc->v0;
-    if (cc->inner_culled && used <= FAR_VERTICES && room.normals) {
+    if (cc->inner_culled && used <= FAR_VERTICES && room.normals && !l->reference) {
         for (size_t v = 0; v < used; v++)
             far[v] = (unsigned char)far_side(l->eye, room.positions + 3 * (cc->v0 + v), room.normals + 3 * (cc->v0 + v));
         w.far = far;
@@ -575,6 +576,12 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
     frame_mesh f = {0};
     int rc = details && order && copies && (lod || arcs) ? 0 : -1;
     size_t n = 0, walls = 0;
+    /* The reference path draws every chunk in view, and all of each: what
+     * the fast path leaves out (chunks hidden by the occlusion summary, the
+     * far side's quads) it draws, for the depth test and culling to
+     * reject. The level of detail (which rings and sides) and the frustum
+     * test stay: they choose what is drawn, not how. */
+    const int reference = ctx->pipeline == TG_PIPELINE_REFERENCE;
     if (rc == 0) {
         for (size_t i = 0; i < t->chunk_count; i++)
             details[i] = lod ? chunk_detail(ctx, t, &t->chunks[i], levels, nlevels, side_pixels) : (detail){1, 1};
@@ -589,38 +596,40 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
          * the front and back views hide as many with the batches' summaries
          * alone). */
         size_t next_refresh = inside ? 4 : SIZE_MAX, seen = ctx->batches_drawn;
-        tg_occlusion_begin(ctx);
+        if (!reference) tg_occlusion_begin(ctx);
         /* From outside, with the level of detail, the wall's inner face is
          * not drawn where it could only be hidden (inner_wall.c); the marks
          * keep the caller's culling. */
         const tg_cull_mode own_cull = ctx->cull;
         int way = 0;
         tg_cull_mode wall_cull = inner_cull ? tg_inner_wall_cull(ctx, t, &way) : TG_CULL_NONE;
-        copy_list copy = {t, details, &f, copies, 0, {0, 0, 0}};
+        copy_list copy = {t, details, &f, copies, 0, {0, 0, 0}, reference};
         eye_in_tube(ctx, copy.eye);
-        if (arcs && wall_cull != TG_CULL_NONE) {
+        if (arcs && wall_cull != TG_CULL_NONE && !reference) {
             far_job job = {t, order, walls, way, copy.eye, arcs};
             tg_executor_run(&ctx->executor, (walls + FAR_TASK - 1) / FAR_TASK, far_arcs_task, &job);
         }
-        tg_begin_batch(ctx);
+        if (!reference) tg_begin_batch(ctx);
         for (size_t k = 0; k < n && rc == 0; k++) {
             const tg_chunk *c = &t->chunks[order[k].index];
             int inner_culled = wall_cull != TG_CULL_NONE && k < walls && c->outward == way;
             ctx->cull = inner_culled ? wall_cull : own_cull;
-            if (k == next_refresh) {
-                tg_occlusion_refresh(ctx);
-                next_refresh *= 2;
-            } else if (ctx->batches_drawn != seen) {
-                tg_occlusion_summarise(ctx);
+            if (!reference) {
+                if (k == next_refresh) {
+                    tg_occlusion_refresh(ctx);
+                    next_refresh *= 2;
+                } else if (ctx->batches_drawn != seen) {
+                    tg_occlusion_summarise(ctx);
+                }
+                seen = ctx->batches_drawn;
+                if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             }
-            seen = ctx->batches_drawn;
-            if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, inner_culled, &copy);
             else if (lod && copied_whole(t, c)) rc = draw_copied(ctx, t, c, &f);
             else if (is_grid(t, c))
                 rc = tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1,
                                                c->first_triangle, c->centre, c->radius,
-                                               inner_culled ? arcs[k] : (tg_quad_arc){0, 0});
+                                               inner_culled && !reference ? arcs[k] : (tg_quad_arc){0, 0});
             else rc = tg_draw_mesh_part(ctx, &t->mesh, c->first_vertex, c->vertex_count, c->first_triangle, c->triangle_count);
         }
         ctx->cull = own_cull;

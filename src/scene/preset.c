@@ -20,6 +20,7 @@ tg_style tg_style_for(tg_preset preset)
     s.top_left_rule = 1;
     s.lod = 1;
     s.inner_cull = 1;
+    s.pipeline = TG_PIPELINE_FAST;
     if (preset == TG_PRESET_SEED) {
         s.two_sided = 0;
         s.specular = 0;

@@ -48,6 +48,7 @@ static const char *const HELP[] = {
     "drag           look around / orbit",
     "S              depth, normals, wireframe stages",
     "T              slow motion: fill triangle by triangle",
+    "R              reference / fast pipeline (the same image)",
     ", .            slow motion slower / faster",
     "P              save main and layout as PNG",
     "L              show or hide the layout window",

@@ -7,7 +7,8 @@
  * a continuous spin about that world axis; Left/Right change the spin speed
  * by 5 degrees per tick; Esc exits; the right-click menu. Beyond the thesis:
  * zoom by wheel and +/-, drag to orbit or look around, Space to fly, Home and
- * End, B, 1-4 and I, P to save, H or F1 for help, L for the layout window. */
+ * End, B, 1-4 and I, P to save, H or F1 for help, L for the layout window,
+ * R for the reference pipeline. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -169,6 +170,17 @@ static void cycle_stage(tg_viewer *v)
     tg_viewer_say(v, names[v->stage_index]);
 }
 
+/* The reference path and the fast one draw the same image: the frame time
+ * in the status line is what changes. */
+static void switch_pipeline(tg_viewer *v)
+{
+    int reference = v->style.pipeline != TG_PIPELINE_REFERENCE;
+    v->style.pipeline = reference ? TG_PIPELINE_REFERENCE : TG_PIPELINE_FAST;
+    changed(v);
+    tg_viewer_say(v, reference ? "Reference pipeline: one triangle at a time through the stage files"
+                               : "Fast pipeline: batches, vertex cache, occlusion, wide lanes");
+}
+
 static void menu_key(tg_viewer *v, int key)
 {
     tg_action a = tg_menu_key(&v->menu, key, v->width, v->height);
@@ -231,6 +243,7 @@ void tg_viewer_key(tg_viewer *v, int key)
         tg_viewer_say(v, v->show_layout ? "Layout window shown" : "Layout window hidden");
         break;
     case 's': cycle_stage(v); break;
+    case 'r': switch_pipeline(v); break;
     case 't':
         v->slow_motion = !v->slow_motion;
         v->slow_budget = 0, v->slow_done = 0;
