@@ -23,6 +23,7 @@ typedef struct {
     int frames, json, quick;
     const char *only;   /* --model: one model */
     const char *view;   /* --view: one view */
+    tg_pipeline pipeline;  /* --pipeline reference: the reference path's times */
 } bench_options;
 
 static void run_model(const char *path, const bench_options *bo, int *first_row)
@@ -49,6 +50,7 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
     tg_pool_destroy(build_pool);
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    style.pipeline = bo->pipeline;
     bench_view views[8];
     int nv = 0;
     tg_view v = tg_view_start();
@@ -161,15 +163,17 @@ static void run_model(const char *path, const bench_options *bo, int *first_row)
 
 int main(int argc, char **argv)
 {
-    bench_options bo = {50, 0, 0, NULL, NULL};
+    bench_options bo = {50, 0, 0, NULL, NULL, TG_PIPELINE_FAST};
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--json")) bo.json = 1;
         else if (!strcmp(argv[i], "--quick")) bo.quick = 1, bo.frames = 10;
         else if (!strcmp(argv[i], "--frames") && i + 1 < argc) bo.frames = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--model") && i + 1 < argc) bo.only = argv[++i];
         else if (!strcmp(argv[i], "--view") && i + 1 < argc) bo.view = argv[++i];
+        else if (!strcmp(argv[i], "--pipeline") && i + 1 < argc && !strcmp(argv[i + 1], "reference")) bo.pipeline = TG_PIPELINE_REFERENCE, i++;
+        else if (!strcmp(argv[i], "--pipeline") && i + 1 < argc && !strcmp(argv[i + 1], "fast")) bo.pipeline = TG_PIPELINE_FAST, i++;
         else {
-            fprintf(stderr, "usage: bench [--json] [--quick] [--frames N] [--model FILE] [--view NAME]\n");
+            fprintf(stderr, "usage: bench [--json] [--quick] [--frames N] [--model FILE] [--view NAME] [--pipeline reference|fast]\n");
             return 2;
         }
     }

@@ -99,6 +99,11 @@ static void test_bad_usage(void **state)
     expect("render data/model2.txt --at 0 -o " OUT "/a.png", 2, "3dgen render: --at: expected a row number from 1, found '0' (see 3dgen render --help)");
     expect("render data/model2.txt --stage shiny -o " OUT "/a.png", 2,
            "3dgen render: --stage: expected wireframe, depth, normals, flat, unlit or overdraw, found 'shiny' (see 3dgen render --help)");
+    expect("render data/model2.txt --pipeline slow -o " OUT "/a.png", 2,
+           "3dgen render: --pipeline: expected reference or fast, found 'slow' (see 3dgen render --help)");
+    expect("fly data/model2.txt --pipeline -o " OUT "/fly", 2,
+           "3dgen fly: --pipeline: expected reference or fast, found '-o' (see 3dgen fly --help)");
+    expect("info data/model2.txt --pipeline fast", 2, "3dgen info: unknown option '--pipeline' (see 3dgen info --help)");
     expect("export data/model2.txt -o " OUT "/a.dxf", 2,
            "3dgen export: -o: expected a file name ending in .obj, .ply or .stl, found 'build/test-output/cli/a.dxf' (see 3dgen export --help)");
     expect("frobnicate", 2, "3dgen: unknown command 'frobnicate' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)");
@@ -268,6 +273,43 @@ static void test_fly_threads_same_frames(void **state)
     }
 }
 
+/* Files with the same bytes (the reports of explain). */
+static void assert_same_text(const char *a, const char *b)
+{
+    char *ta = tg_read_text(a, NULL), *tb = tg_read_text(b, NULL);
+    assert_non_null(ta);
+    assert_non_null(tb);
+    assert_true(strlen(ta) > 1000);
+    assert_string_equal(ta, tb);
+    free(ta);
+    free(tb);
+}
+
+/* --pipeline reference draws one triangle at a time through the stage
+ * files: the same image from render and fly, and the same fragment
+ * records in explain, as the default fast path. */
+static void test_reference_pipeline_from_the_commands(void **state)
+{
+    (void)state;
+    assert_int_equal(run("render data/model3.txt --view right -o " OUT "/fast.png", NULL, 0), 0);
+    assert_int_equal(run("render data/model3.txt --view right --pipeline reference -o " OUT "/reference.png", NULL, 0), 0);
+    assert_int_equal(run("render data/model3.txt --view right --pipeline fast -o " OUT "/fast-named.png", NULL, 0), 0);
+    assert_same_image(OUT "/fast.png", OUT "/reference.png");
+    assert_same_image(OUT "/fast.png", OUT "/fast-named.png");
+    assert_int_equal(system("rm -rf " OUT "/flyf " OUT "/flyr && mkdir -p " OUT "/flyf " OUT "/flyr"), 0);
+    assert_int_equal(run("fly data/model2.txt -o " OUT "/flyr --frames 5:5 --size 80x60 --pipeline reference", NULL, 0), 0);
+    assert_int_equal(run("fly data/model2.txt -o " OUT "/flyf --frames 5:5 --size 80x60", NULL, 0), 0);
+    assert_same_image(OUT "/flyf/frame-00005.png", OUT "/flyr/frame-00005.png");
+    const char *pixels = " --at 4 --pixel 250,250 --pixel 10,10 --pixel 100,400";
+    char args[256];
+    snprintf(args, sizeof args, "explain data/model2.txt%s", pixels);
+    assert_int_equal(run(args, NULL, 0), 0);
+    assert_int_equal(rename(OUT "/stdout.txt", OUT "/explain-fast.txt"), 0);
+    snprintf(args, sizeof args, "explain data/model2.txt%s --pipeline reference", pixels);
+    assert_int_equal(run(args, NULL, 0), 0);
+    assert_same_text(OUT "/explain-fast.txt", OUT "/stdout.txt");
+}
+
 static void check_export(const char *ext, size_t vertices, size_t triangles, const tg_tube *t)
 {
     char args[256], cmd[512], line[1024], expect_line[1024];
@@ -316,6 +358,7 @@ int main(void)
         cmocka_unit_test(test_version_help_info),
         cmocka_unit_test(test_fly_frames),
         cmocka_unit_test(test_fly_threads_same_frames),
+        cmocka_unit_test(test_reference_pipeline_from_the_commands),
         cmocka_unit_test(test_png_round_trip),
         cmocka_unit_test(test_export_round_trips_through_python),
     };

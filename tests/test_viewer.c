@@ -268,6 +268,16 @@ static void test_spin_fly_and_other_keys(void **state)
     assert_int_equal(f->v.slow_budget, 32);
     tg_viewer_key(&f->v, 't');
     assert_false(f->v.slow_motion);
+    /* R: the reference pipeline and back; the frame is drawn again. */
+    assert_int_equal(f->v.style.pipeline, TG_PIPELINE_FAST);
+    f->v.dirty = 0;
+    tg_viewer_key(&f->v, 'r');
+    assert_int_equal(f->v.style.pipeline, TG_PIPELINE_REFERENCE);
+    assert_true(f->v.dirty);
+    assert_string_equal(f->v.message, "Reference pipeline: one triangle at a time through the stage files");
+    tg_viewer_key(&f->v, 'r');
+    assert_int_equal(f->v.style.pipeline, TG_PIPELINE_FAST);
+    assert_string_equal(f->v.message, "Fast pipeline: batches, vertex cache, occlusion, wide lanes");
 }
 
 static void test_drag_orbits_outside_and_looks_around_inside(void **state)
