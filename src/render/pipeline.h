@@ -12,6 +12,12 @@
  *   line.c       lines (wireframe stage, layout window)
  *   bands.c      batches of draws in phases, then stripes of 16 rows (any thread count)
  *   occlusion.c  skipping chunks hidden behind what is already drawn
+ *
+ * With ctx->pipeline == TG_PIPELINE_REFERENCE a mesh draw takes each
+ * triangle through vertex.c, clip.c, viewport.c, setup.c, raster.c and
+ * fragment.c on its own (assemble.c's draw_part_reference); cache.c,
+ * bands.c, occlusion.c and vertex_wide.c are the fast path's twins of
+ * those stages, held to the same bits by tests/test_pipeline.c.
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H
