@@ -51,6 +51,7 @@ typedef struct cli_options {
     int inner_cull;          /* --inner-cull on|off */
     size_t max_memory;       /* --max-memory, in bytes */
     int max_memory_given;
+    tg_pipeline pipeline;    /* --pipeline reference|fast */
     int help;
 } cli_options;
 

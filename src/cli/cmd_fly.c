@@ -29,7 +29,7 @@
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
+    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --pipeline";
 
 static void fly_help(void)
 {
@@ -42,7 +42,7 @@ static void fly_help(void)
          "  --threads N     frames drawn at once, one per thread (default: one per processor, at most 64)\n"
          "  --max-memory SIZE   refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
          "  and, as in 3dgen render: --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides\n"
-         "  --geometry --normals --two-sided --marks --background --stage --fill-rule\n"
+         "  --geometry --normals --two-sided --marks --background --stage --fill-rule --pipeline\n"
          "FILE - reads standard input; -- ends the options.\n"
          "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");

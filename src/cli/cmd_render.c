@@ -7,7 +7,7 @@
 
 static const char RENDER_OPTIONS[] =
     "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads";
+    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline";
 
 static void render_help(void)
 {
@@ -39,6 +39,8 @@ static void render_help(void)
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
          "  --threads N           worker threads, 1 to 64 (images are identical for any N)\n"
          "  --max-memory SIZE     refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
+         "  --pipeline reference|fast   reference draws one triangle at a time through the\n"
+         "                        stage files alone (docs/pipeline.md); the same image (default fast)\n"
          "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
 }
 

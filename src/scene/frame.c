@@ -163,6 +163,7 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     set_lights(ctx, st);
     ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
     configure_stage(ctx, st);
+    ctx->pipeline = st->pipeline;
     int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
     tg_complete_clear(ctx);  /* for a frame with nothing drawn */
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
