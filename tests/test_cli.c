@@ -203,8 +203,7 @@ static void test_fly_frames(void **state)
     assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 1", NULL, 0), 1);
     char *err = tg_read_text(OUT "/stderr.txt", NULL);
     assert_non_null(err);
-    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
-    assert_non_null(strstr(err, " to " OUT "/blocked/frame-00003.png: Is a directory"));
+    assert_non_null(strstr(err, "\n3dgen fly: cannot write " OUT "/blocked/frame-00003.png: is a directory\n"));
     free(err);
     assert_true(exists(OUT "/blocked/frame-00001.png") && exists(OUT "/blocked/frame-00002.png"));
     assert_false(exists(OUT "/blocked/frame-00005.png"));
@@ -214,8 +213,9 @@ static void test_fly_frames(void **state)
     assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 3", NULL, 0), 1);
     err = tg_read_text(OUT "/stderr.txt", NULL);
     assert_non_null(err);
-    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
+    assert_non_null(strstr(err, "\n3dgen fly: cannot write " OUT "/blocked/frame-00003.png: is a directory\n"));
     free(err);
+    assert_int_equal(count_entries(OUT "/blocked", ".tmp"), 0);
 }
 
 /* An opaque image is written as RGB, any other as RGBA; both decode to the

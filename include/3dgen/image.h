@@ -26,17 +26,46 @@ void tg_image_free(tg_image *image);
 /* Writes `size` bytes with the same temporary-file-and-rename discipline. */
 int tg_write_file_atomic(const char *path, const void *data, size_t size, char *err, size_t err_size);
 
+/* Told of each temporary file as it comes and goes, so that a program can
+ * remove the ones still there when a signal ends it (3dgen's command layer
+ * keeps such a registry; the library keeps none). `creating` is called just
+ * before the temporary file `tmp` is made and returns a ticket for the other
+ * two, or -1 to refuse (the write then fails); `created` says whether the
+ * making succeeded; `gone` comes once the name is renamed away or removed. */
+typedef struct tg_temp_hook {
+    int (*creating)(void *self, const char *tmp);
+    void (*created)(void *self, int ticket, int made);
+    void (*gone)(void *self, int ticket);
+    void *self;
+} tg_temp_hook;
+
+/* The longest output path, so that the temporary name beside it fits in
+ * tg_atomic_file.tmp. */
+#define TG_ATOMIC_TMP_SIZE 4096
+#define TG_ATOMIC_PATH_MAX (TG_ATOMIC_TMP_SIZE - 16)
+/* The longest name within a folder the temporary names are kept to (the
+ * limit of the common file systems; the output's own may be as long). */
+#define TG_ATOMIC_NAME_MAX 255
+
+/* tg_png_write with a hook (NULL: none) told of its temporary file. */
+int tg_png_write_with(const char *path, const uint8_t *rgba, int width, int height, int level,
+                      const tg_temp_hook *hook, char *err, size_t err_size);
+
 /* For writers that stream: tg_atomic_open creates a temporary file beside
- * `path` (its name goes to out->tmp); tg_atomic_commit closes it and renames
- * it over `path` if every write succeeded, else removes it; tg_atomic_abort
- * removes it. All return 0 or -1 with a message. */
+ * `path` (its name goes to out->tmp), with the permission bits of the file
+ * it will replace if there is one; tg_atomic_commit closes it and renames it
+ * over `path` if every write succeeded, else removes it; tg_atomic_abort
+ * removes it. `hook` (NULL: none) is told of the temporary file. All return
+ * 0 or -1 with a message, which names `path`, never the temporary name. */
 #include <stdio.h>
 typedef struct tg_atomic_file {
     FILE *f;
-    char tmp[4096];
+    char tmp[TG_ATOMIC_TMP_SIZE];
     const char *path;
+    const tg_temp_hook *hook;
+    int ticket;
 } tg_atomic_file;
-int tg_atomic_open(tg_atomic_file *out, const char *path, char *err, size_t err_size);
+int tg_atomic_open(tg_atomic_file *out, const char *path, const tg_temp_hook *hook, char *err, size_t err_size);
 int tg_atomic_commit(tg_atomic_file *a, char *err, size_t err_size);
 void tg_atomic_abort(tg_atomic_file *a);
 

@@ -91,18 +91,23 @@ static void write_stl(FILE *f, const tg_tube *t)
     }
 }
 
-int tg_export(const char *path, tg_export_format format, const tg_tube *t, char *err, size_t n)
+int tg_export_with(const char *path, tg_export_format format, const tg_tube *t, const tg_temp_hook *hook, char *err, size_t n)
 {
     if (format == TG_EXPORT_STL && t->triangle_count > UINT32_MAX) {
         snprintf(err, n, "cannot write %s: STL holds at most %u triangles", path, UINT32_MAX);
         return -1;
     }
     tg_atomic_file out;
-    if (tg_atomic_open(&out, path, err, n) != 0) return -1;
+    if (tg_atomic_open(&out, path, hook, err, n) != 0) return -1;
     switch (format) {
     case TG_EXPORT_OBJ: write_obj(out.f, t); break;
     case TG_EXPORT_PLY: write_ply(out.f, t); break;
     default: write_stl(out.f, t); break;
     }
     return tg_atomic_commit(&out, err, n);
+}
+
+int tg_export(const char *path, tg_export_format format, const tg_tube *t, char *err, size_t n)
+{
+    return tg_export_with(path, format, t, NULL, err, n);
 }

@@ -77,10 +77,11 @@ static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int leve
     return 0;
 }
 
-int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t n)
+int tg_png_write_with(const char *path, const uint8_t *rgba, int w, int h, int level, const tg_temp_hook *hook,
+                      char *err, size_t n)
 {
     tg_atomic_file out;
-    if (tg_atomic_open(&out, path, err, n) != 0) return -1;
+    if (tg_atomic_open(&out, path, hook, err, n) != 0) return -1;
     png_failure fail = {""};
     if (write_png_stream(out.f, rgba, w, h, level, &fail) != 0) {
         tg_io_error(err, n, "cannot write %s: %s", path, fail.message);
@@ -88,6 +89,11 @@ int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level,
         return -1;
     }
     return tg_atomic_commit(&out, err, n);
+}
+
+int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t n)
+{
+    return tg_png_write_with(path, rgba, w, h, level, NULL, err, n);
 }
 
 static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
