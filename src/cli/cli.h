@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 
+#include "3dgen/image.h"
 #include "3dgen/model.h"
 #include "3dgen/pages.h"
 #include "3dgen/pool.h"
@@ -72,6 +73,12 @@ int cli_check_png_output(const cli_options *o, const char *path);
 int cli_check_output_directory(const cli_options *o, const char *path);
 /* EXIT_INPUT (with a message) unless dir is an existing directory. */
 int cli_check_directory(const cli_options *o, const char *dir);
+
+/* The hook that tells the registry of temporary files (temporaries.c) of
+ * each output being written, so that SIGINT, SIGTERM or SIGHUP removes the
+ * temporary files before the program dies; the first call installs the
+ * signal handlers. */
+const tg_temp_hook *cli_temporaries(void);
 
 /* Renders the image the options describe into fb (initialised here). */
 int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb);

@@ -25,12 +25,13 @@ int cmd_export(int argc, char **argv)
     }
     int rc = cli_check_output_directory(&o, o.output);
     if (rc != EXIT_OK) return rc;
+    const tg_temp_hook *hook = cli_temporaries();
     tg_centreline line;
     tg_tube tube;
     if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
     char err[600];
     rc = EXIT_OK;
-    if (tg_export(o.output, (tg_export_format)format, &tube, err, sizeof err) != 0) {
+    if (tg_export_with(o.output, (tg_export_format)format, &tube, hook, err, sizeof err) != 0) {
         fprintf(stderr, "3dgen export: %s\n", err);
         rc = EXIT_INPUT;
     }

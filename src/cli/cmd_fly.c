@@ -52,6 +52,7 @@ typedef struct flight {
     const cli_options *o;
     const tg_scene *scene;
     const tg_style *style;
+    const tg_temp_hook *hook;
     tg_view view;
     long next, last, written, wanted;
     int failed;
@@ -97,7 +98,7 @@ static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, siz
     char name[4200];
     snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);
     const tg_framebuffer *fb = ctx->fb;
-    return tg_png_write(name, fb->color, fb->width, fb->height, PNG_LEVEL, err, n) != 0 ? err : NULL;
+    return tg_png_write_with(name, fb->color, fb->width, fb->height, PNG_LEVEL, fl->hook, err, n) != 0 ? err : NULL;
 }
 
 static void *fly_worker(void *arg)
@@ -180,7 +181,7 @@ int cmd_fly(int argc, char **argv)
     tg_style style = cli_style(&o);
     flight fl;
     memset(&fl, 0, sizeof fl);
-    fl.o = &o, fl.scene = &scene, fl.style = &style;
+    fl.o = &o, fl.scene = &scene, fl.style = &style, fl.hook = cli_temporaries();
     cli_view(&o, &line, &fl.view);
     fl.view.kind = TG_VIEW_INTERNAL;
     fl.view.path = (size_t)o.path - 1;

@@ -76,6 +76,7 @@ int cmd_render(int argc, char **argv)
     }
     int rc = cli_check_png_output(&o, o.output);
     if (rc != EXIT_OK) return rc;
+    const tg_temp_hook *hook = cli_temporaries();
     tg_centreline line;
     tg_tube tube;
     if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
@@ -89,7 +90,7 @@ int cmd_render(int argc, char **argv)
     }
     if (rc == EXIT_OK) {
         char err[600];
-        if (tg_png_write(o.output, fb.color, fb.width, fb.height, 6, err, sizeof err) != 0) {
+        if (tg_png_write_with(o.output, fb.color, fb.width, fb.height, 6, hook, err, sizeof err) != 0) {
             fprintf(stderr, "3dgen render: %s\n", err);
             rc = EXIT_INPUT;
         }
