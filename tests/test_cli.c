@@ -115,7 +115,6 @@ static void test_bad_input(void **state)
     expect("render no-such-model.txt -o " OUT "/a.png", 1, "no-such-model.txt: cannot open: No such file or directory");
     write_text(OUT "/bad.txt", "0 0 0 0.5\n0 1 x 0.5\n");
     expect("render " OUT "/bad.txt -o " OUT "/a.png", 1, OUT "/bad.txt:2:5: expected a number, found 'x'");
-    expect("fly data/model2.txt -o no/such/dir", 1, "3dgen fly: expected an existing directory, found no directory 'no/such/dir'");
     assert_false(exists(OUT "/a.png"));
     assert_int_equal(count_entries(OUT, ".tmp"), 0);
 }

@@ -1,7 +1,10 @@
-#define _POSIX_C_SOURCE 200809L /* fork, kill, nanosleep, umask */
-/* What the commands do to their outputs, end to end: SIGTERM and SIGINT
- * leave no temporary file; a replaced output keeps its permission bits.
- * Each test checks the exit status and what is left on disk. */
+#define _POSIX_C_SOURCE 200809L /* fork, kill, symlink, link, nanosleep, umask */
+/* What the commands do to their outputs, end to end: fly makes its folder
+ * and notes the older frames it leaves; no command overwrites its input
+ * under any name; SIGTERM and SIGINT leave no temporary file; a replaced
+ * output keeps its permission bits; a name that does not fit or names a
+ * directory is reported as the user gave it. Each test checks the exact
+ * message, the exit status and what is left on disk. */
 #include "support.h"
 
 #include <dirent.h>
@@ -32,6 +35,36 @@ static int run(const char *args)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+static char *stderr_text(void)
+{
+    char *text = tg_read_text(OUT "/stderr.txt", NULL);
+    assert_non_null(text);
+    return text;
+}
+
+/* The run exits with `status` and its stderr is exactly `message` and a
+ * newline (nothing for ""). */
+static void expect(const char *args, int status, const char *message)
+{
+    int got = run(args);
+    char *text = stderr_text();
+    size_t n = strlen(message);
+    int same = strncmp(text, message, n) == 0 && strcmp(text + n, n ? "\n" : "") == 0;
+    if (got != status || !same)
+        fail_msg("3dgen %s\n  exit %d, expected %d\n  stderr   '%s'\n  expected '%s'", args, got, status, text, message);
+    free(text);
+}
+
+/* The first line of stderr is `line`. */
+static void expect_first_line(const char *line)
+{
+    char *text = stderr_text();
+    char *nl = strchr(text, '\n');
+    if (nl) *nl = 0;
+    if (strcmp(text, line) != 0) fail_msg("stderr   '%s'\nexpected '%s'", text, line);
+    free(text);
+}
+
 static int exists(const char *path)
 {
     struct stat st;
@@ -58,6 +91,14 @@ static void write_text(const char *path, const char *text)
     fclose(f);
 }
 
+static void assert_file_is(const char *path, const char *text)
+{
+    char *now = tg_read_text(path, NULL);
+    if (!now) fail_msg("%s is gone", path);
+    if (strcmp(now, text) != 0) fail_msg("%s was changed", path);
+    free(now);
+}
+
 static int is_png(const char *path)
 {
     char *now = tg_read_text(path, NULL);
@@ -78,6 +119,93 @@ static int setup(void **state)
     (void)state;
     assert_int_equal(system("rm -rf " OUT " && mkdir -p " OUT), 0);
     return 0;
+}
+
+static void test_fly_makes_its_directory(void **state)
+{
+    (void)state;
+    /* Missing folders are made, parents too, as mkdir -p. */
+    assert_false(exists(OUT "/made"));
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/made/a/b --per-row 1 --size 32x24"), 0);
+    assert_int_equal(count_entries(OUT "/made/a/b", ".png"), 13);
+    char *text = stderr_text();
+    assert_null(strstr(text, "note:"));
+    free(text);
+    /* A file where the folder should be is refused, and left alone. */
+    write_text(OUT "/afile", "not a folder\n");
+    expect("fly data/model3.txt -o " OUT "/afile --per-row 1 --size 32x24", 1,
+           "3dgen fly: -o " OUT "/afile: expected a directory, found a file");
+    expect("fly data/model3.txt -o " OUT "/afile/sub --per-row 1 --size 32x24", 1,
+           "3dgen fly: cannot create directory " OUT "/afile/sub: Not a directory");
+    assert_file_is(OUT "/afile", "not a folder\n");
+    /* A bad model makes no folder. */
+    expect("fly no-such-model.txt -o " OUT "/never", 1, "no-such-model.txt: cannot open: No such file or directory");
+    assert_false(exists(OUT "/never"));
+}
+
+static void test_fly_notes_older_frames(void **state)
+{
+    (void)state;
+    assert_int_equal(system("rm -rf " OUT "/old && mkdir -p " OUT "/old"), 0);
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24"), 0);
+    write_text(OUT "/old/frame-00013.png", "an older frame\n");
+    write_text(OUT "/old/frame-00001.png.0.tmp", "not a frame\n");
+    write_text(OUT "/old/frame-1.png", "not a frame either\n");
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24 --frames 3:5"), 0);
+    expect_first_line("3dgen fly: note: " OUT "/old holds 10 older frames outside frame-00003..frame-00005 (left as they were)");
+    assert_file_is(OUT "/old/frame-00013.png", "an older frame\n");
+    /* With --every, the frames skipped inside the range are older too. */
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24 --frames 3:8 --every 2"), 0);
+    expect_first_line("3dgen fly: note: " OUT "/old holds 10 older frames not among frame-00003, frame-00005, ..., frame-00007 (left as they were)");
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24 --frames 13:13"), 0);
+    expect_first_line("3dgen fly: note: " OUT "/old holds 12 older frames besides frame-00013 (left as they were)");
+    assert_true(is_png(OUT "/old/frame-00013.png"));
+    assert_int_equal(system("rm -rf " OUT "/one && mkdir -p " OUT "/one"), 0);
+    write_text(OUT "/one/frame-00099.png", "an older frame\n");
+    assert_int_equal(run("fly data/model3.txt -o " OUT "/one --per-row 1 --size 32x24"), 0);
+    expect_first_line("3dgen fly: note: " OUT "/one holds 1 older frame outside frame-00001..frame-00013 (left as they were)");
+}
+
+static void test_never_overwrites_input(void **state)
+{
+    (void)state;
+    char *model = tg_read_text("data/model3.txt", NULL);
+    assert_non_null(model);
+    assert_int_equal(system("rm -rf " OUT "/in && mkdir -p " OUT "/in/frames"), 0);
+    write_text(OUT "/in/model.txt", model);
+    write_text(OUT "/in/model.png", model);
+    write_text(OUT "/in/model.obj", model);
+    assert_int_equal(symlink("model.txt", OUT "/in/link.png"), 0);
+    assert_int_equal(link(OUT "/in/model.txt", OUT "/in/hard.png"), 0);
+    assert_int_equal(link(OUT "/in/model.txt", OUT "/in/frames/frame-00002.png"), 0);
+    expect("render " OUT "/in/model.png -o " OUT "/in/model.png", 1,
+           "3dgen render: -o " OUT "/in/model.png is the input file " OUT "/in/model.png; refusing to overwrite it");
+    expect("render " OUT "/in/model.txt -o " OUT "/in/link.png", 1,
+           "3dgen render: -o " OUT "/in/link.png is the input file " OUT "/in/model.txt; refusing to overwrite it");
+    expect("render " OUT "/in/model.txt -o " OUT "/in/hard.png", 1,
+           "3dgen render: -o " OUT "/in/hard.png is the input file " OUT "/in/model.txt; refusing to overwrite it");
+    expect("render " OUT "/in/link.png -o " OUT "/in/./model.txt.png", 0, "");  /* another file is fine */
+    expect("export " OUT "/in/model.obj -o " OUT "/in/model.obj", 1,
+           "3dgen export: -o " OUT "/in/model.obj is the input file " OUT "/in/model.obj; refusing to overwrite it");
+    expect("fly " OUT "/in/model.txt -o " OUT "/in/frames --per-row 1 --size 32x24", 1,
+           "3dgen fly: frame " OUT "/in/frames/frame-00002.png is the input file " OUT "/in/model.txt; refusing to overwrite it");
+    /* Nothing changed: the inputs, the link, and no frame or temporary file. */
+    assert_file_is(OUT "/in/model.txt", model);
+    assert_file_is(OUT "/in/model.png", model);
+    assert_file_is(OUT "/in/model.obj", model);
+    struct stat st;
+    assert_int_equal(lstat(OUT "/in/link.png", &st), 0);
+    assert_true(S_ISLNK(st.st_mode));
+    assert_int_equal(stat(OUT "/in/model.txt", &st), 0);
+    assert_int_equal(st.st_nlink, 3);
+    assert_int_equal(count_entries(OUT "/in/frames", ".png"), 1);
+    assert_int_equal(count_entries(OUT "/in", ".tmp") + count_entries(OUT "/in/frames", ".tmp"), 0);
+    /* Frames the run does not write may be the input. */
+    assert_int_equal(run("fly " OUT "/in/model.txt -o " OUT "/in/frames --per-row 1 --size 32x24 --frames 3:4"), 0);
+    expect_first_line("3dgen fly: note: " OUT "/in/frames holds 1 older frame outside frame-00003..frame-00004 (left as they were)");
+    assert_file_is(OUT "/in/model.txt", model);
+    assert_int_equal(count_entries(OUT "/in/frames", ".png"), 3);
+    free(model);
 }
 
 static void sleep_ms(long ms)
@@ -171,11 +299,60 @@ static void test_replacing_keeps_permissions(void **state)
     assert_int_equal(count_entries(OUT, ".tmp"), 0);
 }
 
+static void test_output_name_messages(void **state)
+{
+    (void)state;
+    assert_int_equal(system("mkdir -p " OUT "/dir.png " OUT "/dir.obj"), 0);
+    expect("render data/model2.txt -o " OUT "/dir.png", 1, "3dgen render: cannot write " OUT "/dir.png: is a directory");
+    expect("export data/model2.txt -o " OUT "/dir.obj", 1, "3dgen export: cannot write " OUT "/dir.obj: is a directory");
+    /* The library's own message, for writers that check nothing first. */
+    char err[600];
+    uint8_t pixel[4] = {1, 2, 3, 255};
+    assert_int_equal(tg_png_write(OUT "/dir.png", pixel, 1, 1, 1, err, sizeof err), -1);
+    assert_string_equal(err, "cannot write " OUT "/dir.png: is a directory");
+
+    /* A file name longer than the file system takes (255 bytes here). */
+    char name[300], args[16384], message[16384];
+    memset(name, 'n', sizeof name);
+    strcpy(name + 300 - 5, ".png");
+    snprintf(args, sizeof args, "render data/model2.txt -o " OUT "/%s", name);
+    snprintf(message, sizeof message, "3dgen render: cannot write " OUT "/%s: file name too long (at most 255 bytes)", name);
+    expect(args, 1, message);
+    /* One that just fits: its temporary name is shortened to fit too. */
+    strcpy(name + 255 - 4, ".png");
+    snprintf(args, sizeof args, "render data/model2.txt --size 20x20 -o " OUT "/%s", name);
+    expect(args, 0, "");
+    snprintf(args, sizeof args, OUT "/%s", name);
+    assert_true(is_png(args));
+    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+
+    /* A path longer than the temporary name's room. */
+    char path[TG_ATOMIC_PATH_MAX + 32];
+    int n = snprintf(path, sizeof path, OUT "/");
+    for (; n < TG_ATOMIC_PATH_MAX - 3; n++) path[n] = n % 100 ? 'p' : '/';
+    strcpy(path + n, ".png");
+    snprintf(args, sizeof args, "render data/model2.txt -o %s", path);
+    snprintf(message, sizeof message, "3dgen render: cannot write %s: path too long (at most 4080 bytes)", path);
+    expect(args, 1, message);
+    char whole[16384];
+    assert_int_equal(tg_png_write(path, pixel, 1, 1, 1, whole, sizeof whole), -1);
+    assert_string_equal(whole, message + strlen("3dgen render: "));
+    path[n] = 0;
+    snprintf(args, sizeof args, "fly data/model2.txt -o %s", path);
+    snprintf(message, sizeof message, "3dgen fly: cannot write frames in %s: path too long (at most 4059 bytes)", path);
+    expect(args, 1, message);
+    assert_false(exists(OUT "/pppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppp"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fly_makes_its_directory),
+        cmocka_unit_test(test_fly_notes_older_frames),
+        cmocka_unit_test(test_never_overwrites_input),
         cmocka_unit_test(test_signals_leave_no_temporary_file),
         cmocka_unit_test(test_replacing_keeps_permissions),
+        cmocka_unit_test(test_output_name_messages),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

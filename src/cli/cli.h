@@ -66,13 +66,25 @@ tg_style cli_style(const cli_options *o);
 /* The view the options describe; -1 (with a message) if --at is outside the data. */
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);
 int cli_usage_error(const cli_options *o, const char *fmt, ...);
-/* Checks that an output path can be written as a PNG: the .png extension
- * (else EXIT_USAGE) and an existing directory (else EXIT_INPUT). */
+/* The checks on outputs (outputs.c), before any work: each prints its
+ * message and returns an exit code, EXIT_OK when all is well. */
+/* An output file: a name that fits, in an existing directory, not a
+ * directory, not the input file (o->file) under any name. */
+int cli_check_output_file(const cli_options *o, const char *path);
+/* The same for a PNG, whose name must end in .png (else EXIT_USAGE). */
 int cli_check_png_output(const cli_options *o, const char *path);
-/* EXIT_INPUT (with a message) unless the directory part of path exists. */
-int cli_check_output_directory(const cli_options *o, const char *path);
 /* EXIT_INPUT (with a message) unless dir is an existing directory. */
 int cli_check_directory(const cli_options *o, const char *dir);
+/* fly's folder: a name that leaves room for the frames' names, and a
+ * directory if it exists (cli_make_frame_directory makes it, as mkdir -p). */
+int cli_check_frame_directory(const cli_options *o, const char *dir);
+int cli_make_frame_directory(const cli_options *o, const char *dir);
+/* The frames a fly run writes: first, first + every, ..., last. */
+typedef struct cli_frames { long first, last, every; } cli_frames;
+/* Refuses a run that would overwrite the input (a frame it writes is that
+ * file), and notes the frames in dir this run leaves as they were (from an
+ * earlier run: a video of dir would mix them in). */
+int cli_check_frames(const cli_options *o, const char *dir, const cli_frames *run);
 
 /* The hook that tells the registry of temporary files (temporaries.c) of
  * each output being written, so that SIGINT, SIGTERM or SIGHUP removes the

@@ -23,7 +23,7 @@ int cmd_export(int argc, char **argv)
         cli_usage_error(&o, "-o: expected a file name ending in .obj, .ply or .stl, found '%s'", o.output);
         return EXIT_USAGE;
     }
-    int rc = cli_check_output_directory(&o, o.output);
+    int rc = cli_check_output_file(&o, o.output);
     if (rc != EXIT_OK) return rc;
     const tg_temp_hook *hook = cli_temporaries();
     tg_centreline line;

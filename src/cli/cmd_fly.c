@@ -41,7 +41,8 @@ static void fly_help(void)
          "  --layout        write the layout window's frames instead\n"
          "  --threads N     frames drawn at once, one per thread (default: one per processor)\n"
          "  and the image options of 3dgen render (--size, --look, --zoom, --preset, --stage, ...)\n"
-         "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
+         "Frames are DIR/frame-00001.png, ... (DIR is made if missing; older frames in it\n"
+         "outside this run's are left, with a note); ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
 }
 
@@ -149,7 +150,7 @@ int cmd_fly(int argc, char **argv)
         cli_usage_error(&o, "expected -o DIR, found no output directory");
         return EXIT_USAGE;
     }
-    int rc = cli_check_directory(&o, o.output);
+    int rc = cli_check_frame_directory(&o, o.output);
     if (rc != EXIT_OK) return rc;
     tg_centreline line;
     tg_tube tube;
@@ -172,6 +173,10 @@ int cmd_fly(int argc, char **argv)
         rc = EXIT_INPUT;
     } else if (rc == EXIT_OK)
         tg_framebuffer_free(&probe);
+    long every = o.every;
+    cli_frames run = {first, first + (last - first) / every * every, every};
+    if (rc == EXIT_OK) rc = cli_make_frame_directory(&o, o.output);
+    if (rc == EXIT_OK) rc = cli_check_frames(&o, o.output, &run);
     if (rc != EXIT_OK) {
         tg_tube_free(&tube);
         tg_centreline_free(&line);

@@ -5,7 +5,6 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "cli.h"
 
@@ -397,41 +396,6 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
         return -1;
     }
     return cli_build_tube(o, line, tube, o->file);
-}
-
-int cli_check_png_output(const cli_options *o, const char *path)
-{
-    size_t n = strlen(path);
-    if (n < 5 || strcmp(path + n - 4, ".png") != 0) {
-        cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", path);
-        return EXIT_USAGE;
-    }
-    return cli_check_output_directory(o, path);
-}
-
-int cli_check_directory(const cli_options *o, const char *dir)
-{
-    struct stat st;
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "3dgen %s: expected an existing directory, found no directory '%s'\n", o->command, dir);
-        return EXIT_INPUT;
-    }
-    return EXIT_OK;
-}
-
-int cli_check_output_directory(const cli_options *o, const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash || slash == path) return EXIT_OK;
-    char dir[4096];
-    size_t len = (size_t)(slash - path);
-    if (len >= sizeof dir) {
-        cli_usage_error(o, "-o: expected a shorter path, found %zu bytes", strlen(path));
-        return EXIT_USAGE;
-    }
-    memcpy(dir, path, len);
-    dir[len] = 0;
-    return cli_check_directory(o, dir);
 }
 
 tg_pool *cli_pool(const cli_options *o) { return tg_pool_create(o->threads); }
