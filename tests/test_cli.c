@@ -122,7 +122,6 @@ static void test_bad_input(void **state)
     expect("render no-such-model.txt -o " OUT "/a.png", 1, "no-such-model.txt: cannot open: No such file or directory");
     write_text(OUT "/bad.txt", "0 0 0 0.5\n0 1 x 0.5\n");
     expect("render " OUT "/bad.txt -o " OUT "/a.png", 1, OUT "/bad.txt:2:5: expected a number, found 'x'");
-    expect("fly data/model2.txt -o no/such/dir", 1, "3dgen fly: expected an existing directory, found no directory 'no/such/dir'");
     assert_false(exists(OUT "/a.png"));
     assert_int_equal(count_entries(OUT, ".tmp"), 0);
 }
@@ -215,8 +214,7 @@ static void test_fly_frames(void **state)
     assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 1", NULL, 0), 1);
     char *err = tg_read_text(OUT "/stderr.txt", NULL);
     assert_non_null(err);
-    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
-    assert_non_null(strstr(err, " to " OUT "/blocked/frame-00003.png: Is a directory"));
+    assert_non_null(strstr(err, "\n3dgen fly: cannot write " OUT "/blocked/frame-00003.png: is a directory\n"));
     free(err);
     assert_true(exists(OUT "/blocked/frame-00001.png") && exists(OUT "/blocked/frame-00002.png"));
     assert_false(exists(OUT "/blocked/frame-00005.png"));
@@ -226,8 +224,9 @@ static void test_fly_frames(void **state)
     assert_int_equal(run("fly data/model3.txt -o " OUT "/blocked --per-row 2 --size 64x48 --threads 3", NULL, 0), 1);
     err = tg_read_text(OUT "/stderr.txt", NULL);
     assert_non_null(err);
-    assert_non_null(strstr(err, "\n3dgen fly: cannot rename " OUT "/blocked/frame-00003.png"));
+    assert_non_null(strstr(err, "\n3dgen fly: cannot write " OUT "/blocked/frame-00003.png: is a directory\n"));
     free(err);
+    assert_int_equal(count_entries(OUT "/blocked", ".tmp"), 0);
 }
 
 /* An opaque image is written as RGB, any other as RGBA; both decode to the

@@ -44,7 +44,8 @@ static void fly_help(void)
          "  and, as in 3dgen render: --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides\n"
          "  --geometry --normals --two-sided --marks --background --stage --fill-rule --pipeline\n"
          "FILE - reads standard input; -- ends the options.\n"
-         "Frames are DIR/frame-00001.png, ...; ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
+         "Frames are DIR/frame-00001.png, ... (DIR is made if missing; older frames in it\n"
+         "outside this run's are left, with a note); ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
          "makes a video of them.");
 }
 
@@ -55,6 +56,7 @@ typedef struct flight {
     const cli_options *o;
     const tg_scene *scene;
     const tg_style *style;
+    const tg_temp_hook *hook;
     tg_view view;
     long next, last, written, wanted;
     int failed;
@@ -100,7 +102,7 @@ static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, siz
     char name[4200];
     snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);
     const tg_framebuffer *fb = ctx->fb;
-    return tg_png_write(name, fb->color, fb->width, fb->height, PNG_LEVEL, err, n) != 0 ? err : NULL;
+    return tg_png_write_with(name, fb->color, fb->width, fb->height, PNG_LEVEL, fl->hook, err, n) != 0 ? err : NULL;
 }
 
 static void *fly_worker(void *arg)
@@ -151,7 +153,7 @@ int cmd_fly(int argc, char **argv)
         cli_usage_error(&o, "expected -o DIR, found no output directory");
         return EXIT_USAGE;
     }
-    int rc = cli_check_directory(&o, o.output);
+    int rc = cli_check_frame_directory(&o, o.output);
     if (rc != EXIT_OK) return rc;
     tg_centreline line;
     tg_tube tube;
@@ -174,6 +176,10 @@ int cmd_fly(int argc, char **argv)
         rc = EXIT_INPUT;
     } else if (rc == EXIT_OK)
         tg_framebuffer_free(&probe);
+    long every = o.every;
+    cli_frames run = {first, first + (last - first) / every * every, every};
+    if (rc == EXIT_OK) rc = cli_make_frame_directory(&o, o.output);
+    if (rc == EXIT_OK) rc = cli_check_frames(&o, o.output, &run);
     if (rc != EXIT_OK) {
         tg_tube_free(&tube);
         tg_centreline_free(&line);
@@ -183,7 +189,7 @@ int cmd_fly(int argc, char **argv)
     tg_style style = cli_style(&o);
     flight fl;
     memset(&fl, 0, sizeof fl);
-    fl.o = &o, fl.scene = &scene, fl.style = &style;
+    fl.o = &o, fl.scene = &scene, fl.style = &style, fl.hook = cli_temporaries();
     cli_view(&o, &line, &fl.view);
     fl.view.kind = TG_VIEW_INTERNAL;
     fl.view.path = (size_t)o.path - 1;

@@ -5,7 +5,6 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "3dgen/text.h"
 #include "cli.h"
@@ -513,43 +512,6 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
     }
     char shown[CLI_SHOWN];
     return cli_build_tube(o, line, tube, cli_shown(cli_file_name(o), shown));
-}
-
-int cli_check_png_output(const cli_options *o, const char *path)
-{
-    size_t n = strlen(path);
-    if (n < 5 || strcmp(path + n - 4, ".png") != 0) {
-        char shown[CLI_SHOWN];
-        cli_usage_error(o, "-o: expected a file name ending in .png, found '%s'", cli_shown(path, shown));
-        return EXIT_USAGE;
-    }
-    return cli_check_output_directory(o, path);
-}
-
-int cli_check_directory(const cli_options *o, const char *dir)
-{
-    struct stat st;
-    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
-        char shown[CLI_SHOWN];
-        fprintf(stderr, "3dgen %s: expected an existing directory, found no directory '%s'\n", o->command, cli_shown(dir, shown));
-        return EXIT_INPUT;
-    }
-    return EXIT_OK;
-}
-
-int cli_check_output_directory(const cli_options *o, const char *path)
-{
-    const char *slash = strrchr(path, '/');
-    if (!slash || slash == path) return EXIT_OK;
-    char dir[4096];
-    size_t len = (size_t)(slash - path);
-    if (len >= sizeof dir) {
-        cli_usage_error(o, "-o: expected a shorter path, found %zu bytes", strlen(path));
-        return EXIT_USAGE;
-    }
-    memcpy(dir, path, len);
-    dir[len] = 0;
-    return cli_check_directory(o, dir);
 }
 
 tg_pool *cli_pool(const cli_options *o) { return tg_pool_create(o->threads); }
