@@ -21,18 +21,23 @@ CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 # The core: C standard library only (maths, render pipeline, model).
 CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
+# Other programs' centreline files (VTK legacy and XML): zlib, outside the core.
+FORMAT_SRC := $(wildcard src/formats/*.c)
+ZLIB_LIBS  := $(shell $(PKG) --libs zlib 2>/dev/null || echo -lz)
 CLI_SRC  := $(wildcard src/cli/*.c) src/viewer/app.c
 VIEW_SRC := $(filter-out src/viewer/app.c,$(wildcard src/viewer/*.c))
 TEST_SRC := $(wildcard tests/test_*.c)
 
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 IMAGE_OBJ := $(IMAGE_SRC:%.c=$(BUILD)/%.o)
+FORMAT_OBJ := $(FORMAT_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
 VIEW_OBJ  := $(VIEW_SRC:%.c=$(BUILD)/%.o)
 TESTS     := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 LIB  := $(BUILD)/lib3dgen.a
 LIBIMG := $(BUILD)/lib3dgen-image.a
+LIBFMT := $(BUILD)/lib3dgen-formats.a
 LIBVIEW := $(BUILD)/lib3dgen-viewer.a
 BIN  := $(BUILD)/3dgen
 
@@ -68,12 +73,16 @@ $(LIBIMG): $(IMAGE_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
+$(LIBFMT): $(FORMAT_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
 $(LIBVIEW): $(VIEW_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
-$(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+$(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB) $(SDL_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
 $(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -83,8 +92,8 @@ $(BUILD)/tests/support.o: tests/support.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) $(PNG_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
 # The viewer under SDL's dummy video driver: links the SDL front end.
 $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BUILD)/src/viewer/app.o $(LIBVIEW) $(LIBIMG) $(LIB)
@@ -227,5 +236,5 @@ check-core:
 clean:
 	rm -rf build build-*
 
--include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(FORMAT_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
 .SECONDARY:
