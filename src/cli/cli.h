@@ -6,6 +6,7 @@
 
 #include "3dgen/model.h"
 #include "3dgen/pages.h"
+#include "3dgen/polylines.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 
@@ -45,8 +46,19 @@ typedef struct cli_options {
     int fill_rule;           /* --fill-rule top-left|none (the classroom exercise) */
     int lod;                 /* --lod on|off */
     int inner_cull;          /* --inner-cull on|off */
+    const char *radius_array;/* --radius-array NAME: the VTK point array giving the radius */
+    double radius;           /* --radius R: a VTK file's radius everywhere (0: not given) */
     int help;
 } cli_options;
+
+/* What a VTK file held, for 3dgen info (empty for a text file). */
+typedef struct cli_source {
+    int is_polylines;
+    char format[96];
+    char point_arrays[1024], cell_arrays[1024];
+    char radius[TG_POLY_NAME + 32];
+    char cells[160];
+} cli_source;
 
 /* Parses argv[first..] for `command`; `allowed` lists its options (and
  * FILE? when the model file may be left out). On a usage error prints one
@@ -57,6 +69,10 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
 /* Loads o->file and builds its mesh with the options; on failure prints the
  * message and returns -1. */
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
+/* The same, telling what a VTK file held when src is not NULL. Text files
+ * go to tg_centreline_load; VTK legacy and XML files (by their first bytes,
+ * or by the names .vtk and .vtp) to the readers of 3dgen/polylines.h. */
+int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src);
 /* Builds the mesh of a loaded line with the options, on --threads threads;
  * on failure prints "WHO: message", frees the line and returns -1. */
 int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who);

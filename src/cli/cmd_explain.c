@@ -6,7 +6,7 @@
 
 static const char EXPLAIN_OPTIONS[] =
     "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --lod --preset --sides --geometry "
-    "--normals --two-sided --marks --background --stage --fill-rule --threads";
+    "--normals --two-sided --marks --background --stage --fill-rule --threads --radius-array --radius";
 
 /* Every --pixel inside the image; else the message for the first outside. */
 static int pixels_inside(const cli_options *o)

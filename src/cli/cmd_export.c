@@ -2,7 +2,7 @@
 #include "3dgen/export.h"
 #include "cli.h"
 
-static const char EXPORT_OPTIONS[] = "-o --output --threads --preset --sides --geometry --normals --marks";
+static const char EXPORT_OPTIONS[] = "-o --output --threads --preset --sides --geometry --normals --marks --radius-array --radius";
 
 int cmd_export(int argc, char **argv)
 {

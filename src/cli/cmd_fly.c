@@ -29,7 +29,7 @@
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout";
+    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --radius-array --radius";
 
 static void fly_help(void)
 {

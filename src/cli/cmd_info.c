@@ -1,19 +1,21 @@
 /* 3dgen info FILE: what the file holds and what would be built from it. */
 #include "cli.h"
 
-static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset";
+static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset --radius-array --radius";
 
 int cmd_info(int argc, char **argv)
 {
     cli_options o;
     if (cli_parse(&o, "info", argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]");
+        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]\n"
+             "                  [--radius-array NAME] [--radius R]   (VTK files: which radius)");
         return EXIT_OK;
     }
     tg_centreline line;
     tg_tube tube;
-    if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
+    cli_source src;
+    if (cli_load_source(&o, &line, &tube, &src) != 0) return EXIT_INPUT;
     tg_bounds b = tg_centreline_bounds(&line);
     double length = 0, rmin = line.rows[0].minor, rmax = line.rows[0].major;
     for (size_t p = 0; p < line.path_count; p++) length += tg_path_length(&line, &line.paths[p]);
@@ -24,7 +26,13 @@ int cmd_info(int argc, char **argv)
     const char *format = line.has_angle ? (line.has_minor ? "thesis revised (x y z angle major minor r g b)" : "thesis (x y z angle radius r g b)")
                                         : (line.has_color ? "x y z radius r g b" : "x y z radius");
     printf("file:         %s\n", o.file);
-    printf("format:       %s\n", format);
+    printf("format:       %s\n", src.is_polylines ? src.format : format);
+    if (src.is_polylines) {
+        printf("point arrays: %s\n", src.point_arrays);
+        printf("cell arrays:  %s\n", src.cell_arrays);
+        printf("radius from:  %s\n", src.radius);
+        printf("cells:        %s\n", src.cells);
+    }
     printf("rows:         %zu\n", line.row_count);
     printf("paths:        %zu\n", line.path_count);
     printf("bounds:       (%g, %g, %g) to (%g, %g, %g)\n", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);

@@ -7,7 +7,7 @@
 
 static const char RENDER_OPTIONS[] =
     "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads";
+    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --radius-array --radius";
 
 static void render_help(void)
 {
@@ -31,7 +31,10 @@ static void render_help(void)
          "  --two-sided on|off  --marks on|off  --background R,G,B\n"
          "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
          "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
-         "  --threads N           worker threads (images are identical for any N)");
+         "  --threads N           worker threads (images are identical for any N)\n"
+         "  --radius-array NAME   a VTK file's point array giving the radius (default:\n"
+         "                        MaximumInscribedSphereRadius or Radius)\n"
+         "  --radius R            a VTK file's radius everywhere (files with no radius array)");
 }
 
 /* Renders the options' image into fb. 0, or an exit code. */

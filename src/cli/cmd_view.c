@@ -7,7 +7,7 @@
 #include "../viewer/app.h"
 #include "cli.h"
 
-static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads";
+static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads --radius-array --radius";
 
 static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {

@@ -13,6 +13,7 @@ static void usage(FILE *f)
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
+          "FILE is a centreline: text (x y z radius ...), VTK legacy .vtk or VTK XML .vtp.\n"
           "Run '3dgen <command> --help' for a command's options.\n",
           f);
 }

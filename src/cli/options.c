@@ -258,6 +258,17 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->pixel_count++;
         return 0;
     }
+    if (!strcmp(name, "--radius-array")) {
+        if (!value[0] || strlen(value) >= TG_POLY_NAME)
+            return cli_usage_error(o, "--radius-array: expected the name of a point array (up to %d bytes), found '%s'", TG_POLY_NAME - 1, value);
+        o->radius_array = value;
+        return 0;
+    }
+    if (!strcmp(name, "--radius")) {
+        if (parse_double(value, 1e-9, TG_MAX_COORD, &o->radius) != 0)
+            return cli_usage_error(o, "--radius: expected a radius above 0 and at most 1e7, found '%s'", value);
+        return 0;
+    }
     if (!strcmp(name, "--threads")) {
         if (parse_long(value, 1, 256, &n) != 0) return cli_usage_error(o, "--threads: expected a count from 1 to 256, found '%s'", value);
         o->threads = (int)n;
@@ -392,15 +403,86 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
     return 0;
 }
 
-int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube)
+/* The format the first bytes (or the name) call for; text when unreadable,
+ * so that the text reader says why. */
+static tg_format cli_detect(const char *path)
+{
+    unsigned char head[64];
+    size_t n = 0;
+    FILE *f = fopen(path, "rb");
+    if (f) {
+        n = fread(head, 1, sizeof head, f);
+        int bad = ferror(f);
+        fclose(f);
+        if (bad) return TG_FORMAT_TEXT;
+    } else {
+        return TG_FORMAT_TEXT;
+    }
+    return tg_format_detect(path, head, n);
+}
+
+/* "'A' (1), 'B' (3)" of one kind of array, or "none". */
+static void list_arrays(const tg_poly_array *a, size_t n, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = 0;
+    if (!n) snprintf(buf, size, "none");
+    for (size_t i = 0; i < n && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s'%s' (%d component%s)", i ? ", " : "", a[i].name, a[i].components,
+                                 a[i].components == 1 ? "" : "s");
+}
+
+/* A VTK file: read into points and cells, then made into paths. */
+static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
+{
+    unsigned char *data;
+    size_t size;
+    if (tg_read_whole_file(o->file, &data, &size, err) != 0) return -1;
+    tg_polylines pl;
+    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, size, o->file, &pl, err)
+                                            : tg_vtk_xml_parse(data, size, o->file, &pl, err);
+    free(data);
+    if (rc != 0) return -1;
+    tg_polylines_options opt = {o->radius_array, o->radius};
+    tg_polylines_result res;
+    rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
+    if (rc == 0 && src) {
+        snprintf(src->format, sizeof src->format, "%s", pl.format);
+        list_arrays(pl.point_arrays, pl.point_array_count, src->point_arrays, sizeof src->point_arrays);
+        list_arrays(pl.cell_arrays, pl.cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
+        snprintf(src->radius, sizeof src->radius, "%s", res.radius_from);
+        snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
+                 res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
+        src->is_polylines = 1;
+    }
+    tg_polylines_free(&pl);
+    return rc;
+}
+
+int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src)
 {
     tg_error err;
-    if (tg_centreline_load(o->file, line, &err) != 0) {
+    if (src) memset(src, 0, sizeof *src);
+    tg_format format = cli_detect(o->file);
+    int rc;
+    if (format == TG_FORMAT_TEXT) {
+        if (o->radius_array || o->radius > 0) {
+            cli_usage_error(o, "%s: expected a VTK file (.vtk or .vtp), found '%s' (a text centreline gives its own radius)",
+                            o->radius_array ? "--radius-array" : "--radius", o->file);
+            return -1;
+        }
+        rc = tg_centreline_load(o->file, line, &err);
+    } else {
+        rc = load_polylines(o, format, line, src, &err);
+    }
+    if (rc != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }
     return cli_build_tube(o, line, tube, o->file);
 }
+
+int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube) { return cli_load_source(o, line, tube, NULL); }
 
 int cli_check_png_output(const cli_options *o, const char *path)
 {
