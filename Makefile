@@ -195,13 +195,17 @@ endif
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
-FUZZ_TARGETS := parse model raster
+FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml
 FUZZ_SECONDS ?= 20
 FUZZ_FLAGS := -std=c11 -ffp-contract=off -g -O1 -Iinclude -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 fuzz: $(FUZZ_TARGETS:%=build-fuzz/fuzz_%)
 build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CORE_SRC)
 	@mkdir -p build-fuzz
 	clang $(FUZZ_FLAGS) -o $@ $^ -lm
+# The file readers outside the core, with zlib.
+build-fuzz/fuzz_vtk_%: tests/fuzz/fuzz_vtk_%.c $(FORMAT_SRC) $(CORE_SRC)
+	@mkdir -p build-fuzz
+	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
 fuzz-smoke: fuzz
 	@set -e; for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus-$$t; \
 	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
