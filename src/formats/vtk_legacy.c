@@ -28,7 +28,7 @@ typedef struct lexer {
 
 typedef struct token { const unsigned char *s; size_t n, pos; } token;
 
-typedef struct cells { size_t count; size_t *start, *ids; } cells;  /* a section's cells, as read */
+typedef struct cells { size_t count, pos; size_t *start, *ids; } cells;  /* a section's cells, as read, and where */
 
 static int fail_at(lexer *lx, size_t pos, const char *fmt, ...)
 {
@@ -277,7 +277,8 @@ static int read_cells(lexer *lx, cells *out, const char *section)
     size_t a, b;
     if (read_count(lx, lx->version5 ? "the number of offsets" : "the number of cells", TG_FORMAT_MAX_CELLS, &a) != 0) return -1;
     if (read_count(lx, lx->version5 ? "the number of connectivity ids" : "the size of the cell list", TG_FORMAT_MAX_IDS, &b) != 0) return -1;
-    if (out->count) return fail_at(lx, lx->pos, "expected one %s section, found a second", section);
+    if (out->start) return fail_at(lx, lx->pos, "expected one %s section, found a second", section);
+    out->pos = lx->pos;
     size_t cells_n = lx->version5 ? (a ? a - 1 : 0) : a;
     size_t ids_n = lx->version5 ? b : (b >= a ? b - a : 0);
     if (!lx->version5 && b < a) return fail_at(lx, lx->pos, "expected a cell list of at least %zu values for %zu cells, found %zu", a, a, b);
@@ -321,7 +322,9 @@ static int read_cells(lexer *lx, cells *out, const char *section)
         size_t i = 0, o = 0;
         for (size_t c = 0; !rc && c < a; c++) {
             out->start[c] = o;
-            if (i >= b || v[i] < 0 || v[i] > (double)(b - i - 1)) {
+            /* Its ids, leaving a count for each cell after it. */
+            size_t room = i < b ? b - i - 1 : 0, later = a - c - 1;
+            if (i >= b || room < later || v[i] < 0 || v[i] > (double)(room - later)) {
                 rc = fail_at(lx, here, "expected cell %zu of %s to fit in the list's %zu values, found a count of %g", c + 1, section, b,
                              i < b ? v[i] : 0.0);
                 break;
@@ -375,7 +378,7 @@ static int check_ids(lexer *lx, const cells *c, size_t points, const char *secti
 {
     for (size_t i = 0; c->count && i < c->start[c->count]; i++)
         if (c->ids[i] >= points)
-            return fail_at(lx, lx->header_end, "expected point ids below %zu (the points) in %s, found %zu", points, section, c->ids[i]);
+            return fail_at(lx, c->pos, "expected point ids below %zu (the points) in %s, found %zu", points, section, c->ids[i]);
     return 0;
 }
 
