@@ -432,9 +432,6 @@ static int read_ascii(xml *x, const array_info *a, size_t count, double *out)
 {
     const xnode *nd = &x->nodes[a->node];
     size_t p = nd->text, end = nd->text + nd->text_len;
-    if (count > (nd->text_len + 1) / 2)
-        return fail_text(x, nd->text_len ? nd->text : nd->pos, "expected %zu numbers in '%s', found only %zu characters", count, a->name,
-                         nd->text_len);
     for (size_t i = 0; i <= count; i++) {
         while (p < end && is_space(x->d[p])) p++;
         size_t s = p;
@@ -535,6 +532,35 @@ static int read_binary(xml *x, const array_info *a, size_t count, double *out, s
     return rc;
 }
 
+/* Refuses a count that the array's data cannot hold, before anything is
+ * allocated for it: two characters a number in ascii, three bytes per four
+ * characters of base64, zlib's best ratio when compressed. */
+static int check_room(xml *x, const array_info *a, size_t tuples)
+{
+    const xnode *nd = &x->nodes[a->node];
+    char format[32];
+    attr(x, a->node, "format", format, sizeof format);
+    if (tuples > TG_FORMAT_MAX_IDS / (size_t)a->components)
+        return fail_text(x, nd->pos, "expected at most %u values in '%s', found %zu", TG_FORMAT_MAX_IDS, a->name, tuples * (size_t)a->components);
+    size_t count = tuples * (size_t)a->components;
+    if (!strcmp(format, "ascii")) {
+        if (count > (nd->text_len + 1) / 2)
+            return fail_text(x, nd->text_len ? nd->text : nd->pos, "expected %zu numbers in '%s', found only %zu characters", count, a->name,
+                             nd->text_len);
+        return 0;
+    }
+    size_t room = 0;
+    if (!strcmp(format, "binary")) room = nd->text_len / 4 * 3;
+    else if (!strcmp(format, "appended") && x->have_appended)
+        room = x->appended_base64 ? (x->appended_end - x->appended) / 4 * 3 : x->appended_end - x->appended;
+    else return 0;  /* read_data names the problem */
+    size_t size = (size_t)kind_size(a->kind);
+    if (x->zlib) room = room > (size_t)-1 / ZLIB_MAX_RATIO ? (size_t)-1 : room * ZLIB_MAX_RATIO;
+    if (count > room / size)
+        return fail_text(x, nd->pos, "expected %zu values in '%s', found room for at most %zu in its %s data", count, a->name, room / size, format);
+    return 0;
+}
+
 /* The values of a DataArray (tuples x its components) into out. */
 static int read_data(xml *x, const array_info *a, size_t tuples, double *out)
 {
@@ -596,9 +622,7 @@ static int read_attribute_arrays(xml *x, size_t piece, size_t data, int cell, si
     size_t seen = 0;
     for (size_t c = data == NONE ? NONE : child(x, data, "DataArray", NONE); c != NONE; c = child(x, data, "DataArray", c)) {
         array_info a;
-        if (array_header(x, c, &a, 0) != 0) return -1;
-        if (tuples > TG_FORMAT_MAX_IDS / (size_t)a.components)
-            return fail_text(x, x->nodes[c].pos, "expected at most %u values in '%s', found %zu", TG_FORMAT_MAX_IDS, a.name, tuples * (size_t)a.components);
+        if (array_header(x, c, &a, 0) != 0 || check_room(x, &a, tuples) != 0) return -1;
         double *v = malloc((tuples * (size_t)a.components + 1) * sizeof *v);
         if (!v) return no_memory(x, x->nodes[c].pos);
         if (read_data(x, &a, tuples, v) != 0) {
@@ -648,7 +672,7 @@ static int read_lines(xml *x, size_t piece, size_t lines, size_t cells, size_t b
     if (conn == NONE || offs == NONE)
         return fail_text(x, x->nodes[lines].pos, "expected DataArrays named connectivity and offsets in <Lines>, found %s", conn == NONE ? "no connectivity" : "no offsets");
     array_info ca, oa;
-    if (array_header(x, offs, &oa, 1) != 0 || array_header(x, conn, &ca, 1) != 0) return -1;
+    if (array_header(x, offs, &oa, 1) != 0 || array_header(x, conn, &ca, 1) != 0 || check_room(x, &oa, cells) != 0) return -1;
     double *o = malloc((cells + 1) * sizeof *o);
     if (!o) return no_memory(x, x->nodes[offs].pos);
     if (read_data(x, &oa, cells, o) != 0) {
@@ -664,6 +688,10 @@ static int read_lines(xml *x, size_t piece, size_t lines, size_t cells, size_t b
             return fail_text(x, x->nodes[offs].pos, "expected line offset %zu from %g to %u, found %g", i + 1, lo, TG_FORMAT_MAX_IDS, bad);
         }
         ids = (size_t)o[i];
+    }
+    if (check_room(x, &ca, ids) != 0) {
+        free(o);
+        return -1;
     }
     double *v = malloc((ids + 1) * sizeof *v);
     size_t *start = realloc(pl->cell_start, (pl->cell_count + cells + 1) * sizeof *start);
@@ -714,7 +742,7 @@ static int read_piece(xml *x, size_t piece, int index, tg_polylines *pl)
         size_t da = pts == NONE ? NONE : child(x, pts, "DataArray", NONE);
         if (da == NONE) return fail_text(x, x->nodes[piece].pos, "expected <Points> with a DataArray in piece %d of %zu points, found none", index + 1, np);
         array_info a;
-        if (array_header(x, da, &a, 3) != 0) return -1;
+        if (array_header(x, da, &a, 3) != 0 || check_room(x, &a, np) != 0) return -1;
         double *grown = realloc(pl->points, (3 * (base + np) + 1) * sizeof *grown);
         if (!grown) return no_memory(x, x->nodes[da].pos);
         pl->points = grown;
