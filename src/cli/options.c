@@ -467,8 +467,8 @@ int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cl
     int rc;
     if (format == TG_FORMAT_TEXT) {
         if (o->radius_array || o->radius > 0) {
-            cli_usage_error(o, "%s: expected a VTK file (.vtk or .vtp), found '%s' (a text centreline gives its own radius)",
-                            o->radius_array ? "--radius-array" : "--radius", o->file);
+            fprintf(stderr, "%s: %s: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius\n", o->file,
+                    o->radius_array ? "--radius-array" : "--radius");
             return -1;
         }
         rc = tg_centreline_load(o->file, line, &err);
