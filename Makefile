@@ -158,6 +158,7 @@ memcheck: $(BIN)
 	$$V $(BIN) fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
+	$$V $(BIN) info data/bifurcation.vtp >/dev/null; \
 	for f in tests/bad/*.txt tests/bad/*.bin; do \
 	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
 	done; echo "memcheck: no errors, no leaks"

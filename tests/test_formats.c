@@ -432,6 +432,40 @@ static void test_xml_format_named(void **state)
     free(doc.d);
 }
 
+static void test_xml_pieces(void **state)
+{
+    (void)state;
+    /* Two pieces, each with its own point numbers from 0. */
+    static const char T[] =
+        "<VTKFile type=\"PolyData\" version=\"1.0\"><PolyData>\n"
+        "<Piece NumberOfPoints=\"2\" NumberOfLines=\"1\"><PointData><DataArray type=\"Float32\" Name=\"Radius\" format=\"ascii\">1 2</DataArray></PointData>\n"
+        "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0</DataArray></Points>\n"
+        "<Lines><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1</DataArray>"
+        "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">2</DataArray></Lines></Piece>\n"
+        "<Piece NumberOfPoints=\"3\" NumberOfLines=\"1\"><PointData><DataArray type=\"Float32\" Name=\"Radius\" format=\"ascii\">3 4 5</DataArray></PointData>\n"
+        "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">5 0 0 6 0 0 7 0 0</DataArray></Points>\n"
+        "<Lines><DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">2 1 0</DataArray>"
+        "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">3</DataArray></Lines></Piece>\n"
+        "</PolyData></VTKFile>\n";
+    tg_polylines pl = xml_ok((const unsigned char *)T, strlen(T));
+    assert_int_equal(pl.point_count, 5);
+    assert_int_equal(pl.cell_count, 2);
+    assert_int_equal(pl.cell_start[2], 5);
+    assert_int_equal(pl.cell_points[2], 4);  /* the second piece's point 2 */
+    assert_int_equal(pl.cell_points[4], 2);
+    const tg_poly_array *r = tg_polylines_find(&pl, 0, "Radius");
+    assert_int_equal(r->tuples, 5);
+    assert_true(r->values[4] == 5);
+    tg_polylines_free(&pl);
+    /* A second piece without the first's arrays. */
+    char *bad = strdup(T);
+    char *second = strstr(strstr(bad, "Name=\"Radius\"") + 1, "Name=\"Radius\"");
+    memcpy(second, "Name=\"Radios\"", 13);
+    xml_fails((const unsigned char *)bad, strlen(bad),
+              "t.vtp:5:56: expected the arrays of the first piece in piece 2, found 'Radios' with 1 component");
+    free(bad);
+}
+
 /* Replaces the first `from` in a document by `to`. */
 static buf edited(const xml_opts *o, const char *from, const char *to)
 {
@@ -762,6 +796,7 @@ int main(void)
         cmocka_unit_test(test_xml_every_form),
         cmocka_unit_test(test_xml_format_named),
         cmocka_unit_test(test_xml_bad),
+        cmocka_unit_test(test_xml_pieces),
         cmocka_unit_test(test_line_soup_joined),
         cmocka_unit_test(test_vmtk_groups_once),
         cmocka_unit_test(test_radius_choice),

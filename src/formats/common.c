@@ -94,3 +94,5 @@ int slice_cell_arrays(tg_polylines *pl, size_t first, size_t count)
     }
     return 0;
 }
+
+int is_whole(double v) { return v >= -9.2e18 && v <= 9.2e18 && v == (double)(long long)v; }

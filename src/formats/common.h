@@ -28,6 +28,8 @@ int format_fail(tg_error *err, const char *fmt, ...)
 const char *excerpt(const unsigned char *s, size_t n, char *buf, size_t size);
 /* Decimal text to double (strtod on a bounded copy); 0 when it is a whole number token. */
 int text_number(const unsigned char *s, size_t n, double *v);
+/* A whole number a 64-bit integer can hold (no conversion out of range). */
+int is_whole(double v);
 /* Keeps only the line cells' tuples [first, first + count) of every cell array. */
 int slice_cell_arrays(tg_polylines *pl, size_t first, size_t count);
 

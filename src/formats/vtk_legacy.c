@@ -143,7 +143,7 @@ static int read_values(lexer *lx, value_kind k, size_t count, double *out, const
             snprintf(e, sizeof e, "number %zu of %zu of %s", i + 1, count, what);
             return expected(lx, &t, e);
         }
-        if (k < K_F32 && v != (double)(long long)v) {
+        if (k < K_F32 && !is_whole(v)) {
             char e[120];
             snprintf(e, sizeof e, "a whole number (number %zu of %s)", i + 1, what);
             return expected(lx, &t, e);
@@ -307,14 +307,15 @@ static int read_cells(lexer *lx, cells *out, const char *section)
         for (size_t c = 0; !rc && c < a; c++) {
             double lo = c ? v[c - 1] : 0, hi = c + 1 == a ? (double)b : (double)b;
             if (c == 0 && v[0] != 0) rc = fail_at(lx, here, "expected %s offsets starting at 0, found %g", section, v[0]);
-            else if (v[c] < lo || v[c] > hi)
+            else if (!(v[c] >= lo && v[c] <= hi))
                 rc = fail_at(lx, here, "expected %s offset %zu from %g to %g, found %g", section, c + 1, lo, hi, v[c]);
         }
         if (!rc && a && v[a - 1] != (double)b)
             rc = fail_at(lx, here, "expected the last %s offset to be %zu (the connectivity's size), found %g", section, b, v[a - 1]);
         for (size_t c = 0; !rc && c <= cells_n; c++) out->start[c] = a ? (size_t)v[c] : 0;
         for (size_t i = 0; !rc && i < b; i++) {
-            if (v[a + i] < 0) rc = fail_at(lx, here, "expected point ids from 0 in %s, found %g", section, v[a + i]);
+            if (!(v[a + i] >= 0 && v[a + i] <= (double)TG_FORMAT_MAX_POINTS))
+                rc = fail_at(lx, here, "expected point ids from 0 to %u in %s, found %g", TG_FORMAT_MAX_POINTS, section, v[a + i]);
             else out->ids[i] = (size_t)v[a + i];
         }
     } else {
@@ -324,15 +325,15 @@ static int read_cells(lexer *lx, cells *out, const char *section)
             out->start[c] = o;
             /* Its ids, leaving a count for each cell after it. */
             size_t room = i < b ? b - i - 1 : 0, later = a - c - 1;
-            if (i >= b || room < later || v[i] < 0 || v[i] > (double)(room - later)) {
+            if (i >= b || room < later || !(v[i] >= 0 && v[i] <= (double)(room - later))) {
                 rc = fail_at(lx, here, "expected cell %zu of %s to fit in the list's %zu values, found a count of %g", c + 1, section, b,
                              i < b ? v[i] : 0.0);
                 break;
             }
             size_t k = (size_t)v[i++];
             for (size_t j = 0; j < k; j++, i++) {
-                if (v[i] < 0) {
-                    rc = fail_at(lx, here, "expected point ids from 0 in %s, found %g", section, v[i]);
+                if (!(v[i] >= 0 && v[i] <= (double)TG_FORMAT_MAX_POINTS)) {
+                    rc = fail_at(lx, here, "expected point ids from 0 to %u in %s, found %g", TG_FORMAT_MAX_POINTS, section, v[i]);
                     break;
                 }
                 out->ids[o++] = (size_t)v[i];

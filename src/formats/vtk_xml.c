@@ -443,7 +443,7 @@ static int read_ascii(xml *x, const array_info *a, size_t count, double *out)
         }
         double v;
         if (s == end) return fail_text(x, s, "expected %zu numbers in '%s', found %zu", count, a->name, i);
-        if (text_number(x->d + s, p - s, &v) != 0 || (a->kind < K_F32 && v != (double)(long long)v))
+        if (text_number(x->d + s, p - s, &v) != 0 || (a->kind < K_F32 && !is_whole(v)))
             return fail_text(x, s, "expected %s %zu of %zu in '%s', found %s", a->kind < K_F32 ? "whole number" : "number", i + 1, count,
                              a->name, excerpt(x->d + s, p - s, q, sizeof q));
         out[i] = v;
@@ -638,8 +638,8 @@ static int read_attribute_arrays(xml *x, size_t piece, size_t data, int cell, si
                 if (!strcmp(list[i].name, a.name) && list[i].components == a.components && list[i].tuples == total_before) dst = &list[i];
             if (!dst) {
                 free(v);
-                return fail_text(x, x->nodes[c].pos, "expected the arrays of the first piece in piece %d, found '%s' with %d components", piece_index + 1,
-                                 a.name, a.components);
+                return fail_text(x, x->nodes[c].pos, "expected the arrays of the first piece in piece %d, found '%s' with %d component%s",
+                                 piece_index + 1, a.name, a.components, a.components == 1 ? "" : "s");
             }
         }
         size_t comps = (size_t)a.components;
