@@ -159,7 +159,7 @@ memcheck: $(BIN)
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
 	$$V $(BIN) info data/bifurcation.vtp >/dev/null; \
-	for f in tests/bad/*.txt tests/bad/*.bin; do \
+	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp; do \
 	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
 	done; echo "memcheck: no errors, no leaks"
 

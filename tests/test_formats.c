@@ -708,7 +708,7 @@ static void test_surface_refused(void **state)
     tg_centreline c;
     tg_error err;
     assert_int_equal(tg_polylines_to_centreline(&pl, "s.vtp", &opt, &c, &res, &err), -1);
-    assert_string_equal(err.message, "s.vtp: expected line cells, found 1 polygons and 0 triangle strips: a surface, not a centreline");
+    assert_string_equal(err.message, "s.vtp: expected line cells, found 1 polygon and 0 triangle strips: a surface, not a centreline");
     tg_polylines_free(&pl);
 }
 
@@ -775,6 +775,45 @@ static void test_info_on_the_sample(void **state)
     free(out);
 }
 
+/* tests/bad-vtk/expected.tsv: each file's exit status and first line of
+ * stderr from 3dgen render, which leaves the output as it was. */
+static void test_bad_vtk_files(void **state)
+{
+    (void)state;
+    static const char KEEP[] = "an older image\n";
+    size_t size;
+    char *table = tg_read_text("tests/bad-vtk/expected.tsv", &size);
+    assert_non_null(table);
+    int cases = 0;
+    system("mkdir -p build/test-output/bad-vtk");
+    for (char *line = strtok(table, "\n"); line; line = strtok(NULL, "\n")) {
+        if (line[0] == '#') continue;
+        char *tab1 = strchr(line, '\t'), *tab2 = tab1 ? strchr(tab1 + 1, '\t') : NULL;
+        assert_non_null(tab2);
+        *tab1 = 0, *tab2 = 0;
+        FILE *f = fopen("build/test-output/bad-vtk/out.png", "wb");
+        assert_non_null(f);
+        fputs(KEEP, f);
+        fclose(f);
+        char args[600];
+        int status;
+        snprintf(args, sizeof args, "render tests/bad-vtk/%s -o build/test-output/bad-vtk/out.png", line);
+        char *out = capture(args, &status);
+        char *nl = strchr(out, '\n');
+        if (nl) *nl = 0;
+        assert_string_equal(out, tab2 + 1);
+        assert_int_equal(status, atoi(tab1 + 1));
+        free(out);
+        char *kept = tg_read_text("build/test-output/bad-vtk/out.png", NULL);
+        assert_non_null(kept);
+        assert_string_equal(kept, KEEP);
+        free(kept);
+        cases++;
+    }
+    free(table);
+    assert_int_equal(cases, 10);
+}
+
 static void test_vtk_writers(void **state)
 {
     (void)state;
@@ -804,6 +843,7 @@ int main(void)
         cmocka_unit_test(test_surface_refused),
         cmocka_unit_test(test_detect),
         cmocka_unit_test(test_info_on_the_sample),
+        cmocka_unit_test(test_bad_vtk_files),
         cmocka_unit_test(test_vtk_writers),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

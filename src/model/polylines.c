@@ -298,8 +298,8 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
     memset(result, 0, sizeof *result);
     if (pl->cell_count == 0) {
         if (pl->polygon_cells || pl->strip_cells)
-            return fail(err, name, "expected line cells, found %zu polygons and %zu triangle strips: a surface, not a centreline",
-                        pl->polygon_cells, pl->strip_cells);
+            return fail(err, name, "expected line cells, found %zu polygon%s and %zu triangle strip%s: a surface, not a centreline",
+                        pl->polygon_cells, pl->polygon_cells == 1 ? "" : "s", pl->strip_cells, pl->strip_cells == 1 ? "" : "s");
         return fail(err, name, "expected line cells (a centreline), found none");
     }
     builder b = {pl, name, NULL, opt->radius, out, 0, 0, 0, err};
