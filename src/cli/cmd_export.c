@@ -11,6 +11,7 @@ int cmd_export(int argc, char **argv)
     if (o.help) {
         puts("usage: 3dgen export FILE -o OUT.obj|OUT.ply|OUT.stl [--preset default|seed] [--sides N]\n"
              "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off]\n"
+             "       [--radius-array NAME] [--radius R]   (VTK files: which radius)\n"
              "  OBJ with normals, binary PLY with per-vertex colours, binary STL.");
         return EXIT_OK;
     }

@@ -30,7 +30,8 @@ int cmd_view(int argc, char **argv, int first)
     if (o.help) {
         puts("usage: 3dgen [view] [FILE] [--preset default|seed] [--sides N] [--geometry seed|auto] ...\n"
              "  Opens the main window and the layout window. With no FILE, the built-in\n"
-             "  digestive model. Press H in the window for the keys.");
+             "  digestive model. Press H in the window for the keys. FILE may be VTK\n"
+             "  (.vtk, .vtp): --radius-array NAME or --radius R choose its radius.");
         return EXIT_OK;
     }
     tg_centreline line;
