@@ -258,6 +258,10 @@ static void test_legacy_bad(void **state)
     legacy_text_fails("# vtk DataFile Version 4.2\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 1 1\nPOINT_DATA 3\n"
                       "SCALARS r float\nLOOKUP_TABLE default\n1 2 3\n",
                       "t.vtk:7:1: expected POINT_DATA 2 (the points), found 3");
+    /* A second POINT_DATA of another size. */
+    legacy_text_fails("# vtk DataFile Version 4.2\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 1 1\nPOINT_DATA 2\n"
+                      "SCALARS r float\nLOOKUP_TABLE default\n1 2\nPOINT_DATA 1\nSCALARS Radius float\nLOOKUP_TABLE default\n1\n",
+                      "t.vtk:11:1: expected POINT_DATA 2 (the points), found 1");
     legacy_text_fails("# vtk DataFile Version 4.2\nt\nASCII\nDATASET POLYDATA\nPOINTS 2 float\n0 0 0 1 1 1\nPOINT_DATA 2\n"
                       "SCALARS r float\n1 2\n",
                       "t.vtk:9:3: expected LOOKUP_TABLE after SCALARS, found '2'");
@@ -673,6 +677,13 @@ static void test_radius_choice(void **state)
     opt.radius_array = "Thickness", opt.radius = 0;
     assert_int_equal(tg_polylines_to_centreline(&pl, "r.vtk", &opt, &c, &res, &err), -1);
     assert_string_equal(err.message, "r.vtk: point 1: expected a radius greater than 0 in array 'Thickness', found -1");
+    pl.point_arrays[0].tuples = 2;
+    assert_int_equal(tg_polylines_to_centreline(&pl, "r.vtk", &opt, &c, &res, &err), -1);
+    assert_string_equal(err.message, "r.vtk: expected the radius array 'Thickness' to have 3 values (the points), found 2");
+    pl.point_arrays[0].tuples = 3;
+    pl.cell_points[2] = 3;
+    assert_int_equal(tg_polylines_to_centreline(&pl, "r.vtk", &opt, &c, &res, &err), -1);
+    assert_string_equal(err.message, "r.vtk: expected point ids below 3 (the points) in the line cells, found 3");
     tg_polylines_free(&pl);
 }
 

@@ -426,10 +426,12 @@ static int read_body(lexer *lx, tg_polylines *pl, cells *sec)
     for (int i = 0; i < 4; i++)
         if (check_ids(lx, &sec[i], pl->point_count, SECTIONS[i]) != 0) return -1;
     for (int i = 0; i < 4; i++) cell_total += sec[i].count;
-    if (pl->point_array_count && pl->point_arrays[0].tuples != pl->point_count)
-        return fail_at(lx, point_data_pos, "expected POINT_DATA %zu (the points), found %zu", pl->point_count, pl->point_arrays[0].tuples);
-    if (pl->cell_array_count && pl->cell_arrays[0].tuples != cell_total)
-        return fail_at(lx, cell_data_pos, "expected CELL_DATA %zu (the cells), found %zu", cell_total, pl->cell_arrays[0].tuples);
+    for (size_t i = 0; i < pl->point_array_count; i++)
+        if (pl->point_arrays[i].tuples != pl->point_count)
+            return fail_at(lx, point_data_pos, "expected POINT_DATA %zu (the points), found %zu", pl->point_count, pl->point_arrays[i].tuples);
+    for (size_t i = 0; i < pl->cell_array_count; i++)
+        if (pl->cell_arrays[i].tuples != cell_total)
+            return fail_at(lx, cell_data_pos, "expected CELL_DATA %zu (the cells), found %zu", cell_total, pl->cell_arrays[i].tuples);
     return 0;
 }
 

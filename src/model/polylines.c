@@ -121,6 +121,8 @@ static int choose_radius(const tg_polylines *pl, const char *name, const tg_poly
     }
     if (a->components != 1)
         return fail(err, name, "expected the radius array '%s' to have 1 component, found %d", a->name, a->components);
+    if (a->tuples != pl->point_count)
+        return fail(err, name, "expected the radius array '%s' to have %zu values (the points), found %zu", a->name, pl->point_count, a->tuples);
     *radius = a;
     snprintf(res->radius_from, sizeof res->radius_from, "array '%s'", a->name);
     return 0;
@@ -225,7 +227,7 @@ static int duplicate_groups(const tg_polylines *pl, unsigned char *skip, size_t 
 {
     const tg_poly_array *g = tg_polylines_find(pl, 1, "GroupIds");
     *skipped = 0;
-    if (!g || g->components != 1) return 0;
+    if (!g || g->components != 1 || g->tuples != pl->cell_count) return 0;
     group_key *k = malloc(pl->cell_count * sizeof *k);
     if (!k) return -1;
     for (size_t c = 0; c < pl->cell_count; c++) k[c].id = g->values[c], k[c].cell = c;
@@ -302,6 +304,10 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
                         pl->polygon_cells, pl->polygon_cells == 1 ? "" : "s", pl->strip_cells, pl->strip_cells == 1 ? "" : "s");
         return fail(err, name, "expected line cells (a centreline), found none");
     }
+    /* Readers check their cells; this is the promise of 3dgen/polylines.h kept for any of them. */
+    for (size_t k = 0; k < pl->cell_start[pl->cell_count]; k++)
+        if (pl->cell_points[k] >= pl->point_count)
+            return fail(err, name, "expected point ids below %zu (the points) in the line cells, found %zu", pl->point_count, pl->cell_points[k]);
     builder b = {pl, name, NULL, opt->radius, out, 0, 0, 0, err};
     if (choose_radius(pl, name, opt, &b.radius, result, err) != 0) return -1;
     int rc = 0;
