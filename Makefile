@@ -23,18 +23,23 @@ CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 # The core: C standard library only (maths, render pipeline, model).
 CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
+# Other programs' centreline files (VTK legacy and XML): zlib, outside the core.
+FORMAT_SRC := $(wildcard src/formats/*.c)
+ZLIB_LIBS  := $(shell $(PKG) --libs zlib 2>/dev/null || echo -lz)
 CLI_SRC  := $(wildcard src/cli/*.c) src/viewer/app.c
 VIEW_SRC := $(filter-out src/viewer/app.c,$(wildcard src/viewer/*.c))
 TEST_SRC := $(wildcard tests/test_*.c)
 
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 IMAGE_OBJ := $(IMAGE_SRC:%.c=$(BUILD)/%.o)
+FORMAT_OBJ := $(FORMAT_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
 VIEW_OBJ  := $(VIEW_SRC:%.c=$(BUILD)/%.o)
 TESTS     := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 LIB  := $(BUILD)/lib3dgen.a
 LIBIMG := $(BUILD)/lib3dgen-image.a
+LIBFMT := $(BUILD)/lib3dgen-formats.a
 LIBVIEW := $(BUILD)/lib3dgen-viewer.a
 BIN  := $(BUILD)/3dgen
 
@@ -115,6 +120,10 @@ $(LIBIMG): $(IMAGE_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
 
+$(LIBFMT): $(FORMAT_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
 $(LIBVIEW): $(VIEW_OBJ)
 	@rm -f $@
 	$(AR) rcs $@ $^
@@ -135,8 +144,8 @@ $(DIST)/$(SHLIB): $(PIC_OBJ)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(SHLIB_FLAGS) -o $@ $^ $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
-$(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIB) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+$(BIN): $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB) $(SDL_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
 $(BUILD)/tests/%.o: tests/%.c
 	@mkdir -p $(dir $@)
@@ -146,8 +155,8 @@ $(BUILD)/tests/support.o: tests/support.c
 	@mkdir -p $(dir $@)
 	$(CC) $(STRICT) $(CFLAGS) $(CMOCKA_CFLAGS) $(PNG_CFLAGS) -Itests -MMD -MP -c $< -o $@
 
-$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIB)
-	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+$(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
 # The viewer under SDL's dummy video driver: links the SDL front end.
 $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BUILD)/src/viewer/app.o $(LIBVIEW) $(LIBIMG) $(LIB)
@@ -213,7 +222,8 @@ memcheck: $(BIN)
 	$$V $(BIN) fly data/model3.txt -o $$O --per-row 1 --size 64x64 --threads 2 2>/dev/null; \
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
-	for f in tests/bad/*.txt tests/bad/*.bin; do \
+	$$V $(BIN) info data/bifurcation.vtp >/dev/null; \
+	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp; do \
 	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
 	done; echo "memcheck: no errors, no leaks"
 
@@ -251,13 +261,17 @@ endif
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
-FUZZ_TARGETS := parse model raster
+FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml
 FUZZ_SECONDS ?= 20
 FUZZ_FLAGS := -std=c11 -ffp-contract=off -g -O1 -Iinclude -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 fuzz: $(FUZZ_TARGETS:%=build-fuzz/fuzz_%)
 build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CORE_SRC)
 	@mkdir -p build-fuzz
 	clang $(FUZZ_FLAGS) -o $@ $^ -lm
+# The file readers outside the core, with zlib.
+build-fuzz/fuzz_vtk_%: tests/fuzz/fuzz_vtk_%.c $(FORMAT_SRC) $(CORE_SRC)
+	@mkdir -p build-fuzz
+	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
 fuzz-smoke: fuzz
 	@set -e; for t in $(FUZZ_TARGETS); do mkdir -p build-fuzz/corpus-$$t; \
 	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
@@ -320,5 +334,5 @@ uninstall:
 clean:
 	rm -rf build build-*
 
--include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
+-include $(CORE_OBJ:.o=.d) $(IMAGE_OBJ:.o=.d) $(PIC_OBJ:.o=.d) $(FORMAT_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(VIEW_OBJ:.o=.d) $(TESTS:%=%.d) $(BUILD)/tests/support.d
 .SECONDARY:

@@ -7,7 +7,7 @@
 
 static const char RENDER_OPTIONS[] =
     "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline";
+    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius";
 
 static void render_help(void)
 {
@@ -41,6 +41,9 @@ static void render_help(void)
          "  --max-memory SIZE     refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
          "  --pipeline reference|fast   reference draws one triangle at a time through the\n"
          "                        stage files alone (docs/pipeline.md); the same image (default fast)\n"
+         "  --radius-array NAME   a VTK file's point array giving the radius (default:\n"
+         "                        MaximumInscribedSphereRadius or Radius)\n"
+         "  --radius R            a VTK file's radius everywhere (files with no radius array)\n"
          "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
 }
 

@@ -13,6 +13,7 @@ static void usage(FILE *f)
           "  info FILE                rows, paths, bounds, length, radii, mesh size\n"
           "  explain FILE --pixel X,Y follow one pixel through every stage of the pipeline\n"
           "  --version                print the version\n"
+          "FILE is a centreline: text (x y z radius ...), VTK legacy .vtk or VTK XML .vtp.\n"
           "FILE may be - for standard input; -- ends the options (for a file name that starts with a dash).\n"
           "Every command takes --max-memory SIZE (512M, 8G; default three quarters of the\n"
           "memory): a job that would need more is refused before it takes any.\n"
