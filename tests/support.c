@@ -1,9 +1,12 @@
+#define _POSIX_C_SOURCE 200809L
 #include "support.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <dirent.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include "3dgen/image.h"
 #include "3dgen/sha256.h"
@@ -113,4 +116,53 @@ tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant)
 {
     *m = (tg_counted_memory){0, 0, grant};
     return (tg_allocator){counted_alloc, counted_release, m};
+}
+
+const char *tg_test_bin(void) { return getenv("BIN") ? getenv("BIN") : "build/3dgen"; }
+
+int tg_run_3dgen(const char *out_dir, const char *args, char *first_line, size_t size)
+{
+    char cmd[4096], path[512];
+    snprintf(cmd, sizeof cmd, "%s %s 2>%s/stderr.txt >%s/stdout.txt", tg_test_bin(), args, out_dir, out_dir);
+    int status = system(cmd);
+    snprintf(path, sizeof path, "%s/stderr.txt", out_dir);
+    char *err = tg_read_text(path, NULL);
+    if (first_line) {
+        first_line[0] = 0;
+        if (err) {
+            char *nl = strchr(err, '\n');
+            if (nl) *nl = 0;
+            snprintf(first_line, size, "%s", err);
+        }
+    }
+    free(err);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void tg_expect_3dgen(const char *out_dir, const char *args, int status, const char *message)
+{
+    char line[1024];
+    int got = tg_run_3dgen(out_dir, args, line, sizeof line);
+    if (got != status || strcmp(line, message) != 0)
+        fail_msg("3dgen %s\n  exit %d, expected %d\n  stderr '%s'\n  expected '%s'", args, got, status, line, message);
+}
+
+int tg_count_entries(const char *dir, const char *suffix)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    for (struct dirent *e; d && (e = readdir(d));) {
+        size_t len = strlen(e->d_name), k = strlen(suffix);
+        n += len >= k && strcmp(e->d_name + len - k, suffix) == 0;
+    }
+    if (d) closedir(d);
+    return n;
+}
+
+void tg_write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
 }

@@ -27,4 +27,30 @@ void tg_run_backwards(void *pool, size_t n, tg_task_fn fn, void *data);
 typedef struct tg_counted_memory { long live, given, grant; } tg_counted_memory;
 tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant);
 
+/* Built with AddressSanitizer (which cannot run under an address-space
+ * limit, and takes more memory): 1, else 0. */
+#if defined(__SANITIZE_ADDRESS__)
+#define TG_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TG_SANITIZED 1
+#endif
+#endif
+#ifndef TG_SANITIZED
+#define TG_SANITIZED 0
+#endif
+
+/* The 3dgen under test: $BIN, or build/3dgen. */
+const char *tg_test_bin(void);
+/* Runs `3dgen ARGS` with its standard output and error in OUT_DIR/stdout.txt
+ * and stderr.txt; the exit status (-1 if it did not exit), and the first
+ * line of stderr in first_line (if not NULL). */
+int tg_run_3dgen(const char *out_dir, const char *args, char *first_line, size_t size);
+/* The same, failing the test unless the status and first line are these. */
+void tg_expect_3dgen(const char *out_dir, const char *args, int status, const char *message);
+/* Entries of DIR whose names end in SUFFIX. */
+int tg_count_entries(const char *dir, const char *suffix);
+/* Writes TEXT to PATH (fails the test if it cannot). */
+void tg_write_text(const char *path, const char *text);
+
 #endif

@@ -16,16 +16,6 @@
 
 #define OUT "build/test-output/bad"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
 static const char *KEEP = "an older image that a failed render must not touch\n";
 
 static const char *bin(void) { return getenv("BIN") ? getenv("BIN") : "build/3dgen"; }
@@ -187,7 +177,7 @@ static void test_full_detail_leaves_the_vertex_cache_untouched(void **state)
     assert_int_equal(getrusage(RUSAGE_CHILDREN, &ru), 0);
     double mib = ru.ru_maxrss / 1024.0;
     print_message("digestive at full detail: peak %.0f MiB\n", mib);
-    assert_true(mib < 120.0 * (SANITIZED ? 3 : 1));
+    assert_true(mib < 120.0 * (TG_SANITIZED ? 3 : 1));
 }
 
 /* A million rows load and render within the memory the README states
@@ -210,7 +200,7 @@ static void test_million_rows_within_stated_memory(void **state)
     print_message("1,000,000 rows at 4 sides: peak %.0f MB\n", mb);
     /* 230 bytes a vertex, with a tenth to spare; AddressSanitizer's shadow
      * memory and quarantine (make asan) take up to twice as much again. */
-    assert_true(mb < 4e6 * 230 / 1e6 * 1.1 * (SANITIZED ? 3 : 1));
+    assert_true(mb < 4e6 * 230 / 1e6 * 1.1 * (TG_SANITIZED ? 3 : 1));
     /* At the default 360 sides the mesh would be too large: a clear refusal. */
     status = run("render " OUT "/million.txt -o " OUT "/million.png", line, sizeof line);
     assert_int_equal(status, 1);

@@ -22,57 +22,13 @@ static const char *bin(void)
     return b ? b : "build/3dgen";
 }
 
-/* Runs `3dgen ARGS`; returns the exit status and the first line of stderr. */
-static int run(const char *args, char *first_line, size_t size)
-{
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "%s %s 2>%s/stderr.txt >%s/stdout.txt", bin(), args, OUT, OUT);
-    int status = system(cmd);
-    char *err = tg_read_text(OUT "/stderr.txt", NULL);
-    if (first_line) {
-        first_line[0] = 0;
-        if (err) {
-            char *nl = strchr(err, '\n');
-            if (nl) *nl = 0;
-            snprintf(first_line, size, "%s", err);
-        }
-    }
-    free(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static void expect(const char *args, int status, const char *message)
-{
-    char line[1024];
-    int got = run(args, line, sizeof line);
-    if (got != status || strcmp(line, message) != 0)
-        fail_msg("3dgen %s\n  exit %d, expected %d\n  stderr '%s'\n  expected '%s'", args, got, status, line, message);
-}
+static int run(const char *args, char *first_line, size_t size) { return tg_run_3dgen(OUT, args, first_line, size); }
+static void expect(const char *args, int status, const char *message) { tg_expect_3dgen(OUT, args, status, message); }
 
 static int exists(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0;
-}
-
-static int count_entries(const char *dir, const char *suffix)
-{
-    DIR *d = opendir(dir);
-    int n = 0;
-    for (struct dirent *e; d && (e = readdir(d));) {
-        size_t len = strlen(e->d_name), k = strlen(suffix);
-        n += len >= k && strcmp(e->d_name + len - k, suffix) == 0;
-    }
-    if (d) closedir(d);
-    return n;
-}
-
-static void write_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
 }
 
 static int setup(void **state)
@@ -109,8 +65,8 @@ static void test_bad_usage(void **state)
     expect("export data/model2.txt -o " OUT "/a.dxf", 2,
            "3dgen export: -o: expected a file name ending in .obj, .ply or .stl, found 'build/test-output/cli/a.dxf' (see 3dgen export --help)");
     expect("frobnicate", 2, "3dgen: unknown command 'frobnicate' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)");
-    assert_int_equal(count_entries(OUT, ".png"), 0);
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".png"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
 static void test_bad_input(void **state)
@@ -120,17 +76,17 @@ static void test_bad_input(void **state)
            "3dgen render: --at: expected a row from 1 to 27 (the camera aims at the next row), found 28");
     expect("render data/model2.txt -o no/such/dir/a.png", 1, "3dgen render: expected an existing directory, found no directory 'no/such/dir'");
     expect("render no-such-model.txt -o " OUT "/a.png", 1, "no-such-model.txt: cannot open: No such file or directory");
-    write_text(OUT "/bad.txt", "0 0 0 0.5\n0 1 x 0.5\n");
+    tg_write_text(OUT "/bad.txt", "0 0 0 0.5\n0 1 x 0.5\n");
     expect("render " OUT "/bad.txt -o " OUT "/a.png", 1, OUT "/bad.txt:2:5: expected a number, found 'x'");
     assert_false(exists(OUT "/a.png"));
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
 static void test_failed_render_keeps_existing_output(void **state)
 {
     (void)state;
     const char *precious = "this file must survive a failed render\n";
-    write_text(OUT "/keep.png", precious);
+    tg_write_text(OUT "/keep.png", precious);
     assert_int_equal(run("render " OUT "/bad.txt -o " OUT "/keep.png", NULL, 0), 1);
     assert_int_equal(run("render data/model2.txt --at 99 -o " OUT "/keep.png", NULL, 0), 1);
     assert_int_equal(run("render data/model2.txt --size 0x0 -o " OUT "/keep.png", NULL, 0), 2);
@@ -145,7 +101,7 @@ static void test_failed_render_keeps_existing_output(void **state)
     assert_int_equal(img.width, 40);
     assert_int_equal(img.height, 30);
     tg_image_free(&img);
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
 static void test_version_help_info(void **state)
@@ -194,7 +150,7 @@ static void test_fly_frames(void **state)
     (void)state;
     /* Model 3 has 14 rows: the eye goes from row 1 to row 13, 2 frames a row. */
     assert_int_equal(run("fly data/model3.txt -o " OUT "/fly --per-row 2 --size 64x48", NULL, 0), 0);
-    assert_int_equal(count_entries(OUT "/fly", ".png"), 12 * 2 + 1);
+    assert_int_equal(tg_count_entries(OUT "/fly", ".png"), 12 * 2 + 1);
     assert_true(exists(OUT "/fly/frame-00001.png") && exists(OUT "/fly/frame-00025.png"));
     assert_false(exists(OUT "/fly/frame-00026.png"));
     assert_int_equal(run("render data/model3.txt --at 1 --size 64x48 -o " OUT "/at1.png", NULL, 0), 0);
@@ -204,7 +160,7 @@ static void test_fly_frames(void **state)
     assert_same_image(OUT "/fly/frame-00003.png", OUT "/at2.png");
     /* A sub-range keeps the numbering; --every thins it. */
     assert_int_equal(run("fly data/model3.txt -o " OUT "/part --per-row 2 --size 64x48 --frames 4:9 --every 2", NULL, 0), 0);
-    assert_int_equal(count_entries(OUT "/part", ".png"), 3);
+    assert_int_equal(tg_count_entries(OUT "/part", ".png"), 3);
     assert_true(exists(OUT "/part/frame-00004.png") && exists(OUT "/part/frame-00006.png") && exists(OUT "/part/frame-00008.png"));
     assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
     expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames: expected frames from 1 to 25, found 20:30");
@@ -226,7 +182,7 @@ static void test_fly_frames(void **state)
     assert_non_null(err);
     assert_non_null(strstr(err, "\n3dgen fly: cannot write " OUT "/blocked/frame-00003.png: is a directory\n"));
     free(err);
-    assert_int_equal(count_entries(OUT "/blocked", ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT "/blocked", ".tmp"), 0);
 }
 
 /* An opaque image is written as RGB, any other as RGBA; both decode to the
@@ -268,9 +224,9 @@ static void test_fly_threads_same_frames(void **state)
     assert_int_equal(system("rm -rf " OUT "/fly1 " OUT "/fly3 && mkdir -p " OUT "/fly1 " OUT "/fly3"), 0);
     assert_int_equal(run("fly data/model2.txt -o " OUT "/fly1 --per-row 3 --size 80x60 --threads 1", NULL, 0), 0);
     assert_int_equal(run("fly data/model2.txt -o " OUT "/fly3 --per-row 3 --size 80x60 --threads 3", NULL, 0), 0);
-    size_t n = count_entries(OUT "/fly1", ".png");
+    size_t n = tg_count_entries(OUT "/fly1", ".png");
     assert_true(n > 10);
-    assert_int_equal(count_entries(OUT "/fly3", ".png"), n);
+    assert_int_equal(tg_count_entries(OUT "/fly3", ".png"), n);
     for (size_t f = 1; f <= n; f++) {
         char a[128], b[128];
         snprintf(a, sizeof a, OUT "/fly1/frame-%05zu.png", f);
@@ -403,7 +359,7 @@ static void test_options_read_numbers_as_files_do(void **state)
            "3dgen explain: --background and --stage overdraw: expected one of them (the overdraw stage has a fixed background), "
            "found both (see 3dgen explain --help)");
     assert_false(exists(OUT "/a.png"));
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
 static uint32_t pixel_at(const char *path, int x, int y)
@@ -451,7 +407,7 @@ static void test_standard_input_and_end_of_options(void **state)
     assert_int_equal(run("render - --size 64x48 -o " OUT "/stdin.png < data/model3.txt", NULL, 0), 0);
     assert_int_equal(run("render data/model3.txt --size 64x48 -o " OUT "/file.png", NULL, 0), 0);
     assert_same_image(OUT "/stdin.png", OUT "/file.png");
-    write_text(OUT "/bad-stdin.txt", "0 0 0 0.5\n0 1 zz 0.5\n");
+    tg_write_text(OUT "/bad-stdin.txt", "0 0 0 0.5\n0 1 zz 0.5\n");
     expect("render - -o " OUT "/a.png < " OUT "/bad-stdin.txt", 1, "<stdin>:2:5: expected a number, found 'zz'");
     expect("info - < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
     expect("export - -o " OUT "/a.ply < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");
@@ -466,7 +422,7 @@ static void test_standard_input_and_end_of_options(void **state)
         assert_non_null(getcwd(cwd, sizeof cwd));
         snprintf(top, sizeof top, "%s/%s", cwd, bin());
     }
-    write_text(OUT "/-x.txt", "0 0 0 0.5\n0 1 0 0.5\n0 2 1 0.5\n");
+    tg_write_text(OUT "/-x.txt", "0 0 0 0.5\n0 1 0 0.5\n0 2 1 0.5\n");
     snprintf(cmd, sizeof cmd, "cd " OUT " && '%s' info -- -x.txt > stdout.txt 2> stderr.txt", top);
     int status = system(cmd);
     assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
@@ -486,7 +442,7 @@ static void test_standard_input_and_end_of_options(void **state)
 static void test_info_radii_in_order(void **state)
 {
     (void)state;
-    write_text(OUT "/ellipse.txt", "0 0 0 0 0.3 0.6 1 1 1\n0 1 0 0 0.35 0.5 1 1 1\n");
+    tg_write_text(OUT "/ellipse.txt", "0 0 0 0 0.3 0.6 1 1 1\n0 1 0 0 0.35 0.5 1 1 1\n");
     assert_int_equal(run("info " OUT "/ellipse.txt", NULL, 0), 0);
     char *out = tg_read_text(OUT "/stdout.txt", NULL);
     assert_non_null(strstr(out, "radius:       0.3 to 0.6\n"));

@@ -16,16 +16,6 @@
 
 #define OUT "build/test-output/limits"
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SANITIZED 1
-#endif
-#endif
-#ifndef SANITIZED
-#define SANITIZED 0
-#endif
 
 static const char *KEEP = "an older image that a refused render must not touch\n";
 
@@ -111,8 +101,8 @@ static void test_twenty_million_rows_refused_in_twice_the_file(void **state)
 {
     (void)state;
     long size = write_back_and_forth(OUT "/twenty-million.txt", 20000000, "1");
-    long limit = SANITIZED ? 0 : (2 * size + (64L << 20)) / 1024;
-    if (SANITIZED) print_message("AddressSanitizer cannot run under an address-space limit: run without one\n");
+    long limit = TG_SANITIZED ? 0 : (2 * size + (64L << 20)) / 1024;
+    if (TG_SANITIZED) print_message("AddressSanitizer cannot run under an address-space limit: run without one\n");
     const char *message = OUT "/twenty-million.txt: expected at most 10666666 rows (a mesh of at most 32000000 vertices at "
                               "--sides 3, the fewest), found 20000000";
     expect(limit, "info " OUT "/twenty-million.txt --sides 3", 1, message);
@@ -135,7 +125,7 @@ static void test_rows_over_the_mesh_at_these_sides(void **state)
 {
     (void)state;
     long size = write_back_and_forth(OUT "/four-million.txt", 4000000, "1");
-    long limit = SANITIZED ? 0 : (2 * size + (64L << 20)) / 1024;
+    long limit = TG_SANITIZED ? 0 : (2 * size + (64L << 20)) / 1024;
     write_keep();
     expect(limit, "render " OUT "/four-million.txt --sides 9 -o " OUT "/out.png", 1,
            OUT "/four-million.txt: expected a mesh of at most 32000000 vertices, found at least 36000000 (4000000 rows at "
@@ -166,7 +156,7 @@ static void test_zigzag_refused_with_workable_advice(void **state)
 static void test_binary_told_from_the_first_block(void **state)
 {
     (void)state;
-    long limit = SANITIZED ? 0 : 64L << 10;
+    long limit = TG_SANITIZED ? 0 : 64L << 10;
     write_keep();
     expect(limit, "render /dev/zero -o " OUT "/out.png", 1,
            "/dev/zero:1:1: expected a text centreline file, found binary data (byte 0x00)");

@@ -65,30 +65,11 @@ static void expect_first_line(const char *line)
     free(text);
 }
 
+
 static int exists(const char *path)
 {
     struct stat st;
     return lstat(path, &st) == 0;
-}
-
-static int count_entries(const char *dir, const char *suffix)
-{
-    DIR *d = opendir(dir);
-    int n = 0;
-    for (struct dirent *e; d && (e = readdir(d));) {
-        size_t len = strlen(e->d_name), k = strlen(suffix);
-        n += len >= k && strcmp(e->d_name + len - k, suffix) == 0;
-    }
-    if (d) closedir(d);
-    return n;
-}
-
-static void write_text(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "wb");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
 }
 
 static void assert_file_is(const char *path, const char *text)
@@ -127,12 +108,12 @@ static void test_fly_makes_its_directory(void **state)
     /* Missing folders are made, parents too, as mkdir -p. */
     assert_false(exists(OUT "/made"));
     assert_int_equal(run("fly data/model3.txt -o " OUT "/made/a/b --per-row 1 --size 32x24"), 0);
-    assert_int_equal(count_entries(OUT "/made/a/b", ".png"), 13);
+    assert_int_equal(tg_count_entries(OUT "/made/a/b", ".png"), 13);
     char *text = stderr_text();
     assert_null(strstr(text, "note:"));
     free(text);
     /* A file where the folder should be is refused, and left alone. */
-    write_text(OUT "/afile", "not a folder\n");
+    tg_write_text(OUT "/afile", "not a folder\n");
     expect("fly data/model3.txt -o " OUT "/afile --per-row 1 --size 32x24", 1,
            "3dgen fly: -o " OUT "/afile: expected a directory, found a file");
     expect("fly data/model3.txt -o " OUT "/afile/sub --per-row 1 --size 32x24", 1,
@@ -148,9 +129,9 @@ static void test_fly_notes_older_frames(void **state)
     (void)state;
     assert_int_equal(system("rm -rf " OUT "/old && mkdir -p " OUT "/old"), 0);
     assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24"), 0);
-    write_text(OUT "/old/frame-00013.png", "an older frame\n");
-    write_text(OUT "/old/frame-00001.png.0.tmp", "not a frame\n");
-    write_text(OUT "/old/frame-1.png", "not a frame either\n");
+    tg_write_text(OUT "/old/frame-00013.png", "an older frame\n");
+    tg_write_text(OUT "/old/frame-00001.png.0.tmp", "not a frame\n");
+    tg_write_text(OUT "/old/frame-1.png", "not a frame either\n");
     assert_int_equal(run("fly data/model3.txt -o " OUT "/old --per-row 1 --size 32x24 --frames 3:5"), 0);
     expect_first_line("3dgen fly: note: " OUT "/old holds 10 older frames outside frame-00003..frame-00005 (left as they were)");
     assert_file_is(OUT "/old/frame-00013.png", "an older frame\n");
@@ -161,7 +142,7 @@ static void test_fly_notes_older_frames(void **state)
     expect_first_line("3dgen fly: note: " OUT "/old holds 12 older frames besides frame-00013 (left as they were)");
     assert_true(is_png(OUT "/old/frame-00013.png"));
     assert_int_equal(system("rm -rf " OUT "/one && mkdir -p " OUT "/one"), 0);
-    write_text(OUT "/one/frame-00099.png", "an older frame\n");
+    tg_write_text(OUT "/one/frame-00099.png", "an older frame\n");
     assert_int_equal(run("fly data/model3.txt -o " OUT "/one --per-row 1 --size 32x24"), 0);
     expect_first_line("3dgen fly: note: " OUT "/one holds 1 older frame outside frame-00001..frame-00013 (left as they were)");
 }
@@ -172,9 +153,9 @@ static void test_never_overwrites_input(void **state)
     char *model = tg_read_text("data/model3.txt", NULL);
     assert_non_null(model);
     assert_int_equal(system("rm -rf " OUT "/in && mkdir -p " OUT "/in/frames"), 0);
-    write_text(OUT "/in/model.txt", model);
-    write_text(OUT "/in/model.png", model);
-    write_text(OUT "/in/model.obj", model);
+    tg_write_text(OUT "/in/model.txt", model);
+    tg_write_text(OUT "/in/model.png", model);
+    tg_write_text(OUT "/in/model.obj", model);
     assert_int_equal(symlink("model.txt", OUT "/in/link.png"), 0);
     assert_int_equal(link(OUT "/in/model.txt", OUT "/in/hard.png"), 0);
     assert_int_equal(link(OUT "/in/model.txt", OUT "/in/frames/frame-00002.png"), 0);
@@ -198,13 +179,13 @@ static void test_never_overwrites_input(void **state)
     assert_true(S_ISLNK(st.st_mode));
     assert_int_equal(stat(OUT "/in/model.txt", &st), 0);
     assert_int_equal(st.st_nlink, 3);
-    assert_int_equal(count_entries(OUT "/in/frames", ".png"), 1);
-    assert_int_equal(count_entries(OUT "/in", ".tmp") + count_entries(OUT "/in/frames", ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT "/in/frames", ".png"), 1);
+    assert_int_equal(tg_count_entries(OUT "/in", ".tmp") + tg_count_entries(OUT "/in/frames", ".tmp"), 0);
     /* Frames the run does not write may be the input. */
     assert_int_equal(run("fly " OUT "/in/model.txt -o " OUT "/in/frames --per-row 1 --size 32x24 --frames 3:4"), 0);
     expect_first_line("3dgen fly: note: " OUT "/in/frames holds 1 older frame outside frame-00003..frame-00004 (left as they were)");
     assert_file_is(OUT "/in/model.txt", model);
-    assert_int_equal(count_entries(OUT "/in/frames", ".png"), 3);
+    assert_int_equal(tg_count_entries(OUT "/in/frames", ".png"), 3);
     free(model);
 }
 
@@ -238,7 +219,7 @@ static void check_interrupted_fly(int sig, const char *dir)
     }
     int seen = 0;
     for (int i = 0; i < 30000 && !seen; i++) {  /* up to 30 s on a slow machine */
-        seen = count_entries(dir, ".tmp") > 0;
+        seen = tg_count_entries(dir, ".tmp") > 0;
         if (!seen) sleep_ms(1);
     }
     int status;
@@ -251,7 +232,7 @@ static void check_interrupted_fly(int sig, const char *dir)
     assert_int_equal(waitpid(child, &status, 0), child);
     if (!WIFSIGNALED(status) || WTERMSIG(status) != sig)
         fail_msg("3dgen fly: expected death by signal %d, found status %d", sig, status);
-    assert_int_equal(count_entries(dir, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(dir, ".tmp"), 0);
     /* What was written is whole. */
     char frame[512];
     for (int f = 1; f <= 3; f++) {
@@ -275,11 +256,11 @@ static void test_replacing_keeps_permissions(void **state)
 {
     (void)state;
     mode_t old = umask(077);
-    write_text(OUT "/private.png", "an older image\n");
+    tg_write_text(OUT "/private.png", "an older image\n");
     assert_int_equal(chmod(OUT "/private.png", 0600), 0);
-    write_text(OUT "/shared.png", "an older image\n");
+    tg_write_text(OUT "/shared.png", "an older image\n");
     assert_int_equal(chmod(OUT "/shared.png", 0644), 0);
-    write_text(OUT "/shared.stl", "an older mesh\n");
+    tg_write_text(OUT "/shared.stl", "an older mesh\n");
     assert_int_equal(chmod(OUT "/shared.stl", 0604), 0);
     int rc_private = run("render data/model2.txt --size 20x20 -o " OUT "/private.png");
     int rc_shared = run("render data/model2.txt --size 20x20 -o " OUT "/shared.png");
@@ -296,7 +277,7 @@ static void test_replacing_keeps_permissions(void **state)
     assert_int_equal(mode_of(OUT "/shared.png"), 0644);  /* not the umask's 0600 */
     assert_int_equal(mode_of(OUT "/shared.stl"), 0604);
     assert_int_equal(mode_of(OUT "/new.png"), 0644);     /* 0666 less the umask */
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
 static void test_output_name_messages(void **state)
@@ -324,7 +305,7 @@ static void test_output_name_messages(void **state)
     expect(args, 0, "");
     snprintf(args, sizeof args, OUT "/%s", name);
     assert_true(is_png(args));
-    assert_int_equal(count_entries(OUT, ".tmp"), 0);
+    assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 
     /* A path longer than the temporary name's room. */
     char path[TG_ATOMIC_PATH_MAX + 32];

@@ -20,7 +20,6 @@
 #define OUT "build/test-output/scale"
 #define SIZE 250
 
-static const char *bin(void) { return getenv("BIN") ? getenv("BIN") : "build/3dgen"; }
 
 static const double SCALES[] = {1e-3, 1, 1e3, 1e5};
 static const char *SCALE_NAMES[] = {"1e-3", "1", "1e3", "1e5"};
@@ -67,29 +66,8 @@ static int setup(void **state)
 }
 
 /* Runs `3dgen ARGS`; the exit status and the first line of stderr. */
-static int run(const char *args, char *first_line, size_t size)
-{
-    char cmd[2048];
-    snprintf(cmd, sizeof cmd, "%s %s 2>%s/stderr.txt >%s/stdout.txt", bin(), args, OUT, OUT);
-    int status = system(cmd);
-    char *err = tg_read_text(OUT "/stderr.txt", NULL);
-    first_line[0] = 0;
-    if (err) {
-        char *nl = strchr(err, '\n');
-        if (nl) *nl = 0;
-        snprintf(first_line, size, "%s", err);
-    }
-    free(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-static void expect(const char *args, int status, const char *message)
-{
-    char line[1024];
-    int got = run(args, line, sizeof line);
-    if (got != status || strcmp(line, message) != 0)
-        fail_msg("3dgen %s\n  exit %d, expected %d\n  stderr '%s'\n  expected '%s'", args, got, status, line, message);
-}
+static int run(const char *args, char *first_line, size_t size) { return tg_run_3dgen(OUT, args, first_line, size); }
+static void expect(const char *args, int status, const char *message) { tg_expect_3dgen(OUT, args, status, message); }
 
 static void render(const char *file, const char *view_args, const char *png, tg_image *img)
 {
