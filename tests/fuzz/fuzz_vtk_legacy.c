@@ -1,26 +1,7 @@
 /* libFuzzer target: the VTK legacy (.vtk) reader on arbitrary bytes, and what it
- * reads made into paths (with the radius found by name, then with --radius). */
-#include <stddef.h>
-#include <stdint.h>
-
-#include "3dgen/polylines.h"
+ * reads made into paths (polylines_fuzz.h). */
+#include "polylines_fuzz.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
-{
-    tg_polylines pl;
-    tg_error err;
-    if (tg_vtk_legacy_parse(data, size, "fuzz", &pl, &err) != 0) return 0;
-    for (int fixed = 0; fixed < 2; fixed++) {
-        tg_polylines_options opt = {NULL, fixed ? 1.0 : 0.0};
-        tg_polylines_result res;
-        tg_centreline c;
-        if (tg_polylines_to_centreline(&pl, "fuzz", &opt, &c, &res, &err) == 0) {
-            for (size_t p = 0; p < c.path_count; p++) (void)tg_path_length(&c, &c.paths[p]);
-            tg_centreline_free(&c);
-        }
-    }
-    tg_polylines_free(&pl);
-    return 0;
-}
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { return fuzz_polylines(tg_vtk_legacy_parse, data, size); }
