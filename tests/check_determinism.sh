@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make check-determinism: builds tests/determinism.c in every configuration
 # below and requires its output (SHA-256 of the vertex, snapped, coverage,
-# depth and colour stages of each view) to equal tests/golden/determinism.txt
+# depth and colour stages of each view on the reference path, and of the
+# depth and colour of the default fast path) to equal tests/golden/determinism.txt
 # everywhere. A configuration whose toolchain is missing is reported as
 # skipped, never as passed. Prints "N passed, M failed" (and skipped).
 set -u

@@ -6,7 +6,9 @@
  *
  * Per view: "vertex" (clip coordinates, as float bits), "snapped" (fixed-point
  * window positions), "coverage" (fragments per pixel), "depth" (the z-buffer)
- * and "colour" (the image). The first line that differs names the stage
+ * and "colour" (the image) of the reference path (--pipeline reference), and
+ * "fast-depth" and "fast-colour" of the default fast path as users run it,
+ * which must equal the reference path's. The first line that differs names the stage
  * where two platforms part. Uses only the core and the thread pool, so it
  * cross-compiles without libpng. */
 #include <stdio.h>
@@ -37,14 +39,37 @@ static unsigned char *le32(const void *words, size_t count)
     return b;
 }
 
+/* The image and depth buffer of the fast path as users run it: no
+ * overdraw counter (which would switch off the hot span loops and the
+ * occlusion culling), wide lanes where the processor has them. */
+static void render_fast(const tg_scene *scene, const tg_view *view, const tg_style *style, tg_executor ex,
+                        tg_framebuffer *fb)
+{
+    tg_style fast = *style;
+    fast.pipeline = TG_PIPELINE_FAST;
+    if (tg_framebuffer_init(fb, SIZE, SIZE) != 0) exit(1);
+    if (style->stage == TG_STAGE_OVERDRAW && tg_framebuffer_count_overdraw(fb) != 0) exit(1);
+    tg_context ctx;
+    tg_context_init(&ctx, fb);
+    ctx.executor = ex;
+    if (tg_render_main(&ctx, scene, view, &fast) != 0) exit(1);
+    tg_context_free(&ctx);
+}
+
+/* Per view: the reference path's coverage, depth and colour (with the
+ * overdraw counter, which only it may carry without changing its work),
+ * then the fast path's depth and colour, which must be the same bytes
+ * (exit 1 otherwise), then the vertex stage's clip and snapped values. */
 static void check_view(const char *name, const tg_scene *scene, const tg_view *view, const tg_style *style, tg_executor ex)
 {
-    tg_framebuffer fb;
+    tg_framebuffer fb, fast;
     if (tg_framebuffer_init(&fb, SIZE, SIZE) != 0 || tg_framebuffer_count_overdraw(&fb) != 0) exit(1);
+    tg_style reference = *style;
+    reference.pipeline = TG_PIPELINE_REFERENCE;
     tg_context ctx;
     tg_context_init(&ctx, &fb);
     ctx.executor = ex;
-    if (tg_render_main(&ctx, scene, view, style) != 0) exit(1);
+    if (tg_render_main(&ctx, scene, view, &reference) != 0) exit(1);
     size_t nv = scene->tube->vertex_count, np = (size_t)SIZE * SIZE;
     /* The depth and coverage of the render; the stage views replace the colours,
      * so the vertex probe runs after it with the same matrices. */
@@ -55,6 +80,16 @@ static void check_view(const char *name, const tg_scene *scene, const tg_view *v
     hash_line(name, "depth", b, np * 4);
     free(b);
     hash_line(name, "colour", fb.color, np * 4);
+    render_fast(scene, view, style, ex, &fast);
+    b = le32(fast.depth, np);
+    hash_line(name, "fast-depth", b, np * 4);
+    free(b);
+    hash_line(name, "fast-colour", fast.color, np * 4);
+    if (memcmp(fast.depth, fb.depth, np * 4) != 0 || memcmp(fast.color, fb.color, np * 4) != 0) {
+        fprintf(stderr, "%s: the fast path's image or depth differs from the reference path's\n", name);
+        exit(1);
+    }
+    tg_framebuffer_free(&fast);
     float *clip = malloc(nv * 4 * sizeof *clip);
     int32_t *snapped = malloc(nv * 2 * sizeof *snapped);
     if (!clip || !snapped || tg_probe_vertices(&ctx, &scene->tube->mesh, clip, snapped) != 0) exit(1);
