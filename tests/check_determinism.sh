@@ -48,10 +48,13 @@ if [ "${TG_UPDATE_GOLDEN:-}" = 1 ]; then
 fi
 
 config gcc-O0 "gcc -O0" ""
+config gcc-O1 "gcc -O1" ""
 config gcc-O2 "gcc -O2" ""
 config gcc-O3 "gcc -O3" ""
 config clang-O0 "clang -O0" ""
+config clang-O1 "clang -O1" ""
 config clang-O2 "clang -O2" ""
+config clang-O3 "clang -O3" ""
 config musl-static "musl-gcc -O2 -static" ""
 config x86-32-sse2 "gcc -m32 -msse2 -mfpmath=sse -O2" ""
 config aarch64-qemu "clang --target=aarch64-linux-gnu -fuse-ld=lld -O2 -static" "qemu-aarch64 -L /usr/aarch64-linux-gnu"
