@@ -325,6 +325,41 @@ static void test_output_name_messages(void **state)
     assert_false(exists(OUT "/pppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppppp"));
 }
 
+/* docs/batch.md: a long flythrough split with --frames across processes
+ * (or machines) into one folder gives, frame by frame, the same decoded
+ * pixels as one run (PNG bytes depend on the zlib version; pixels do not). */
+static void test_frame_ranges_in_three_processes_match_one_run(void **state)
+{
+    (void)state;
+    const char *fly = "fly data/model3.txt --per-row 2 --size 64x64 --threads 1";
+    char cmd[4096], a[256], b[256], err[600];
+    assert_int_equal(system("rm -rf " OUT "/batch-one " OUT "/batch-three"), 0);
+    snprintf(cmd, sizeof cmd, "%s %s -o " OUT "/batch-one 2>/dev/null", tg_test_bin(), fly);
+    assert_int_equal(system(cmd), 0);
+    int frames = tg_count_entries(OUT "/batch-one", ".png");
+    assert_int_equal(frames, 25);
+    snprintf(cmd, sizeof cmd,
+             "sh -c '%s %s -o " OUT "/batch-three/x --frames 1:9 2>/dev/null & "
+             "%s %s -o " OUT "/batch-three/x --frames 10:18 2>/dev/null & "
+             "%s %s -o " OUT "/batch-three/x --frames 19:25 2>/dev/null & wait'",
+             tg_test_bin(), fly, tg_test_bin(), fly, tg_test_bin(), fly);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(tg_count_entries(OUT "/batch-three/x", ".png"), frames);
+    assert_int_equal(tg_count_entries(OUT "/batch-three/x", ".tmp"), 0);
+    for (int f = 1; f <= frames; f++) {
+        snprintf(a, sizeof a, OUT "/batch-one/frame-%05d.png", f);
+        snprintf(b, sizeof b, OUT "/batch-three/x/frame-%05d.png", f);
+        tg_image one, three;
+        assert_int_equal(tg_png_read(a, &one, err, sizeof err), 0);
+        assert_int_equal(tg_png_read(b, &three, err, sizeof err), 0);
+        assert_int_equal(one.width, three.width);
+        assert_int_equal(one.height, three.height);
+        if (memcmp(one.rgba, three.rgba, (size_t)one.width * (size_t)one.height * 4) != 0) fail_msg("frame %d differs", f);
+        tg_image_free(&one);
+        tg_image_free(&three);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -334,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_signals_leave_no_temporary_file),
         cmocka_unit_test(test_replacing_keeps_permissions),
         cmocka_unit_test(test_output_name_messages),
+        cmocka_unit_test(test_frame_ranges_in_three_processes_match_one_run),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }
