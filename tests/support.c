@@ -126,17 +126,35 @@ int tg_run_3dgen(const char *out_dir, const char *args, char *first_line, size_t
     snprintf(cmd, sizeof cmd, "%s %s 2>%s/stderr.txt >%s/stdout.txt", tg_test_bin(), args, out_dir, out_dir);
     int status = system(cmd);
     snprintf(path, sizeof path, "%s/stderr.txt", out_dir);
-    char *err = tg_read_text(path, NULL);
-    if (first_line) {
-        first_line[0] = 0;
-        if (err) {
-            char *nl = strchr(err, '\n');
-            if (nl) *nl = 0;
-            snprintf(first_line, size, "%s", err);
-        }
-    }
-    free(err);
+    if (first_line) tg_first_line(path, first_line, size);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void tg_first_line(const char *path, char *line, size_t size)
+{
+    char *text = tg_read_text(path, NULL);
+    line[0] = 0;
+    if (text) {
+        char *nl = strchr(text, '\n');
+        if (nl) *nl = 0;
+        snprintf(line, size, "%s", text);
+    }
+    free(text);
+}
+
+int tg_stored_hash(const char *list, const char *name, char out[65])
+{
+    size_t k = strlen(name);
+    for (const char *p = list; p && *p;) {
+        if (!strncmp(p, name, k) && p[k] == ' ') {
+            memcpy(out, p + k + 1, 64);
+            out[64] = 0;
+            return 1;
+        }
+        const char *nl = strchr(p, '\n');
+        p = nl ? nl + 1 : NULL;
+    }
+    return 0;
 }
 
 void tg_expect_3dgen(const char *out_dir, const char *args, int status, const char *message)

@@ -42,6 +42,11 @@ tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant);
 
 /* The 3dgen under test: $BIN, or build/3dgen. */
 const char *tg_test_bin(void);
+/* The first line of the text file PATH in line ("" if it is missing). */
+void tg_first_line(const char *path, char *line, size_t size);
+/* In a list of "NAME HEX" lines (tests/golden/views.sha256), NAME's
+ * SHA-256 into out: 1, or 0 if the list has no such name. */
+int tg_stored_hash(const char *list, const char *name, char out[65]);
 /* Runs `3dgen ARGS` with its standard output and error in OUT_DIR/stdout.txt
  * and stderr.txt; the exit status (-1 if it did not exit), and the first
  * line of stderr in first_line (if not NULL). */

@@ -25,14 +25,7 @@ static int run(const char *args, char *line, size_t size)
     char cmd[4096];
     snprintf(cmd, sizeof cmd, "%s %s 2>" OUT "/stderr.txt >/dev/null", bin(), args);
     int status = system(cmd);
-    char *err = tg_read_text(OUT "/stderr.txt", NULL);
-    line[0] = 0;
-    if (err) {
-        char *nl = strchr(err, '\n');
-        if (nl) *nl = 0;
-        snprintf(line, size, "%s", err);
-        free(err);
-    }
+    tg_first_line(OUT "/stderr.txt", line, size);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

@@ -29,14 +29,7 @@ static int run_limited(long limit_kib, const char *args, char *line, size_t size
     if (limit_kib > 0) snprintf(ulimit, sizeof ulimit, "ulimit -v %ld && ", limit_kib);
     snprintf(cmd, sizeof cmd, "%s%s %s 2>" OUT "/stderr.txt >/dev/null", ulimit, bin(), args);
     int status = system(cmd);
-    char *err = tg_read_text(OUT "/stderr.txt", NULL);
-    line[0] = 0;
-    if (err) {
-        char *nl = strchr(err, '\n');
-        if (nl) *nl = 0;
-        snprintf(line, size, "%s", err);
-        free(err);
-    }
+    tg_first_line(OUT "/stderr.txt", line, size);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 

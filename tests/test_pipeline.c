@@ -161,21 +161,7 @@ static int first_difference(const rendering *a, const rendering *b, char *where,
 
 static char *stored_hashes;
 
-static int stored_hash(const char *name, char out[65])
-{
-    char key[80];
-    snprintf(key, sizeof key, "%s ", name);
-    for (const char *p = stored_hashes; p && *p;) {
-        if (!strncmp(p, key, strlen(key))) {
-            memcpy(out, p + strlen(key), 64);
-            out[64] = 0;
-            return 1;
-        }
-        const char *nl = strchr(p, '\n');
-        p = nl ? nl + 1 : NULL;
-    }
-    return 0;
-}
+static int stored_hash(const char *name, char out[65]) { return tg_stored_hash(stored_hashes, name, out); }
 
 /* A loaded model: the case's file, preset and sides (built once for the cases that share them). */
 typedef struct model {

@@ -66,21 +66,7 @@ static void make_cases(void)
 
 static char *stored_hashes;
 
-static const char *stored_hash(const char *name, char out[65])
-{
-    char key[80];
-    snprintf(key, sizeof key, "%s ", name);
-    for (const char *p = stored_hashes; p && *p;) {
-        if (!strncmp(p, key, strlen(key))) {
-            memcpy(out, p + strlen(key), 64);
-            out[64] = 0;
-            return out;
-        }
-        const char *nl = strchr(p, '\n');
-        p = nl ? nl + 1 : NULL;
-    }
-    return NULL;
-}
+static const char *stored_hash(const char *name, char out[65]) { return tg_stored_hash(stored_hashes, name, out) ? out : NULL; }
 
 static int updating(void)
 {
