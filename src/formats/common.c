@@ -96,3 +96,11 @@ int slice_cell_arrays(tg_polylines *pl, size_t first, size_t count)
 }
 
 int is_whole(double v) { return v >= -9.2e18 && v <= 9.2e18 && v == (double)(long long)v; }
+
+void text_position(const unsigned char *s, size_t n, size_t pos, size_t *line, size_t *column)
+{
+    size_t l = 1, start = 0;
+    for (size_t i = 0; i < pos && i < n; i++)
+        if (s[i] == '\n') l++, start = i + 1;
+    *line = l, *column = pos - start + 1;
+}

@@ -24,6 +24,8 @@ int format_fail(tg_error *err, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* The line and column (both from 1) of byte pos of text s of n bytes. */
+void text_position(const unsigned char *s, size_t n, size_t pos, size_t *line, size_t *column);
 /* A short quoted excerpt of bytes for a message: 'abc' or 'abcdef...'. */
 const char *excerpt(const unsigned char *s, size_t n, char *buf, size_t size);
 /* Decimal text to double (strtod on a bounded copy); 0 when it is a whole number token. */

@@ -38,10 +38,9 @@ static int fail_at(lexer *lx, size_t pos, const char *fmt, ...)
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
     if (lx->binary && pos >= lx->header_end) return format_fail(lx->err, "%s:byte %zu: %s", lx->name, pos, what);
-    size_t line = 1, start = 0;
-    for (size_t i = 0; i < pos && i < lx->n; i++)
-        if (lx->d[i] == '\n') line++, start = i + 1;
-    return format_fail(lx->err, "%s:%zu:%zu: %s", lx->name, line, pos - start + 1, what);
+    size_t line, column;
+    text_position(lx->d, lx->n, pos, &line, &column);
+    return format_fail(lx->err, "%s:%zu:%zu: %s", lx->name, line, column, what);
 }
 
 static int is_blank(unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }

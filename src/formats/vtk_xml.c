@@ -61,10 +61,9 @@ static int fail_text(xml *x, size_t pos, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
-    size_t line = 1, start = 0;
-    for (size_t i = 0; i < pos && i < x->n; i++)
-        if (x->d[i] == '\n') line++, start = i + 1;
-    return format_fail(x->err, "%s:%zu:%zu: %s", x->name, line, pos - start + 1, what);
+    size_t line, column;
+    text_position(x->d, x->n, pos, &line, &column);
+    return format_fail(x->err, "%s:%zu:%zu: %s", x->name, line, column, what);
 }
 
 static int fail_byte(xml *x, size_t pos, const char *fmt, ...)
