@@ -736,11 +736,16 @@ static void seed_patch(const tg_ring *rings, size_t m, size_t s, int i, dvec3 q[
     q[0] = a, q[1] = dv(d.x, b.y, b.z), q[2] = c, q[3] = d;
 }
 
-/* The normal of wall quad at angle i (degrees) of the current segment
- * (b->face_cur, b->face_next set), zero where it is undefined. */
-static dvec3 seed_wall_normal(const builder *b, int defined, int degrees)
+/* The normal the wall already holds for the quad at angle `degrees` of
+ * segment s of a path whose wall starts at vertex `wall` (seed normals:
+ * four vertices a quad, one normal for all four); zero after the last row,
+ * where there is no wall (and the last segment's are zero already). */
+static dvec3 seed_wall_normal(const builder *b, size_t wall, size_t m, size_t s, int degrees)
 {
-    return defined ? seed_quad_normal(b, (int)((long)degrees * b->n / 360) % b->n) : dv(0, 0, 0);
+    if (s + 1 >= m) return dv(0, 0, 0);
+    size_t k = (size_t)((long)degrees * b->n / 360 % b->n);
+    const float *n = b->t->normals + 3 * (wall + 4 * (s * (size_t)b->n + k));
+    return dv(n[0], n[1], n[2]);
 }
 
 static void emit_patch(builder *b, const dvec3 q[4], dvec3 n)
@@ -754,25 +759,25 @@ static void emit_patch(builder *b, const dvec3 q[4], dvec3 n)
     emit_quad(b, v[1], v[2], v[3], v[0]);
 }
 
-static void build_seed_marks(builder *b, const tg_ring *rings, size_t m)
+static void build_seed_marks(builder *b, const tg_ring *rings, size_t m, size_t wall)
 {
     dvec3 q[4];
     for (size_t s = 1; s < m; s += 2) {  /* 0-based odd: the thesis's even segments */
-        int defined = s + 1 < m && seed_normals_of_segment(b, rings, m, s, 1) == 0;
         seed_patch(rings, m, s - 1, SEED_MARK_LAST, q);
-        emit_patch(b, q, seed_wall_normal(b, defined, 0));
+        emit_patch(b, q, seed_wall_normal(b, wall, m, s, 0));
         for (int i = SEED_MARK_FIRST; i <= SEED_MARK_LAST; i++) {
             seed_patch(rings, m, s, i, q);
-            emit_patch(b, q, seed_wall_normal(b, defined, i));
+            emit_patch(b, q, seed_wall_normal(b, wall, m, s, i));
         }
     }
 }
 
-/* Otherwise one patch on every second segment. */
-static void build_marks(builder *b, const tg_ring *rings, size_t m)
+/* Otherwise one patch on every second segment. `wall`: the path's first
+ * wall vertex. */
+static void build_marks(builder *b, const tg_ring *rings, size_t m, size_t wall)
 {
     if (b->opt->normals == TG_NORMALS_SEED) {
-        build_seed_marks(b, rings, m);
+        build_seed_marks(b, rings, m, wall);
         return;
     }
     for (size_t i = 1; i + 1 < m; i += 2) build_mark(b, &rings[i], &rings[i + 1]);
@@ -936,7 +941,8 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     size_t mark_vertices = b.v;
     if (o->marks)
         for (size_t p = 0; p < rings.path_total; p++)
-            build_marks(&b, rings.rings + rings.path_first[p], rings.path_count[p]);
+            build_marks(&b, rings.rings + rings.path_first[p], rings.path_count[p],
+                        t->path_triangles[p] < t->path_triangles[p + 1] ? t->indices[3 * t->path_triangles[p]] : 0);
     if (b.tri > t->wall_triangles) add_chunk(t, mark_vertices, b.v, t->wall_triangles, b.tri);
     t->vertex_count = b.v;
     t->triangle_count = b.tri;
