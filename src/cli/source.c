@@ -1,0 +1,127 @@
+/* The centreline a command works on: FILE (or "-" for standard input) read
+ * in the format its first bytes name (tg_format_detect), made into a tube.
+ * Messages name the file; every failure is one line on stderr. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "3dgen/text.h"
+#include "cli.h"
+
+const char *cli_file_name(const cli_options *o) { return strcmp(o->file, "-") ? o->file : "<stdin>"; }
+
+/* FILE "-": the centreline from standard input, read whole (up to the
+ * parser's file limit) and parsed as "<stdin>". */
+static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
+{
+    size_t cap = 1 << 16, n = 0, got;
+    char *buf = malloc(cap);
+    while (buf && (got = fread(buf + n, 1, cap - n, stdin)) > 0) {
+        n += got;
+        if (n < cap) continue;
+        if (cap >= TG_MAX_FILE) {
+            snprintf(err->message, sizeof err->message, "<stdin>:1:1: expected a file of at most %u MiB, found a larger one",
+                     TG_MAX_FILE >> 20);
+            free(buf);
+            return -1;
+        }
+        char *bigger = realloc(buf, cap * 2);
+        if (!bigger) free(buf);
+        buf = bigger;
+        cap *= 2;
+    }
+    if (!buf || ferror(stdin)) {
+        snprintf(err->message, sizeof err->message, "<stdin>: cannot read: %s", buf ? strerror(errno) : "out of memory");
+        free(buf);
+        return -1;
+    }
+    int rc = tg_centreline_parse_checked(buf, n, "<stdin>", cli_rows_check, job, line, err);
+    free(buf);
+    return rc;
+}
+
+/* The format the first bytes (or the name) call for; text when unreadable,
+ * so that the text reader says why. */
+static tg_format cli_detect(const char *path)
+{
+    unsigned char head[64];
+    size_t n = 0;
+    FILE *f = fopen(path, "rb");
+    if (f) {
+        n = fread(head, 1, sizeof head, f);
+        int bad = ferror(f);
+        fclose(f);
+        if (bad) return TG_FORMAT_TEXT;
+    } else {
+        return TG_FORMAT_TEXT;
+    }
+    return tg_format_detect(path, head, n);
+}
+
+/* "'A' (1), 'B' (3)" of one kind of array, or "none". */
+static void list_arrays(const tg_poly_array *a, size_t n, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = 0;
+    if (!n) snprintf(buf, size, "none");
+    for (size_t i = 0; i < n && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s'%s' (%d component%s)", i ? ", " : "", a[i].name, a[i].components,
+                                 a[i].components == 1 ? "" : "s");
+}
+
+/* A VTK file: read into points and cells, then made into paths. */
+static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
+{
+    unsigned char *data;
+    size_t size;
+    if (tg_read_whole_file(o->file, &data, &size, err) != 0) return -1;
+    tg_polylines pl;
+    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, size, o->file, &pl, err)
+                                            : tg_vtk_xml_parse(data, size, o->file, &pl, err);
+    free(data);
+    if (rc != 0) return -1;
+    tg_polylines_options opt = {o->radius_array, o->radius};
+    tg_polylines_result res;
+    rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
+    if (rc == 0 && src) {
+        snprintf(src->format, sizeof src->format, "%s", pl.format);
+        list_arrays(pl.point_arrays, pl.point_array_count, src->point_arrays, sizeof src->point_arrays);
+        list_arrays(pl.cell_arrays, pl.cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
+        snprintf(src->radius, sizeof src->radius, "%s", res.radius_from);
+        snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
+                 res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
+        src->is_polylines = 1;
+    }
+    tg_polylines_free(&pl);
+    return rc;
+}
+
+int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src)
+{
+    tg_error err;
+    if (src) memset(src, 0, sizeof *src);
+    cli_job job = {o, 0};
+    int from_stdin = !strcmp(o->file, "-");
+    tg_format format = from_stdin ? TG_FORMAT_TEXT : cli_detect(o->file);
+    int rc;
+    if (format == TG_FORMAT_TEXT) {
+        if (o->radius_array || o->radius > 0) {
+            char shown[CLI_SHOWN];
+            fprintf(stderr, "%s: %s: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius\n",
+                    cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
+            return -1;
+        }
+        rc = from_stdin ? load_stdin(line, &job, &err) : tg_centreline_load_checked(o->file, cli_rows_check, &job, line, &err);
+    } else {
+        rc = load_polylines(o, format, line, src, &err);
+    }
+    if (rc != 0) {
+        fprintf(stderr, "%s\n", err.message);
+        return -1;
+    }
+    char shown[CLI_SHOWN];
+    return cli_build_tube(o, line, tube, cli_shown(cli_file_name(o), shown));
+}
+
+int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube) { return cli_load_source(o, line, tube, NULL); }
