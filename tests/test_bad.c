@@ -173,7 +173,7 @@ static void test_full_detail_leaves_the_vertex_cache_untouched(void **state)
     assert_true(mib < 120.0 * (TG_SANITIZED ? 3 : 1));
 }
 
-/* A million rows load and render within the memory the README states
+/* A million rows load and render within the memory docs/usage.md states
  * (about 230 bytes per mesh vertex all told): at 4 sides, 4 million vertices. */
 static void test_million_rows_within_stated_memory(void **state)
 {
