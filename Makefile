@@ -90,7 +90,7 @@ endif
 SHARED ?= $(if $(EXE),no,yes)
 DIST_SHLIB := $(if $(filter yes,$(SHARED)),$(DIST)/$(SHLIB))
 
-.PHONY: lib install uninstall bench lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis check-layers clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: lib install uninstall bench bench-compare lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis check-layers clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -247,6 +247,10 @@ $(BUILD)/lod-sweep: bench/lod_sweep.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ -lm -lpthread $(LDFLAGS)
 lod-sweep: $(BUILD)/lod-sweep
 	@for m in data/digestive.txt data/digestive-3d.txt data/model2.txt data/model3.txt; do ./$(BUILD)/lod-sweep $$m $(SWEEP_ARGS) || exit 1; done
+# make bench-compare BASE=REV [ROUNDS=5]: this tree's frame times beside
+# REV's, the two binaries taking turns (bench/before_after.sh).
+bench-compare:
+	sh bench/before_after.sh $(BASE) $(or $(ROUNDS),5)
 bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
 	BIN=$(BUILD)/3dgen sh bench/fly.sh
