@@ -322,6 +322,10 @@ static void test_options_read_numbers_as_files_do(void **state)
     expect("render data/model2.txt --zoom '\xff' -o " OUT "/a.png", 2,
            "3dgen render: --zoom: expected a factor from 0.001 to 1000, found '\\xff' (see 3dgen render --help)");
     expect("render 'bad\xffname.txt' -o " OUT "/a.png", 1, "bad\\xffname.txt: cannot open: No such file or directory");
+    expect("render data/model2.txt --pipeline '\xff' -o " OUT "/a.png", 2,
+           "3dgen render: --pipeline: expected reference or fast, found '\\xff' (see 3dgen render --help)");
+    expect("render data/model2.txt --max-memory '\xff' -o " OUT "/a.png", 2,
+           "3dgen render: --max-memory: expected a size such as 512M or 8G, of at least 1M, found '\\xff' (see 3dgen render --help)");
     /* Decimal numbers in any form a file may hold are fine. */
     assert_int_equal(run("render data/model2.txt --at 4.50 --zoom +1.5e0 --sides 24.0 --size 40x30 -o " OUT "/decimal.png", NULL, 0), 0);
     /* Row 0 and row 28 of a 28-row file: the same exit status and message. */

@@ -43,8 +43,9 @@ int cli_apply_max_memory(cli_options *o, const char *value)
         end++;
         if (*end == 'B' || *end == 'b') end++;  /* 8G and 8GB alike */
     }
+    char shown[CLI_SHOWN];  /* the value as messages quote it: escaped */
     if (errno || end == value || *end || unit == 0 || !(v * unit >= 1 << 20) || !(v * unit < 1e18))
-        return cli_usage_error(o, "--max-memory: expected a size such as 512M or 8G, of at least 1M, found '%s'", value);
+        return cli_usage_error(o, "--max-memory: expected a size such as 512M or 8G, of at least 1M, found '%s'", cli_shown(value, shown));
     o->max_memory = (size_t)(v * unit);
     o->max_memory_given = 1;
     return 0;

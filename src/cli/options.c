@@ -274,7 +274,7 @@ static int apply(cli_options *o, const char *name, const char *value)
     }
     if (!strcmp(name, "--pipeline")) {
         static const char *const PIPELINES[] = {"fast", "reference"};
-        if ((k = parse_word(value, PIPELINES, 2)) < 0) return cli_usage_error(o, "--pipeline: expected reference or fast, found '%s'", value);
+        if ((k = parse_word(value, PIPELINES, 2)) < 0) return cli_usage_error(o, "--pipeline: expected reference or fast, found '%s'", shown);
         o->pipeline = k ? TG_PIPELINE_REFERENCE : TG_PIPELINE_FAST;
         return 0;
     }
