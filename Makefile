@@ -162,6 +162,12 @@ $(BUILD)/tests/test_%: $(BUILD)/tests/test_%.o $(BUILD)/tests/support.o $(LIBVIE
 $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BUILD)/src/viewer/app.o $(LIBVIEW) $(LIBIMG) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
+# test_cli reads the option table and calls cli_parse itself: it links the
+# parts of the command that hold them.
+CLI_TABLE_OBJ := $(addprefix $(BUILD)/src/cli/,option_table.o options.o help.o values.o memory.o)
+$(BUILD)/tests/test_cli: $(BUILD)/tests/test_cli.o $(BUILD)/tests/support.o $(CLI_TABLE_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
+	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
+
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
 test: check-core test-programs
 	@$(MAKE) --no-print-directory golden-matrix

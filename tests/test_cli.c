@@ -1,9 +1,11 @@
 #define _POSIX_C_SOURCE 200809L /* popen, WEXITSTATUS */
 /* The 3dgen command end to end: bad input and bad usage (exact messages,
- * exit codes, no output created or overwritten), fly, export, info. */
+ * exit codes, no output created or overwritten), fly, export, info; and
+ * its option table (src/cli/option_table.c), read here directly. */
 #include "support.h"
 
 #include <dirent.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,7 @@
 
 #include "3dgen/image.h"
 #include "3dgen/model.h"
+#include "cli/option_table.h"
 
 #define OUT "build/test-output/cli"
 
@@ -453,48 +456,170 @@ static void test_info_radii_in_order(void **state)
     free(out);
 }
 
-/* Every option a command takes (its *_OPTIONS list in src/cli) is named in
- * its --help. */
+/* Whether help names `option` as a whole word (not --sides in --sides-max). */
+static int names_option(const char *help, const char *option)
+{
+    size_t n = strlen(option);
+    for (const char *hit = strstr(help, option); hit; hit = strstr(hit + n, option))
+        if ((hit == help || hit[-1] == ' ') && !((hit[n] >= 'a' && hit[n] <= 'z') || hit[n] == '-')) return 1;
+    return 0;
+}
+
+/* Every option the table gives a command is named in its --help, and every
+ * other one is unknown to it (--help after it: no command starts work). */
 static void test_help_lists_every_option(void **state)
 {
     (void)state;
-    static const struct { const char *source, *list, *command; } commands[] = {
-        {"src/cli/cmd_render.c", "RENDER_OPTIONS", "render"}, {"src/cli/cmd_fly.c", "FLY_OPTIONS", "fly"},
-        {"src/cli/cmd_export.c", "EXPORT_OPTIONS", "export"}, {"src/cli/cmd_info.c", "INFO_OPTIONS", "info"},
-        {"src/cli/cmd_explain.c", "EXPLAIN_OPTIONS", "explain"}, {"src/cli/cmd_view.c", "VIEW_OPTIONS", "view"},
-    };
-    for (size_t c = 0; c < sizeof commands / sizeof commands[0]; c++) {
-        char *src = tg_read_text(commands[c].source, NULL);
-        assert_non_null(src);
-        char *at = strstr(src, commands[c].list);
-        assert_non_null(at);
-        char *end = strchr(at, ';');
-        assert_non_null(end);
-        *end = 0;
-        char words[2048] = "";  /* the string literal's pieces, joined */
-        for (char *q = strchr(at, '"'); q; q = strchr(q + 1, '"')) {
-            char *close = strchr(q + 1, '"');
-            assert_non_null(close);
-            strncat(words, q + 1, (size_t)(close - q - 1));
-            q = close;
-        }
-        char args[64];
-        snprintf(args, sizeof args, "%s --help", commands[c].command);
+    size_t commands, options;
+    const cli_command *command = cli_commands_table(&commands);
+    const cli_option *option = cli_options_table(&options);
+    assert_int_equal(commands, 6);
+    for (size_t c = 0; c < commands; c++) {
+        char args[256], message[256];
+        snprintf(args, sizeof args, "%s --help", command[c].name);
         assert_int_equal(run(args, NULL, 0), 0);
         char *help = tg_read_text(OUT "/stdout.txt", NULL);
-        int options = 0;
-        for (char *w = strtok(words, " "); w; w = strtok(NULL, " ")) {
-            if (!strcmp(w, "--output") || !strcmp(w, "FILE?")) continue;  /* -o's long form; the optional file */
-            char *hit = help;
-            size_t n = strlen(w);
-            while ((hit = strstr(hit, w)) && ((hit[n] >= 'a' && hit[n] <= 'z') || hit[n] == '-')) hit += n;
-            if (!hit) fail_msg("3dgen %s --help does not list %s", commands[c].command, w);
-            options++;
+        assert_non_null(help);
+        assert_non_null(strstr(help, command[c].usage));
+        int taken = 0;
+        for (size_t i = 0; i < options; i++) {
+            if (option[i].commands & command[c].bit) {
+                if (!names_option(help, option[i].name)) fail_msg("3dgen %s --help does not list %s", command[c].name, option[i].name);
+                if (option[i].alias && !names_option(help, option[i].alias))
+                    fail_msg("3dgen %s --help does not list %s", command[c].name, option[i].alias);
+                taken++;
+                continue;
+            }
+            snprintf(args, sizeof args, "%s %s%s --help", command[c].name, option[i].name, option[i].reading == CLI_FLAG ? "" : " 1");
+            snprintf(message, sizeof message, "3dgen %s: unknown option '%s' (see 3dgen %s --help)", command[c].name, option[i].name,
+                     command[c].name);
+            expect(args, 2, message);
         }
-        assert_true(options >= 5);
+        assert_true(taken >= 10);
         free(help);
-        free(src);
     }
+}
+
+/* The table itself: each option has one name, a way to be stored, a help
+ * line and at least one command, and its reading has what it needs. */
+static void test_option_table_is_whole(void **state)
+{
+    (void)state;
+    size_t count;
+    const cli_option *option = cli_options_table(&count);
+    assert_true(count >= 30);
+    for (size_t i = 0; i < count; i++) {
+        const cli_option *o = &option[i];
+        assert_true(!strncmp(o->name, "--", 2));
+        assert_ptr_equal(cli_find_option(o->name), o);  /* no other option of that name */
+        if (o->alias) assert_ptr_equal(cli_find_option(o->alias), o);
+        assert_true(o->store != NULL || o->offset != 0);
+        assert_true(o->commands != 0 && (o->commands & ~(unsigned)CLI_EVERY) == 0);
+        assert_non_null(o->help);
+        assert_true((o->metavar == NULL) == (o->reading == CLI_FLAG));
+        if (o->reading == CLI_SWITCH) assert_string_equal(o->metavar, "on|off");
+        if (o->reading == CLI_DECIMAL || o->reading == CLI_WHOLE) assert_true(o->lo <= o->hi && o->expected != NULL);
+    }
+    assert_null(cli_find_option("--bogus"));
+    assert_null(cli_find_option("-"));
+}
+
+/* Which command takes which option, written out: a change to the table's
+ * sets shows here (each command's options in the table's order). */
+static void test_commands_take_their_options(void **state)
+{
+    (void)state;
+    static const char *const expected[][2] = {
+        {"view", "--preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
+                 "--radius-array --radius --help"},
+        {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
+                   "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
+                   "--max-memory --pipeline --radius-array --radius --help"},
+        {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --fov --layout --preset --sides --geometry "
+                "--normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory --pipeline "
+                "--radius-array --radius --help"},
+        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --radius-array --radius --help"},
+        {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --radius-array --radius --help"},
+        {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
+                    "--geometry --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
+                    "--pipeline --radius-array --radius --help"},
+    };
+    size_t count;
+    const cli_option *option = cli_options_table(&count);
+    for (size_t c = 0; c < sizeof expected / sizeof expected[0]; c++) {
+        const cli_command *command = cli_find_command(expected[c][0]);
+        assert_non_null(command);
+        char names[1024] = "";
+        for (size_t i = 0; i < count; i++)
+            if (option[i].commands & command->bit) {
+                size_t used = strlen(names);
+                snprintf(names + used, sizeof names - used, "%s%s", used ? " " : "", option[i].name);
+            }
+        assert_string_equal(names, expected[c][1]);
+    }
+    assert_null(cli_find_command("frobnicate"));
+}
+
+/* cli_parse on `command data/model2.txt ARGS...` (NULL-terminated). */
+static cli_options *parsed(const char *command, ...)
+{
+    static cli_options o;
+    char *argv[32] = {"3dgen", (char *)command, "data/model2.txt"};
+    int argc = 3;
+    va_list ap;
+    va_start(ap, command);
+    for (char *a; (a = va_arg(ap, char *)) != NULL && argc < 32;) argv[argc++] = a;
+    va_end(ap);
+    assert_int_equal(cli_parse(&o, command, argc, argv, 2), 0);
+    return &o;
+}
+
+static void assert_vec(tg_vec3 v, float x, float y, float z)
+{
+    assert_true(v.x == x && v.y == y && v.z == z);
+}
+
+/* Each option stores its own field and no neighbour's: the switches, the
+ * camera's points and the words that once shared a branch of the parser. */
+static void test_each_option_stores_its_own_field(void **state)
+{
+    (void)state;
+    cli_options *o = parsed("render", "--lod", "off", NULL);
+    assert_true(o->lod == 0 && o->inner_cull == 1 && o->two_sided == -1 && o->marks == -1);
+    o = parsed("render", "--inner-cull", "off", NULL);
+    assert_true(o->inner_cull == 0 && o->lod == 1);
+    o = parsed("render", "--two-sided", "off", NULL);
+    assert_true(o->two_sided == 0 && o->marks == -1);
+    o = parsed("render", "--marks", "off", "--two-sided", "on", NULL);
+    assert_true(o->marks == 0 && o->two_sided == 1);
+    o = parsed("render", "--eye", "1,2,3", "--aim", "4,5,6", "--up", "0,0,1", NULL);
+    assert_vec(o->eye, 1, 2, 3), assert_vec(o->aim, 4, 5, 6), assert_vec(o->up, 0, 0, 1);
+    assert_string_equal(o->eye_text, "1,2,3");
+    assert_string_equal(o->aim_text, "4,5,6");
+    assert_string_equal(o->up_text, "0,0,1");
+    assert_true(o->eye_given && o->aim_given && o->up_given);
+    o = parsed("render", "--view", "left", "--look", "back", "--preset", "seed", "--geometry", "auto", "--normals", "seed", NULL);
+    assert_true(o->view_given && o->view_kind == TG_VIEW_LEFT && o->look_back == 1);
+    assert_true(o->preset == TG_PRESET_SEED && o->geometry == 1 && o->normals == 0);
+    o = parsed("render", "--stage", "depth", "--fill-rule", "none", "--pipeline", "reference", NULL);
+    assert_true(o->stage == TG_STAGE_DEPTH && o->fill_rule == 0 && o->pipeline == TG_PIPELINE_REFERENCE);
+    o = parsed("render", "--stage", "overdraw", "--stage", "final", "--fill-rule", "top-left", "--pipeline", "fast", NULL);
+    assert_true(o->stage == TG_STAGE_FINAL && o->fill_rule == 1 && o->pipeline == TG_PIPELINE_FAST);
+    o = parsed("render", "--zoom", "2.5", "--fov", "45", "--threads", "3", "--sides", "24", "--at", "4.5", "-o", "a.png", NULL);
+    assert_true(o->zoom == 2.5 && o->fovy == 45 && o->threads == 3 && o->sides == 24 && o->at_given && o->at == 4.5);
+    assert_string_equal(o->output, "a.png");
+    o = parsed("render", "--layout", "--output", "b.png", "--background", "0,0.5,1", "--radius", "0.25", "--radius-array", "R", NULL);
+    assert_true(o->layout && o->width == 300 && o->height == 300 && o->radius == 0.25);
+    assert_true(o->background_given && o->background.g == 0.5f && o->background.b == 1);
+    assert_string_equal(o->output, "b.png");
+    assert_string_equal(o->radius_array, "R");
+    o = parsed("fly", "-o", "dir", "--per-row", "3", "--every", "2", "--path", "2", "--frames", "4:9", "--max-memory", "512M", NULL);
+    assert_true(o->per_row == 3 && o->every == 2 && o->path == 2 && o->frames_given && o->frame_first == 4 && o->frame_last == 9);
+    assert_true(o->max_memory_given && o->max_memory == (size_t)512 << 20);
+    o = parsed("explain", "--pixel", "3,4", "--json", "--pixel", "5,6", "--size", "64x48", NULL);
+    assert_true(o->json && o->pixel_count == 2 && o->pixel[1].x == 5 && o->pixel[1].row == 6 && o->width == 64 && o->height == 48);
+    o = parsed("info", "-h", NULL);
+    assert_true(o->help);
 }
 
 static void test_export_round_trips_through_python(void **state)
@@ -529,6 +654,9 @@ int main(void)
         cmocka_unit_test(test_standard_input_and_end_of_options),
         cmocka_unit_test(test_info_radii_in_order),
         cmocka_unit_test(test_help_lists_every_option),
+        cmocka_unit_test(test_option_table_is_whole),
+        cmocka_unit_test(test_commands_take_their_options),
+        cmocka_unit_test(test_each_option_stores_its_own_field),
         cmocka_unit_test(test_export_round_trips_through_python),
     };
     return cmocka_run_group_tests(tests, setup, NULL);

@@ -65,8 +65,8 @@ typedef struct cli_options {
 typedef struct cli_job { const cli_options *o; int own_message; } cli_job;
 int cli_rows_check(void *self, size_t rows, tg_error *err);
 int cli_mesh_check(void *self, const tg_mesh_need *mesh, tg_error *err);
-/* --max-memory SIZE (512M, 8G): -1 after a usage error. */
-int cli_apply_max_memory(cli_options *o, const char *value);
+/* --max-memory SIZE (512M, 8G, at least 1M): the bytes, or -1. */
+int cli_read_memory_size(const char *value, size_t *bytes);
 /* Three quarters of the physical memory (4 GiB where it cannot be read). */
 size_t cli_default_max_memory(void);
 
@@ -79,10 +79,12 @@ typedef struct cli_source {
     char cells[160];
 } cli_source;
 
-/* Parses argv[first..] for `command`; `allowed` lists its options (and
- * FILE? when the model file may be left out). On a usage error prints one
- * line and returns -1. */
-int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first, const char *allowed);
+/* Parses argv[first..] for `command` ("render"...) with the option table
+ * (option_table.c), which says the options each command takes. On a usage
+ * error prints one line and returns -1. */
+int cli_parse(cli_options *o, const char *command, int argc, char **argv, int first);
+/* The command's --help, on standard output (help.c, from the same table). */
+void cli_help(const cli_options *o);
 /* The mesh options of the preset with the command line's overrides. */
 tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line);
 /* Loads o->file and builds its mesh with the options; on failure prints the

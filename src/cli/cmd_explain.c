@@ -4,10 +4,6 @@
 
 #include "cli.h"
 
-static const char EXPLAIN_OPTIONS[] =
-    "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --lod --preset --sides --geometry "
-    "--normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius";
-
 /* Every --pixel inside the image; else the message for the first outside. */
 static int pixels_inside(const cli_options *o)
 {
@@ -23,23 +19,9 @@ static int pixels_inside(const cli_options *o)
 int cmd_explain(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, "explain", argc, argv, 2, EXPLAIN_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "explain", argc, argv, 2) != 0) return EXIT_USAGE;
     if (o.help) {
-        printf("usage: 3dgen explain FILE --pixel X,Y [--pixel X,Y ...] [--json] [options]\n"
-               "  options as in 3dgen render: --size --at --turn --look --view --zoom --rotate --eye --aim --up\n"
-               "  --fov --lod --preset --sides --geometry --normals --two-sided --marks --background --stage\n"
-               "  --fill-rule --threads --pipeline --radius-array --radius. FILE - reads standard input;\n"
-               "  -- ends the options.\n"
-               "  Follows the pixel at X,Y (from the top-left of the image, as in the PNG) through every\n"
-               "  stage: the triangle, its vertices in object, eye, clip, device and window coordinates,\n"
-               "  the snapped values, clipping, edge functions and the fill rule, lighting terms, the\n"
-               "  depth test and the colour written.\n"
-               "  Several --pixel (up to %d) are followed in one render and reported in the order given:\n"
-               "  text reports separated by a blank line, or with --json an array of the objects, one a line.\n"
-               "  A number with no value (the divide by w of a vertex with w = 0) is printed as\n"
-               "  'undefined (w = 0)', and in JSON as null beside NAME_undefined giving the reason.\n"
-               "  --pipeline reference|fast   the path that draws (the same records either way)\n",
-               CLI_MAX_PIXELS);
+        cli_help(&o);
         return EXIT_OK;
     }
     if (o.pixel_count == 0) {

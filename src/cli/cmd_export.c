@@ -2,18 +2,12 @@
 #include "3dgen/export.h"
 #include "cli.h"
 
-static const char EXPORT_OPTIONS[] = "-o --output --threads --preset --sides --geometry --normals --marks --radius-array --radius";
-
 int cmd_export(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, "export", argc, argv, 2, EXPORT_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "export", argc, argv, 2) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen export FILE -o OUT.obj|OUT.ply|OUT.stl [--preset default|seed] [--sides N]\n"
-             "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off] [--threads N]\n"
-             "       [--radius-array NAME] [--radius R]   (VTK files: which radius)\n"
-             "  OBJ with normals, binary PLY with per-vertex colours, binary STL.\n"
-             "  FILE - reads standard input; -- ends the options.");
+        cli_help(&o);
         return EXIT_OK;
     }
     if (!o.output) {

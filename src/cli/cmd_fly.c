@@ -27,29 +27,6 @@
 #define PNG_LEVEL 1
 #define MAX_WORKERS TG_MAX_THREADS
 
-static const char FLY_OPTIONS[] =
-    "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --pipeline --radius-array --radius";
-
-static void fly_help(void)
-{
-    puts("usage: 3dgen fly FILE -o DIR [options]\n"
-         "  --per-row N     frames per row of the centreline (default 8)\n"
-         "  --every N       keep every N-th frame (default 1: all)\n"
-         "  --frames A:B    only frames A to B (numbering unchanged), to split the work\n"
-         "  --path P        which path of a network to fly (default 1)\n"
-         "  --layout        write the layout window's frames instead\n"
-         "  --threads N     frames drawn at once, one per thread (default: one per processor, at most 64)\n"
-         "  --max-memory SIZE   refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
-         "  and, as in 3dgen render: --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides\n"
-         "  --geometry --normals --two-sided --marks --background --stage --fill-rule --pipeline\n"
-         "  --radius-array --radius\n"
-         "FILE - reads standard input; -- ends the options.\n"
-         "Frames are DIR/frame-00001.png, ... (DIR is made if missing; older frames in it\n"
-         "outside this run's are left, with a note); ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"
-         "makes a video of them.");
-}
-
 /* What the workers share. Frames are handed out in order under the lock;
  * after a failure none is started, and the failure of the lowest frame is
  * the one reported. */
@@ -145,9 +122,9 @@ static double seconds_now(void)
 int cmd_fly(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, "fly", argc, argv, 2, FLY_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "fly", argc, argv, 2) != 0) return EXIT_USAGE;
     if (o.help) {
-        fly_help();
+        cli_help(&o);
         return EXIT_OK;
     }
     if (!o.output) {

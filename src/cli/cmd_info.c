@@ -1,16 +1,12 @@
 /* 3dgen info FILE: what the file holds and what would be built from it. */
 #include "cli.h"
 
-static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset --radius-array --radius";
-
 int cmd_info(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, "info", argc, argv, 2, INFO_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "info", argc, argv, 2) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth]\n"
-             "       [--marks on|off] [--threads N] [--radius-array NAME] [--radius R]   (VTK files: which radius)\n"
-             "  FILE - reads standard input; -- ends the options.");
+        cli_help(&o);
         return EXIT_OK;
     }
     tg_centreline line;

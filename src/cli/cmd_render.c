@@ -5,48 +5,6 @@
 #include "3dgen/image.h"
 #include "cli.h"
 
-static const char RENDER_OPTIONS[] =
-    "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius";
-
-static void render_help(void)
-{
-    puts("usage: 3dgen render FILE -o OUT.png [options]\n"
-         "  --size WxH            image size (default 500x500; 300x300 with --layout)\n"
-         "  --at K                eye at row K aiming at row K+1 (default 1, the thesis start),\n"
-         "                        K from 1 to the next-to-last row; a fraction such as 4.5\n"
-         "                        puts the eye between rows\n"
-         "  --look front|back     view direction along the path\n"
-         "  --turn YAW,PITCH      look around from the eye, degrees (as dragging in the viewer)\n"
-         "  --view front|back|left|right   the thesis's external views, framing the whole\n"
-         "                        model in any units (--preset seed: the thesis's distances)\n"
-         "  --zoom F              zoom factor (Zoom IN is 2, Zoom OUT 0.5)\n"
-         "  --rotate AX,AY,AZ     spin the model about the world axes, degrees\n"
-         "  --eye X,Y,Z --aim X,Y,Z [--up X,Y,Z]   any other camera: two different points,\n"
-         "                        each from -1e7 to 1e7, up across the view\n"
-         "                        (default 0,1,0, or 1,0,0 looking up or down)\n"
-         "  --fov DEG             vertical field of view (default 90)\n"
-         "  --layout              render the layout window instead\n"
-         "  --preset default|seed seed reproduces the thesis program\n"
-         "  --sides N  --geometry seed|auto  --normals seed|smooth\n"
-         "  --lod on|off          fewer ring sides where the tube is small on screen (default on)\n"
-         "  --inner-cull on|off   from outside: skip the wall's inner face where it\n"
-         "                        can only be hidden (default on)\n"
-         "  --two-sided on|off  --marks on|off\n"
-         "  --background R,G,B    0 to 1 each, --layout images too (not with the wireframe,\n"
-         "                        depth or overdraw stage, whose backgrounds are fixed)\n"
-         "  --stage wireframe|depth|normals|flat|unlit|overdraw   one pipeline stage\n"
-         "  --fill-rule top-left|none   none draws shared edges twice (a classroom exercise)\n"
-         "  --threads N           worker threads, 1 to 64 (images are identical for any N)\n"
-         "  --max-memory SIZE     refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
-         "  --pipeline reference|fast   reference draws one triangle at a time through the\n"
-         "                        stage files alone (docs/pipeline.md); the same image (default fast)\n"
-         "  --radius-array NAME   a VTK file's point array giving the radius (default:\n"
-         "                        MaximumInscribedSphereRadius or Radius)\n"
-         "  --radius R            a VTK file's radius everywhere (files with no radius array)\n"
-         "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
-}
-
 /* Renders the options' image into fb. 0, or an exit code. */
 int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb)
 {
@@ -78,9 +36,9 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
 int cmd_render(int argc, char **argv)
 {
     cli_options o;
-    if (cli_parse(&o, "render", argc, argv, 2, RENDER_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "render", argc, argv, 2) != 0) return EXIT_USAGE;
     if (o.help) {
-        render_help();
+        cli_help(&o);
         return EXIT_OK;
     }
     if (!o.output) {

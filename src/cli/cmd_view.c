@@ -7,8 +7,6 @@
 #include "../viewer/app.h"
 #include "cli.h"
 
-static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads --pipeline --radius-array --radius";
-
 static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
     size_t size;
@@ -26,16 +24,9 @@ static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube
 int cmd_view(int argc, char **argv, int first)
 {
     cli_options o;
-    if (cli_parse(&o, "view", argc, argv, first, VIEW_OPTIONS) != 0) return EXIT_USAGE;
+    if (cli_parse(&o, "view", argc, argv, first) != 0) return EXIT_USAGE;
     if (o.help) {
-        puts("usage: 3dgen [view] [FILE] [--preset default|seed] [--sides N] [--geometry seed|auto]\n"
-             "       [--normals seed|smooth] [--lod on|off] [--two-sided on|off] [--marks on|off]\n"
-             "       [--background R,G,B] [--threads N]\n"
-             "  FILE - reads standard input; -- ends the options.\n"
-             "  Opens the main window and the layout window. With no FILE, the built-in\n"
-             "  digestive model. Press H in the window for the keys. FILE may be VTK\n"
-             "  (.vtk, .vtp): --radius-array NAME or --radius R choose its radius.\n"
-             "  --pipeline reference|fast   the path that draws (R switches it in the window)");
+        cli_help(&o);
         return EXIT_OK;
     }
     tg_centreline line;

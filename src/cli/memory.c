@@ -29,7 +29,7 @@ size_t cli_default_max_memory(void)
     return FALLBACK_MEMORY;
 }
 
-int cli_apply_max_memory(cli_options *o, const char *value)
+int cli_read_memory_size(const char *value, size_t *bytes)
 {
     char *end;
     errno = 0;
@@ -43,11 +43,8 @@ int cli_apply_max_memory(cli_options *o, const char *value)
         end++;
         if (*end == 'B' || *end == 'b') end++;  /* 8G and 8GB alike */
     }
-    char shown[CLI_SHOWN];  /* the value as messages quote it: escaped */
-    if (errno || end == value || *end || unit == 0 || !(v * unit >= 1 << 20) || !(v * unit < 1e18))
-        return cli_usage_error(o, "--max-memory: expected a size such as 512M or 8G, of at least 1M, found '%s'", cli_shown(value, shown));
-    o->max_memory = (size_t)(v * unit);
-    o->max_memory_given = 1;
+    if (errno || end == value || *end || unit == 0 || !(v * unit >= 1 << 20) || !(v * unit < 1e18)) return -1;
+    *bytes = (size_t)(v * unit);
     return 0;
 }
 
