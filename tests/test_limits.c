@@ -205,6 +205,11 @@ static void test_max_memory(void **state)
            "3dgen render: --max-memory: expected a size such as 512M or 8G, of at least 1M, found '64X' (see 3dgen render --help)");
     expect(0, "render data/model2.txt --max-memory 0.5K -o " OUT "/out.png", 2,
            "3dgen render: --max-memory: expected a size such as 512M or 8G, of at least 1M, found '0.5K' (see 3dgen render --help)");
+    /* Decimal only, as every option's number: no hex, no inf. */
+    expect(0, "render data/model2.txt --max-memory 0x10G -o " OUT "/out.png", 2,
+           "3dgen render: --max-memory: expected a size such as 512M or 8G, of at least 1M, found '0x10G' (see 3dgen render --help)");
+    expect(0, "render data/model2.txt --max-memory inf -o " OUT "/out.png", 2,
+           "3dgen render: --max-memory: expected a size such as 512M or 8G, of at least 1M, found 'inf' (see 3dgen render --help)");
     expect(0, "fly data/model3.txt -o " OUT "/fly --threads 65", 2,
            "3dgen fly: --threads: expected a count from 1 to 64, found '65' (see 3dgen fly --help)");
     assert_output_untouched();

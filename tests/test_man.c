@@ -166,6 +166,55 @@ static void test_options_are_read_from_help_text(void **state)
     assert_false(has_word("see ---sides", "--sides"));
 }
 
+/* The section of the page's COMMANDS that starts with the line `start`,
+ * up to the next .TP (malloc'd), or NULL. */
+static char *command_entry(const char *man, const char *start)
+{
+    const char *section = strstr(man, ".SH COMMANDS\n");
+    const char *a = section ? strstr(section, start) : NULL;
+    if (!a) return NULL;
+    const char *b = strstr(a + strlen(start), ".TP\n");
+    size_t n = b ? (size_t)(b - a) : strlen(a);
+    char *out = malloc(n + 1);
+    if (out) memcpy(out, a, n), out[n] = 0;
+    return out;
+}
+
+/* view, export and info list their options one by one in COMMANDS: the
+ * list must be exactly what the command's --help names (less -o and -h,
+ * which the synopsis and every command have), so that neither is stale. */
+static void test_command_entries_list_exactly_their_options(void **state)
+{
+    (void)state;
+    mkdir("build", 0777), mkdir("build/test-output", 0777), mkdir(OUT, 0777);
+    static const struct { const char *command, *entry; } commands[] = {
+        {"view", ".RB [ view ]"}, {"export", ".B export "}, {"info", ".B info "}};
+    char *man = man_plain_text();
+    assert_non_null(man);
+    for (size_t c = 0; c < sizeof commands / sizeof commands[0]; c++) {
+        char args[64], option[64];
+        snprintf(args, sizeof args, "%s --help", commands[c].command);
+        char *help = help_text(args), *entry = command_entry(man, commands[c].entry);
+        assert_non_null(help);
+        assert_non_null(entry);
+        int differ = 0, listed = 0;
+        for (const char *p = help; next_option(&p, option, sizeof option);) {
+            if (!strcmp(option, "-o") || !strcmp(option, "--output") || !strcmp(option, "-h") || !strcmp(option, "--help")) continue;
+            if (!has_word(entry, option)) print_error(MAN_PAGE ": %s: expected %s in its list, found none\n", commands[c].command, option), differ++;
+        }
+        for (const char *p = entry; next_option(&p, option, sizeof option);) {
+            if (strncmp(option, "--", 2) != 0) continue;
+            listed++;
+            if (!has_word(help, option)) print_error(MAN_PAGE ": %s: lists %s, which 3dgen %s does not take\n", commands[c].command, option, args), differ++;
+        }
+        assert_int_equal(differ, 0);
+        assert_true(listed >= 5);
+        free(help);
+        free(entry);
+    }
+    free(man);
+}
+
 /* The page's header carries the version the program prints. */
 static void test_man_page_names_this_version(void **state)
 {
@@ -182,6 +231,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_options_are_read_from_help_text),
         cmocka_unit_test(test_every_option_in_help_is_in_the_man_page),
+        cmocka_unit_test(test_command_entries_list_exactly_their_options),
         cmocka_unit_test(test_man_page_names_this_version),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -12,6 +12,7 @@
 #include <unistd.h>
 #endif
 
+#include "3dgen/text.h"
 #include "cli.h"
 
 /* Where the physical memory cannot be read. */
@@ -29,21 +30,24 @@ size_t cli_default_max_memory(void)
     return FALLBACK_MEMORY;
 }
 
+/* SIZE is a decimal number (as every option's, tg_parse_decimal: no 0x10,
+ * inf or leading space) and an optional unit K, M, G or T (powers of 1024,
+ * any case, B after it allowed: 8G and 8GB alike). At least 1 MiB. */
 int cli_read_memory_size(const char *value, size_t *bytes)
 {
-    char *end;
-    errno = 0;
-    double v = strtod(value, &end);
-    double unit = 1;
-    if (*end) {
-        static const char units[] = "KMGT";
-        const char *u = strchr(units, *end >= 'a' && *end <= 'z' ? *end - 'a' + 'A' : *end);
-        if (!u || !*u) unit = 0;
-        else for (const char *p = units; p <= u; p++) unit *= 1024;
-        end++;
-        if (*end == 'B' || *end == 'b') end++;  /* 8G and 8GB alike */
+    static const char units[] = "KMGT";
+    size_t length = strlen(value);
+    double unit = 1, v;
+    if (length && (value[length - 1] == 'B' || value[length - 1] == 'b')) length--;
+    const char *u = length ? strchr(units, value[length - 1] >= 'a' && value[length - 1] <= 'z' ? value[length - 1] - 'a' + 'A' : value[length - 1]) : NULL;
+    if (u && *u) {
+        for (const char *p = units; p <= u; p++) unit *= 1024;
+        length--;
+    } else if (length < strlen(value)) {
+        return -1;  /* a B with no unit before it */
     }
-    if (errno || end == value || *end || unit == 0 || !(v * unit >= 1 << 20) || !(v * unit < 1e18)) return -1;
+    if (!length || tg_parse_decimal(value, length, &v) != 0) return -1;
+    if (!(v * unit >= 1 << 20) || !(v * unit < 1e18)) return -1;
     *bytes = (size_t)(v * unit);
     return 0;
 }
