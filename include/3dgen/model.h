@@ -56,15 +56,37 @@ typedef struct tg_centreline {
  * messages. 0 on success; -1 with err filled and *out empty otherwise. */
 int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err);
 int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err);
-/* The rows a valid file's text holds (its lines with content, less a
- * header), counted without storing any: a file with errors may hold fewer,
- * and its parse fails. */
+/* The rows a valid file's text holds at most (its lines with content, less
+ * its header lines; VMTK's repeated centres are dropped later), counted
+ * without storing any: a file with errors may hold fewer, and its parse
+ * fails. */
 size_t tg_centreline_rows_in(const char *text, size_t size);
-/* As tg_centreline_load, and before any row is stored, check(self, rows,
- * err) with the rows tg_centreline_rows_in counts: if it returns non-zero
- * (with err filled), so does the load, having taken no more memory than
- * the file's text. The check can refuse a job too big for its limits. */
+/* Called before any row is stored with the rows tg_centreline_rows_in
+ * counts: non-zero (with err filled) refuses the file, which has then taken
+ * no more memory than its text. It can refuse a job too big for its limits. */
 typedef int (*tg_rows_check)(void *self, size_t rows, tg_error *err);
+
+/* How a text centreline is read beyond its own lines (docs/formats.md). */
+typedef struct tg_parse_options {
+    /* A header column holding path ids: where its text changes from one
+     * row to the next, a new path starts (as a blank line starts one).
+     * Compared without case, quotes removed. NULL: none. */
+    const char *path_column;
+    /* Told each warning, "FILE:LINE:COLUMN: warning: ...": a VMTK or
+     * ParaView export's repeated centres dropped (said once, with how many
+     * and the first) and its paths split at jumps (one each). The library
+     * prints nothing. NULL: not told. */
+    void (*warn)(void *self, const char *message);
+    void *warn_self;
+    tg_rows_check check;  /* NULL: none */
+    void *check_self;
+} tg_parse_options;
+/* tg_centreline_parse and _load with options (NULL: none); 0, or -1 with
+ * err filled and *out empty. */
+int tg_centreline_parse_with(const char *text, size_t size, const char *name, const tg_parse_options *opt, tg_centreline *out,
+                             tg_error *err);
+int tg_centreline_load_with(const char *path, const tg_parse_options *opt, tg_centreline *out, tg_error *err);
+/* The same with only the check (opt.check = check, opt.check_self = self). */
 int tg_centreline_load_checked(const char *path, tg_rows_check check, void *self, tg_centreline *out, tg_error *err);
 /* The same for text already in memory (standard input), `name` in messages. */
 int tg_centreline_parse_checked(const char *text, size_t size, const char *name, tg_rows_check check, void *self,

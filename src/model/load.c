@@ -123,18 +123,24 @@ done:
     return rc;
 }
 
-int tg_centreline_load_checked(const char *path, tg_rows_check check, void *self, tg_centreline *out, tg_error *err)
+int tg_centreline_load_with(const char *path, const tg_parse_options *opt, tg_centreline *out, tg_error *err)
 {
     memset(out, 0, sizeof *out);
     char *text;
     size_t size;
     if (read_file(path, &text, &size, err) != 0) return -1;
-    int rc = tg_centreline_parse_checked(text, size, path, check, self, out, err);
+    int rc = tg_centreline_parse_with(text, size, path, opt, out, err);
     free(text);
     return rc;
 }
 
+int tg_centreline_load_checked(const char *path, tg_rows_check check, void *self, tg_centreline *out, tg_error *err)
+{
+    tg_parse_options opt = {.check = check, .check_self = self};
+    return tg_centreline_load_with(path, &opt, out, err);
+}
+
 int tg_centreline_load(const char *path, tg_centreline *out, tg_error *err)
 {
-    return tg_centreline_load_checked(path, NULL, NULL, out, err);
+    return tg_centreline_load_with(path, NULL, out, err);
 }

@@ -6,9 +6,12 @@
  *   4 columns  x y z radius
  *   7 columns  x y z radius r g b
  * or any columns named by a header line (Appendix B starts with
- * "X Y Z Angle Radius Red Green Blue"; VMTK centrelines name their radius
- * "MaximumInscribedSphereRadius"). Separators are white space or commas, '#'
- * starts a comment, and a blank line ends one path and starts the next.
+ * "X Y Z Angle Radius Red Green Blue"), names quoted or not: VMTK's .dat
+ * centrelines ("X Y Z MaximumInscribedSphereRadius ...") and ParaView's
+ * CSV ("Points:0","Points:1","Points:2"). Separators are white space or
+ * commas, '#' starts a comment, and a blank line, a repeated header or a
+ * new value in the path column ends one path and starts the next
+ * (docs/formats.md).
  *
  * Every problem is reported as "FILE:LINE:COLUMN: expected ..., found ..."
  * and nothing half-built is returned. One pass, O(n) time and memory. The
@@ -27,6 +30,8 @@ static int content_line(parser *p, const token *tok, int count, size_t length)
         int header = !tg_token_starts_number(&tok[0]);
         if (tg_layout_first_line(p, tok, count) != 0) return -1;
         if (header) return 0;
+    } else if (tg_is_header_again(p, tok, count)) {
+        return tg_close_path(p, BEGAN_HEADER);  /* files joined end to end */
     }
     return tg_add_row(p, tok, count, length);
 }
@@ -49,25 +54,29 @@ static int one_line(parser *p, const char *start, size_t length, token *tok)
     if (tg_check_text(p, start, length) != 0) return -1;
     if (length > TG_MAX_LINE)
         return tg_parse_fail(p, 1, "expected a line of at most %d bytes, found one of %zu bytes", TG_MAX_LINE, length);
-    const char *hash = memchr(start, '#', length);
-    size_t content = hash ? (size_t)(hash - start) : length;
+    size_t content = tg_comment_start(start, length);
     if (tg_check_spaces(p, start, content) != 0) return -1;
     int count = 0;
     if (tg_tokenise(p, start, content, tok, &count) != 0) return -1;
     if (count == 0) {
-        return hash ? 0 : tg_close_path(p);  /* a blank line (not a comment) ends a path */
+        int comment = content < length;  /* a blank line (not a comment) ends a path */
+        return comment ? 0 : tg_close_path(p, BEGAN_BLANK);
     }
     return content_line(p, tok, count, content);
 }
 
-/* After the last line: the last path. */
+/* After the last line: the last path, and the rows dropped, said once. */
 static int finish(parser *p)
 {
-    if (tg_close_path(p) != 0) return -1;
+    if (tg_close_path(p, BEGAN_BLANK) != 0) return -1;
     if (p->out->path_count == 0) {
         p->line = p->line ? p->line : 1;
         return tg_parse_fail(p, 1, "expected centreline rows, found %s", p->columns ? "a header and no rows" : "none");
     }
+    if (p->repeats)
+        tg_parse_warning(p, p->repeat_line, p->repeat_column,
+                         "dropped %zu row%s repeating the previous row's centre, the first on line %d", p->repeats,
+                         p->repeats == 1 ? "" : "s", p->repeat_line);
     return 0;
 }
 
@@ -96,12 +105,25 @@ static int has_content(const char *s, size_t n)
     return i < n && s[i] != '#';
 }
 
-/* The rows of a valid file, and the line of the row after the first
- * `limit` (0 if there is none). */
+/* Whether a content line is a header (the first, or one repeated): its
+ * first token does not begin as a number (nor does that of a line in
+ * error, which the parse reports). */
+static int starts_as_header(const char *s, size_t n)
+{
+    size_t i = 0;
+    while (i < n && tg_is_space(s[i])) i++;
+    token t = {s + i, 0, 1};
+    while (i < n && !tg_is_space(s[i]) && s[i] != ',' && s[i] != '#') i++, t.length++;
+    return t.length && !tg_token_starts_number(&t);
+}
+
+/* The rows of a valid file, at most (a VMTK file's repeated centres are
+ * dropped), and the line of the row after the first `limit` (0 if there is
+ * none). */
 static size_t count_rows(const char *text, size_t size, size_t limit, int *line_over)
 {
     size_t rows = 0, pos = 0;
-    int first = 1, line = 0;
+    int line = 0;
     *line_over = 0;
     while (pos < size) {
         line++;
@@ -109,15 +131,7 @@ static size_t count_rows(const char *text, size_t size, size_t limit, int *line_
         const char *nl = memchr(start, '\n', size - pos);
         size_t length = nl ? (size_t)(nl - start) : size - pos;
         pos += length + (nl ? 1 : 0);
-        if (!has_content(start, length)) continue;
-        if (first) {  /* a header names the columns and is no row */
-            first = 0;
-            size_t i = 0;
-            while (i < length && tg_is_space(start[i])) i++;
-            token t = {start + i, 0, 1};
-            while (i < length && !tg_is_space(start[i]) && start[i] != ',' && start[i] != '#') i++, t.length++;
-            if (t.length && !tg_token_starts_number(&t)) continue;
-        }
+        if (!has_content(start, length) || starts_as_header(start, length)) continue;
         if (rows++ == limit) *line_over = line;
     }
     return rows;
@@ -129,10 +143,11 @@ size_t tg_centreline_rows_in(const char *text, size_t size)
     return count_rows(text, size, (size_t)-1, &line);
 }
 
-static int parse_reserving(const char *text, size_t size, const char *name, size_t reserve, tg_centreline *out, tg_error *err)
+static int parse_reserving(const char *text, size_t size, const char *name, const tg_parse_options *opt, size_t reserve,
+                           tg_centreline *out, tg_error *err)
 {
     memset(out, 0, sizeof *out);
-    parser p = {.name = name, .err = err, .out = out};
+    parser p = {.name = name, .err = err, .opt = opt, .path_column = -1, .began = BEGAN_BLANK, .out = out};
     tg_layout_clear(&p);
     err->message[0] = 0;
     if (size == 0) {
@@ -157,15 +172,18 @@ static int parse_reserving(const char *text, size_t size, const char *name, size
     return 0;
 }
 
+static const tg_parse_options NO_OPTIONS = {0};
+
 int tg_centreline_parse(const char *text, size_t size, const char *name, tg_centreline *out, tg_error *err)
 {
-    return parse_reserving(text, size, name, tg_centreline_rows_in(text, size), out, err);
+    return parse_reserving(text, size, name, &NO_OPTIONS, tg_centreline_rows_in(text, size), out, err);
 }
 
-int tg_centreline_parse_checked(const char *text, size_t size, const char *name, tg_rows_check check, void *self,
-                                tg_centreline *out, tg_error *err)
+int tg_centreline_parse_with(const char *text, size_t size, const char *name, const tg_parse_options *opt, tg_centreline *out,
+                             tg_error *err)
 {
     memset(out, 0, sizeof *out);
+    if (!opt) opt = &NO_OPTIONS;
     int line_over;
     size_t rows = count_rows(text, size, TG_MAX_ROWS, &line_over);
     if (line_over) {  /* said before any row is stored */
@@ -174,6 +192,13 @@ int tg_centreline_parse_checked(const char *text, size_t size, const char *name,
         snprintf(err->message, sizeof err->message, "%s:%d:1: expected at most %u rows, found more", shown, line_over, TG_MAX_ROWS);
         return -1;
     }
-    if (check && check(self, rows, err) != 0) return -1;
-    return parse_reserving(text, size, name, rows, out, err);
+    if (opt->check && opt->check(opt->check_self, rows, err) != 0) return -1;
+    return parse_reserving(text, size, name, opt, rows, out, err);
+}
+
+int tg_centreline_parse_checked(const char *text, size_t size, const char *name, tg_rows_check check, void *self,
+                                tg_centreline *out, tg_error *err)
+{
+    tg_parse_options opt = {.check = check, .check_self = self};
+    return tg_centreline_parse_with(text, size, name, &opt, out, err);
 }

@@ -5,6 +5,8 @@
 #include <ctype.h>
 #include <string.h>
 
+#include "3dgen/text.h"
+
 void tg_layout_clear(parser *p)
 {
     for (int f = 0; f < F_COUNT; f++) p->field_column[f] = -1;
@@ -27,23 +29,30 @@ static int layout_by_count(parser *p, int count, int column)
     return 0;
 }
 
-/* Header names, compared without case, '_' or '-'. VMTK's centrelines
- * name their radius MaximumInscribedSphereRadius. */
-static int field_for_name(const token *t)
+/* Header names, quoted or not, compared without case, '_', '-' or ':'.
+ * VMTK's centrelines name their radius MaximumInscribedSphereRadius, and
+ * ParaView's CSV export calls the coordinates "Points:0", "Points:1" and
+ * "Points:2" (an array's components are NAME:0, NAME:1, ...); *dump is set
+ * for those names, which only such point-per-row exports write. */
+static int field_for_name(const token *t, int *dump)
 {
-    static const struct { const char *name; int field; } names[] = {
-        {"x", F_X}, {"y", F_Y}, {"z", F_Z}, {"angle", F_ANGLE}, {"theta", F_ANGLE},
-        {"radius", F_RADIUS}, {"maximuminscribedsphereradius", F_RADIUS},
-        {"major", F_MAJOR}, {"majorradius", F_MAJOR}, {"minor", F_MINOR}, {"minorradius", F_MINOR},
-        {"red", F_RED}, {"r", F_RED}, {"green", F_GREEN}, {"g", F_GREEN}, {"blue", F_BLUE}, {"b", F_BLUE},
+    static const struct { const char *name; int field, dump; } names[] = {
+        {"x", F_X, 0}, {"y", F_Y, 0}, {"z", F_Z, 0}, {"points0", F_X, 1}, {"points1", F_Y, 1}, {"points2", F_Z, 1},
+        {"angle", F_ANGLE, 0}, {"theta", F_ANGLE, 0}, {"radius", F_RADIUS, 0}, {"maximuminscribedsphereradius", F_RADIUS, 1},
+        {"major", F_MAJOR, 0}, {"majorradius", F_MAJOR, 0}, {"minor", F_MINOR, 0}, {"minorradius", F_MINOR, 0},
+        {"red", F_RED, 0}, {"r", F_RED, 0}, {"green", F_GREEN, 0}, {"g", F_GREEN, 0}, {"blue", F_BLUE, 0}, {"b", F_BLUE, 0},
     };
+    token name = tg_token_name(t);
     char key[64];
     size_t n = 0;
-    for (size_t i = 0; i < t->length && n + 1 < sizeof key; i++)
-        if (t->text[i] != '_' && t->text[i] != '-') key[n++] = (char)tolower((unsigned char)t->text[i]);
+    for (size_t i = 0; i < name.length && n + 1 < sizeof key; i++)
+        if (!strchr("_-:", name.text[i])) key[n++] = (char)tolower((unsigned char)name.text[i]);
     key[n] = 0;
     for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-        if (strcmp(key, names[i].name) == 0) return names[i].field;
+        if (strcmp(key, names[i].name) == 0) {
+            *dump |= names[i].dump;
+            return names[i].field;
+        }
     return -1;  /* unknown columns are ignored */
 }
 
@@ -65,25 +74,73 @@ static int check_header_fields(parser *p)
     return 0;
 }
 
+/* The option's name, escaped for a message. */
+static const char *path_column_shown(const parser *p, char *buf, size_t size)
+{
+    return tg_escape_text(p->opt->path_column, strlen(p->opt->path_column), 64, buf, size);
+}
+
+static int same_name(const token *t, const char *name)
+{
+    token n = tg_token_name(t);
+    if (n.length != strlen(name)) return 0;
+    for (size_t i = 0; i < n.length; i++)
+        if (tolower((unsigned char)n.text[i]) != tolower((unsigned char)name[i])) return 0;
+    return 1;
+}
+
+/* The column --path-column names (compared without case, quotes removed). */
+static int find_path_column(parser *p, const token *tok, int count)
+{
+    char shown[200];
+    for (int i = 0; i < count; i++)
+        if (same_name(&tok[i], p->opt->path_column)) {
+            p->path_column = i;
+            return 0;
+        }
+    return tg_parse_fail(p, 1, "expected a column named '%s' for the path ids, found none", path_column_shown(p, shown, sizeof shown));
+}
+
 static int layout_by_header(parser *p, const token *tok, int count)
 {
     char q[40];
+    int dump = 0;
     tg_layout_clear(p);
     for (int i = 0; i < count; i++) {
-        int f = field_for_name(&tok[i]);
+        int f = field_for_name(&tok[i], &dump);
         if (f < 0) continue;
         if (p->field_column[f] >= 0)
             return tg_parse_fail(p, tok[i].column, "expected each column name once, found %s again", tg_token_quoted(&tok[i], q, sizeof q));
         p->field_column[f] = i;
     }
-    return check_header_fields(p);
+    if (check_header_fields(p) != 0) return -1;
+    if (p->opt->path_column && find_path_column(p, tok, count) != 0) return -1;
+    p->point_dump = dump;
+    memcpy(p->header, tok, (size_t)count * sizeof *tok);
+    p->header_count = count;
+    return 0;
 }
 
 int tg_layout_first_line(parser *p, const token *tok, int count)
 {
+    char shown[200];
     p->columns = count;
     p->columns_line = p->line;
     if (!tg_token_starts_number(&tok[0])) return layout_by_header(p, tok, count);
     if (tg_check_separators(p, tok, count) != 0) return -1;
-    return layout_by_count(p, count, tok[0].column);
+    if (layout_by_count(p, count, tok[0].column) != 0) return -1;
+    if (p->opt->path_column)
+        return tg_parse_fail(p, tok[0].column, "expected a header line naming the path column '%s', found a row",
+                             path_column_shown(p, shown, sizeof shown));
+    return 0;
+}
+
+/* Files joined one after the other each bring their header: the same
+ * names in the same order (as written, quotes and all). */
+int tg_is_header_again(const parser *p, const token *tok, int count)
+{
+    if (p->header_count == 0 || count != p->header_count) return 0;
+    for (int i = 0; i < count; i++)
+        if (tok[i].length != p->header[i].length || memcmp(tok[i].text, p->header[i].text, tok[i].length) != 0) return 0;
+    return 1;
 }

@@ -29,6 +29,22 @@ int tg_parse_fail(parser *p, int column, const char *fmt, ...)
     return -1;
 }
 
+/* The library prints nothing: a warning goes to the caller's function, in
+ * the errors' form with "warning: " after the place. */
+void tg_parse_warning(parser *p, int line, int column, const char *fmt, ...)
+{
+    if (!p->opt->warn) return;
+    char m[sizeof p->err->message];
+    size_t n = location(m, sizeof m, p->name, line, column);
+    int w = n < sizeof m ? snprintf(m + n, sizeof m - n, "warning: ") : 0;
+    n += w > 0 ? (size_t)w : 0;
+    va_list ap;
+    va_start(ap, fmt);
+    if (n < sizeof m) vsnprintf(m + n, sizeof m - n, fmt, ap);
+    va_end(ap);
+    p->opt->warn(p->opt->warn_self, m);
+}
+
 /* A token quoted for a message, shortened if long, with any byte that would
  * not show as itself escaped (tg_escape_text). */
 const char *tg_token_quoted(const token *t, char *buf, size_t size)
@@ -76,6 +92,54 @@ int tg_check_spaces(parser *p, const char *s, size_t n)
 
 /* ---- tokens ---- */
 
+/* A field quoted as CSV quotes it (RFC 4180 section 2, rules 5 to 7:
+ * "Points:0", "Radius (mm)", "a ""b"""): its length from the opening quote
+ * at s[i] to just past the closing one, or 0 if the line ends first. */
+static size_t quoted_length(const char *s, size_t n, size_t i)
+{
+    for (size_t k = i + 1; k < n; k++) {
+        if (s[k] != '"') continue;
+        if (k + 1 < n && s[k + 1] == '"') {
+            k++;  /* a doubled quote stands for one */
+            continue;
+        }
+        return k + 1 - i;
+    }
+    return 0;
+}
+
+/* A quote opens a field only where a field starts, so that a '#' inside
+ * "Point #" is no comment. */
+size_t tg_comment_start(const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (s[i] == '#') return i;
+        if (s[i] == '"' && (i == 0 || tg_is_space(s[i - 1]) || s[i - 1] == ',')) {
+            size_t len = quoted_length(s, n, i);
+            if (len == 0) return n;  /* the tokeniser names the open quote */
+            i += len - 1;
+        }
+    }
+    return n;
+}
+
+/* Past the quoted field at s[*i], which must end at a separator. */
+static int skip_quoted(parser *p, const char *s, size_t n, size_t *i)
+{
+    size_t len = quoted_length(s, n, *i), end = *i + len;
+    char q[40];
+    if (len == 0)
+        return tg_parse_fail(p, (int)n + 1, "expected a closing quote for the one at column %zu, found the end of the line", *i + 1);
+    if (end < n && !tg_is_space(s[end]) && s[end] != ',') {
+        token rest = {s + end, 0, (int)end + 1};
+        while (end + rest.length < n && !tg_is_space(s[end + rest.length]) && s[end + rest.length] != ',') rest.length++;
+        return tg_parse_fail(p, rest.column, "expected a comma or white space after the closing quote, found %s",
+                             tg_token_quoted(&rest, q, sizeof q));
+    }
+    *i = end;
+    return 0;
+}
+
 /* Splits a line (comment removed) at white space and commas. */
 int tg_tokenise(parser *p, const char *s, size_t n, token *tok, int *count)
 {
@@ -93,7 +157,11 @@ int tg_tokenise(parser *p, const char *s, size_t n, token *tok, int *count)
         if (k == MAX_COLUMNS) return tg_parse_fail(p, (int)i + 1, "expected at most %d columns, found more", MAX_COLUMNS);
         tok[k].text = s + i;
         tok[k].column = (int)i + 1;
-        while (i < n && !tg_is_space(s[i]) && s[i] != ',') i++;
+        if (s[i] == '"') {
+            if (skip_quoted(p, s, n, &i) != 0) return -1;
+        } else {
+            while (i < n && !tg_is_space(s[i]) && s[i] != ',') i++;
+        }
         tok[k].length = (size_t)(s + i - tok[k].text);
         k++;
         after_comma = 0;
@@ -101,6 +169,14 @@ int tg_tokenise(parser *p, const char *s, size_t n, token *tok, int *count)
     if (after_comma) return tg_parse_fail(p, (int)n + 1, "expected a number after the comma, found the end of the line");
     *count = k;
     return 0;
+}
+
+token tg_token_name(const token *t)
+{
+    token name = *t;
+    if (t->length >= 2 && t->text[0] == '"' && t->text[t->length - 1] == '"')
+        name.text++, name.length -= 2;
+    return name;
 }
 
 /* ---- numbers ---- */

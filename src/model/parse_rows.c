@@ -1,10 +1,15 @@
-/* Rows into paths (parse.h): each row's values checked, and a path ended
- * by a blank line. */
+/* Rows into paths (parse.h): each row's values checked, and where a path
+ * ends: a blank line, a repeated header, a new value in the path column
+ * (--path-column), or in a point-per-row export (VMTK's .dat, ParaView's
+ * CSV), a jump of more than JUMP_RADII radii. Such exports also repeat a
+ * centre on consecutive rows: dropped there, and refused elsewhere. */
 #include "parse.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "3dgen/text.h"
 #include "precision.h"
 
 /* The default colour when a file has none: Model 2's tissue pink (Appendix B). */
@@ -23,14 +28,36 @@ int tg_grow(void **array, size_t *capacity, size_t needed, size_t item)
     return 0;
 }
 
-int tg_close_path(parser *p)
+/* "(a blank line ends a path)" and its kin: what ended a path of one row,
+ * or else what started it. */
+static int one_row_path(parser *p, path_began why)
+{
+    char shown[200];
+    switch (why) {
+    case BEGAN_JUMP:
+        return tg_parse_fail(p, 1, "expected at least 2 rows in a path (a jump of more than %d radii starts a new one), found 1", JUMP_RADII);
+    case BEGAN_PATH_ID:
+        tg_escape_text(p->opt->path_column, strlen(p->opt->path_column), 64, shown, sizeof shown);
+        return tg_parse_fail(p, 1, "expected at least 2 rows in a path (a new value in column '%s' starts a new one), found 1", shown);
+    case BEGAN_HEADER:
+        return tg_parse_fail(p, 1, "expected at least 2 rows in a path (a repeated header starts a new one), found 1");
+    default:
+        return tg_parse_fail(p, 1, "expected at least 2 rows in a path (a blank line ends a path), found 1");
+    }
+}
+
+/* Ends the path being read (if it has rows); `next` is what starts the
+ * next one. */
+int tg_close_path(parser *p, path_began next)
 {
     tg_centreline *c = p->out;
     size_t count = c->row_count - p->path_start;
+    path_began began = p->began;
+    p->began = next;
     if (count == 0) return 0;
     if (count < 2) {
         p->line = c->rows[p->path_start].line;
-        return tg_parse_fail(p, 1, "expected at least 2 rows in a path (a blank line ends a path), found 1");
+        return one_row_path(p, next != BEGAN_BLANK ? next : began);
     }
     if (tg_grow((void **)&c->paths, &p->path_capacity, c->path_count + 1, sizeof *c->paths) != 0)
         return tg_parse_fail(p, 1, "expected to find memory for another path, found none");
@@ -86,14 +113,59 @@ static int check_precision(parser *p, const token *tok, const tg_row *r)
     return 0;
 }
 
-/* A centre the same as the previous row's is refused. */
+static double larger_radius(const tg_row *r) { return r->major > r->minor ? r->major : r->minor; }
+
+/* 1 if b is more than JUMP_RADII times the larger radius of a and b away
+ * from a, with that distance and radius. */
+static int jumps(const tg_row *a, const tg_row *b, double *distance, double *radius)
+{
+    double dx = b->x - a->x, dy = b->y - a->y, dz = b->z - a->z, d2 = dx * dx + dy * dy + dz * dz;
+    double r = larger_radius(a) > larger_radius(b) ? larger_radius(a) : larger_radius(b), limit = JUMP_RADII * r;
+    if (!(d2 > limit * limit)) return 0;
+    *distance = sqrt(d2);
+    *radius = r;
+    return 1;
+}
+
+static int same_text(const token *a, const token *b)
+{
+    return a->length == b->length && memcmp(a->text, b->text, a->length) == 0;
+}
+
+/* Whether row r (not yet counted) starts a new path: the path column's
+ * text changes, or (in a point-per-row export without one) its centre
+ * jumps away from the previous row's, which is said. */
+static int path_boundary(parser *p, const token *tok, const tg_row *r)
+{
+    tg_centreline *c = p->out;
+    int first = c->row_count == p->path_start;
+    if (p->path_column >= 0) {
+        int changed = !first && !same_text(&tok[p->path_column], &p->path_id);
+        p->path_id = tok[p->path_column];
+        return changed ? tg_close_path(p, BEGAN_PATH_ID) : 0;
+    }
+    double distance, radius;
+    if (!p->point_dump || first || !jumps(r - 1, r, &distance, &radius)) return 0;
+    int previous = r[-1].line, line = p->line;
+    if (tg_close_path(p, BEGAN_JUMP) != 0) return -1;
+    tg_parse_warning(p, line, tok[p->field_column[F_X]].column,
+                     "a new path starts at line %d: its centre is %g from the previous row's (line %d), more than %d times "
+                     "the larger radius (%g)", line, distance, previous, JUMP_RADII, radius);
+    return 0;
+}
+
+/* A centre the same as the previous row's: dropped (and counted) in a
+ * point-per-row export, refused elsewhere. 1 when dropped. */
 static int repeated_centre(parser *p, const token *tok, const tg_row *r)
 {
     if (p->out->row_count == p->path_start) return 0;
     const tg_row *prev = r - 1;
     if (prev->x != r->x || prev->y != r->y || prev->z != r->z) return 0;
-    return tg_parse_fail(p, tok[p->field_column[F_X]].column,
-                         "expected a centre different from the previous row's (line %d), found the same point", prev->line);
+    int column = tok[p->field_column[F_X]].column;
+    if (!p->point_dump)
+        return tg_parse_fail(p, column, "expected a centre different from the previous row's (line %d), found the same point", prev->line);
+    if (p->repeats++ == 0) p->repeat_line = p->line, p->repeat_column = column;
+    return 1;
 }
 
 static void store_row(const parser *p, const double *v, tg_row *r)
@@ -125,7 +197,9 @@ int tg_add_row(parser *p, const token *tok, int count, size_t line_length)
         return tg_parse_fail(p, 1, "expected to find memory for another row, found none");
     tg_row *r = &c->rows[c->row_count];
     store_row(p, v, r);
-    if (repeated_centre(p, tok, r) != 0) return -1;
+    if (path_boundary(p, tok, r) != 0) return -1;
+    int repeated = repeated_centre(p, tok, r);
+    if (repeated != 0) return repeated < 0 ? -1 : 0;
     if (check_precision(p, tok, r) != 0) return -1;
     c->row_count++;
     return 0;
