@@ -5,9 +5,12 @@
 #include "support.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "3dgen/model.h"
+
+#define OUT "build/test-output/text-formats"
 
 /* The warnings a parse told, in order. */
 typedef struct heard { int count; char message[4][600]; } heard;
@@ -241,6 +244,35 @@ static void test_vmtk_style_sample(void **state)
     tg_centreline_free(&c);
 }
 
+/* The command prints the warnings on stderr, and --path-column reaches the
+ * reader. */
+static void test_command_line(void **state)
+{
+    (void)state;
+    assert_int_equal(system("mkdir -p " OUT), 0);
+    char line[1024];
+    assert_int_equal(tg_run_3dgen(OUT, "info data/vmtk-style.dat", line, sizeof line), 0);
+    assert_string_equal(line, "data/vmtk-style.dat:41:1: warning: a new path starts at line 41: its centre is 36.4005 from the "
+                              "previous row's (line 40), more than 4 times the larger radius (2)");
+    char *err = tg_read_text(OUT "/stderr.txt", NULL), *out = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(strstr(err, "\ndata/vmtk-style.dat:8:1: warning: dropped 3 rows repeating the previous row's centre, the "
+                                "first on line 8\n"));
+    assert_non_null(strstr(out, "\nrows:         74\npaths:        2\n"));
+    free(err);
+    free(out);
+    tg_write_text(OUT "/ids.csv", "\"X\",\"Y\",\"Z\",\"Radius\",\"Id\"\n0,0,0,1,7\n0,0,1,1,7\n0,0,2,1,8\n0,0,3,1,8\n");
+    assert_int_equal(tg_run_3dgen(OUT, "info " OUT "/ids.csv --path-column Id", line, sizeof line), 0);
+    out = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(strstr(out, "\npaths:        2\n"));
+    free(out);
+    tg_expect_3dgen(OUT, "info " OUT "/ids.csv --path-column Path", 1,
+                    OUT "/ids.csv:1:1: expected a column named 'Path' for the path ids, found none");
+    tg_expect_3dgen(OUT, "info data/bifurcation.vtp --path-column Id", 1,
+                    "data/bifurcation.vtp: --path-column: expected a text centreline file, found a VTK file, whose cells are its paths");
+    tg_expect_3dgen(OUT, "render data/model2.txt --path-column '' -o " OUT "/x.png", 2,
+                    "3dgen render: --path-column: expected the name of a column (up to 127 bytes), found '' (see 3dgen render --help)");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -252,6 +284,7 @@ int main(void)
         cmocka_unit_test(test_a_path_id_column),
         cmocka_unit_test(test_no_warning_function_no_trouble),
         cmocka_unit_test(test_vmtk_style_sample),
+        cmocka_unit_test(test_command_line),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -284,6 +284,12 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->radius_array = value;
         return 0;
     }
+    if (!strcmp(name, "--path-column")) {
+        if (!value[0] || strlen(value) >= TG_POLY_NAME)
+            return cli_usage_error(o, "--path-column: expected the name of a column (up to %d bytes), found '%s'", TG_POLY_NAME - 1, shown);
+        o->path_column = value;
+        return 0;
+    }
     if (!strcmp(name, "--radius")) {
         if (parse_double(value, 1e-9, TG_MAX_COORD, &o->radius) != 0)
             return cli_usage_error(o, "--radius: expected a radius above 0 and at most 1e7, found '%s'", shown);

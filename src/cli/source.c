@@ -13,7 +13,7 @@ const char *cli_file_name(const cli_options *o) { return strcmp(o->file, "-") ? 
 
 /* FILE "-": the centreline from standard input, read whole (up to the
  * parser's file limit) and parsed as "<stdin>". */
-static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
+static int load_stdin(tg_centreline *line, const tg_parse_options *opt, tg_error *err)
 {
     size_t cap = 1 << 16, n = 0, got;
     char *buf = malloc(cap);
@@ -36,9 +36,16 @@ static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
         free(buf);
         return -1;
     }
-    int rc = tg_centreline_parse_checked(buf, n, "<stdin>", cli_rows_check, job, line, err);
+    int rc = tg_centreline_parse_with(buf, n, "<stdin>", opt, line, err);
     free(buf);
     return rc;
+}
+
+/* The reader's warnings, each a line on stderr as its errors are. */
+static void print_warning(void *self, const char *message)
+{
+    (void)self;
+    fprintf(stderr, "%s\n", message);
 }
 
 /* The format the first bytes (or the name) call for; text when unreadable,
@@ -112,7 +119,13 @@ int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cl
                     cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
             return -1;
         }
-        rc = from_stdin ? load_stdin(line, &job, &err) : tg_centreline_load_checked(o->file, cli_rows_check, &job, line, &err);
+        tg_parse_options opt = {.path_column = o->path_column, .warn = print_warning, .check = cli_rows_check, .check_self = &job};
+        rc = from_stdin ? load_stdin(line, &opt, &err) : tg_centreline_load_with(o->file, &opt, line, &err);
+    } else if (o->path_column) {
+        char shown[CLI_SHOWN];
+        fprintf(stderr, "%s: --path-column: expected a text centreline file, found a VTK file, whose cells are its paths\n",
+                cli_shown(cli_file_name(o), shown));
+        return -1;
     } else {
         rc = load_polylines(o, format, line, src, &err);
     }
