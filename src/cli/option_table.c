@@ -153,6 +153,18 @@ static int store_max_memory(cli_options *o, const cli_value *v)
     return CLI_STORED;
 }
 
+static int store_path_column(cli_options *o, const cli_value *v)
+{
+    if (v->text[0] && strlen(v->text) < TG_POLY_NAME) {
+        o->path_column = v->text;
+        return CLI_STORED;
+    }
+    char buf[CLI_SHOWN];
+    cli_usage_error(o, "%s: expected the name of a column (up to %d bytes), found '%s'", v->name, TG_POLY_NAME - 1,
+                    cli_shown(v->text, buf));
+    return CLI_REPORTED;
+}
+
 static int store_radius_array(cli_options *o, const cli_value *v)
 {
     if (v->text[0] && strlen(v->text) < TG_POLY_NAME) {
@@ -265,6 +277,9 @@ static const cli_option OPTIONS[] = {
      .help = "reference draws one triangle at a time through the\nstage files alone (docs/pipeline.md); the same image (default fast)",
      .variant = {{CLI_EXPLAIN, NULL, "the path that draws (the same records either way)"},
                  {CLI_VIEW, NULL, "the path that draws (R switches it in the window)"}}},
+    /* text files */
+    {.name = "--path-column", .commands = CLI_EVERY, .reading = CLI_TEXT, .store = store_path_column, .metavar = "NAME",
+     .help = "a text file's column of path ids: a new value starts a\nnew path"},
     /* VTK files */
     {.name = "--radius-array", .commands = CLI_EVERY, .reading = CLI_TEXT, .store = store_radius_array, .metavar = "NAME",
      .help = "a VTK file's point array giving the radius (default:\nMaximumInscribedSphereRadius or Radius)"},
