@@ -78,6 +78,22 @@ tg_format tg_format_detect(const char *name, const unsigned char *head, size_t s
  * "FILE:byte N: ..." in binary parts) and *out empty otherwise. */
 int tg_vtk_legacy_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
 int tg_vtk_xml_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* SimVascular paths (.pth): the path points of the first timestep as one
+ * line cell, and the path's id attribute as the one-tuple cell array
+ * 'PathId' when it has one. */
+int tg_sv_path_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* A SimVascular contour group (.ctgr) made on the path pl holds: each
+ * contour's equal-area radius (sqrt(area / pi) of its contour points'
+ * polygon), interpolated by arc length between the contours along the path,
+ * as point array 'Radius' of pl; *contours their count. pl is unchanged on
+ * failure, as when the contours are not on pl's path points. */
+int tg_sv_contours_radius(const unsigned char *data, size_t size, const char *name, tg_polylines *pl, size_t *contours, tg_error *err);
+/* The path in file `path` with its radius: unless fixed_radius, from the
+ * contour group file `contours`, or when that is NULL from the one of the
+ * same name beside the path (NAME.ctgr), or in the Segmentations folder
+ * beside its Paths folder as SimVascular projects keep them. radius_from
+ * then says which file gave it. */
+int tg_sv_path_read(const char *path, const char *contours, int fixed_radius, tg_polylines *out, char *radius_from, size_t size, tg_error *err);
 /* Reads a whole file (at most TG_MAX_FILE bytes) into malloc'd memory. */
 int tg_read_whole_file(const char *path, unsigned char **data, size_t *size, tg_error *err);
 
