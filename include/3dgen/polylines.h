@@ -94,6 +94,12 @@ int tg_sv_contours_radius(const unsigned char *data, size_t size, const char *na
  * beside its Paths folder as SimVascular projects keep them. radius_from
  * then says which file gave it. */
 int tg_sv_path_read(const char *path, const char *contours, int fixed_radius, tg_polylines *out, char *radius_from, size_t size, tg_error *err);
+/* 3D Slicer markups (.mrk.json): each Curve and ClosedCurve markup one line
+ * cell (a closed one back to its first point) of its placed control points,
+ * in the coordinates the file gives (pl->format names the system, LPS or
+ * RAS, and the units); every measurement with controlPointValues (such as
+ * Radius) a point array. */
+int tg_slicer_markups_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
 /* Reads a whole file (at most TG_MAX_FILE bytes) into malloc'd memory. */
 int tg_read_whole_file(const char *path, unsigned char **data, size_t *size, tg_error *err);
 
