@@ -778,7 +778,7 @@ static void test_info_on_the_sample(void **state)
     free(out);
     out = capture("info data/model2.txt --radius 2", &status);
     assert_int_equal(status, 1);
-    assert_string_equal(out, "data/model2.txt: --radius: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius\n");
+    assert_string_equal(out, "data/model2.txt: --radius: expected a file of points and lines (.vtk, .vtp, .pth, .mrk.json), found a text centreline, which gives its own radius\n");
     free(out);
     out = capture("info data/bifurcation.vtp --radius 0", &status);
     assert_int_equal(status, 2);

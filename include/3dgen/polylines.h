@@ -71,7 +71,7 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
 /* ---- readers (src/formats/, outside the core: zlib) ---- */
 
 /* Which reader a file's first bytes (or failing that its name) call for. */
-typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML } tg_format;
+typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML, TG_FORMAT_SV_PATH, TG_FORMAT_SLICER_MARKUPS } tg_format;
 tg_format tg_format_detect(const char *name, const unsigned char *head, size_t size);
 
 /* Each: 0 on success; -1 with err ("FILE:LINE:COLUMN: ..." in text parts,

@@ -56,6 +56,7 @@ typedef struct cli_options {
     tg_pipeline pipeline;    /* --pipeline reference|fast */
     const char *radius_array;/* --radius-array NAME: the VTK point array giving the radius */
     double radius;           /* --radius R: a VTK file's radius everywhere (0: not given) */
+    const char *contours;    /* --contours FILE: the SimVascular contour group giving a .pth's radius */
     int help;
 } cli_options;
 

@@ -6,7 +6,7 @@
 
 static const char EXPLAIN_OPTIONS[] =
     "--pixel --json --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --lod --preset --sides --geometry "
-    "--normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius";
+    "--normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius --contours";
 
 /* Every --pixel inside the image; else the message for the first outside. */
 static int pixels_inside(const cli_options *o)
@@ -28,7 +28,7 @@ int cmd_explain(int argc, char **argv)
         printf("usage: 3dgen explain FILE --pixel X,Y [--pixel X,Y ...] [--json] [options]\n"
                "  options as in 3dgen render: --size --at --turn --look --view --zoom --rotate --eye --aim --up\n"
                "  --fov --lod --preset --sides --geometry --normals --two-sided --marks --background --stage\n"
-               "  --fill-rule --threads --pipeline --radius-array --radius. FILE - reads standard input;\n"
+               "  --fill-rule --threads --pipeline --radius-array --radius --contours. FILE - reads standard input;\n"
                "  -- ends the options.\n"
                "  Follows the pixel at X,Y (from the top-left of the image, as in the PNG) through every\n"
                "  stage: the triangle, its vertices in object, eye, clip, device and window coordinates,\n"

@@ -2,7 +2,7 @@
 #include "3dgen/export.h"
 #include "cli.h"
 
-static const char EXPORT_OPTIONS[] = "-o --output --threads --preset --sides --geometry --normals --marks --radius-array --radius";
+static const char EXPORT_OPTIONS[] = "-o --output --threads --preset --sides --geometry --normals --marks --radius-array --radius --contours";
 
 int cmd_export(int argc, char **argv)
 {
@@ -12,6 +12,7 @@ int cmd_export(int argc, char **argv)
         puts("usage: 3dgen export FILE -o OUT.obj|OUT.ply|OUT.stl [--preset default|seed] [--sides N]\n"
              "       [--geometry seed|auto] [--normals seed|smooth] [--marks on|off] [--threads N]\n"
              "       [--radius-array NAME] [--radius R]   (VTK files: which radius)\n"
+             "       [--contours FILE.ctgr]   (a SimVascular path's radius)\n"
              "  OBJ with normals, binary PLY with per-vertex colours, binary STL.\n"
              "  FILE - reads standard input; -- ends the options.");
         return EXIT_OK;

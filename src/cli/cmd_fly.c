@@ -29,7 +29,7 @@
 
 static const char FLY_OPTIONS[] =
     "-o --output --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides --geometry --normals --two-sided --marks "
-    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --pipeline --radius-array --radius";
+    "--background --stage --fill-rule --per-row --every --frames --path --threads --layout --pipeline --radius-array --radius --contours";
 
 static void fly_help(void)
 {
@@ -43,7 +43,7 @@ static void fly_help(void)
          "  --max-memory SIZE   refuse a job needing more (512M, 8G; default 3/4 of the memory)\n"
          "  and, as in 3dgen render: --size --look --zoom --rotate --fov --lod --inner-cull --preset --sides\n"
          "  --geometry --normals --two-sided --marks --background --stage --fill-rule --pipeline\n"
-         "  --radius-array --radius\n"
+         "  --radius-array --radius --contours\n"
          "FILE - reads standard input; -- ends the options.\n"
          "Frames are DIR/frame-00001.png, ... (DIR is made if missing; older frames in it\n"
          "outside this run's are left, with a note); ffmpeg -framerate 30 -i DIR/frame-%05d.png fly.mp4\n"

@@ -1,7 +1,7 @@
 /* 3dgen info FILE: what the file holds and what would be built from it. */
 #include "cli.h"
 
-static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset --radius-array --radius";
+static const char INFO_OPTIONS[] = "--threads --sides --geometry --normals --marks --preset --radius-array --radius --contours";
 
 int cmd_info(int argc, char **argv)
 {
@@ -10,6 +10,7 @@ int cmd_info(int argc, char **argv)
     if (o.help) {
         puts("usage: 3dgen info FILE [--preset default|seed] [--sides N] [--geometry seed|auto] [--normals seed|smooth]\n"
              "       [--marks on|off] [--threads N] [--radius-array NAME] [--radius R]   (VTK files: which radius)\n"
+             "       [--contours FILE.ctgr]   (a SimVascular path's radius)\n"
              "  FILE - reads standard input; -- ends the options.");
         return EXIT_OK;
     }

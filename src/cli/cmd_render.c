@@ -7,7 +7,7 @@
 
 static const char RENDER_OPTIONS[] =
     "-o --output --size --at --turn --look --view --zoom --rotate --eye --aim --up --fov --layout --lod --inner-cull --preset "
-    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius";
+    "--sides --geometry --normals --two-sided --marks --background --stage --fill-rule --threads --pipeline --radius-array --radius --contours";
 
 static void render_help(void)
 {
@@ -44,6 +44,8 @@ static void render_help(void)
          "  --radius-array NAME   a VTK file's point array giving the radius (default:\n"
          "                        MaximumInscribedSphereRadius or Radius)\n"
          "  --radius R            a VTK file's radius everywhere (files with no radius array)\n"
+         "  --contours FILE       a SimVascular path's contour group (.ctgr) giving its radius\n"
+         "                        (default: the .ctgr of the same name beside it or in Segmentations)\n"
          "FILE - reads standard input; -- ends the options. Numbers are decimal, as in model files.");
 }
 

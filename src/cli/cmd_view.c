@@ -7,7 +7,7 @@
 #include "../viewer/app.h"
 #include "cli.h"
 
-static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads --pipeline --radius-array --radius";
+static const char VIEW_OPTIONS[] = "FILE? --lod --preset --sides --geometry --normals --two-sided --marks --background --threads --pipeline --radius-array --radius --contours";
 
 static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube)
 {
@@ -34,7 +34,8 @@ int cmd_view(int argc, char **argv, int first)
              "  FILE - reads standard input; -- ends the options.\n"
              "  Opens the main window and the layout window. With no FILE, the built-in\n"
              "  digestive model. Press H in the window for the keys. FILE may be VTK\n"
-             "  (.vtk, .vtp): --radius-array NAME or --radius R choose its radius.\n"
+             "  (.vtk, .vtp): --radius-array NAME or --radius R choose its radius;\n"
+             "  a SimVascular path (.pth): --contours FILE.ctgr or --radius R.\n"
              "  --pipeline reference|fast   the path that draws (R switches it in the window)");
         return EXIT_OK;
     }

@@ -284,6 +284,11 @@ static int apply(cli_options *o, const char *name, const char *value)
         o->radius_array = value;
         return 0;
     }
+    if (!strcmp(name, "--contours")) {
+        if (!value[0]) return cli_usage_error(o, "--contours: expected a SimVascular contour group file (.ctgr), found ''");
+        o->contours = value;
+        return 0;
+    }
     if (!strcmp(name, "--radius")) {
         if (parse_double(value, 1e-9, TG_MAX_COORD, &o->radius) != 0)
             return cli_usage_error(o, "--radius: expected a radius above 0 and at most 1e7, found '%s'", shown);

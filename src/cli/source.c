@@ -45,7 +45,7 @@ static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
  * so that the text reader says why. */
 static tg_format cli_detect(const char *path)
 {
-    unsigned char head[64];
+    unsigned char head[256];
     size_t n = 0;
     FILE *f = fopen(path, "rb");
     if (f) {
@@ -70,25 +70,36 @@ static void list_arrays(const tg_poly_array *a, size_t n, char *buf, size_t size
                                  a[i].components == 1 ? "" : "s");
 }
 
-/* A VTK file: read into points and cells, then made into paths. */
+/* A file of points and line cells in the format detected; a SimVascular
+ * path with the contour group giving its radius (named in radius_from). */
+static int read_polylines(const cli_options *o, tg_format format, tg_polylines *pl, char *radius_from, size_t size, tg_error *err)
+{
+    if (format == TG_FORMAT_SV_PATH) return tg_sv_path_read(o->file, o->contours, o->radius > 0, pl, radius_from, size, err);
+    unsigned char *data;
+    size_t n;
+    radius_from[0] = 0;
+    if (tg_read_whole_file(o->file, &data, &n, err) != 0) return -1;
+    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, n, o->file, pl, err)
+             : format == TG_FORMAT_VTK_XML  ? tg_vtk_xml_parse(data, n, o->file, pl, err)
+                                            : tg_slicer_markups_parse(data, n, o->file, pl, err);
+    free(data);
+    return rc;
+}
+
+/* A VTK, SimVascular or 3D Slicer file: read into points and cells, then made into paths. */
 static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
 {
-    unsigned char *data;
-    size_t size;
-    if (tg_read_whole_file(o->file, &data, &size, err) != 0) return -1;
     tg_polylines pl;
-    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, size, o->file, &pl, err)
-                                            : tg_vtk_xml_parse(data, size, o->file, &pl, err);
-    free(data);
-    if (rc != 0) return -1;
+    char contours[TG_POLY_NAME + 32];
+    if (read_polylines(o, format, &pl, contours, sizeof contours, err) != 0) return -1;
     tg_polylines_options opt = {o->radius_array, o->radius};
     tg_polylines_result res;
-    rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
+    int rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
     if (rc == 0 && src) {
         snprintf(src->format, sizeof src->format, "%s", pl.format);
         list_arrays(pl.point_arrays, pl.point_array_count, src->point_arrays, sizeof src->point_arrays);
         list_arrays(pl.cell_arrays, pl.cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
-        snprintf(src->radius, sizeof src->radius, "%s", res.radius_from);
+        snprintf(src->radius, sizeof src->radius, "%s", contours[0] ? contours : res.radius_from);
         snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
                  res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
         src->is_polylines = 1;
@@ -105,10 +116,15 @@ int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cl
     int from_stdin = !strcmp(o->file, "-");
     tg_format format = from_stdin ? TG_FORMAT_TEXT : cli_detect(o->file);
     int rc;
+    if (o->contours && format != TG_FORMAT_SV_PATH) {
+        char shown[CLI_SHOWN];
+        fprintf(stderr, "%s: --contours: expected a SimVascular path (.pth), found another kind of file\n", cli_shown(cli_file_name(o), shown));
+        return -1;
+    }
     if (format == TG_FORMAT_TEXT) {
         if (o->radius_array || o->radius > 0) {
             char shown[CLI_SHOWN];
-            fprintf(stderr, "%s: %s: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius\n",
+            fprintf(stderr, "%s: %s: expected a file of points and lines (.vtk, .vtp, .pth, .mrk.json), found a text centreline, which gives its own radius\n",
                     cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
             return -1;
         }
