@@ -184,3 +184,34 @@ void tg_write_text(const char *path, const char *text)
     fputs(text, f);
     fclose(f);
 }
+
+void tg_expect_bad_corpus(const char *dir, int cases)
+{
+    static const char KEEP[] = "an older image\n";
+    char table[512], out[512], args[1024];
+    snprintf(table, sizeof table, "%s/expected.tsv", dir);
+    snprintf(out, sizeof out, "build/test-output/%s", dir);
+    snprintf(args, sizeof args, "mkdir -p %s", out);
+    assert_int_equal(system(args), 0);
+    char *text = tg_read_text(table, NULL);
+    assert_non_null(text);
+    int rows = 0;
+    for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        char *tab1 = strchr(line, '\t'), *tab2 = tab1 ? strchr(tab1 + 1, '\t') : NULL;
+        if (line[0] == '#') continue;
+        assert_non_null(tab2);
+        *tab1 = 0, *tab2 = 0;
+        char png[600];
+        snprintf(png, sizeof png, "%s/out.png", out);
+        tg_write_text(png, KEEP);
+        snprintf(args, sizeof args, "render %s/%s -o %s", dir, line, png);
+        tg_expect_3dgen(out, args, atoi(tab1 + 1), tab2 + 1);
+        char *kept = tg_read_text(png, NULL);
+        assert_non_null(kept);
+        assert_string_equal(kept, KEEP);
+        free(kept);
+        rows++;
+    }
+    free(text);
+    assert_int_equal(rows, cases);
+}

@@ -57,5 +57,10 @@ void tg_expect_3dgen(const char *out_dir, const char *args, int status, const ch
 int tg_count_entries(const char *dir, const char *suffix);
 /* Writes TEXT to PATH (fails the test if it cannot). */
 void tg_write_text(const char *path, const char *text);
+/* A bad-input corpus: DIR/expected.tsv lists FILE, exit status and the first
+ * line of stderr of `3dgen render DIR/FILE -o OUT.png`, which must leave an
+ * existing OUT.png as it was. Fails unless every row holds and there are
+ * `cases` of them. */
+void tg_expect_bad_corpus(const char *dir, int cases);
 
 #endif
