@@ -223,7 +223,9 @@ memcheck: $(BIN)
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
 	$$V $(BIN) info data/bifurcation.vtp >/dev/null; \
-	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp; do \
+	$$V $(BIN) info data/stenosis.pth >/dev/null; \
+	$$V $(BIN) info data/coil.mrk.json >/dev/null; \
+	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp tests/bad-pth/*.pth tests/bad-mrk/*.json; do \
 	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
 	done; echo "memcheck: no errors, no leaks"
 
@@ -261,7 +263,7 @@ endif
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
-FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml
+FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml pth mrk
 FUZZ_SECONDS ?= 20
 FUZZ_FLAGS := -std=c11 -ffp-contract=off -g -O1 -Iinclude -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 fuzz: $(FUZZ_TARGETS:%=build-fuzz/fuzz_%)
@@ -270,6 +272,9 @@ build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CORE_SRC)
 	clang $(FUZZ_FLAGS) -o $@ $^ -lm
 # The file readers outside the core, with zlib.
 build-fuzz/fuzz_vtk_%: tests/fuzz/fuzz_vtk_%.c $(FORMAT_SRC) $(CORE_SRC)
+	@mkdir -p build-fuzz
+	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
+build-fuzz/fuzz_pth build-fuzz/fuzz_mrk: build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(FORMAT_SRC) $(CORE_SRC)
 	@mkdir -p build-fuzz
 	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
 fuzz-smoke: fuzz
