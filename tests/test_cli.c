@@ -531,18 +531,18 @@ static void test_commands_take_their_options(void **state)
     (void)state;
     static const char *const expected[][2] = {
         {"view", "--preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
-                 "--path-column --radius-array --radius --help"},
+                 "--path-column --radius-array --radius --contours --help"},
         {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
                    "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
-                   "--max-memory --pipeline --path-column --radius-array --radius --help"},
+                   "--max-memory --pipeline --path-column --radius-array --radius --contours --help"},
         {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --fov --layout --preset --sides --geometry "
                 "--normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory --pipeline "
-                "--path-column --radius-array --radius --help"},
-        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --help"},
-        {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --help"},
+                "--path-column --radius-array --radius --contours --help"},
+        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --help"},
+        {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --help"},
         {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
                     "--geometry --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
-                    "--pipeline --path-column --radius-array --radius --help"},
+                    "--pipeline --path-column --radius-array --radius --contours --help"},
     };
     size_t count;
     const cli_option *option = cli_options_table(&count);

@@ -71,13 +71,35 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
 /* ---- readers (src/formats/, outside the core: zlib) ---- */
 
 /* Which reader a file's first bytes (or failing that its name) call for. */
-typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML } tg_format;
+typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML, TG_FORMAT_SV_PATH, TG_FORMAT_SLICER_MARKUPS } tg_format;
 tg_format tg_format_detect(const char *name, const unsigned char *head, size_t size);
 
 /* Each: 0 on success; -1 with err ("FILE:LINE:COLUMN: ..." in text parts,
  * "FILE:byte N: ..." in binary parts) and *out empty otherwise. */
 int tg_vtk_legacy_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
 int tg_vtk_xml_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* SimVascular paths (.pth): the path points of the first timestep as one
+ * line cell, and the path's id attribute as the one-tuple cell array
+ * 'PathId' when it has one. */
+int tg_sv_path_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* A SimVascular contour group (.ctgr) made on the path pl holds: each
+ * contour's equal-area radius (sqrt(area / pi) of its contour points'
+ * polygon), interpolated by arc length between the contours along the path,
+ * as point array 'Radius' of pl; *contours their count. pl is unchanged on
+ * failure, as when the contours are not on pl's path points. */
+int tg_sv_contours_radius(const unsigned char *data, size_t size, const char *name, tg_polylines *pl, size_t *contours, tg_error *err);
+/* The path in file `path` with its radius: unless fixed_radius, from the
+ * contour group file `contours`, or when that is NULL from the one of the
+ * same name beside the path (NAME.ctgr), or in the Segmentations folder
+ * beside its Paths folder as SimVascular projects keep them. radius_from
+ * then says which file gave it. */
+int tg_sv_path_read(const char *path, const char *contours, int fixed_radius, tg_polylines *out, char *radius_from, size_t size, tg_error *err);
+/* 3D Slicer markups (.mrk.json): each Curve and ClosedCurve markup one line
+ * cell (a closed one back to its first point) of its placed control points,
+ * in the coordinates the file gives (pl->format names the system, LPS or
+ * RAS, and the units); every measurement with controlPointValues (such as
+ * Radius) a point array. */
+int tg_slicer_markups_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
 /* Reads a whole file (at most TG_MAX_FILE bytes) into malloc'd memory. */
 int tg_read_whole_file(const char *path, unsigned char **data, size_t *size, tg_error *err);
 

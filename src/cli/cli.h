@@ -57,6 +57,7 @@ typedef struct cli_options {
     const char *radius_array;/* --radius-array NAME: the VTK point array giving the radius */
     double radius;           /* --radius R: a VTK file's radius everywhere (0: not given) */
     const char *path_column; /* --path-column NAME: a text file's column of path ids */
+    const char *contours;    /* --contours FILE: the SimVascular contour group giving a .pth's radius */
     int help;
 } cli_options;
 

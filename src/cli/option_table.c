@@ -165,6 +165,16 @@ static int store_path_column(cli_options *o, const cli_value *v)
     return CLI_REPORTED;
 }
 
+static int store_contours(cli_options *o, const cli_value *v)
+{
+    if (v->text[0]) {
+        o->contours = v->text;
+        return CLI_STORED;
+    }
+    cli_usage_error(o, "%s: expected a SimVascular contour group file (.ctgr), found ''", v->name);
+    return CLI_REPORTED;
+}
+
 static int store_radius_array(cli_options *o, const cli_value *v)
 {
     if (v->text[0] && strlen(v->text) < TG_POLY_NAME) {
@@ -285,6 +295,9 @@ static const cli_option OPTIONS[] = {
      .help = "a VTK file's point array giving the radius (default:\nMaximumInscribedSphereRadius or Radius)"},
     {.name = "--radius", .commands = CLI_EVERY, .reading = CLI_DECIMAL, .lo = 1e-9, .hi = TG_MAX_COORD, .offset = OFFSET(radius),
      .metavar = "R", .expected = "a radius above 0 and at most 1e7", .help = "a VTK file's radius everywhere (files with no radius array)"},
+    /* SimVascular paths */
+    {.name = "--contours", .commands = CLI_EVERY, .reading = CLI_TEXT, .store = store_contours, .metavar = "FILE.ctgr",
+     .help = "a SimVascular path's contour group giving its radius\n(default: NAME.ctgr beside NAME.pth)"},
     {.name = "--help", .alias = "-h", .commands = CLI_EVERY, .reading = CLI_FLAG, .offset = OFFSET(help), .help = "print this help"},
 };
 
