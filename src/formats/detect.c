@@ -37,32 +37,24 @@ int tg_read_whole_file(const char *path, unsigned char **data, size_t *size, tg_
     if (!f) return format_fail(err, "%s: cannot open: %s", path, strerror(errno));
     size_t cap = 1 << 16, n = 0, got;
     unsigned char *buf = malloc(cap);
+    int rc = 0;
     while (buf && (got = fread(buf + n, 1, cap - n, f)) > 0) {
         n += got;
         if (n < cap) continue;
         if (cap >= TG_MAX_FILE) {
-            free(buf);
-            fclose(f);
-            return format_fail(err, "%s:1:1: expected a file of at most %u MiB, found a larger one", path, TG_MAX_FILE >> 20);
-        }
-        unsigned char *bigger = realloc(buf, cap * 2);
-        if (!bigger) {
-            free(buf);
-            buf = NULL;
+            rc = format_fail(err, "%s:1:1: expected a file of at most %u MiB, found a larger one", path, TG_MAX_FILE >> 20);
             break;
         }
+        unsigned char *bigger = realloc(buf, cap * 2);
+        if (!bigger) free(buf);
         buf = bigger;
         cap *= 2;
     }
     int bad = ferror(f);
     int e = errno;
     fclose(f);
-    if (!buf || bad) {
-        format_fail(err, "%s: cannot read: %s", path, buf ? strerror(e) : "out of memory");
-        free(buf);
-        return -1;
-    }
-    *data = buf;
-    *size = n;
-    return 0;
+    if (rc == 0 && (!buf || bad)) rc = format_fail(err, "%s: cannot read: %s", path, buf ? strerror(e) : "out of memory");
+    if (rc != 0) free(buf);
+    else *data = buf, *size = n;
+    return rc;
 }
