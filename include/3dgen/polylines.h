@@ -40,6 +40,11 @@ typedef struct tg_polylines {
     tg_poly_array *cell_arrays;    /* each with cell_count tuples (the line cells') */
     size_t cell_array_count;
     size_t vertex_cells, polygon_cells, strip_cells;  /* cells skipped */
+    /* What a reader may add (NULL, 0 and "" from the VTK readers): */
+    float *point_rgb;         /* r, g, b (0 to 1) of each point; NULL: the default tube colour */
+    int *point_line;          /* the file's line of each point, for messages; NULL: the point's number from 1 */
+    int whole_paths;          /* 1: each line cell is a path as it is, never joined as a line soup */
+    char details[512];        /* more for 3dgen info: lines of "name:" padded to 14 columns, then the value */
 } tg_polylines;
 
 /* Adds an empty array (values zeroed) of `tuples` x `components`; NULL when
@@ -60,11 +65,12 @@ typedef struct tg_polylines_result {
     int stitched;             /* two-point cells joined through their shared points */
 } tg_polylines_result;
 
-/* One path per line cell; two-point cells (a line soup) stitched into paths
- * through their shared points; the VMTK branch arrays (GroupIds) used to keep
- * one copy of a segment shared by several centrelines. The colour is the
- * default tube colour. `name` is used in messages. 0 on success; -1 with err
- * filled and *out empty otherwise. */
+/* One path per line cell; two-point cells (a line soup, unless
+ * whole_paths) stitched into paths through their shared points; the VMTK
+ * branch arrays (GroupIds) used to keep one copy of a segment shared by
+ * several centrelines. The colour is point_rgb's, else the default tube
+ * colour. `name` is used in messages. 0 on success; -1 with err filled and
+ * *out empty otherwise. */
 int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const tg_polylines_options *opt,
                                tg_centreline *out, tg_polylines_result *result, tg_error *err);
 

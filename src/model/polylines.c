@@ -11,7 +11,8 @@
  *    of each group id is kept; Blanking (the bifurcations) is kept like any
  *    other group, as it is still vessel wall.
  * Consecutive repeated points of a cell are dropped (a tube needs distinct
- * centres); a cell left with fewer than two points makes no path.
+ * centres); a cell left with fewer than two points makes no path. A reader
+ * may give each point its colour and its line in the file (SWC).
  */
 #include "3dgen/polylines.h"
 
@@ -63,6 +64,8 @@ void tg_polylines_free(tg_polylines *pl)
     free(pl->points);
     free(pl->cell_start);
     free(pl->cell_points);
+    free(pl->point_rgb);
+    free(pl->point_line);
     memset(pl, 0, sizeof *pl);
 }
 
@@ -182,8 +185,10 @@ static int add_point(builder *b, size_t i)
     memset(row, 0, sizeof *row);
     row->x = p[0], row->y = p[1], row->z = p[2];
     row->major = row->minor = r;
-    row->r = DEFAULT_RGB[0], row->g = DEFAULT_RGB[1], row->b = DEFAULT_RGB[2];
-    row->line = i + 1 < 0x7fffffff ? (int)(i + 1) : 0x7fffffff;  /* the point's number from 1, for messages */
+    const float *rgb = b->pl->point_rgb ? &b->pl->point_rgb[3 * i] : DEFAULT_RGB;
+    row->r = rgb[0], row->g = rgb[1], row->b = rgb[2];
+    if (b->pl->point_line) row->line = b->pl->point_line[i];
+    else row->line = i + 1 < 0x7fffffff ? (int)(i + 1) : 0x7fffffff;  /* the point's number from 1, for messages */
     return 0;
 }
 
@@ -207,7 +212,7 @@ static int close_path(builder *b)
 
 static int is_soup(const tg_polylines *pl)
 {
-    if (pl->cell_count < 2) return 0;
+    if (pl->cell_count < 2 || pl->whole_paths) return 0;
     for (size_t c = 0; c < pl->cell_count; c++)
         if (pl->cell_start[c + 1] - pl->cell_start[c] != 2) return 0;
     return 1;
@@ -308,7 +313,7 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
     for (size_t k = 0; k < pl->cell_start[pl->cell_count]; k++)
         if (pl->cell_points[k] >= pl->point_count)
             return fail(err, name, "expected point ids below %zu (the points) in the line cells, found %zu", pl->point_count, pl->cell_points[k]);
-    builder b = {pl, name, NULL, opt->radius, out, 0, 0, 0, err};
+    builder b = {.pl = pl, .name = name, .fixed_radius = opt->radius, .out = out, .err = err};
     if (choose_radius(pl, name, opt, &b.radius, result, err) != 0) return -1;
     int rc = 0;
     if (is_soup(pl)) {
@@ -331,6 +336,7 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
         free(skip);
     }
     if (rc == 0 && out->path_count == 0) rc = fail(err, name, "expected a line cell with two distinct points, found none");
+    out->has_color = pl->point_rgb != NULL;
     if (rc != 0) tg_centreline_free(out);
     return rc;
 }
