@@ -1,7 +1,8 @@
 /* 3dgen/polylines.h - centrelines as sets of points and line cells, the
  * format-neutral result of the readers of other programs' files (VTK
- * legacy .vtk, VTK XML .vtp; src/formats/), and what turns one into a
- * tg_centreline (src/model/polylines.c, C standard library only).
+ * legacy .vtk, VTK XML .vtp, SWC neurons .swc; src/formats/), and what
+ * turns one into a tg_centreline (src/model/polylines.c, C standard
+ * library only).
  *
  *   tg_polylines pl;  tg_error err;
  *   if (tg_polylines_read_file("tree.vtp", &pl, &err) != 0) puts(err.message);
@@ -77,13 +78,32 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
 /* ---- readers (src/formats/, outside the core: zlib) ---- */
 
 /* Which reader a file's first bytes (or failing that its name) call for. */
-typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML } tg_format;
+typedef enum { TG_FORMAT_TEXT, TG_FORMAT_VTK_LEGACY, TG_FORMAT_VTK_XML, TG_FORMAT_SWC } tg_format;
 tg_format tg_format_detect(const char *name, const unsigned char *head, size_t size);
 
 /* Each: 0 on success; -1 with err ("FILE:LINE:COLUMN: ..." in text parts,
  * "FILE:byte N: ..." in binary parts) and *out empty otherwise. */
 int tg_vtk_legacy_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
 int tg_vtk_xml_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* SWC neuron morphologies (NeuroMorpho.Org, the Allen Institute): one
+ * sample a line, "n type x y z radius parent", '#' comments, parent -1 for
+ * a root; ids in any order, several roots. Each branch (from a root or a
+ * branch point to the next branch point or a tip) is one line cell; a
+ * one-point soma, or NeuroMorpho's three-point soma (two type-1 children one
+ * radius away along y), is drawn as a ball of its radius along y; a soma of
+ * several chained samples (a contour, cylinders) as branches. The radius is
+ * the SWC radius (a neurite leaving the soma starts at its own); the
+ * colour is the type's (tg_swc_type_colour). Point arrays 'Radius' and
+ * 'Type'; whole_paths, point_rgb, point_line and details are filled. */
+int tg_swc_parse(const unsigned char *data, size_t size, const char *name, tg_polylines *out, tg_error *err);
+/* The colour of SWC structure type `type` (a segment has its child
+ * sample's type):
+ *   1 soma             light grey (0.85, 0.85, 0.80)
+ *   2 axon             blue       (0.25, 0.50, 1.00)
+ *   3 basal dendrite   red        (0.95, 0.30, 0.25)
+ *   4 apical dendrite  magenta    (0.85, 0.35, 0.90)
+ *   any other          yellow     (0.95, 0.80, 0.20)  (0 undefined, 5 and up custom) */
+void tg_swc_type_colour(long type, float rgb[3]);
 /* Reads a whole file (at most TG_MAX_FILE bytes) into malloc'd memory. */
 int tg_read_whole_file(const char *path, unsigned char **data, size_t *size, tg_error *err);
 

@@ -70,13 +70,14 @@ int cli_apply_max_memory(cli_options *o, const char *value);
 /* Three quarters of the physical memory (4 GiB where it cannot be read). */
 size_t cli_default_max_memory(void);
 
-/* What a VTK file held, for 3dgen info (empty for a text file). */
+/* What a VTK or SWC file held, for 3dgen info (empty for a text file). */
 typedef struct cli_source {
     int is_polylines;
     char format[96];
     char point_arrays[1024], cell_arrays[1024];
     char radius[TG_POLY_NAME + 32];
     char cells[160];
+    char details[512];       /* the reader's own lines (an SWC file's samples, somas, types), or "" */
 } cli_source;
 
 /* Parses argv[first..] for `command`; `allowed` lists its options (and
@@ -88,9 +89,10 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
 /* Loads o->file and builds its mesh with the options; on failure prints the
  * message and returns -1. */
 int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
-/* The same, telling what a VTK file held when src is not NULL. Text files
- * go to tg_centreline_load; VTK legacy and XML files (by their first bytes,
- * or by the names .vtk and .vtp) to the readers of 3dgen/polylines.h. */
+/* The same, telling what a VTK or SWC file held when src is not NULL. Text
+ * files go to tg_centreline_load; VTK legacy and XML and SWC files (by
+ * their first bytes, or by the names .vtk, .vtp and .swc) to the readers
+ * of 3dgen/polylines.h. */
 int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src);
 /* Builds the mesh of a loaded line with the options, on --threads threads;
  * on failure prints "WHO: message", frees the line and returns -1. */

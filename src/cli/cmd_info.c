@@ -38,6 +38,7 @@ int cmd_info(int argc, char **argv)
         printf("cell arrays:  %s\n", src.cell_arrays);
         printf("radius from:  %s\n", src.radius);
         printf("cells:        %s\n", src.cells);
+        fputs(src.details, stdout);
     }
     printf("rows:         %zu\n", line.row_count);
     printf("paths:        %zu\n", line.path_count);

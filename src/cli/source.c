@@ -45,7 +45,7 @@ static int load_stdin(tg_centreline *line, cli_job *job, tg_error *err)
  * so that the text reader says why. */
 static tg_format cli_detect(const char *path)
 {
-    unsigned char head[64];
+    unsigned char head[4096];  /* an SWC file's first sample may follow a long header */
     size_t n = 0;
     FILE *f = fopen(path, "rb");
     if (f) {
@@ -70,15 +70,24 @@ static void list_arrays(const tg_poly_array *a, size_t n, char *buf, size_t size
                                  a[i].components == 1 ? "" : "s");
 }
 
-/* A VTK file: read into points and cells, then made into paths. */
+/* The reader of each format of other programs' files. */
+static int read_polylines(tg_format format, const unsigned char *data, size_t size, const char *name, tg_polylines *pl, tg_error *err)
+{
+    switch (format) {
+    case TG_FORMAT_VTK_LEGACY: return tg_vtk_legacy_parse(data, size, name, pl, err);
+    case TG_FORMAT_SWC: return tg_swc_parse(data, size, name, pl, err);
+    default: return tg_vtk_xml_parse(data, size, name, pl, err);
+    }
+}
+
+/* A VTK or SWC file: read into points and cells, then made into paths. */
 static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
 {
     unsigned char *data;
     size_t size;
     if (tg_read_whole_file(o->file, &data, &size, err) != 0) return -1;
     tg_polylines pl;
-    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, size, o->file, &pl, err)
-                                            : tg_vtk_xml_parse(data, size, o->file, &pl, err);
+    int rc = read_polylines(format, data, size, o->file, &pl, err);
     free(data);
     if (rc != 0) return -1;
     tg_polylines_options opt = {o->radius_array, o->radius};
@@ -91,6 +100,7 @@ static int load_polylines(const cli_options *o, tg_format format, tg_centreline 
         snprintf(src->radius, sizeof src->radius, "%s", res.radius_from);
         snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
                  res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
+        snprintf(src->details, sizeof src->details, "%s", pl.details);
         src->is_polylines = 1;
     }
     tg_polylines_free(&pl);

@@ -12,8 +12,48 @@ static int ends_with(const char *s, const char *tail)
     return n >= m && strcmp(s + n - m, tail) == 0;
 }
 
+static int is_gap(unsigned char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/* A word of an SWC sample line: all digits but for a leading minus sign
+ * (whole), or only the characters of a decimal number. */
+static int is_word(const unsigned char *s, size_t n, int whole)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!((s[i] >= '0' && s[i] <= '9') || (s[i] == '-' && i == 0) || (!whole && strchr("+-.eE", s[i]))))
+            return 0;
+    return n > 0;
+}
+
+/* The first line that is not blank or a '#' comment is an SWC root sample:
+ * seven values, "n type x y z radius -1" with n and type whole numbers.
+ * The first sample of NeuroMorpho's and the Allen Institute's files is
+ * their root; no text centreline has a blue of -1. */
+static int starts_swc(const unsigned char *s, size_t n)
+{
+    size_t p = 0;
+    for (;;) {
+        while (p < n && (is_gap(s[p]) || s[p] == '\n')) p++;
+        if (p >= n) return 0;
+        if (s[p] != '#') break;
+        while (p < n && s[p] != '\n') p++;
+    }
+    size_t words = 0, at[8], len[8];
+    while (p < n && s[p] != '\n' && s[p] != '#' && words < 8) {
+        at[words] = p;
+        while (p < n && !is_gap(s[p]) && s[p] != '\n' && s[p] != '#') p++;
+        len[words] = p - at[words];
+        words++;
+        while (p < n && is_gap(s[p])) p++;
+    }
+    if (words != 7 || (p < n && s[p] != '\n' && s[p] != '#')) return 0;
+    for (size_t w = 0; w < 7; w++)
+        if (!is_word(s + at[w], len[w], w < 2 || w == 6)) return 0;
+    return len[6] == 2 && memcmp(s + at[6], "-1", 2) == 0;
+}
+
 /* The content decides (a .txt holding VTK is read as VTK); the name only
- * when the first bytes say nothing (an empty, cut or damaged file). */
+ * when the first bytes say nothing (an empty, cut or damaged file, or an
+ * SWC file whose first sample is not a root). */
 tg_format tg_format_detect(const char *name, const unsigned char *head, size_t size)
 {
     static const char LEGACY[] = "# vtk DataFile Version";
@@ -24,8 +64,10 @@ tg_format tg_format_detect(const char *name, const unsigned char *head, size_t s
     if (size - i >= 5 && (memcmp(head + i, "<?xml", 5) == 0 || (size - i >= 8 && memcmp(head + i, "<VTKFile", 8) == 0)))
         return TG_FORMAT_VTK_XML;
     if (size - i > 0 && head[i] == '<') return TG_FORMAT_VTK_XML;
+    if (starts_swc(head + i, size - i)) return TG_FORMAT_SWC;
     if (name && ends_with(name, ".vtk")) return TG_FORMAT_VTK_LEGACY;
     if (name && ends_with(name, ".vtp")) return TG_FORMAT_VTK_XML;
+    if (name && ends_with(name, ".swc")) return TG_FORMAT_SWC;
     return TG_FORMAT_TEXT;
 }
 
