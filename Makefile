@@ -23,7 +23,7 @@ CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 # The core: C standard library only (maths, render pipeline, model).
 CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
-# Other programs' centreline files (VTK legacy and XML): zlib, outside the core.
+# Other programs' centreline files (VTK legacy and XML, SWC): zlib, outside the core.
 FORMAT_SRC := $(wildcard src/formats/*.c)
 ZLIB_LIBS  := $(shell $(PKG) --libs zlib 2>/dev/null || echo -lz)
 CLI_SRC  := $(wildcard src/cli/*.c) src/viewer/app.c
@@ -223,7 +223,8 @@ memcheck: $(BIN)
 	$$V $(BIN) export data/model2.txt --sides 24 -o $$O/m.ply; \
 	$$V $(BIN) info data/network.txt >/dev/null; \
 	$$V $(BIN) info data/bifurcation.vtp >/dev/null; \
-	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp; do \
+	$$V $(BIN) info data/neuron.swc >/dev/null; \
+	for f in tests/bad/*.txt tests/bad/*.bin tests/bad-vtk/*.vtk tests/bad-vtk/*.vtp tests/bad-swc/*.swc; do \
 	  rc=0; $$V $(BIN) render $$f -o $$O/bad.png 2>/dev/null || rc=$$?; [ $$rc -ne 99 ] || { echo "memcheck: $$f"; exit 1; }; \
 	done; echo "memcheck: no errors, no leaks"
 
@@ -261,7 +262,7 @@ endif
 
 # Fuzzing (libFuzzer, clang): make fuzz builds build-fuzz/fuzz_*;
 # make fuzz-smoke runs each for FUZZ_SECONDS on its seed corpus.
-FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml
+FUZZ_TARGETS := parse model raster vtk_legacy vtk_xml swc
 FUZZ_SECONDS ?= 20
 FUZZ_FLAGS := -std=c11 -ffp-contract=off -g -O1 -Iinclude -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 fuzz: $(FUZZ_TARGETS:%=build-fuzz/fuzz_%)
@@ -270,6 +271,9 @@ build-fuzz/fuzz_%: tests/fuzz/fuzz_%.c $(CORE_SRC)
 	clang $(FUZZ_FLAGS) -o $@ $^ -lm
 # The file readers outside the core, with zlib.
 build-fuzz/fuzz_vtk_%: tests/fuzz/fuzz_vtk_%.c $(FORMAT_SRC) $(CORE_SRC)
+	@mkdir -p build-fuzz
+	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
+build-fuzz/fuzz_swc: tests/fuzz/fuzz_swc.c $(FORMAT_SRC) $(CORE_SRC)
 	@mkdir -p build-fuzz
 	clang $(FUZZ_FLAGS) -o $@ $^ $(ZLIB_LIBS) -lm
 fuzz-smoke: fuzz

@@ -1,4 +1,4 @@
-/* What both VTK fuzz targets do with bytes their reader accepts: make them
+/* What the VTK and SWC fuzz targets do with bytes their reader accepts: make them
  * into paths, with the radius found by name, then with --radius 1. */
 #ifndef TG_POLYLINES_FUZZ_H
 #define TG_POLYLINES_FUZZ_H
