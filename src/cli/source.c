@@ -52,7 +52,7 @@ static void print_warning(void *self, const char *message)
  * so that the text reader says why. */
 static tg_format cli_detect(const char *path)
 {
-    unsigned char head[256];
+    unsigned char head[4096];  /* an SWC file's first sample may follow a long header */
     size_t n = 0;
     FILE *f = fopen(path, "rb");
     if (f) {
@@ -86,14 +86,18 @@ static int read_polylines(const cli_options *o, tg_format format, tg_polylines *
     size_t n;
     radius_from[0] = 0;
     if (tg_read_whole_file(o->file, &data, &n, err) != 0) return -1;
-    int rc = format == TG_FORMAT_VTK_LEGACY ? tg_vtk_legacy_parse(data, n, o->file, pl, err)
-             : format == TG_FORMAT_VTK_XML  ? tg_vtk_xml_parse(data, n, o->file, pl, err)
-                                            : tg_slicer_markups_parse(data, n, o->file, pl, err);
+    int rc;
+    switch (format) {
+    case TG_FORMAT_VTK_LEGACY: rc = tg_vtk_legacy_parse(data, n, o->file, pl, err); break;
+    case TG_FORMAT_SWC: rc = tg_swc_parse(data, n, o->file, pl, err); break;
+    case TG_FORMAT_SLICER_MARKUPS: rc = tg_slicer_markups_parse(data, n, o->file, pl, err); break;
+    default: rc = tg_vtk_xml_parse(data, n, o->file, pl, err); break;
+    }
     free(data);
     return rc;
 }
 
-/* A VTK, SimVascular or 3D Slicer file: read into points and cells, then made into paths. */
+/* A VTK, SWC, SimVascular or 3D Slicer file: read into points and cells, then made into paths. */
 static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
 {
     tg_polylines pl;
@@ -109,6 +113,7 @@ static int load_polylines(const cli_options *o, tg_format format, tg_centreline 
         snprintf(src->radius, sizeof src->radius, "%s", contours[0] ? contours : res.radius_from);
         snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
                  res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
+        snprintf(src->details, sizeof src->details, "%s", pl.details);
         src->is_polylines = 1;
     }
     tg_polylines_free(&pl);
@@ -131,7 +136,7 @@ int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cl
     if (format == TG_FORMAT_TEXT) {
         if (o->radius_array || o->radius > 0) {
             char shown[CLI_SHOWN];
-            fprintf(stderr, "%s: %s: expected a file of points and lines (.vtk, .vtp, .pth, .mrk.json), found a text centreline, which gives its own radius\n",
+            fprintf(stderr, "%s: %s: expected a file of points and lines (.vtk, .vtp, .swc, .pth, .mrk.json), found a text centreline, which gives its own radius\n",
                     cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
             return -1;
         }
