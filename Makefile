@@ -248,6 +248,9 @@ golden-matrix:
 # Speed is measured here, never in the tests (shared, noisy machines).
 $(BUILD)/bench: bench/bench.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
+# Real data: a VMTK-like .vtp and an SWC neuron of 3000 points, read, built, drawn.
+$(BUILD)/bench-readers: bench/readers.c $(LIBFMT) $(LIBIMG) $(LIB)
+	$(CC) $(STRICT) $(CFLAGS) -o $@ $^ $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 OSMESA := $(shell $(PKG) --exists osmesa 2>/dev/null && echo yes)
 $(BUILD)/osmesa-peer: bench/osmesa_peer.c $(LIBIMG) $(LIB)
 	$(CC) $(STRICT) $(CFLAGS) $(shell $(PKG) --cflags osmesa) -o $@ $^ $(shell $(PKG) --libs osmesa) -lm -lpthread $(LDFLAGS)
@@ -260,8 +263,9 @@ lod-sweep: $(BUILD)/lod-sweep
 # REV's, the two binaries taking turns (bench/before_after.sh).
 bench-compare:
 	sh bench/before_after.sh $(BASE) $(or $(ROUNDS),5)
-bench: $(BUILD)/bench $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
+bench: $(BUILD)/bench $(BUILD)/bench-readers $(BUILD)/3dgen $(if $(OSMESA),$(BUILD)/osmesa-peer)
 	./$(BUILD)/bench $(BENCH_ARGS)
+	./$(BUILD)/bench-readers
 	BIN=$(BUILD)/3dgen sh bench/fly.sh
 	BIN=$(BUILD)/3dgen sh bench/limits.sh
 ifeq ($(OSMESA),yes)
