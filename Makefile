@@ -21,7 +21,7 @@ CMOCKA_CFLAGS := $(shell $(PKG) --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
 # The core: C standard library only (maths, render pipeline, model).
-CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
+CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/render/fast/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
 # Other programs' centreline files (VTK legacy and XML): zlib, outside the core.
 FORMAT_SRC := $(wildcard src/formats/*.c)
@@ -298,9 +298,9 @@ run: $(BIN)
 # header is the compiler's own x86 intrinsics, in the vertex stage's wide
 # twin only (no library: the compiler turns them into instructions).
 check-core:
-	@! grep -n '#include <' $(CORE_SRC) src/render/*.h include/3dgen/*.h | \
+	@! grep -n '#include <' $(CORE_SRC) src/render/*.h src/render/fast/*.h include/3dgen/*.h | \
 	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype|stdatomic)\.h>' | \
-	  grep -v -E '^src/render/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
+	  grep -v -E '^src/render/fast/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
 	  || (echo "core includes a non-standard header"; exit 1)
 
 # make install PREFIX=/usr DESTDIR=/tmp/pkg: every file lands under

@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 OUT=build/determinism
 mkdir -p "$OUT"
 EXPECT=tests/golden/determinism.txt
-SRC="tests/determinism.c $(ls src/maths/*.c src/render/*.c src/model/*.c src/scene/*.c src/common/*.c) src/io/pool.c"
+SRC="tests/determinism.c $(ls src/maths/*.c src/render/*.c src/render/fast/*.c src/model/*.c src/scene/*.c src/common/*.c) src/io/pool.c"
 FLAGS="-std=c11 -ffp-contract=off -Wall -Wextra -Iinclude"
 pass=0 fail=0 skip=0
 failed=""

@@ -252,7 +252,7 @@ typedef struct tg_context {
     tg_probes *probe;            /* NULL unless pixels are being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
     tg_scratch scratch;
-    tg_scratch batch_scratch;    /* the batched path's set-up triangles (bands.c) */
+    tg_scratch batch_scratch;    /* the batched path's set-up triangles (src/render/fast/) */
     unsigned draw_generation;    /* numbers the draws, for the vertex cache */
     int batch_open;              /* tg_begin_batch: draws share one batch */
     unsigned batch_generation;

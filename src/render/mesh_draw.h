@@ -1,5 +1,5 @@
 /* The vertex cache of a mesh draw, shared by assembly (assemble.c), the
- * cache itself (cache.c) and the batched path (bands.c). Internal. */
+ * cache itself (fast/cache.c) and the batched path (fast/batch.c). Internal. */
 #ifndef TG_MESH_DRAW_H
 #define TG_MESH_DRAW_H
 
@@ -107,7 +107,7 @@ int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double 
 /* assemble.c: runs a draw's fill now and takes the triangles it did not
  * write off the frame's count; returns those it wrote. */
 size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count);
-/* bands.c: 0 if triangles are to be drawn one at a time here instead. */
+/* fast/batch.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
  * open). 0 if the batched path cannot be used here (out of memory). */

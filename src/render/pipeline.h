@@ -2,7 +2,6 @@
  * Internal to src/render/; the public API is include/3dgen/render.h.
  *
  *   vertex.c     object -> eye -> clip space, lighting (light.c)   -> tg_clip_vertex
- *   cache.c      a mesh's vertices, each through vertex.c once
  *   assemble.c   triangles, polygon fans, lines                    -> primitives
  *   clip.c       homogeneous clipping (near, far, guard band)      -> tg_clip_vertex polygon
  *   viewport.c   perspective divide, viewport, image rows          -> tg_window_vertex
@@ -10,14 +9,14 @@
  *   raster.c     top-left rule coverage of pixel centres           -> fragments
  *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
  *   line.c       lines (wireframe stage, layout window)
- *   bands.c      batches of draws in phases, then stripes of 16 rows (any thread count)
- *   occlusion.c  skipping chunks hidden behind what is already drawn
+ *   fast/        the fast path's twins: the vertex cache, batches of draws in
+ *                phases, then stripes of 32 rows (any thread count), occlusion
  *
  * With ctx->pipeline == TG_PIPELINE_REFERENCE a mesh draw takes each
  * triangle through vertex.c, clip.c, viewport.c, setup.c, raster.c and
- * fragment.c on its own (assemble.c's draw_part_reference); cache.c,
- * bands.c, occlusion.c and vertex_wide.c are the fast path's twins of
- * those stages, held to the same bits by tests/test_pipeline.c.
+ * fragment.c on its own (assemble.c's draw_part_reference); the files of
+ * fast/ are the fast path's twins of those stages, held to the same bits
+ * by tests/test_pipeline.c.
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H

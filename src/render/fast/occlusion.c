@@ -19,7 +19,7 @@
  * depths only decrease during a frame). Margins cover the float vertex
  * stage's rounding. Off whenever fragments are observed one by one (the
  * overdraw view, explain, slow motion) or drawn as lines. */
-#include "mesh_draw.h"
+#include "../mesh_draw.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -17,7 +17,7 @@
  * Built with AVX2 on x86-64 with GCC or Clang, and used only where the
  * processor has it (tg_wide_vertex_available, ctx->wide_vertex); elsewhere
  * tg_vertex_window_inside runs the scalar code. */
-#include "pipeline.h"
+#include "../pipeline.h"
 
 #include <string.h>
 

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh_draw.h"
+#include "../mesh_draw.h"
 
 /* One block of scratch for the three arrays, n entries each. */
 static size_t entry_bytes(void)
@@ -234,7 +234,7 @@ void tg_cache_light_many(mesh_draw *d, const uint32_t *vertices, const unsigned 
 /* The colours of vertices[0, n) for one face (TG_FACE_FRONT or _BACK) into
  * colors[k], and bad[k] = 1 where one is not finite: the very numbers
  * tg_cache_light and tg_cache_light_many would store, for a caller that
- * keeps them itself (bands.c's grid parts). */
+ * keeps them itself (the batch's grid parts, grid.c). */
 #define LANES_WORTH 6  /* vertices left over below which one at a time is cheaper than a padded run */
 void tg_cache_light_into(const mesh_draw *d, const uint32_t *vertices, size_t n, int face, float (*colors)[4],
                          unsigned char *bad)
