@@ -163,7 +163,7 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(SDL_LIBS) $(PNG_LIBS) -lm -lpthread $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
-test: check-core test-programs
+test: check-core check-layers test-programs
 	@$(MAKE) --no-print-directory golden-matrix
 	BIN=$(BIN) bash tests/viewer_xvfb.sh
 	BUILD=$(BUILD) CC="$(CC)" MAKE="$(MAKE)" bash tests/install_test.sh
@@ -187,8 +187,9 @@ check-thesis: $(BIN) $(BUILD)/thesis-compare
 	BIN=$(BIN) COMPARE=$(BUILD)/thesis-compare bash tests/check_thesis.sh
 
 # The architecture's rules (tests/check_layers.py): no reference stage
-# includes the fast folder, and no circle of files calling each other (from
-# the objects' symbols). Not yet in .ci/run: the renderer still has one.
+# includes or calls the fast folder, and no circle of files calling each
+# other (from the objects' symbols). Part of make test: nm over the
+# library's objects, under a second.
 check-layers: $(LIB)
 	python3 tests/check_layers.py $(BUILD)
 

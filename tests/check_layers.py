@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""make check-layers: the architecture's two rules, checked from the build.
+"""make check-layers: the architecture's three rules, checked from the build.
 
 1. Includes: a reference stage never includes the fast folder. Each file of
    src/render/ (the reference pipeline a student reads) may include only
@@ -8,10 +8,15 @@
 2. Calls: no circle of files calling each other. From the objects' symbol
    tables (nm), file A calls file B when A uses a function B defines; the
    graph of those calls between the library's files must have no cycle.
+3. Direction: the fast twins call the reference stages, never the reverse:
+   no file of src/render/ calls a function of src/render/fast/ (the mesh
+   draws' entry points, which choose the path, live in the fast folder).
 
 Usage: check_layers.py BUILD_DIR. Prints each cycle (its files, and one call
-along each of its edges) and the include violations, then
-"layers: N passed, M failed" (two checks). Exit status 1 when one fails.
+along each of its edges), the include violations and the calls against the
+direction, then "layers: N passed, M failed" (three checks). Exit status 1
+when one fails. An object whose source file is gone (a file moved since that
+build) is left out.
 """
 import os
 import re
@@ -26,8 +31,9 @@ def objects(build):
         top = os.path.join(build, folder)
         for root, _, files in os.walk(top):
             for f in sorted(files):
-                if f.endswith(".o"):
-                    yield os.path.join(root, f)
+                obj = os.path.join(root, f)
+                if f.endswith(".o") and os.path.exists(source_name(build, obj)):
+                    yield obj
 
 
 def symbols(obj):
@@ -117,6 +123,20 @@ def include_violations():
     return bad
 
 
+REFERENCE, FAST = "src/render/", "src/render/fast/"
+
+
+def is_reference(name):
+    return name.startswith(REFERENCE) and not name.startswith(FAST)
+
+
+def direction_violations(graph):
+    """Calls from a reference stage into the fast folder."""
+    return [f"{a} calls {b} ({sym}): a reference stage calls the fast folder"
+            for a in sorted(graph) if is_reference(a)
+            for b, sym in sorted(graph[a].items()) if b.startswith(FAST)]
+
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     graph = call_graph(build)
@@ -137,8 +157,12 @@ def main():
     for line in bad:
         print(line)
     failed += bool(bad)
+    against = direction_violations(graph)
+    for line in against:
+        print(line)
+    failed += bool(against)
     print(f"call graph: {len(graph)} files, {sum(len(e) for e in graph.values())} calling pairs, {len(found)} cycles")
-    print(f"layers: {2 - failed} passed, {failed} failed")
+    print(f"layers: {3 - failed} passed, {failed} failed")
     return 1 if failed else 0
 
 

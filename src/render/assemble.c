@@ -6,7 +6,7 @@
  * in the wireframe stage view (glPolygonMode GL_LINE), its clipped outline
  * to the line rasteriser.
  */
-#include "mesh_draw.h"
+#include "pipeline.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -60,50 +60,6 @@ void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_cl
     }
 }
 
-/* A triangle wholly inside the clip volume: set up straight from the cached
- * window positions, and light its vertices only if it covers something.
- * Gives exactly what the clipping path would (clip.c returns such a
- * triangle unchanged). */
-static void draw_inside(mesh_draw *d, const uint32_t idx[3])
-{
-    const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
-    int64_t x[3] = {v[0]->sx, v[1]->sx, v[2]->sx}, y[3] = {v[0]->sy, v[1]->sy, v[2]->sy};
-    tg_triangle t;
-    int order[3], front;
-    if (!tg_setup_geometry(d->ctx, d->ctx->cull, x, y, &t, order, &front)) return;
-    int face = front ? TG_FACE_FRONT : TG_FACE_BACK;  /* only the colour that shows */
-    for (int k = 0; k < 3; k++)
-        if (!tg_cache_light(d, idx[k], face)) return;
-    double z[3], inv_w[3];
-    for (int k = 0; k < 3; k++) z[k] = d->depth[idx[k]].z, inv_w[k] = d->depth[idx[k]].inv_w;
-    tg_set_up_colors(d, &t, idx, z, inv_w, order, front);
-    tg_rasterise_triangle(d->ctx, &t);
-}
-
-static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
-{
-    for (int k = 0; k < 3; k++)
-        if (!tg_cache_has(d, idx[k])) tg_cache_transform(d, idx[k]);
-    const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
-    if (d->ctx->probe) {
-        d->ctx->probe->primitive = (size_t)(idx - d->mesh->indices) / 3;
-        d->ctx->probe->clipping = (v[0]->code | v[1]->code | v[2]->code) != 0;
-    }
-    if (v[0]->code & v[1]->code & v[2]->code) return;  /* wholly outside one plane */
-    if (!(v[0]->code | v[1]->code | v[2]->code) && d->ctx->polygon_mode == TG_FILL) {
-        draw_inside(d, idx);
-        return;
-    }
-    tg_clip_vertex tri[3];
-    for (int k = 0; k < 3; k++) tg_cache_clip_vertex(d, idx[k], &tri[k]);
-    tg_draw_clip_polygon(d->ctx, &d->planes, tri, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
-}
-
-int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh)
-{
-    return tg_draw_mesh_part(ctx, mesh, 0, mesh->vertex_count, 0, mesh->triangle_count);
-}
-
 /* Runs a draw's fill at once; returns the triangles it wrote. */
 size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
 {
@@ -111,20 +67,6 @@ size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
     ctx->stats.submitted -= triangle_count - written;  /* counted when submitted */
     return written;
 }
-
-/* Is triangle t of a grid of rings of n vertices from first_triangle in a
- * quad of the arc left out? */
-static int left_out(tg_quad_arc arc, size_t n, size_t first_triangle, size_t t)
-{
-    size_t k = (t - first_triangle) / 2 % n;
-    return (k + n - arc.first % n) % n < arc.count;
-}
-
-/* What a draw knows of a grid (tg_draw_grid_part): sides 0 if it is not
- * one; `batched`: the batch may draw it without reading its indices;
- * `inside`: tg_draw_grid_part_bounded's; `arc`: its quads left out. */
-typedef struct grid_shape { size_t sides; int batched, inside; tg_quad_arc arc; } grid_shape;
-static const grid_shape not_a_grid = {0, 0, 0, {0, 0}};
 
 /* ---- The reference path (ctx->pipeline == TG_PIPELINE_REFERENCE) ----
  *
@@ -177,11 +119,10 @@ static void draw_reference_triangle(tg_context *ctx, const tg_transform *xf, con
     tg_draw_clip_polygon(ctx, planes, v, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */
 }
 
-static int draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                               size_t first_triangle, size_t triangle_count, const tg_fill *fill, grid_shape g)
+int tg_draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                           size_t first_triangle, size_t triangle_count, const tg_fill *fill, tg_grid_shape g)
 {
-    tg_flush_batch(ctx);  /* a fast draw's batch, if one is open, comes first */
-    ctx->stats.submitted += triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
+    ctx->stats.submitted += tg_part_submitted(triangle_count, vertex_count, g);
     if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
     tg_transform xf = tg_transform_for(ctx);
     tg_clip_planes planes;
@@ -192,88 +133,11 @@ static int draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t firs
         if (g.sides) grid_triangle(g.sides, first_vertex, first_triangle, t, idx);
         else memcpy(idx, mesh->indices + 3 * t, sizeof idx);
         if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
-            idx[1] >= v_end || idx[2] >= v_end || (g.arc.count && left_out(g.arc, g.sides, first_triangle, t)))
+            idx[1] >= v_end || idx[2] >= v_end || (g.arc.count && tg_grid_left_out(g.arc, g.sides, first_triangle, t)))
             continue;
         draw_reference_triangle(ctx, &xf, &planes, mesh, idx, t);
     }
     return 0;
-}
-
-/* The vertex stage runs over the whole vertex range first, in blocks (in
- * the batch's phase 0, or here), then the triangles are drawn. */
-static int draw_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                     size_t first_triangle, size_t triangle_count, const tg_fill *fill, grid_shape g)
-{
-    if (first_vertex > mesh->vertex_count || vertex_count > mesh->vertex_count - first_vertex) return -1;
-    if (first_triangle > mesh->triangle_count || triangle_count > mesh->triangle_count - first_triangle) return -1;
-    if (ctx->pipeline == TG_PIPELINE_REFERENCE)
-        return draw_part_reference(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, fill, g);
-    /* A vertex is transformed once per draw, or once per batch of draws
-     * of the same mesh (and matrices): the cache is indexed by vertex, so
-     * another mesh starts a new batch. */
-    if (ctx->batch_open && ctx->batch_positions != mesh->positions) {
-        tg_flush_batch(ctx);
-        ctx->batch_generation = tg_next_generation(ctx);
-        ctx->batch_positions = mesh->positions;
-    }
-    mesh_draw d;
-    if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
-    size_t v_end = first_vertex + vertex_count;
-    ctx->stats.submitted += triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
-    d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
-    /* (a grid the batch cannot draw as one, with quads left out: one at a time) */
-    if (tg_use_batches(ctx) && (g.batched || !g.arc.count) &&
-        (g.batched ? tg_draw_batched_grid(&d, first_vertex, g.sides, vertex_count / g.sides, first_triangle, g.inside, g.arc)
-                    : tg_draw_batched(&d, first_triangle, triangle_count, first_vertex, v_end, fill)))
-        return 0;
-    tg_flush_batch(ctx);  /* what an open batch holds comes first */
-    if (fill) triangle_count = tg_fill_now(ctx, fill, triangle_count);
-    tg_cache_transform_range(&d, first_vertex, v_end);
-    for (size_t t = first_triangle; t < first_triangle + triangle_count; t++) {
-        const uint32_t *idx = mesh->indices + 3 * t;
-        if (idx[0] < first_vertex || idx[1] < first_vertex || idx[2] < first_vertex || idx[0] >= v_end ||
-            idx[1] >= v_end || idx[2] >= v_end || (g.arc.count && left_out(g.arc, g.sides, first_triangle, t)))
-            continue;
-        draw_triangle(&d, idx);
-    }
-    return 0;
-}
-
-int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                      size_t first_triangle, size_t triangle_count)
-{
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, NULL, not_a_grid);
-}
-
-static int draw_grid(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                     size_t first_triangle, int inside, tg_quad_arc arc)
-{
-    if (sides < 3 || rings < 2 || rings > SIZE_MAX / (size_t)sides / 2 || arc.count >= (size_t)sides) return -1;
-    size_t n = (size_t)sides;
-    arc.first %= n;
-    grid_shape g = {n, n <= TG_GRID_MAX_SIDES && mesh->positions, inside, arc};
-    return draw_part(ctx, mesh, first_vertex, rings * n, first_triangle, 2 * n * (rings - 1), NULL, g);
-}
-
-int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                      size_t first_triangle)
-{
-    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, 0, (tg_quad_arc){0, 0});
-}
-
-int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                              size_t first_triangle, tg_vec3 centre, float radius, tg_quad_arc left_out)
-{
-    /* Inside, the vertex stage also leaves out the snap's clamp, which the
-     * guard band keeps idle unless it or the viewport is set very wide. */
-    int inside = tg_window_within_snap_limit(ctx) && tg_sphere_inside(ctx, centre, radius);
-    return draw_grid(ctx, mesh, first_vertex, sides, rings, first_triangle, inside, left_out);
-}
-
-int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                             size_t first_triangle, size_t triangle_count, tg_fill fill)
-{
-    return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, not_a_grid);
 }
 
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n)
@@ -304,19 +168,4 @@ void tg_draw_lines(tg_context *ctx, const tg_vertex *v, int n)
         tg_rasterise_line(ctx, &wa, &wb);
     }
     ctx->lighting = saved;
-}
-
-int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped)
-{
-    mesh_draw d;
-    if (tg_begin_draw(&d, ctx, mesh) != 0) return -1;
-    for (size_t i = 0; i < mesh->vertex_count; i++) {
-        tg_cache_transform(&d, i);
-        tg_clip_vertex c;
-        tg_cache_position(&d, i, &c);
-        for (int k = 0; k < 4; k++) clip[4 * i + (size_t)k] = c.v[k];
-        snapped[2 * i] = d.screen[i].code ? INT32_MIN : d.screen[i].sx;
-        snapped[2 * i + 1] = d.screen[i].code ? INT32_MIN : d.screen[i].sy;
-    }
-    return 0;
 }

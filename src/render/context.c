@@ -2,7 +2,7 @@
  * (the library has no globals). Initial values are OpenGL's (GL 1.5 spec,
  * tables 6.5 to 6.11), except GL_NORMALIZE, which is on here because rotated
  * and scaled models should light correctly without the caller asking. */
-#include "mesh_draw.h"
+#include "pipeline.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -59,6 +59,17 @@ void tg_context_init(tg_context *ctx, tg_framebuffer *fb)
     ctx->pipeline = TG_PIPELINE_FAST;
 }
 
+/* The default of ctx->wide_vertex: whether the vertex stage's wide twin
+ * (fast/vertex_wide.c) is built in and this processor has its AVX2. */
+int tg_wide_vertex_available(void)
+{
+#if TG_WIDE_LANES
+    return __builtin_cpu_supports("avx2");
+#else
+    return 0;
+#endif
+}
+
 void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)
 {
     if (ex->run && n > 1) {
@@ -100,18 +111,6 @@ static int scratch_grow(tg_scratch *s, const tg_allocator *a, size_t need, int z
 
 int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 0); }
 int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 1); }
-
-void tg_context_free(tg_context *ctx)
-{
-    tg_release(&ctx->allocator, ctx->scratch.data);
-    ctx->scratch = (tg_scratch){NULL, 0};
-    tg_batch_release(ctx);
-    tg_release(&ctx->allocator, ctx->caller_scratch.data);
-    ctx->caller_scratch = (tg_scratch){NULL, 0};
-    free(ctx->occlusion.tile_max);
-    free(ctx->occlusion.dirty);
-    ctx->occlusion = (tg_occlusion){0};
-}
 
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 p)
 {

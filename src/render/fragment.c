@@ -305,22 +305,6 @@ static int fragments_unobserved(const tg_context *ctx)
     return !ctx->probe && !ctx->slow && !ctx->fb->overdraw && ctx->depth_test && ctx->depth_write;
 }
 
-/* The occlusion map's tiles under pixels [x0, x1] of rows [r0, r1] are
- * to be read again (occlusion.c). */
-static void mark_written(const tg_context *ctx, int r0, int r1, int x0, int x1)
-{
-    const tg_occlusion *o = &ctx->occlusion;
-    if (!o->cols) return;
-    for (int ty = r0 / TG_TILE; ty <= r1 / TG_TILE; ty++)
-        memset(o->dirty + (size_t)ty * o->dirty_stride + (size_t)(x0 / TG_TILE), 1,
-               (size_t)(x1 / TG_TILE - x0 / TG_TILE + 1));
-}
-
-void tg_mark_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
-{
-    mark_written(ctx, first_row, last_row, t->min_x, t->max_x);
-}
-
 int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, tg_plane_walk *w)
 {
     if (!t->depth_plane || !t->affine || !fragments_unobserved(ctx)) return 0;
@@ -355,7 +339,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
     }
     uint32_t *depth = fb->depth + (size_t)row * (size_t)fb->width;
     uint8_t *color = fb->color + (size_t)row * (size_t)fb->width * 4u;
-    int64_t z = span_depth(t, x0, row, e1, e2);  /* its tiles: marked by the caller (tg_mark_rows) */
+    int64_t z = span_depth(t, x0, row, e1, e2);
     const int64_t dz = t->depth_dx;
     if (t->affine) {  /* small triangles, most of them: no division at all */
         int64_t c[4];

@@ -176,6 +176,31 @@ typedef void (*tg_emit_fn)(void *sink, const tg_triangle *t);
 void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking);
 void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking,
                       tg_emit_fn emit, void *sink);
+int tg_is_finite_vertex(const tg_clip_vertex *v);
+/* Runs a draw's fill now and takes the triangles it did not write off the
+ * frame's count; returns those it wrote. */
+size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count);
+/* What a mesh draw knows of a grid (tg_draw_grid_part): sides 0 if it is
+ * not one; `batched`: the batch may draw it without reading its indices;
+ * `inside`: tg_draw_grid_part_bounded's; `arc`: its quads left out. */
+typedef struct tg_grid_shape { size_t sides; int batched, inside; tg_quad_arc arc; } tg_grid_shape;
+/* Is triangle t of a grid of rings of n vertices from first_triangle in a
+ * quad of the arc left out? */
+static inline int tg_grid_left_out(tg_quad_arc arc, size_t n, size_t first_triangle, size_t t)
+{
+    size_t k = (t - first_triangle) / 2 % n;
+    return (k + n - arc.first % n) % n < arc.count;
+}
+/* The triangles a draw submits (counted in ctx->stats): all of them but
+ * the quads a grid leaves out. */
+static inline size_t tg_part_submitted(size_t triangle_count, size_t vertex_count, tg_grid_shape g)
+{
+    return triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
+}
+/* A mesh draw on the reference path, its ranges checked (the mesh draws'
+ * entry points, fast/draw.c, choose the path). */
+int tg_draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                           size_t first_triangle, size_t triangle_count, const tg_fill *fill, tg_grid_shape g);
 /* clip.c: the planes, once per draw; a vertex's outcode (bit i: outside
  * plane i); the clipped polygon's vertex count (0 if nothing is left). */
 void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out);
@@ -200,11 +225,19 @@ void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int
  * done once every stripe's task has run). */
 void tg_clear_pending_rows(const tg_context *ctx, int r0, int r1);
 
-/* vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
+/* fast/vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
  * for the n <= TG_VERTEX_RUN points at `positions`, a run inside the clip
  * volume; the outputs past them are those of the first point. Four
  * vertices at a time, to the same bits, where ctx->wide_vertex is set (and
- * tg_wide_vertex_available); else the scalar code. */
+ * tg_wide_vertex_available); else the scalar code. The wide lanes are
+ * built with AVX2 on x86-64 with GCC or Clang (TG_WIDE_LANES), and
+ * context.c's tg_wide_vertex_available says whether this processor runs
+ * them (the default of ctx->wide_vertex). */
+#if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__)) && !defined(TG_NO_WIDE)
+#define TG_WIDE_LANES 1
+#else
+#define TG_WIDE_LANES 0
+#endif
 int tg_wide_vertex_available(void);
 void tg_vertex_window_inside(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
                              int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
@@ -280,10 +313,6 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
  * tg_plane_walk_start returns 0 (use tg_triangle_span) when it does not
  * apply. The same numbers as tg_triangle_span, pixel for pixel. */
 typedef struct tg_plane_walk { int64_t z, c[4]; } tg_plane_walk;
-/* The occlusion map's tiles under the box of t in rows [first_row,
- * last_row] are to be read again: once per triangle and stripe, before
- * its spans are drawn (occlusion.c). */
-void tg_mark_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
 int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, tg_plane_walk *w);
 void tg_plane_span(const tg_context *ctx, const tg_triangle *t, const tg_plane_walk *w, int row, int x0, int x1);
 static inline void tg_plane_walk_down(const tg_triangle *t, tg_plane_walk *w)

@@ -79,7 +79,6 @@ size_t tg_rasterise_rows(const tg_context *ctx, const tg_triangle *t, int first_
     int narrow = t->max_x - t->min_x < 8;
     double inv[3] = {0, 0, 0};
     for (int i = 0; i < 3 && !narrow; i++) inv[i] = step[i] ? 1.0 / (double)step[i] : 0.0;
-    tg_mark_rows(ctx, t, first_row, last_row);  /* the box: once, not per span */
     tg_plane_walk walk;
     int planes = tg_plane_walk_start(ctx, t, first_row, &walk);
     for (int row = first_row; row <= last_row; row++, e[0] += down[0], e[1] += down[1], e[2] += down[2]) {

@@ -228,6 +228,13 @@ void tg_flush_batch(tg_context *ctx)
     if (b) flush_batch(b);
 }
 
+void tg_occlusion_refresh(tg_context *ctx)
+{
+    if (!tg_occlusion_usable(ctx)) return;
+    tg_flush_batch(ctx);  /* what is pending must be in the depth buffer */
+    tg_occlusion_summarise(ctx);
+}
+
 void tg_end_batch(tg_context *ctx)
 {
     if (!ctx->batch_open) return;

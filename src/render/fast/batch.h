@@ -42,7 +42,7 @@
 #ifndef TG_FAST_BATCH_H
 #define TG_FAST_BATCH_H
 
-#include "../mesh_draw.h"
+#include "mesh_draw.h"
 
 #define PART 2048            /* triangles per part: the unit of set-up work */
 /* Triangles per grid part, in whole strips. A grid part transforms its

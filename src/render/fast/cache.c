@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../mesh_draw.h"
+#include "mesh_draw.h"
 
 /* One block of scratch for the three arrays, n entries each. */
 static size_t entry_bytes(void)
@@ -12,12 +12,16 @@ static size_t entry_bytes(void)
     return sizeof(screen_vertex) + sizeof(window_depth) + sizeof(lit_vertex) + 2 * sizeof(_Atomic unsigned char);
 }
 
+int tg_cache_must_grow(const tg_context *ctx, size_t vertices)
+{
+    return vertices <= (size_t)-1 / entry_bytes() && vertices * entry_bytes() > ctx->scratch.capacity;
+}
+
 static int reserve_scratch(tg_context *ctx, size_t vertices)
 {
     if (vertices > (size_t)-1 / entry_bytes()) return -1;
     size_t need = vertices * entry_bytes();
     if (need <= ctx->scratch.capacity) return 0;
-    tg_flush_batch(ctx);  /* a pending batch points into the arrays about to move */
     /* Zero bytes, generation 0: no entry belongs to a draw yet. At full
      * detail the wall is drawn as grids and only the marks' entries are
      * used: from calloc the rest of this 77 MB block (the digestive

@@ -5,8 +5,9 @@
  * a chunk whose every fragment would fail the depth test can be skipped:
  *
  *   1. the depth buffer is summarised as the FARTHEST depth stored in each
- *      16x16 tile (tg_occlusion_refresh, at a few points of the frame;
- *      only the tiles the fragment stage marked as written are read again);
+ *      16x16 tile (tg_occlusion_summarise, at a few points of the frame;
+ *      only the tiles the fast path marked as written are read again,
+ *      tg_occlusion_mark);
  *   2. a chunk's bounding cube is projected: its window rectangle and its
  *      NEAREST window depth, from the cube's 8 corners (a projective map
  *      sends the cube to a convex solid whose extremes are corner images,
@@ -19,7 +20,7 @@
  * depths only decrease during a frame). Margins cover the float vertex
  * stage's rounding. Off whenever fragments are observed one by one (the
  * overdraw view, explain, slow motion) or drawn as lines. */
-#include "../mesh_draw.h"
+#include "mesh_draw.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -29,7 +30,7 @@
 #define RECT_MARGIN 2        /* pixels */
 #define DEPTH_MARGIN 16u     /* depth buffer units */
 
-static int usable(const tg_context *ctx)
+int tg_occlusion_usable(const tg_context *ctx)
 {
     return ctx->depth_test && ctx->polygon_mode == TG_FILL && !ctx->fb->overdraw && !ctx->probe && !ctx->slow;
 }
@@ -54,19 +55,41 @@ static int reserve_tiles(tg_occlusion *o, int cols, int rows)
     return 0;
 }
 
-/* A new frame: nothing summarised, every tile to be read. The fragment
- * stage marks the tiles it writes from here on, so that a refresh reads
- * only those. */
+/* A new frame: nothing summarised, every tile to be read. The fast path
+ * marks the tiles it writes from here on (tg_occlusion_mark), so that a
+ * summary reads only those. */
 void tg_occlusion_begin(tg_context *ctx)
 {
     tg_occlusion *o = &ctx->occlusion;
     o->valid = 0;
     const tg_framebuffer *fb = ctx->fb;
-    if (!usable(ctx) || reserve_tiles(o, (fb->width + TILE - 1) / TILE, (fb->height + TILE - 1) / TILE) != 0) {
+    if (!tg_occlusion_usable(ctx) || reserve_tiles(o, (fb->width + TILE - 1) / TILE, (fb->height + TILE - 1) / TILE) != 0) {
         o->cols = o->rows = 0;  /* no marks: the fragment stage leaves dirty alone */
         return;
     }
     memset(o->dirty, 1, o->dirty_stride * (size_t)o->rows);
+}
+
+/* A tile left unmarked keeps its older summary, which can only be farther
+ * than the depths now stored: the test stays conservative, and a mark
+ * only makes it sharper. So the reference path, which runs no occlusion
+ * culling, marks nothing. */
+void tg_occlusion_mark(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
+{
+    const tg_occlusion *o = &ctx->occlusion;
+    if (first_row < t->min_row) first_row = t->min_row;
+    if (last_row > t->max_row) last_row = t->max_row;
+    if (!o->cols || first_row > last_row) return;
+    for (int ty = first_row / TILE; ty <= last_row / TILE; ty++)
+        memset(o->dirty + (size_t)ty * o->dirty_stride + (size_t)(t->min_x / TILE), 1,
+               (size_t)(t->max_x / TILE - t->min_x / TILE + 1));
+}
+
+void tg_occlusion_release(tg_context *ctx)
+{
+    free(ctx->occlusion.tile_max);
+    free(ctx->occlusion.dirty);
+    ctx->occlusion = (tg_occlusion){0};
 }
 
 typedef struct { const tg_framebuffer *fb; tg_occlusion *o; } tile_job;
@@ -92,18 +115,11 @@ static void summarise_tile_row(void *data, size_t task)
     }
 }
 
-void tg_occlusion_refresh(tg_context *ctx)
-{
-    if (!usable(ctx)) return;
-    tg_flush_batch(ctx);  /* what is pending must be in the depth buffer */
-    tg_occlusion_summarise(ctx);
-}
-
 /* Triangles still in a batch are not in the summary: as they can only
  * bring depths nearer, it stays conservative. */
 void tg_occlusion_summarise(tg_context *ctx)
 {
-    if (!usable(ctx)) return;
+    if (!tg_occlusion_usable(ctx)) return;
     tg_complete_clear(ctx);  /* the summary is of the depths stored */
     tg_occlusion *o = &ctx->occlusion;
     const tg_framebuffer *fb = ctx->fb;
@@ -170,7 +186,7 @@ static int tiles_nearer(const tg_occlusion *o, int x0, int x1, int r0, int r1, u
 int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min)
 {
     const tg_occlusion *o = &ctx->occlusion;
-    if (!o->valid || !usable(ctx)) return 0;
+    if (!o->valid || !tg_occlusion_usable(ctx)) return 0;
     uint32_t nearest = nearest_of(z_min);
     return nearest && tiles_nearer(o, x0, x1, r0, r1, nearest);
 }
@@ -178,7 +194,7 @@ int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double 
 int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius)
 {
     const tg_occlusion *o = &ctx->occlusion;
-    if (!o->valid || !usable(ctx)) return 0;
+    if (!o->valid || !tg_occlusion_usable(ctx)) return 0;
     double reach = fabs(centre.x) + fabs(centre.y) + fabs(centre.z) + radius;
     double r = radius * 1.001 + 1e-4 * reach + 1e-6;  /* covers the float vertex stage */
     double box[4], z_min;

@@ -92,6 +92,14 @@ static int bin_stripes(batch *b)
     return 0;
 }
 
+/* Rows [r0, r1] of a triangle drawn, the occlusion tiles under them
+ * marked first; returns its fragments there. */
+static size_t rasterise_marked(const tg_context *ctx, const tg_triangle *t, int r0, int r1)
+{
+    tg_occlusion_mark(ctx, t, r0, r1);
+    return tg_rasterise_rows(ctx, t, r0, r1);
+}
+
 static void raster_stripe(void *data, size_t task)
 {
     batch *b = data;
@@ -100,7 +108,7 @@ static void raster_stripe(void *data, size_t task)
     size_t fragments = 0;
     tg_clear_pending_rows(ctx, r0, r0 + STRIPE_ROWS);  /* the frame's first batch: its rows, now in the cache */
     for (size_t i = b->bin[task]; i < b->bin[task + 1]; i++)
-        fragments += tg_rasterise_rows(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
+        fragments += rasterise_marked(ctx, b->binned[i], r0, r0 + STRIPE_ROWS - 1);
     b->fragments[task] = fragments;
 }
 
@@ -108,7 +116,7 @@ static void raster_stripe(void *data, size_t task)
 static void raster_in_stripe(batch *b, const tg_triangle *t, size_t stripe)
 {
     int r0 = (int)stripe * STRIPE_ROWS;
-    if (t->max_row >= r0 && t->min_row <= r0 + STRIPE_ROWS - 1) tg_rasterise_rows(b->d->ctx, t, r0, r0 + STRIPE_ROWS - 1);
+    if (t->max_row >= r0 && t->min_row <= r0 + STRIPE_ROWS - 1) rasterise_marked(b->d->ctx, t, r0, r0 + STRIPE_ROWS - 1);
 }
 
 static void raster_stripe_unbinned(void *data, size_t task)

@@ -21,10 +21,8 @@
 
 #include <string.h>
 
-#if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__)) && !defined(TG_NO_WIDE)
+#if TG_WIDE_LANES
 #include <immintrin.h>
-
-int tg_wide_vertex_available(void) { return __builtin_cpu_supports("avx2"); }
 
 /* The window map of viewport.c, as lanes. */
 typedef struct wide_map { __m256d half_w, x0, half_h, y0, height, z_scale, z_offset, subpixel, half, one; } wide_map;
@@ -87,16 +85,13 @@ __attribute__((target("avx2"))) static void wide_run(const tg_context *ctx, cons
     }
 }
 
-#define WIDE_RUN 1
-#else
-int tg_wide_vertex_available(void) { return 0; }
 #endif
 
 void tg_vertex_window_inside(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
                              int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
                              double inv_w[TG_VERTEX_RUN])
 {
-#ifdef WIDE_RUN
+#if TG_WIDE_LANES
     if (ctx->wide_vertex) {
         wide_run(ctx, xf, positions, n, sx, sy, z, inv_w);
         return;

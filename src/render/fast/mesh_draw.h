@@ -1,9 +1,11 @@
-/* The vertex cache of a mesh draw, shared by assembly (assemble.c), the
- * cache itself (fast/cache.c) and the batched path (fast/batch.c). Internal. */
+/* The fast path's shared declarations: the vertex cache of a mesh draw
+ * (cache.c), the occlusion tests (occlusion.c) and the batch's entry
+ * points (batch.c), for the mesh draws (draw.c) and the batch's phases.
+ * Internal to src/render/fast/. */
 #ifndef TG_MESH_DRAW_H
 #define TG_MESH_DRAW_H
 
-#include "pipeline.h"
+#include "../pipeline.h"
 
 /* The vertex stage's results for an indexed mesh, in three arrays by what
  * reads them. At full detail a tube has a million vertices and most of its
@@ -58,7 +60,10 @@ static inline int tg_cache_has(const mesh_draw *d, size_t i) { return d->screen[
 
 
 
-/* cache.c */
+/* cache.c. tg_begin_draw reserves the cache's arrays for the mesh, and
+ * they move when they grow (tg_cache_must_grow): a batch that points into
+ * them is to be drawn first (tg_flush_batch). */
+int tg_cache_must_grow(const tg_context *ctx, size_t vertices);
 int tg_begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh);
 unsigned tg_next_generation(tg_context *ctx);
 void tg_cache_transform(mesh_draw *d, size_t vertex);
@@ -98,16 +103,18 @@ void tg_cache_position(const mesh_draw *d, size_t vertex, tg_clip_vertex *out);
 /* The vertex stage over [first, end), in parallel blocks. */
 void tg_cache_transform_range(mesh_draw *d, size_t first, size_t end);
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data);
-int tg_is_finite_vertex(const tg_clip_vertex *v);
 
-/* occlusion.c: 1 if the occlusion summary shows that every fragment of a
- * triangle with this box (pixels, rows) and nearest window depth would
- * fail the depth test. */
+/* occlusion.c: whether occlusion culling runs with this state (fragments
+ * not watched one by one, the depth test on, triangles filled); 1 if the
+ * summary shows that every fragment of a triangle with this box (pixels,
+ * rows) and nearest window depth would fail the depth test; the tiles a
+ * triangle is about to write in rows [first_row, last_row] marked to be
+ * read again; the summary's memory freed (tg_context_free). */
+int tg_occlusion_usable(const tg_context *ctx);
 int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min);
-/* assemble.c: runs a draw's fill now and takes the triangles it did not
- * write off the frame's count; returns those it wrote. */
-size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count);
-/* fast/batch.c: 0 if triangles are to be drawn one at a time here instead. */
+void tg_occlusion_mark(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
+void tg_occlusion_release(tg_context *ctx);
+/* batch.c: 0 if triangles are to be drawn one at a time here instead. */
 int tg_use_batches(const tg_context *ctx);
 /* Adds the triangles to the context's batch (drawn now unless a batch is
  * open). 0 if the batched path cannot be used here (out of memory). */
