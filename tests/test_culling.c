@@ -1,4 +1,4 @@
-/* Occlusion culling (src/render/occlusion.c): it skips what is hidden, and
+/* Occlusion culling (src/render/fast/occlusion.c): it skips what is hidden, and
  * skipping never changes a pixel. */
 #include "support.h"
 
@@ -437,7 +437,7 @@ static void test_grid_draws_match_indexed_draws(void **state)
         assert_true(before.drawn > 1000);
     }
     /* Inside views after outside ones: grid parts ran out of the room the
-     * outside shares gave them, and were resumed (bands.c). */
+     * outside shares gave them, and were resumed (src/render/fast/batch.c). */
     assert_true(resumed > 0);
     /* Grid parts light their vertices themselves: the same colours with
      * one-sided lighting (the thesis's preset), flat shading, no lighting,

@@ -445,9 +445,9 @@ static void test_small_divisions_match_c(void **state)
             if (tg_divide_small(n, d) != n / d) fail_msg("%d / %d: %d, C says %d", (int)n, d, (int)tg_divide_small(n, d), (int)(n / d));
 }
 
-/* The vertex stage's wide twin (vertex_wide.c) gives the very bits of the
- * scalar positions and window stage, where it is used (points in front of
- * the eye, well within the snap limit): random points seen through
+/* The vertex stage's wide twin (src/render/fast/vertex_wide.c) gives the
+ * very bits of the scalar positions and window stage, where it is used
+ * (points in front of the eye, well within the snap limit): random points seen through
  * several cameras, viewports and depth ranges, runs short of
  * TG_VERTEX_RUN (the rest as the first point), and points
  * whose snapped coordinate falls exactly on a subpixel step (where a

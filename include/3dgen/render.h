@@ -277,8 +277,8 @@ size_t tg_context_bytes(size_t vertices, size_t triangles, int width, int height
 /* glClear of the context's framebuffer (tg_framebuffer_clear), deferred:
  * the first batch drawn clears each stripe of rows in the stripe's own
  * raster task, just before drawing into it, so that the rows are in the
- * cache when the fragments come (at 1920x1080 inside the tube, 13-21% less
- * time); a triangle or line drawn on its own (outside a batch),
+ * cache when the fragments come; a triangle or line drawn on its own
+ * (outside a batch),
  * tg_end_batch, the occlusion summary and tg_complete_clear do what is
  * left, in bands of rows on the executor. Until one of them, the
  * framebuffer holds what it held. */

@@ -75,7 +75,9 @@ size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count)
  * lighting (vertex.c, light.c), then clipping (clip.c), the viewport
  * (viewport.c), set-up (setup.c), rasterisation (raster.c) and the
  * fragments (fragment.c). No vertex cache, no batch, no wide lanes: the
- * fast path must give the same bits (tests/test_pipeline.c). */
+ * fast path must give the same bits (tests/test_pipeline.c). The mesh
+ * draws' entry points (src/render/fast/draw.c) check a draw's ranges and
+ * come here when ctx->pipeline asks for this path. */
 
 /* Vertex i of a mesh as the vertex stage takes it (GL's defaults where the
  * mesh has no array). */

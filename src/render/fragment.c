@@ -231,7 +231,7 @@ void tg_triangle_fragment(const tg_context *ctx, const tg_triangle *t, int x, in
         plane_color(t, x, row, c);
         for (int k = 0; k < 4; k++) p[k] = level_byte(c[k]);
     } else {
-        run r = {0, -1, -1, {0}, {0}, {0}};
+        run r = {.first = 0, .last = -1, .end = -1};
         if (!t->flat) run_at(t, x, x0, x1, e, step, &r);
         run_bytes(t, &r, x, p);
     }
@@ -348,7 +348,7 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
         return;
     }
     if (t->flat) {
-        run r = {0, -1, -1, {0}, {0}, {0}};
+        run r = {.first = 0, .last = -1, .end = -1};
         for (int x = x0; x <= x1; x++, z += dz) {
             uint32_t d = depth_from_fixed(z);
             if (!depth_test_passes(d, depth[x])) continue;

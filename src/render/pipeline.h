@@ -1,22 +1,27 @@
-/* The data that flows between the pipeline stages, in pipeline order.
- * Internal to src/render/; the public API is include/3dgen/render.h.
+/* The data that flows between the pipeline stages, in pipeline order, and
+ * the reference stages' functions. Internal to src/render/; the public API
+ * is include/3dgen/render.h.
  *
- *   vertex.c     object -> eye -> clip space, lighting (light.c)   -> tg_clip_vertex
- *   assemble.c   triangles, polygon fans, lines                    -> primitives
- *   clip.c       homogeneous clipping (near, far, guard band)      -> tg_clip_vertex polygon
- *   viewport.c   perspective divide, viewport, image rows          -> tg_window_vertex
- *   setup.c      fixed-point snap, facing, culling, edge functions -> tg_triangle
- *   raster.c     top-left rule coverage of pixel centres           -> fragments
- *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
- *   line.c       lines (wireframe stage, layout window)
- *   fast/        the fast path's twins: the vertex cache, batches of draws in
- *                phases, then stripes of 32 rows (any thread count), occlusion
+ *   context.c     the state, its defaults, memory and tasks       -> tg_context
+ *   vertex.c      object -> eye -> clip space, lighting (light.c) -> tg_clip_vertex
+ *   assemble.c    triangles, polygon fans, lines                  -> primitives
+ *   clip.c        homogeneous clipping (near, far, guard band)    -> tg_clip_vertex polygon
+ *   viewport.c    perspective divide, viewport, image rows        -> tg_window_vertex
+ *   setup.c       fixed-point snap, facing, culling, edge functions -> tg_triangle
+ *   raster.c      top-left rule coverage of pixel centres         -> fragments
+ *   fragment.c    interpolation, depth test, colour write         -> tg_framebuffer
+ *   line.c        lines (wireframe stage, layout window)
+ *   framebuffer.c the buffers and the frame's clear
  *
- * With ctx->pipeline == TG_PIPELINE_REFERENCE a mesh draw takes each
- * triangle through vertex.c, clip.c, viewport.c, setup.c, raster.c and
- * fragment.c on its own (assemble.c's draw_part_reference); the files of
- * fast/ are the fast path's twins of those stages, held to the same bits
- * by tests/test_pipeline.c.
+ * These make the reference path: with ctx->pipeline ==
+ * TG_PIPELINE_REFERENCE a mesh draw takes each triangle through vertex.c,
+ * clip.c, viewport.c, setup.c, raster.c and fragment.c on its own
+ * (assemble.c, tg_draw_part_reference). The files of fast/ are the fast
+ * path's twins of these stages (the vertex cache, batches drawn in
+ * phases and stripes, occlusion culling, wide lanes), held to the same
+ * bits by tests/test_pipeline.c. The fast ones call these, never the
+ * reverse (make check-layers): the mesh draws' entry points, which choose
+ * the path, are fast/draw.c's.
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H
@@ -26,8 +31,9 @@
 
 #include "3dgen/render.h"
 
-/* Occlusion tiles and the batched path's stripes are both this many rows,
- * so that a tile's rows are drawn by one task. */
+/* Rows and columns of an occlusion tile (fast/occlusion.c). The batched
+ * path's stripes are whole tiles (two: fast/batch.h, STRIPE_ROWS), so
+ * that a tile's rows are drawn by one task. */
 #define TG_TILE 16
 
 #define TG_DEPTH_FRACTION 20
@@ -69,7 +75,7 @@ typedef struct tg_window_vertex {
  * image (positive area with y down), edge function coefficients. The
  * fields the rows and spans of most triangles read come first, together:
  * a batch's triangles can outgrow the core's cache between set-up and the
- * stripes (measured: the same inside, up to 5% less time at full detail). */
+ * stripes. */
 typedef struct tg_triangle {
     int64_t x[3], y[3];        /* snapped, in 1/TG_SUBPIXEL_ONE pixels */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
@@ -216,7 +222,7 @@ void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx
                        double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* The same for a run whose every point is inside the clip planes (w > 0,
  * x and y within the guard band) when tg_window_within_snap_limit holds:
- * the clamp could change nothing, and is left out (15% less time). */
+ * the clamp could change nothing, and is left out. */
 int tg_window_within_snap_limit(const tg_context *ctx);
 void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
                               int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);

@@ -115,10 +115,13 @@ static plane_basis basis_of(const tg_triangle *t)
 {
     const int64_t one = TG_SUBPIXEL_ONE, half = TG_SUBPIXEL_ONE / 2;
     int64_t ox = t->min_x * one + half, oy = t->min_row * one + half;
-    plane_basis p = {1.0 / (double)t->area2,
-                     -(double)(t->y[0] - t->y[2]) * (double)one, -(double)(t->y[1] - t->y[0]) * (double)one,
-                     (double)(t->x[0] - t->x[2]) * (double)one, (double)(t->x[1] - t->x[0]) * (double)one,
-                     (double)tg_edge_at(t, 1, ox, oy), (double)tg_edge_at(t, 2, ox, oy)};
+    plane_basis p = {.inv_area = 1.0 / (double)t->area2,
+                     .right1 = -(double)(t->y[0] - t->y[2]) * (double)one,
+                     .right2 = -(double)(t->y[1] - t->y[0]) * (double)one,
+                     .down1 = (double)(t->x[0] - t->x[2]) * (double)one,
+                     .down2 = (double)(t->x[1] - t->x[0]) * (double)one,
+                     .origin1 = (double)tg_edge_at(t, 1, ox, oy),
+                     .origin2 = (double)tg_edge_at(t, 2, ox, oy)};
     return p;
 }
 

@@ -21,7 +21,8 @@ static window_map map_of(const tg_context *ctx)
 {
     const tg_viewport *vp = &ctx->viewport;
     double half_w = vp->width / 2.0, half_h = vp->height / 2.0;
-    window_map m = {half_w, vp->x + half_w, half_h, vp->y + half_h, (double)ctx->fb->height};
+    window_map m = {.half_w = half_w, .x0 = vp->x + half_w, .half_h = half_h, .y0 = vp->y + half_h,
+                    .height = (double)ctx->fb->height};
     return m;
 }
 

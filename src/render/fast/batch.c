@@ -137,8 +137,10 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
     b->draw = *d;
     b->mesh = *d->mesh;
     b->draw.mesh = &b->mesh;
-    b->parts[b->part_count++] =
-        (part){first, count, v_first, v_end, b->slots_used, room, 0, 0, d->ctx->cull, grid_sides, grid_strips, 0, 0, left_out, 0, inside};
+    b->parts[b->part_count++] = (part){.first_triangle = first, .count = count, .v_first = v_first, .v_end = v_end,
+                                       .slot = b->slots_used, .room = room, .cull = d->ctx->cull,
+                                       .grid_sides = grid_sides, .grid_strips = grid_strips, .left_out = left_out,
+                                       .inside = inside};
     b->slots_used += room;
 }
 
@@ -147,7 +149,7 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
  * and GRID_SPARE more, so that it rarely runs out; all of them until a
  * batch of this frame has been seen. At least 2, so it always advances.
  * From outside a batch then holds some ten times as many triangles, and a
- * frame has a tenth of the phases (17% faster at 500x500, 2 threads). */
+ * frame has a tenth of the phases. */
 #define GRID_SPARE 64
 static size_t grid_room(const batch *b, size_t count)
 {
@@ -158,8 +160,7 @@ static size_t grid_room(const batch *b, size_t count)
 
 /* Where set-up keeps few of a grid's triangles (from outside at full
  * detail), a batch holds dozens of parts, and parts of twice the strips
- * share out as well while transforming fewer rings twice: 6-7% faster
- * there. Where it keeps many (inside), a batch holds only a few parts, and
+ * share out as well while transforming fewer rings twice. Where it keeps many (inside), a batch holds only a few parts, and
  * the smaller ones share out better between the threads. */
 #define FEW_KEPT 0.2
 static size_t strips_per_part(const batch *b, size_t sides)
@@ -200,7 +201,7 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
         if (b->fill_count == MAX_PARTS || b->part_count + parts > MAX_PARTS || b->slots_used + triangle_count > BATCH)
             flush_batch(b);
         f = &b->fills[b->fill_count++];
-        *f = (filled){*fill, b->part_count, b->part_count, first_triangle, 0};
+        *f = (filled){.fill = *fill, .first_part = b->part_count, .end_part = b->part_count, .first_triangle = first_triangle};
     }
     for (size_t t = first_triangle; t < first_triangle + triangle_count; t += PART) {
         size_t count = first_triangle + triangle_count - t < PART ? first_triangle + triangle_count - t : PART;

@@ -56,7 +56,7 @@
 /* Rows per raster task: whole tile rows, so that a tile's dirty mark is
  * one task's (occlusion.c). Two of them: inside the tube a triangle spans
  * some ten rows, and with one tile row (16) most are started in two
- * stripes; 32 is 3-4% faster inside, the same outside. */
+ * stripes. */
 #define STRIPE_ROWS (2 * TG_TILE)
 
 /* READY: a grid part's, its colours set up in phase 1 already */

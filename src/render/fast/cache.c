@@ -24,8 +24,8 @@ static int reserve_scratch(tg_context *ctx, size_t vertices)
     if (need <= ctx->scratch.capacity) return 0;
     /* Zero bytes, generation 0: no entry belongs to a draw yet. At full
      * detail the wall is drawn as grids and only the marks' entries are
-     * used: from calloc the rest of this 77 MB block (the digestive
-     * model) is never touched. */
+     * used: from calloc the rest of this block (tens of megabytes for
+     * a large model) is never touched. */
     return tg_scratch_reserve_zeroed(&ctx->scratch, &ctx->allocator, need);
 }
 

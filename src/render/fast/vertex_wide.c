@@ -14,9 +14,10 @@
  * FMA is enabled here, and -ffp-contract=off): the same bits, which the
  * tests check against the scalar path (ctx->wide_vertex = 0).
  *
- * Built with AVX2 on x86-64 with GCC or Clang, and used only where the
- * processor has it (tg_wide_vertex_available, ctx->wide_vertex); elsewhere
- * tg_vertex_window_inside runs the scalar code. */
+ * Built with AVX2 on x86-64 with GCC or Clang (TG_WIDE_LANES, pipeline.h),
+ * and used only where the processor has it (tg_wide_vertex_available,
+ * ctx->wide_vertex); elsewhere tg_vertex_window_inside runs the scalar
+ * code. */
 #include "../pipeline.h"
 
 #include <string.h>
