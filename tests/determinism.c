@@ -19,6 +19,7 @@
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
 #include "3dgen/sha256.h"
+#include "../src/render/internal.h"  /* tg_probe_vertices */
 
 enum { SIZE = 160, SIDES = 90 };
 

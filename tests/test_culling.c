@@ -426,9 +426,9 @@ static void test_grid_draws_match_indexed_draws(void **state)
         memcpy(indexed, d.fb.color, pixels * 4);
         tg_frame_stats before = ctx->stats;
         for (int way = GRIDS; way <= BOUNDED_GRIDS; way++) {
-            size_t rounds = ctx->batch_rounds;
+            size_t rounds = tg_batch_rounds(ctx);
             draw_wall(ctx, t, way, style.background);
-            resumed += ctx->batch_rounds - rounds;
+            resumed += tg_batch_rounds(ctx) - rounds;
             assert_memory_equal(d.fb.color, indexed, pixels * 4);
             assert_int_equal(ctx->stats.submitted, before.submitted);
             assert_int_equal(ctx->stats.drawn, before.drawn);

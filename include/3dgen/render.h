@@ -10,10 +10,12 @@
  *     ... fb.color holds the image: RGBA8, row 0 at the top ...
  *     tg_context_free(&ctx);  tg_framebuffer_free(&fb);
  *
- * All state is in these structs; the library has no globals. Depends on the
- * C standard library alone (links against libc and libm, for sqrt). The
- * pipeline, stage by stage, is in src/render/ (see src/render/README.md and
- * docs/pipeline.md).
+ * All state is in these structs; the library has no globals. A context
+ * holds the state a caller sets, GL's; the library's own (its caches and
+ * batches, the deferred clear) is behind ctx.internal, opaque. Depends on
+ * the C standard library alone (links against libc and libm, for sqrt).
+ * The pipeline, stage by stage, is in src/render/ (see src/render/README.md
+ * and docs/pipeline.md).
  *
  * What a release promises (the version is in 3dgen/version.h):
  *   - Within one MAJOR.MINOR, a given mesh drawn with a given context state
@@ -148,15 +150,6 @@ typedef struct tg_executor {
  * than one task, else in order on the caller's thread. */
 void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data);
 
-/* Per-frame scratch memory owned by the context (vertex results). */
-typedef struct tg_scratch { void *data; size_t capacity; } tg_scratch;
-/* A block of at least `need` bytes in s, from a: the old one if it is large
- * enough, else a new one, whose contents are undefined. 0, or -1 (out of
- * memory: s is unchanged). */
-int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need);
-/* The same, a new block all zero bytes (tg_alloc_zeroed). */
-int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need);
-
 /* Following pixels through the pipeline (3dgen explain): when a context
  * has probes, the fragment stage records every triangle fragment at each
  * followed pixel, in order, with the numbers it used. Filled by the same
@@ -206,17 +199,6 @@ typedef struct tg_slow_motion {
     uint8_t *rejected;       /* width * height, or NULL */
 } tg_slow_motion;
 
-/* Occlusion culling's summary of the depth buffer (occlusion.c). */
-typedef struct tg_occlusion {
-    uint32_t *tile_max;      /* farthest stored depth per tile, row-major */
-    uint8_t *dirty;          /* per tile: written since it was summarised (or NULL) */
-    int cols, rows;
-    size_t dirty_stride;     /* bytes from one row of tiles to the next in dirty: whole cache
-                                lines, so that threads drawing neighbouring stripes never share one */
-    size_t capacity;
-    int valid;               /* describes this frame's depth buffer (or an older state of it) */
-} tg_occlusion;
-
 /* What a frame cost, for make bench: triangles handed to the draws,
  * triangles that covered a pixel centre and were rasterised (clipped
  * pieces counted each), and fragments (covered pixels, before the depth
@@ -230,6 +212,13 @@ typedef struct tg_frame_stats { size_t submitted, drawn, fragments; } tg_frame_s
  * occlusion culling and wide lanes are its twins: the same bits. */
 typedef enum { TG_PIPELINE_FAST, TG_PIPELINE_REFERENCE } tg_pipeline;
 
+/* The library's own part of a context: the fast path's memory (vertex
+ * cache, batch, occlusion summary), the deferred clear, the draws'
+ * numbers. Opaque: made on first use, freed by tg_context_free. */
+typedef struct tg_context_internal tg_context_internal;
+
+/* The state a caller sets, as GL 1.x keeps it (tg_context_init gives GL's
+ * defaults), and the frame's counts; the rest is the library's own. */
 typedef struct tg_context {
     tg_framebuffer *fb;
     tg_mat4 modelview, projection;
@@ -246,28 +235,18 @@ typedef struct tg_context {
     int top_left_rule;           /* 1: the fill rule; 0 only for the classroom exercise */
     double guard_band;           /* pixels beyond the viewport kept before clipping x and y */
     tg_executor executor;
-    tg_allocator allocator;      /* of the scratch below: the framebuffer's by default; set before the first draw, then left alone */
+    tg_allocator allocator;      /* of the context's memory: the framebuffer's by default; set before the first draw, then left alone */
     int wide_vertex;             /* the vertex stage four vertices at a time where the processor can (the same bits) */
     tg_pipeline pipeline;        /* TG_PIPELINE_FAST (the default) or TG_PIPELINE_REFERENCE */
     tg_probes *probe;            /* NULL unless pixels are being explained */
     tg_slow_motion *slow;        /* NULL unless the frame is shown filling up */
-    tg_scratch scratch;
-    tg_scratch batch_scratch;    /* the batched path's set-up triangles (src/render/fast/) */
-    unsigned draw_generation;    /* numbers the draws, for the vertex cache */
-    int batch_open;              /* tg_begin_batch: draws share one batch */
-    unsigned batch_generation;
-    const float *batch_positions;/* the mesh the batch's vertex cache holds */
-    size_t batches_drawn;        /* counts the batches drawn (flushed), for a caller's summaries */
-    size_t batch_rounds;         /* counts the second and later set-up rounds of batches (tests) */
-    tg_occlusion occlusion;
     tg_frame_stats stats;
-    tg_scratch caller_scratch;   /* kept from frame to frame for the caller (the scene's frame mesh); freed with the context */
-    int clear_pending;           /* tg_clear's, to the colour below, not yet done */
-    tg_color clear_color;
+    tg_context_internal *internal;  /* the library's; NULL until it is needed */
 } tg_context;
 
 /* GL's initial state, a viewport covering fb, depth test on, lighting off;
- * the scratch from fb's allocator. */
+ * the context's memory from fb's allocator. tg_context_free frees what the
+ * context took (tg_clear and the draws take memory; init takes none). */
 void tg_context_init(tg_context *ctx, tg_framebuffer *fb);
 void tg_context_free(tg_context *ctx);
 /* About the most memory a context and its framebuffer take drawing a mesh
@@ -278,10 +257,10 @@ size_t tg_context_bytes(size_t vertices, size_t triangles, int width, int height
  * the first batch drawn clears each stripe of rows in the stripe's own
  * raster task, just before drawing into it, so that the rows are in the
  * cache when the fragments come; a triangle or line drawn on its own
- * (outside a batch),
- * tg_end_batch, the occlusion summary and tg_complete_clear do what is
- * left, in bands of rows on the executor. Until one of them, the
- * framebuffer holds what it held. */
+ * (outside a batch), tg_end_batch, the occlusion summary and
+ * tg_complete_clear do what is left, in bands of rows on the executor.
+ * Until one of them, the framebuffer holds what it held. (Without memory
+ * for the context's own state, the clear is done at once.) */
 void tg_clear(tg_context *ctx, tg_color clear);
 void tg_complete_clear(tg_context *ctx);
 /* glLightfv(GL_POSITION): the position is transformed by the current modelview. */
@@ -307,41 +286,6 @@ int tg_draw_mesh(tg_context *ctx, const tg_mesh *mesh);
  * all lie in vertices [first_vertex, +vertex_count). */
 int tg_draw_mesh_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
                       size_t first_triangle, size_t triangle_count);
-/* The same for a part that is a grid: `rings` rings of `sides` vertices
- * from first_vertex, and from first_triangle the quads between
- * consecutive rings, two triangles each, (a, b, c) and (a, c, d) for a =
- * ring r side k, b = ring r side k + 1 (side 0 after the last), c = ring
- * r + 1 side k + 1, d = ring r + 1 side k, ring by ring and side by side:
- * a tube's strips. The mesh's indices there must be exactly those: they are
- * not read when the draw is batched (the same pixels, less memory read). */
-int tg_draw_grid_part(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                      size_t first_triangle);
-/* Quads left out of every strip of a grid: sides first, first + 1, ...,
- * first + count - 1 (counted on past the last side from side 0). */
-typedef struct tg_quad_arc { size_t first, count; } tg_quad_arc;
-/* The same for a grid whose vertices all lie within `radius` of `centre`:
- * where that sphere is inside the clip volume (tg_sphere_inside), its
- * vertices are not tested against the clip planes one by one (the same
- * pixels, less work). The quads of `left_out` (count 0: none) are not
- * drawn at all, nor counted as submitted, and the ring vertices only they
- * use are not transformed: for a caller that knows they could only be
- * culled or hidden (the far side of a tube seen from outside). */
-int tg_draw_grid_part_bounded(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, int sides, size_t rings,
-                              size_t first_triangle, tg_vec3 centre, float radius, tg_quad_arc left_out);
-/* A part whose vertices and triangles are not written yet: fill(data, job)
- * writes them (and nothing another fill reads or writes) before they are
- * read, and returns how many of the part's triangles it wrote, from the
- * first on (at most triangle_count: the rest are not drawn). In a batch
- * the fills run when it is drawn, on the executor's threads, so that a
- * frame's copying is shared out too; otherwise at once. */
-typedef struct tg_fill { size_t (*run)(void *data, size_t job); void *data; size_t job; } tg_fill;
-int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
-                             size_t first_triangle, size_t triangle_count, tg_fill fill);
-/* For the determinism checks: runs the vertex stage of ctx over a mesh and
- * writes each vertex's clip coordinates (4 floats) and snapped window
- * position (2 int32, both INT32_MIN when the vertex needs clipping), by the
- * very code tg_draw_mesh uses. 0, or -1 out of memory. */
-int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped);
 /* Many draws of parts of one mesh with the same state (the chunks of a
  * frame): their triangles are collected in one batch and drawn in phases,
  * the threads woken once per phase. tg_end_batch draws what is left. The
@@ -350,24 +294,10 @@ void tg_begin_batch(tg_context *ctx);
 void tg_end_batch(tg_context *ctx);
 /* Draws what a batch holds so far and keeps it open. */
 void tg_flush_batch(tg_context *ctx);
-/* Occlusion culling for chunks drawn nearest first: forget the summary
- * (at the start of a frame), summarise the depth buffer as it is now, and
- * ask whether a sphere's contents would fail the depth test everywhere
- * (1: drawing it could not change a pixel). */
-void tg_occlusion_begin(tg_context *ctx);
-void tg_occlusion_refresh(tg_context *ctx);
-/* The same without drawing what a batch holds first: a summary of what is
- * drawn so far, for a caller that has just seen a batch drawn. */
-void tg_occlusion_summarise(tg_context *ctx);
-int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius);
 /* The six planes of the view volume of ctx's projection * modelview, in
  * object space (Gribb and Hartmann), for culling: 0 if a sphere lies wholly
  * outside one of them, so that drawing it could not change a pixel. */
 int tg_sphere_visible(const tg_context *ctx, tg_vec3 centre, float radius);
-/* 1 if every point within `radius` of `centre`, taken through the vertex
- * stage's float arithmetic, lands inside all the clip planes (the near and
- * far planes and the guard band): no vertex there needs clipping. */
-int tg_sphere_inside(const tg_context *ctx, tg_vec3 centre, float radius);
 /* A convex polygon (GL_POLYGON; a quad is n = 4), drawn as a fan. */
 void tg_draw_polygon(tg_context *ctx, const tg_vertex *v, int n);
 /* GL_LINES: segment i joins v[2i] and v[2i+1]. Lines are not lit. */

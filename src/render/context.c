@@ -112,6 +112,26 @@ static int scratch_grow(tg_scratch *s, const tg_allocator *a, size_t need, int z
 int tg_scratch_reserve(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 0); }
 int tg_scratch_reserve_zeroed(tg_scratch *s, const tg_allocator *a, size_t need) { return scratch_grow(s, a, need, 1); }
 
+tg_context_internal *tg_internal(tg_context *ctx)
+{
+    if (!ctx->internal) ctx->internal = calloc(1, sizeof *ctx->internal);  /* small: the C library's */
+    return ctx->internal;
+}
+
+tg_scratch *tg_caller_scratch(tg_context *ctx)
+{
+    tg_context_internal *in = tg_internal(ctx);
+    return in ? &in->caller_scratch : NULL;
+}
+
+void tg_internal_release(tg_context *ctx)
+{
+    if (!ctx->internal) return;
+    tg_release(&ctx->allocator, ctx->internal->caller_scratch.data);
+    free(ctx->internal);
+    ctx->internal = NULL;
+}
+
 void tg_light_set_position(tg_context *ctx, int index, tg_vec4 p)
 {
     if (index < 0 || index >= TG_MAX_LIGHTS) return;

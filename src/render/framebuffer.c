@@ -1,7 +1,7 @@
 /* Stage 8: the framebuffer: an RGBA8 colour buffer stored top row first
  * (as PNG files and SDL surfaces are), a 24-bit depth buffer, and an
  * optional per-pixel fragment counter for the overdraw stage view. */
-#include "3dgen/render.h"
+#include "pipeline.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -87,24 +87,41 @@ static void clear_band(void *data, size_t task)
     clear_rows(job->fb, job->c, r0, r1);
 }
 
+static void clear_in_bands(tg_context *ctx, tg_color c)
+{
+    clear_job job = {ctx->fb, c};
+    tg_executor_run(&ctx->executor, (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS, clear_band, &job);
+}
+
 void tg_clear(tg_context *ctx, tg_color c)
 {
-    ctx->occlusion.valid = 0;  /* the summary was of the depths just cleared */
-    ctx->clear_pending = 1;
-    ctx->clear_color = c;
+    tg_context_internal *in = tg_internal(ctx);
+    if (!in) {  /* nowhere to note it: done now */
+        clear_in_bands(ctx, c);
+        return;
+    }
+    in->occlusion.valid = 0;  /* the summary was of the depths just cleared */
+    in->clear_pending = 1;
+    in->clear_color = c;
 }
 
 void tg_clear_pending_rows(const tg_context *ctx, int r0, int r1)
 {
-    if (ctx->clear_pending) clear_rows(ctx->fb, ctx->clear_color, r0, r1 < ctx->fb->height ? r1 : ctx->fb->height);
+    const tg_context_internal *in = ctx->internal;
+    if (in && in->clear_pending) clear_rows(ctx->fb, in->clear_color, r0, r1 < ctx->fb->height ? r1 : ctx->fb->height);
+}
+
+void tg_clear_pending_done(tg_context *ctx)
+{
+    if (ctx->internal) ctx->internal->clear_pending = 0;
 }
 
 void tg_complete_clear(tg_context *ctx)
 {
-    if (!ctx->clear_pending) return;
-    ctx->clear_pending = 0;
-    clear_job job = {ctx->fb, ctx->clear_color};
-    tg_executor_run(&ctx->executor, (size_t)(ctx->fb->height + CLEAR_ROWS - 1) / CLEAR_ROWS, clear_band, &job);
+    tg_context_internal *in = ctx->internal;
+    if (!in || !in->clear_pending) return;
+    in->clear_pending = 0;
+    clear_in_bands(ctx, in->clear_color);
 }
 
 void tg_fill_rect(tg_framebuffer *fb, int x, int row, int width, int height, tg_color c)

@@ -30,6 +30,7 @@
 #include <stdint.h>
 
 #include "3dgen/render.h"
+#include "state.h"
 
 /* Rows and columns of an occlusion tile (fast/occlusion.c). The batched
  * path's stripes are whole tiles (two: fast/batch.h, STRIPE_ROWS), so
@@ -227,9 +228,10 @@ int tg_window_within_snap_limit(const tg_context *ctx);
 void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
                               int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* framebuffer.c: rows [r0, r1) of a pending tg_clear done (a raster
- * stripe's task, just before it draws them; the caller marks the clear
- * done once every stripe's task has run). */
+ * stripe's task, just before it draws them), and the clear marked done
+ * once every stripe's task has run. */
 void tg_clear_pending_rows(const tg_context *ctx, int r0, int r1);
+void tg_clear_pending_done(tg_context *ctx);
 
 /* fast/vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
  * for the n <= TG_VERTEX_RUN points at `positions`, a run inside the clip

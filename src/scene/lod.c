@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "3dgen/scene.h"
+#include "../render/internal.h"
 #include "eye.h"
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
@@ -495,8 +496,8 @@ static int frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, con
     f->tube = &t->mesh;
     size_t per_vertex = (3 + (t->mesh.normals ? 3 : 0) + (t->mesh.colors ? 4 : 0)) * sizeof(float);
     size_t need = vertices * per_vertex + triangles * 3 * sizeof(uint32_t) + 1;
-    tg_scratch *s = &ctx->caller_scratch;
-    if (tg_scratch_reserve(s, &ctx->allocator, need) != 0) return -1;
+    tg_scratch *s = tg_caller_scratch(ctx);
+    if (!s || tg_scratch_reserve(s, &ctx->allocator, need) != 0) return -1;
     float *next = s->data;
     f->positions = next, next += 3 * vertices;
     if (t->mesh.normals) f->normals = next, next += 3 * vertices;
@@ -596,7 +597,7 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
          * flushes cost 8-12% at 500x500 and hid no chunk there (at 1920x1080
          * the front and back views hide as many with the batches' summaries
          * alone). */
-        size_t next_refresh = inside ? 4 : SIZE_MAX, seen = ctx->batches_drawn;
+        size_t next_refresh = inside ? 4 : SIZE_MAX, seen = tg_batches_drawn(ctx);
         if (!reference) tg_occlusion_begin(ctx);
         /* From outside, with the level of detail, the wall's inner face is
          * not drawn where it could only be hidden (inner_wall.c); the marks
@@ -619,10 +620,10 @@ int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int
                 if (k == next_refresh) {
                     tg_occlusion_refresh(ctx);
                     next_refresh *= 2;
-                } else if (ctx->batches_drawn != seen) {
+                } else if (tg_batches_drawn(ctx) != seen) {
                     tg_occlusion_summarise(ctx);
                 }
-                seen = ctx->batches_drawn;
+                seen = tg_batches_drawn(ctx);
                 if (tg_sphere_occluded(ctx, c->centre, c->radius)) continue;
             }
             if (lod && c->lod_ok) rc = draw_chunk(ctx, order[k].index, inner_culled, &copy);

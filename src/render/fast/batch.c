@@ -99,10 +99,10 @@ static void flush_batch(batch *b)
         if (!b->parts[last].grid_sides || !b->parts[last].stopped) break;
         set_up_the_rest(b, last);
         kept = larger_kept(kept, &b->parts[last]);
-        b->d->ctx->batch_rounds++;  /* the caller's context: no task runs now */
+        b->d->ctx->internal->batch_rounds++;  /* the caller's context: no task runs now */
     }
     if (kept >= 0) b->grid_kept = grid_estimate(b->grid_seen ? b->grid_kept : 0.0, kept), b->grid_seen = 1;
-    b->d->ctx->batches_drawn++;  /* the caller's context: no task runs now */
+    b->d->ctx->internal->batches_drawn++;  /* the caller's context: no task runs now */
     b->part_count = 0;
     b->slots_used = 0;
     b->piece_count = 0;
@@ -115,7 +115,9 @@ static batch *context_batch(tg_context *ctx)
 {
     size_t head = (sizeof(batch) + 15) / 16 * 16;
     size_t need = head + (size_t)BATCH * sizeof(item);
-    tg_scratch *s = &ctx->batch_scratch;
+    tg_context_internal *in = tg_internal(ctx);
+    if (!in) return NULL;
+    tg_scratch *s = &in->batch_scratch;
     if (s->capacity < need) {  /* the first batch of the context: its arrays are all NULL */
         if (tg_scratch_reserve(s, &ctx->allocator, need) != 0) return NULL;
         memset(s->data, 0, head);
@@ -143,6 +145,9 @@ static void add_part(batch *b, const mesh_draw *d, size_t first, size_t count, s
                                        .inside = inside};
     b->slots_used += room;
 }
+
+/* Is a batch open (tg_begin_batch), so that a draw only adds to it? */
+static int batch_open(const tg_context *ctx) { return ctx->internal && ctx->internal->batch_open; }
 
 /* Item slots for a grid part of `count` triangles: twice the largest share
  * kept in the last batch (from outside at full detail, a few in a hundred)
@@ -174,7 +179,7 @@ int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t
 {
     batch *b = context_batch(d->ctx);
     if (!b) return 0;
-    if (!d->ctx->batch_open) b->grid_seen = 0;
+    if (!batch_open(d->ctx)) b->grid_seen = 0;
     size_t per_part = strips_per_part(b, sides);
     for (size_t r = 0; r + 1 < rings; r += per_part) {
         size_t strips = rings - 1 - r < per_part ? rings - 1 - r : per_part;
@@ -183,7 +188,7 @@ int tg_draw_batched_grid(mesh_draw *d, size_t first_vertex, size_t sides, size_t
         add_part(b, d, first_triangle + 2 * sides * r, count, v_first, v_first + (strips + 1) * sides,
                  grid_room(b, count), sides, strips, inside, left_out);
     }
-    if (!d->ctx->batch_open) flush_batch(b);
+    if (!batch_open(d->ctx)) flush_batch(b);
     return 1;
 }
 
@@ -208,23 +213,26 @@ int tg_draw_batched(mesh_draw *d, size_t first_triangle, size_t triangle_count, 
         add_part(b, d, t, count, v_first, v_end, count, 0, 0, 0, (tg_quad_arc){0, 0});
     }
     if (f) f->end_part = b->part_count;
-    if (!d->ctx->batch_open) flush_batch(b);
+    if (!batch_open(d->ctx)) flush_batch(b);
     return 1;
 }
 
+/* Out of memory for the context's own part, no batch opens: the draws
+ * are then drawn each at once, to the same pixels. */
 void tg_begin_batch(tg_context *ctx)
 {
-    if (ctx->batch_open) return;
-    ctx->batch_open = 1;
-    ctx->batch_generation = tg_next_generation(ctx);
-    if (ctx->batch_scratch.data) ((batch *)ctx->batch_scratch.data)->grid_seen = 0;
-    ctx->batch_positions = NULL;
+    tg_context_internal *in = tg_internal(ctx);
+    if (!in || in->batch_open) return;
+    in->batch_open = 1;
+    in->batch_generation = tg_next_generation(ctx);
+    if (in->batch_scratch.data) ((batch *)in->batch_scratch.data)->grid_seen = 0;
+    in->batch_positions = NULL;
 }
 
 void tg_flush_batch(tg_context *ctx)
 {
-    tg_scratch *s = &ctx->batch_scratch;
-    if (!s->data || !((batch *)s->data)->part_count) return;
+    const tg_context_internal *in = ctx->internal;
+    if (!in || !in->batch_scratch.data || !((batch *)in->batch_scratch.data)->part_count) return;
     batch *b = context_batch(ctx);
     if (b) flush_batch(b);
 }
@@ -238,15 +246,19 @@ void tg_occlusion_refresh(tg_context *ctx)
 
 void tg_end_batch(tg_context *ctx)
 {
-    if (!ctx->batch_open) return;
+    if (!batch_open(ctx)) return;
     tg_flush_batch(ctx);
     tg_complete_clear(ctx);  /* a batch with nothing drawn: what follows may read the framebuffer */
-    ctx->batch_open = 0;
+    ctx->internal->batch_open = 0;
 }
+
+size_t tg_batches_drawn(const tg_context *ctx) { return ctx->internal ? ctx->internal->batches_drawn : 0; }
+size_t tg_batch_rounds(const tg_context *ctx) { return ctx->internal ? ctx->internal->batch_rounds : 0; }
 
 void tg_batch_release(tg_context *ctx)
 {
-    tg_scratch *s = &ctx->batch_scratch;
+    if (!ctx->internal) return;
+    tg_scratch *s = &ctx->internal->batch_scratch;
     if (!s->data) return;
     batch *b = s->data;
     free(b->pieces);

@@ -14,26 +14,27 @@ static size_t entry_bytes(void)
 
 int tg_cache_must_grow(const tg_context *ctx, size_t vertices)
 {
-    return vertices <= (size_t)-1 / entry_bytes() && vertices * entry_bytes() > ctx->scratch.capacity;
+    const tg_context_internal *in = ctx->internal;  /* none yet: no arrays, and no batch */
+    return in && vertices <= (size_t)-1 / entry_bytes() && vertices * entry_bytes() > in->scratch.capacity;
 }
 
-static int reserve_scratch(tg_context *ctx, size_t vertices)
+static int reserve_scratch(tg_context *ctx, tg_context_internal *in, size_t vertices)
 {
     if (vertices > (size_t)-1 / entry_bytes()) return -1;
     size_t need = vertices * entry_bytes();
-    if (need <= ctx->scratch.capacity) return 0;
+    if (need <= in->scratch.capacity) return 0;
     /* Zero bytes, generation 0: no entry belongs to a draw yet. At full
      * detail the wall is drawn as grids and only the marks' entries are
      * used: from calloc the rest of this block (tens of megabytes for
      * a large model) is never touched. */
-    return tg_scratch_reserve_zeroed(&ctx->scratch, &ctx->allocator, need);
+    return tg_scratch_reserve_zeroed(&in->scratch, &ctx->allocator, need);
 }
 
 /* The arrays, laid out for the scratch's capacity. */
-static void point_at_scratch(mesh_draw *d)
+static void point_at_scratch(mesh_draw *d, const tg_scratch *s)
 {
-    size_t n = d->ctx->scratch.capacity / entry_bytes();
-    d->screen = d->ctx->scratch.data;
+    size_t n = s->capacity / entry_bytes();
+    d->screen = s->data;
     d->depth = (window_depth *)(d->screen + n);  /* 16 bytes each, as screen entries: aligned alike */
     d->lit = (lit_vertex *)(d->depth + n);
     d->wanted = (_Atomic unsigned char *)(d->lit + n);
@@ -294,11 +295,19 @@ static void transform_block(void *data, size_t task)
 /* A fresh draw number; when the counter wraps, every old number is forgotten. */
 unsigned tg_next_generation(tg_context *ctx)
 {
-    if (++ctx->draw_generation == 0) {
-        memset(ctx->scratch.data, 0, ctx->scratch.capacity);
-        ctx->draw_generation = 1;
+    tg_context_internal *in = ctx->internal;
+    if (++in->draw_generation == 0) {
+        memset(in->scratch.data, 0, in->scratch.capacity);
+        in->draw_generation = 1;
     }
-    return ctx->draw_generation;
+    return in->draw_generation;
+}
+
+void tg_cache_release(tg_context *ctx)
+{
+    if (!ctx->internal) return;
+    tg_release(&ctx->allocator, ctx->internal->scratch.data);
+    ctx->internal->scratch = (tg_scratch){NULL, 0};
 }
 
 void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data)
@@ -309,11 +318,12 @@ void tg_run_tasks(const tg_context *ctx, size_t n, tg_task_fn fn, void *data)
 /* Scratch for the vertex cache, the matrices and the planes of one draw. */
 int tg_begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh)
 {
-    if (reserve_scratch(ctx, mesh->vertex_count) != 0) return -1;
+    tg_context_internal *in = tg_internal(ctx);
+    if (!in || reserve_scratch(ctx, in, mesh->vertex_count) != 0) return -1;
     d->ctx = ctx;
     d->mesh = mesh;
     d->xf = tg_transform_for(ctx);
-    point_at_scratch(d);
+    point_at_scratch(d, &in->scratch);
     d->generation = 0;
     tg_clip_planes_for(ctx, &d->planes);
     return 0;

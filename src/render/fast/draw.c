@@ -83,16 +83,18 @@ static int draw_part_fast(tg_context *ctx, const tg_mesh *mesh, size_t first_ver
     /* A vertex is transformed once per draw, or once per batch of draws
      * of the same mesh (and matrices): the cache is indexed by vertex, so
      * another mesh starts a new batch. */
-    if (ctx->batch_open && ctx->batch_positions != mesh->positions) {
+    tg_context_internal *in = ctx->internal;
+    if (in && in->batch_open && in->batch_positions != mesh->positions) {
         tg_flush_batch(ctx);
-        ctx->batch_generation = tg_next_generation(ctx);
-        ctx->batch_positions = mesh->positions;
+        in->batch_generation = tg_next_generation(ctx);
+        in->batch_positions = mesh->positions;
     }
     mesh_draw d;
     if (begin_draw(&d, ctx, mesh) != 0) return -1;
     size_t v_end = first_vertex + vertex_count;
     ctx->stats.submitted += tg_part_submitted(triangle_count, vertex_count, g);
-    d.generation = ctx->batch_open ? ctx->batch_generation : tg_next_generation(ctx);
+    in = ctx->internal;  /* made by tg_begin_draw */
+    d.generation = in->batch_open ? in->batch_generation : tg_next_generation(ctx);
     /* (a grid the batch cannot draw as one, with quads left out: one at a time) */
     if (tg_use_batches(ctx) && (g.batched || !g.arc.count) &&
         (g.batched ? tg_draw_batched_grid(&d, first_vertex, g.sides, vertex_count / g.sides, first_triangle, g.inside, g.arc)
@@ -184,10 +186,8 @@ int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t
 
 void tg_context_free(tg_context *ctx)
 {
-    tg_release(&ctx->allocator, ctx->scratch.data);
-    ctx->scratch = (tg_scratch){NULL, 0};
+    tg_cache_release(ctx);
     tg_batch_release(ctx);
-    tg_release(&ctx->allocator, ctx->caller_scratch.data);
-    ctx->caller_scratch = (tg_scratch){NULL, 0};
     tg_occlusion_release(ctx);
+    tg_internal_release(ctx);
 }

@@ -65,7 +65,10 @@ static inline int tg_cache_has(const mesh_draw *d, size_t i) { return d->screen[
  * them is to be drawn first (tg_flush_batch). */
 int tg_cache_must_grow(const tg_context *ctx, size_t vertices);
 int tg_begin_draw(mesh_draw *d, tg_context *ctx, const tg_mesh *mesh);
+/* A fresh draw number (ctx->internal made already: tg_begin_draw, tg_internal). */
 unsigned tg_next_generation(tg_context *ctx);
+/* Frees the arrays (tg_context_free). */
+void tg_cache_release(tg_context *ctx);
 void tg_cache_transform(mesh_draw *d, size_t vertex);
 /* The same for [first, end), all of them (those done already again, to the same bits). */
 void tg_cache_transform_block(mesh_draw *d, size_t first, size_t end);

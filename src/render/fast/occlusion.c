@@ -60,7 +60,9 @@ static int reserve_tiles(tg_occlusion *o, int cols, int rows)
  * summary reads only those. */
 void tg_occlusion_begin(tg_context *ctx)
 {
-    tg_occlusion *o = &ctx->occlusion;
+    tg_context_internal *in = tg_internal(ctx);
+    if (!in) return;  /* no summary: nothing is culled */
+    tg_occlusion *o = &in->occlusion;
     o->valid = 0;
     const tg_framebuffer *fb = ctx->fb;
     if (!tg_occlusion_usable(ctx) || reserve_tiles(o, (fb->width + TILE - 1) / TILE, (fb->height + TILE - 1) / TILE) != 0) {
@@ -76,7 +78,8 @@ void tg_occlusion_begin(tg_context *ctx)
  * culling, marks nothing. */
 void tg_occlusion_mark(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row)
 {
-    const tg_occlusion *o = &ctx->occlusion;
+    if (!ctx->internal) return;
+    const tg_occlusion *o = &ctx->internal->occlusion;
     if (first_row < t->min_row) first_row = t->min_row;
     if (last_row > t->max_row) last_row = t->max_row;
     if (!o->cols || first_row > last_row) return;
@@ -87,9 +90,11 @@ void tg_occlusion_mark(const tg_context *ctx, const tg_triangle *t, int first_ro
 
 void tg_occlusion_release(tg_context *ctx)
 {
-    free(ctx->occlusion.tile_max);
-    free(ctx->occlusion.dirty);
-    ctx->occlusion = (tg_occlusion){0};
+    if (!ctx->internal) return;
+    tg_occlusion *o = &ctx->internal->occlusion;
+    free(o->tile_max);
+    free(o->dirty);
+    *o = (tg_occlusion){0};
 }
 
 typedef struct { const tg_framebuffer *fb; tg_occlusion *o; } tile_job;
@@ -121,7 +126,8 @@ void tg_occlusion_summarise(tg_context *ctx)
 {
     if (!tg_occlusion_usable(ctx)) return;
     tg_complete_clear(ctx);  /* the summary is of the depths stored */
-    tg_occlusion *o = &ctx->occlusion;
+    if (!ctx->internal) return;
+    tg_occlusion *o = &ctx->internal->occlusion;
     const tg_framebuffer *fb = ctx->fb;
     if (!o->cols || o->cols != (fb->width + TILE - 1) / TILE || o->rows != (fb->height + TILE - 1) / TILE) return;
     tile_job job = {fb, o};
@@ -185,7 +191,8 @@ static int tiles_nearer(const tg_occlusion *o, int x0, int x1, int r0, int r1, u
  * rasterised; the summary is only read there. */
 int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double z_min)
 {
-    const tg_occlusion *o = &ctx->occlusion;
+    if (!ctx->internal) return 0;
+    const tg_occlusion *o = &ctx->internal->occlusion;
     if (!o->valid || !tg_occlusion_usable(ctx)) return 0;
     uint32_t nearest = nearest_of(z_min);
     return nearest && tiles_nearer(o, x0, x1, r0, r1, nearest);
@@ -193,7 +200,8 @@ int tg_box_hidden(const tg_context *ctx, int x0, int x1, int r0, int r1, double 
 
 int tg_sphere_occluded(const tg_context *ctx, tg_vec3 centre, float radius)
 {
-    const tg_occlusion *o = &ctx->occlusion;
+    if (!ctx->internal) return 0;
+    const tg_occlusion *o = &ctx->internal->occlusion;
     if (!o->valid || !tg_occlusion_usable(ctx)) return 0;
     double reach = fabs(centre.x) + fabs(centre.y) + fabs(centre.z) + radius;
     double r = radius * 1.001 + 1e-4 * reach + 1e-6;  /* covers the float vertex stage */

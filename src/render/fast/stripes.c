@@ -141,5 +141,5 @@ void tg_batch_draw_stripes(batch *b, int stripes)
     } else {
         tg_run_tasks(ctx, (size_t)stripes, raster_stripe_unbinned, b);  /* uncounted */
     }
-    owner->clear_pending = 0;  /* every stripe's task has cleared its rows */
+    tg_clear_pending_done(owner);  /* every stripe's task has cleared its rows */
 }
