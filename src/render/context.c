@@ -1,5 +1,6 @@
 /* Stage 1: the rendering context, holding every piece of pipeline state
- * (the library has no globals). Initial values are OpenGL's (GL 1.5 spec,
+ * (the library has no globals): the caller's, and the library's own part
+ * behind ctx->internal (state.h). Initial values are OpenGL's (GL 1.5 spec,
  * tables 6.5 to 6.11), except GL_NORMALIZE, which is on here because rotated
  * and scaled models should light correctly without the caller asking. */
 #include "pipeline.h"

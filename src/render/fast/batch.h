@@ -1,40 +1,40 @@
-/* The batched path (the fast twin of stages 3 to 7), on any number of threads (on one, the tasks
- * run in order on the caller's thread).
+/* The batched path, the fast twin of stages 3 to 7, on any number of
+ * threads (on one, the tasks run in order on the caller's thread).
  *
  * Draws are collected in a batch (a frame's chunks share one: tg_begin_batch)
  * as parts of at most PART triangles, and the batch is drawn in phases, each
  * a set of tasks that write disjoint memory (but for the wanted faces of
  * phase 1, where tasks may store the same 1 in one atomic byte):
  *
- *   0. vertices: the parts' fills run (tg_draw_mesh_part_filled), then
- *                their vertex ranges, merged, transformed in blocks (but
- *                for grid parts, which do theirs in phase 1);
- *   1. set-up:   each part's triangles set up, in order, into the part's own
- *                slots, with the faces each vertex is wanted lit for marked
- *                in mesh_draw.wanted (vertices whose triangles cover no
- *                pixel, or that the occlusion summary shows hidden, are
- *                never lit). A grid part (tg_draw_grid_part: the strips
- *                between rings of a tube) transforms its rings here, one
- *                after the other into the task's own two rings, and makes
- *                its quads' triangles from them: no index is read, and no
- *                vertex goes through the cache's arrays; it lights the
- *                vertices of its kept triangles itself, strip by strip,
- *                and sets up their colours (READY); quads the caller
- *                left out (tg_quad_arc) are passed over, and the ring
- *                vertices only they use not transformed. Most of its quads
- *                cover no pixel centre, so it is given item slots for the
- *                share that the last batch kept (grid_room); if they run
- *                out, it stops, and after the parts up to it are drawn
- *                the rest of it is set up in slots kept free for that;
- *   2. lighting: the wanted vertices, each once, in blocks of the ranges
- *                (of the parts that are not grids);
- *   3. (serial)  the few triangles that need clipping clipped, their
- *                vertices lit already (a grid part's: lit here, as met);
- *   4. colours:  each part's triangles take their vertices' colours (a
- *                grid part's have them already);
- *   5. pixels:   the triangles sorted into stripes of 32 rows (in order), and
- *                each stripe drawn by one task, so that its part of the
- *                depth and colour buffers stays in the core's cache.
+ *   0. vertices (vertices.c): the parts' fills run
+ *      (tg_draw_mesh_part_filled), then their vertex ranges, merged,
+ *      transformed in blocks (but for grid parts, which do theirs in phase
+ *      1);
+ *   1. set-up (triangles.c, grid.c): each part's triangles set up, in
+ *      order, into the part's own slots, with the faces each vertex is wanted
+ *      lit for marked in mesh_draw.wanted (vertices whose triangles cover no
+ *      pixel, or that the occlusion summary shows hidden, are never lit). A
+ *      grid part (tg_draw_grid_part: the strips between rings of a tube)
+ *      transforms its rings here, one after the other into the task's own two
+ *      rings, and makes its quads' triangles from them: no index is read, and
+ *      no vertex goes through the cache's arrays; it lights the vertices of
+ *      its kept triangles itself, strip by strip, and sets up their colours
+ *      (READY); quads the caller left out (tg_quad_arc) are passed over, and
+ *      the ring vertices only they use not transformed. Most of its quads
+ *      cover no pixel centre, so it is given item slots for the share that
+ *      the last batch kept (grid_room); if they run out, it stops, and after
+ *      the parts up to it are drawn the rest of it is set up in slots kept
+ *      free for that;
+ *   2. lighting (vertices.c): the wanted vertices, each once, in blocks of
+ *      the ranges (of the parts that are not grids);
+ *   3. clipping (triangles.c, serial): the few triangles that need
+ *      clipping clipped, their vertices lit already (a grid part's: lit here,
+ *      as met);
+ *   4. colours (triangles.c): each part's triangles take their vertices'
+ *      colours (a grid part's have them already);
+ *   5. pixels (stripes.c): the triangles sorted into stripes of 32 rows
+ *      (in order), and each stripe drawn by one task, so that its part of the
+ *      depth and colour buffers stays in the core's cache.
  *
  * A pixel belongs to one task and sees its triangles in the same order as on
  * one thread, and every number is computed by the same functions from the

@@ -1,6 +1,7 @@
-/* Stage 2 for meshes: the vertex cache. Each vertex of a draw goes through
- * the vertex stage once (positions eagerly in parallel blocks, or when first
- * used), and its colours are lit only for the faces that show. */
+/* The fast twin of stage 2 for meshes: the vertex cache. Each vertex of a
+ * draw goes through the vertex stage once (positions eagerly in parallel
+ * blocks, or when first used), and its colours are lit only for the faces
+ * that show. */
 #include <stdlib.h>
 #include <string.h>
 
