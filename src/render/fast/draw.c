@@ -168,7 +168,8 @@ int tg_draw_mesh_part_filled(tg_context *ctx, const tg_mesh *mesh, size_t first_
     return draw_part(ctx, mesh, first_vertex, vertex_count, first_triangle, triangle_count, &fill, not_a_grid);
 }
 
-
+/* The vertex stage's numbers for the determinism checks, by the code the
+ * draws use (the vertex cache). */
 int tg_probe_vertices(tg_context *ctx, const tg_mesh *mesh, float *clip, int32_t *snapped)
 {
     mesh_draw d;
