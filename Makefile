@@ -21,7 +21,7 @@ CMOCKA_CFLAGS := $(shell $(PKG) --cflags cmocka 2>/dev/null)
 CMOCKA_LIBS   := $(shell $(PKG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
 # The core: C standard library only (maths, render pipeline, model).
-CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
+CORE_SRC := $(wildcard src/common/*.c) $(wildcard src/maths/*.c) $(wildcard src/render/*.c) $(wildcard src/render/fast/*.c) $(wildcard src/model/*.c) $(wildcard src/scene/*.c)
 IMAGE_SRC := $(wildcard src/io/*.c)
 # Other programs' centreline files (VTK legacy and XML, SWC): zlib, outside the core.
 FORMAT_SRC := $(wildcard src/formats/*.c)
@@ -169,7 +169,7 @@ $(BUILD)/tests/test_cli: $(BUILD)/tests/test_cli.o $(BUILD)/tests/support.o $(CL
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
 # Every test runs from the top folder, so data/ and tests/ paths are relative.
-test: check-core test-programs
+test: check-core check-layers test-programs
 	@$(MAKE) --no-print-directory golden-matrix
 	BIN=$(BIN) bash tests/viewer_xvfb.sh
 	BUILD=$(BUILD) CC="$(CC)" MAKE="$(MAKE)" bash tests/install_test.sh
@@ -193,8 +193,9 @@ check-thesis: $(BIN) $(BUILD)/thesis-compare
 	BIN=$(BIN) COMPARE=$(BUILD)/thesis-compare bash tests/check_thesis.sh
 
 # The architecture's rules (tests/check_layers.py): no reference stage
-# includes the fast folder, and no circle of files calling each other (from
-# the objects' symbols). Not yet in .ci/run: the renderer still has one.
+# includes or calls the fast folder, and no circle of files calling each
+# other (from the objects' symbols). Part of make test: nm over the
+# library's objects, under a second.
 check-layers: $(LIB)
 	python3 tests/check_layers.py $(BUILD)
 
@@ -318,9 +319,9 @@ run: $(BIN)
 # header is the compiler's own x86 intrinsics, in the vertex stage's wide
 # twin only (no library: the compiler turns them into instructions).
 check-core:
-	@! grep -n '#include <' $(CORE_SRC) src/render/*.h include/3dgen/*.h | \
+	@! grep -n '#include <' $(CORE_SRC) src/render/*.h src/render/fast/*.h include/3dgen/*.h | \
 	  grep -v -E '<(stddef|stdint|stdlib|string|math|float|stdio|limits|errno|stdarg|ctype|stdatomic)\.h>' | \
-	  grep -v -E '^src/render/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
+	  grep -v -E '^src/render/fast/vertex_wide\.c:[0-9]+:#include <immintrin\.h>$$' \
 	  || (echo "core includes a non-standard header"; exit 1)
 
 # make install PREFIX=/usr DESTDIR=/tmp/pkg: every file lands under

@@ -1,4 +1,4 @@
-/* Occlusion culling (src/render/occlusion.c): it skips what is hidden, and
+/* Occlusion culling (src/render/fast/occlusion.c): it skips what is hidden, and
  * skipping never changes a pixel. */
 #include "support.h"
 
@@ -426,9 +426,9 @@ static void test_grid_draws_match_indexed_draws(void **state)
         memcpy(indexed, d.fb.color, pixels * 4);
         tg_frame_stats before = ctx->stats;
         for (int way = GRIDS; way <= BOUNDED_GRIDS; way++) {
-            size_t rounds = ctx->batch_rounds;
+            size_t rounds = tg_batch_rounds(ctx);
             draw_wall(ctx, t, way, style.background);
-            resumed += ctx->batch_rounds - rounds;
+            resumed += tg_batch_rounds(ctx) - rounds;
             assert_memory_equal(d.fb.color, indexed, pixels * 4);
             assert_int_equal(ctx->stats.submitted, before.submitted);
             assert_int_equal(ctx->stats.drawn, before.drawn);
@@ -437,7 +437,7 @@ static void test_grid_draws_match_indexed_draws(void **state)
         assert_true(before.drawn > 1000);
     }
     /* Inside views after outside ones: grid parts ran out of the room the
-     * outside shares gave them, and were resumed (bands.c). */
+     * outside shares gave them, and were resumed (src/render/fast/batch.c). */
     assert_true(resumed > 0);
     /* Grid parts light their vertices themselves: the same colours with
      * one-sided lighting (the thesis's preset), flat shading, no lighting,

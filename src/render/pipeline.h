@@ -1,23 +1,27 @@
-/* The data that flows between the pipeline stages, in pipeline order.
- * Internal to src/render/; the public API is include/3dgen/render.h.
+/* The data that flows between the pipeline stages, in pipeline order, and
+ * the reference stages' functions. Internal to src/render/; the public API
+ * is include/3dgen/render.h.
  *
- *   vertex.c     object -> eye -> clip space, lighting (light.c)   -> tg_clip_vertex
- *   cache.c      a mesh's vertices, each through vertex.c once
- *   assemble.c   triangles, polygon fans, lines                    -> primitives
- *   clip.c       homogeneous clipping (near, far, guard band)      -> tg_clip_vertex polygon
- *   viewport.c   perspective divide, viewport, image rows          -> tg_window_vertex
- *   setup.c      fixed-point snap, facing, culling, edge functions -> tg_triangle
- *   raster.c     top-left rule coverage of pixel centres           -> fragments
- *   fragment.c   interpolation, depth test, colour write           -> tg_framebuffer
- *   line.c       lines (wireframe stage, layout window)
- *   bands.c      batches of draws in phases, then stripes of 16 rows (any thread count)
- *   occlusion.c  skipping chunks hidden behind what is already drawn
+ *   context.c     the state, its defaults, memory and tasks       -> tg_context
+ *   vertex.c      object -> eye -> clip space, lighting (light.c) -> tg_clip_vertex
+ *   assemble.c    triangles, polygon fans, lines                  -> primitives
+ *   clip.c        homogeneous clipping (near, far, guard band)    -> tg_clip_vertex polygon
+ *   viewport.c    perspective divide, viewport, image rows        -> tg_window_vertex
+ *   setup.c       fixed-point snap, facing, culling, edge functions -> tg_triangle
+ *   raster.c      top-left rule coverage of pixel centres         -> fragments
+ *   fragment.c    interpolation, depth test, colour write         -> tg_framebuffer
+ *   line.c        lines (wireframe stage, layout window)
+ *   framebuffer.c the buffers and the frame's clear
  *
- * With ctx->pipeline == TG_PIPELINE_REFERENCE a mesh draw takes each
- * triangle through vertex.c, clip.c, viewport.c, setup.c, raster.c and
- * fragment.c on its own (assemble.c's draw_part_reference); cache.c,
- * bands.c, occlusion.c and vertex_wide.c are the fast path's twins of
- * those stages, held to the same bits by tests/test_pipeline.c.
+ * These make the reference path: with ctx->pipeline ==
+ * TG_PIPELINE_REFERENCE a mesh draw takes each triangle through vertex.c,
+ * clip.c, viewport.c, setup.c, raster.c and fragment.c on its own
+ * (assemble.c, tg_draw_part_reference). The files of fast/ are the fast
+ * path's twins of these stages (the vertex cache, batches drawn in
+ * phases and stripes, occlusion culling, wide lanes), held to the same
+ * bits by tests/test_pipeline.c. The fast ones call these, never the
+ * reverse (make check-layers): the mesh draws' entry points, which choose
+ * the path, are fast/draw.c's.
  */
 #ifndef TG_PIPELINE_H
 #define TG_PIPELINE_H
@@ -26,9 +30,11 @@
 #include <stdint.h>
 
 #include "3dgen/render.h"
+#include "state.h"
 
-/* Occlusion tiles and the batched path's stripes are both this many rows,
- * so that a tile's rows are drawn by one task. */
+/* Rows and columns of an occlusion tile (fast/occlusion.c). The batched
+ * path's stripes are whole tiles (two: fast/batch.h, STRIPE_ROWS), so
+ * that a tile's rows are drawn by one task. */
 #define TG_TILE 16
 
 #define TG_DEPTH_FRACTION 20
@@ -70,7 +76,7 @@ typedef struct tg_window_vertex {
  * image (positive area with y down), edge function coefficients. The
  * fields the rows and spans of most triangles read come first, together:
  * a batch's triangles can outgrow the core's cache between set-up and the
- * stripes (measured: the same inside, up to 5% less time at full detail). */
+ * stripes. */
 typedef struct tg_triangle {
     int64_t x[3], y[3];        /* snapped, in 1/TG_SUBPIXEL_ONE pixels */
     int64_t bias[3];           /* 0 on a top or left edge, -1 elsewhere (fill rule) */
@@ -177,6 +183,31 @@ typedef void (*tg_emit_fn)(void *sink, const tg_triangle *t);
 void tg_draw_clip_polygon(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking);
 void tg_clip_and_emit(tg_context *ctx, const tg_clip_planes *planes, const tg_clip_vertex *v, int n, int provoking,
                       tg_emit_fn emit, void *sink);
+int tg_is_finite_vertex(const tg_clip_vertex *v);
+/* Runs a draw's fill now and takes the triangles it did not write off the
+ * frame's count; returns those it wrote. */
+size_t tg_fill_now(tg_context *ctx, const tg_fill *fill, size_t triangle_count);
+/* What a mesh draw knows of a grid (tg_draw_grid_part): sides 0 if it is
+ * not one; `batched`: the batch may draw it without reading its indices;
+ * `inside`: tg_draw_grid_part_bounded's; `arc`: its quads left out. */
+typedef struct tg_grid_shape { size_t sides; int batched, inside; tg_quad_arc arc; } tg_grid_shape;
+/* Is triangle t of a grid of rings of n vertices from first_triangle in a
+ * quad of the arc left out? */
+static inline int tg_grid_left_out(tg_quad_arc arc, size_t n, size_t first_triangle, size_t t)
+{
+    size_t k = (t - first_triangle) / 2 % n;
+    return (k + n - arc.first % n) % n < arc.count;
+}
+/* The triangles a draw submits (counted in ctx->stats): all of them but
+ * the quads a grid leaves out. */
+static inline size_t tg_part_submitted(size_t triangle_count, size_t vertex_count, tg_grid_shape g)
+{
+    return triangle_count - (g.sides ? 2 * g.arc.count * (vertex_count / g.sides - 1) : 0);
+}
+/* A mesh draw on the reference path, its ranges checked (the mesh draws'
+ * entry points, fast/draw.c, choose the path). */
+int tg_draw_part_reference(tg_context *ctx, const tg_mesh *mesh, size_t first_vertex, size_t vertex_count,
+                           size_t first_triangle, size_t triangle_count, const tg_fill *fill, tg_grid_shape g);
 /* clip.c: the planes, once per draw; a vertex's outcode (bit i: outside
  * plane i); the clipped polygon's vertex count (0 if nothing is left). */
 void tg_clip_planes_for(const tg_context *ctx, tg_clip_planes *out);
@@ -192,20 +223,29 @@ void tg_window_snapped(const tg_context *ctx, const tg_clip_run *run, int32_t sx
                        double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* The same for a run whose every point is inside the clip planes (w > 0,
  * x and y within the guard band) when tg_window_within_snap_limit holds:
- * the clamp could change nothing, and is left out (15% less time). */
+ * the clamp could change nothing, and is left out. */
 int tg_window_within_snap_limit(const tg_context *ctx);
 void tg_window_snapped_inside(const tg_context *ctx, const tg_clip_run *run, int32_t sx[TG_VERTEX_RUN],
                               int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN], double inv_w[TG_VERTEX_RUN]);
 /* framebuffer.c: rows [r0, r1) of a pending tg_clear done (a raster
- * stripe's task, just before it draws them; the caller marks the clear
- * done once every stripe's task has run). */
+ * stripe's task, just before it draws them), and the clear marked done
+ * once every stripe's task has run. */
 void tg_clear_pending_rows(const tg_context *ctx, int r0, int r1);
+void tg_clear_pending_done(tg_context *ctx);
 
-/* vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
+/* fast/vertex_wide.c: tg_vertex_positions and then tg_window_snapped_inside
  * for the n <= TG_VERTEX_RUN points at `positions`, a run inside the clip
  * volume; the outputs past them are those of the first point. Four
  * vertices at a time, to the same bits, where ctx->wide_vertex is set (and
- * tg_wide_vertex_available); else the scalar code. */
+ * tg_wide_vertex_available); else the scalar code. The wide lanes are
+ * built with AVX2 on x86-64 with GCC or Clang (TG_WIDE_LANES), and
+ * context.c's tg_wide_vertex_available says whether this processor runs
+ * them (the default of ctx->wide_vertex). */
+#if (defined(__x86_64__) || defined(_M_X64)) && (defined(__GNUC__) || defined(__clang__)) && !defined(TG_NO_WIDE)
+#define TG_WIDE_LANES 1
+#else
+#define TG_WIDE_LANES 0
+#endif
 int tg_wide_vertex_available(void);
 void tg_vertex_window_inside(const tg_context *ctx, const tg_transform *xf, const float *positions, size_t n,
                              int32_t sx[TG_VERTEX_RUN], int32_t sy[TG_VERTEX_RUN], double z[TG_VERTEX_RUN],
@@ -281,10 +321,6 @@ void tg_triangle_span(const tg_context *ctx, const tg_triangle *t, int row, int 
  * tg_plane_walk_start returns 0 (use tg_triangle_span) when it does not
  * apply. The same numbers as tg_triangle_span, pixel for pixel. */
 typedef struct tg_plane_walk { int64_t z, c[4]; } tg_plane_walk;
-/* The occlusion map's tiles under the box of t in rows [first_row,
- * last_row] are to be read again: once per triangle and stripe, before
- * its spans are drawn (occlusion.c). */
-void tg_mark_rows(const tg_context *ctx, const tg_triangle *t, int first_row, int last_row);
 int tg_plane_walk_start(const tg_context *ctx, const tg_triangle *t, int first_row, tg_plane_walk *w);
 void tg_plane_span(const tg_context *ctx, const tg_triangle *t, const tg_plane_walk *w, int row, int x0, int x1);
 static inline void tg_plane_walk_down(const tg_triangle *t, tg_plane_walk *w)
