@@ -90,7 +90,7 @@ endif
 SHARED ?= $(if $(EXE),no,yes)
 DIST_SHLIB := $(if $(filter yes,$(SHARED)),$(DIST)/$(SHLIB))
 
-.PHONY: lib install uninstall bench bench-compare lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis check-layers clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
+.PHONY: lib install uninstall bench bench-compare lod-sweep all test test-programs asan tsan memcheck check-determinism check-thesis check-layers check-sizes clean check-core data golden-matrix run docs-images fuzz fuzz-smoke
 all: $(BIN) $(GEN)
 
 # The sample digestive models are generated (src/tools/gen_digestive.c).
@@ -197,6 +197,12 @@ check-thesis: $(BIN) $(BUILD)/thesis-compare
 # the objects' symbols). Not yet in .ci/run: the renderer still has one.
 check-layers: $(LIB)
 	python3 tests/check_layers.py $(BUILD)
+
+# The style's sizes (tests/check_sizes.py): no file of src/ or include/ over
+# 400 lines, no C function over 80. Not yet in make test: some folders are
+# still being split.
+check-sizes:
+	python3 tests/check_sizes.py .
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
 # (make asan CC=clang for clang's).
