@@ -1,0 +1,101 @@
+/* What the parts of the tube's build share (tube.c runs them in order):
+ * the builder, which writes the mesh's vertices and triangles in the
+ * order of their layouts, the stats of the rings of shared vertices, the
+ * mesh's size, and each part's entry. Internal to src/model/. */
+#ifndef TG_TUBE_BUILDER_H
+#define TG_TUBE_BUILDER_H
+
+#include <stddef.h>
+
+#include "rings.h"
+
+#define SEED_PATCHES 5  /* quads a marked segment draws: four of its own, one left over (tube_marks.c) */
+
+/* What the chunks and the mesh's box need of a ring of shared vertices
+ * (tube_wall.c's note_ring): its box, and the largest squared step between
+ * neighbouring positions (step2) and normals (turn2) around it. */
+typedef struct ring_stats { tg_bounds box; float step2, turn2; } ring_stats;
+
+typedef struct tube_builder {
+    const tg_tube_options *opt;
+    int n;                    /* sides */
+    double *cosines, *sines;  /* at 360 k / n degrees */
+    tg_tube *t;
+    size_t v, tri;            /* next vertex, next triangle */
+    dvec3 *face_cur, *face_next;  /* seed face normals of this segment and the next */
+    struct ring_stats *ring_stats;  /* shared ring vertices: one per ring (note_ring), else NULL */
+} tube_builder;
+
+typedef struct { size_t vertices, triangles, marks, chunks; } mesh_size;
+
+/* One shared vertex per ring side: smooth normals and ring colours. */
+static inline int tg_shared_vertices(const tg_tube_options *o) { return o->normals == TG_NORMALS_SMOOTH && o->ring_colors; }
+
+static inline dvec3 ring_point(const tg_ring *r, double c, double s)
+{
+    return dv_add(r->centre, dv_add(dv_scale(r->u, c), dv_scale(r->v, s)));
+}
+
+static inline dvec3 ring_vertex(const tube_builder *b, const tg_ring *r, int k)
+{
+    k %= b->n;
+    return ring_point(r, b->cosines[k], b->sines[k]);
+}
+
+static inline void store_vertex(tg_tube *t, size_t i, dvec3 p, dvec3 n, const float rgb[3])
+{
+    t->positions[3 * i] = (float)p.x, t->positions[3 * i + 1] = (float)p.y, t->positions[3 * i + 2] = (float)p.z;
+    t->normals[3 * i] = (float)n.x, t->normals[3 * i + 1] = (float)n.y, t->normals[3 * i + 2] = (float)n.z;
+    t->colors[4 * i] = rgb[0], t->colors[4 * i + 1] = rgb[1], t->colors[4 * i + 2] = rgb[2];
+    t->colors[4 * i + 3] = 1.0f;
+}
+
+static inline void store_quad(tg_tube *t, size_t tri, size_t a, size_t bb, size_t c, size_t d)
+{
+    uint32_t *idx = t->indices + 3 * tri;
+    idx[0] = (uint32_t)a, idx[1] = (uint32_t)bb, idx[2] = (uint32_t)c;
+    idx[3] = (uint32_t)a, idx[4] = (uint32_t)c, idx[5] = (uint32_t)d;
+}
+
+/* The same, at the builder's next vertex and triangle (the layouts built in order). */
+static inline size_t emit_vertex(tube_builder *b, dvec3 p, dvec3 n, const float rgb[3])
+{
+    size_t i = b->v++;
+    store_vertex(b->t, i, p, n, rgb);
+    return i;
+}
+
+static inline void emit_quad(tube_builder *b, size_t a, size_t bb, size_t c, size_t d)
+{
+    store_quad(b->t, b->tri, a, bb, c, d);
+    b->tri += 2;
+}
+
+/* tube_size.c: the mesh's size before it is built. */
+int tg_make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *rings);
+int tg_count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *counts);
+mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o);
+void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, tg_error *err);
+
+/* tube_wall.c: the wall of a path of m rings; 0, or -1 out of memory. */
+int tg_wall_build(tube_builder *b, const tg_ring *rings, size_t m);
+/* tube_marks.c: the reference marks of a path whose wall starts at vertex wall. */
+void tg_marks_build(tube_builder *b, const tg_ring *rings, size_t m, size_t wall);
+
+/* tube_chunks.c: the chunks of a path whose wall was built from vertex
+ * v_start and triangle t_start on; one chunk of the given ranges. */
+void tg_chunks_lay(tube_builder *b, const tg_ring *rings, size_t m, size_t v_start, size_t t_start);
+tg_chunk *tg_chunk_add(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1);
+/* tube_chunk_bounds.c: every chunk's sphere and skip errors, once all
+ * vertices are stored (rings: the ring stats, or NULL). */
+void tg_chunks_finish(tg_tube *t, const tg_executor *executor, const ring_stats *rings);
+/* tube_repeats.c: tg_chunk.repeats. */
+void tg_chunks_mark_repeats(tg_tube *t);
+
+/* tube_box.c: the box of vertices [v0, v1) (v0 < v1), of two boxes, and
+ * the mesh's (0, or -1 out of memory). */
+tg_bounds tg_vertex_box(const tg_tube *t, size_t v0, size_t v1);
+tg_bounds tg_box_union(tg_bounds a, tg_bounds b);
+int tg_tube_box(tg_tube *t, const tg_executor *executor, const ring_stats *rings, size_t wall_vertices);
+
+#endif
