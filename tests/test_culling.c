@@ -321,7 +321,7 @@ static void test_inner_wall_culling_keeps_the_image(void **state)
             culled_views++;
             assert_true(drawn * 10 < ctx->stats.drawn * 7);
             /* the far side is not even submitted; at full detail, where the
-             * far side is one arc of sides for a whole chunk (lod.c), less of
+             * far side is one arc of sides for a whole chunk (far_arcs.c), less of
              * it where chunks turn from the eye, but up to a third in views
              * across the tube */
             if (style.lod) assert_true(submitted * 20 < ctx->stats.submitted * 17);
@@ -382,7 +382,7 @@ static tg_view grid_test_view(int k)
  * on three, and when parts run out of item room and are resumed; and so
  * do grids that give a bounding sphere (tg_draw_grid_part_bounded, the
  * clip-plane tests left out where the sphere is inside), with each way of
- * lighting. And the wall's indices are the grid's: tube.c and the grid
+ * lighting. And the wall's indices are the grid's: tube_wall.c and the grid
  * agree. */
 static void test_grid_draws_match_indexed_draws(void **state)
 {

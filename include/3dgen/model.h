@@ -148,8 +148,8 @@ typedef struct tg_chunk {
     /* Where lod_ok: the largest distance between neighbouring vertices of a
      * ring (sides k and k + 1, and the last and the first), and the largest
      * length of the difference of their normals, so that what changes
-     * smoothly around a ring can be bounded between samples (lod.c's far
-     * side at full detail). */
+     * smoothly around a ring can be bounded between samples (far_arcs.c:
+     * the far side at full detail). */
     float side_step, side_turn;
     tg_vec3 axis;            /* unit vector from its first ring centre to its last (0 if they meet) */
     /* +1 if its wall is seen counter-clockwise from outside the tube, -1
@@ -158,7 +158,7 @@ typedef struct tg_chunk {
      * such a wall, its inner face shows only through the tube's open ends
      * (lod.c). */
     int outward;
-    /* For skipping rings (lod.c), with ring step 2, 4 and 8 (level k for
+    /* For skipping rings (lod_detail.c), with ring step 2, 4 and 8 (level k for
      * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the
      * strips drawn instead, at most (sampled around each ring, each skipped
      * vertex against the point between the kept ones): in position (units
@@ -188,7 +188,7 @@ typedef struct tg_tube {
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;
     int sides;               /* each segment is sides quads, 2 triangles each */
-    /* For the level of detail (src/scene/lod.c): with shared ring vertices,
+    /* For the level of detail (src/scene/lod_mesh.c): with shared ring vertices,
      * every coarse_step[k]-th wall vertex's position and normal, side by
      * side (vertex v, a multiple of the step, at v / step), so that a chunk
      * drawn with that side step reads them in order, not one cache line

@@ -1,0 +1,88 @@
+/* What the parts of tg_render_chunks share (lod.c draws the chunks in
+ * view, nearest first; lod_detail.c chooses how much of each to draw,
+ * lod_mesh.c copies that much into the frame's own mesh, far_arcs.c
+ * leaves out the far side at full detail). Internal to src/scene/. */
+#ifndef TG_SCENE_LOD_H
+#define TG_SCENE_LOD_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "3dgen/scene.h"
+
+/* How much of a chunk to draw: every side_step-th vertex of its rings, and
+ * every ring_step-th ring (its first and last rings always). */
+typedef struct { int side_step, ring_step; } lod_detail;
+
+/* Drawing order: nearest chunk first, so that occlusion culling has walls
+ * in the depth buffer to test the farther chunks against. The marks stay
+ * last, as the thesis draws them after the wall. Ties go by index, so the
+ * order is a function of the view alone. */
+typedef struct { double distance; size_t index; } chunk_order;
+
+/* The frame's own mesh: the vertices each drawn chunk uses, copied side by
+ * side (a coarse chunk uses every 8th vertex of every 2nd ring: reaching
+ * them in the tube's arrays would cost a cache miss each, in the vertex
+ * stage and again in triangle setup), and their triangles. Sized before the
+ * first draw and never moved, as a batch keeps pointers into it until
+ * tg_end_batch. */
+typedef struct frame_mesh {
+    const tg_mesh *tube;
+    float *positions, *normals, *colors;
+    uint32_t *indices;
+    size_t vertices, triangles;  /* used so far */
+    tg_mesh mesh;                /* the arrays, as a mesh to draw */
+} frame_mesh;
+
+/* A chunk's copy, made when its batch is drawn (tg_draw_mesh_part_filled):
+ * the chunks of a batch are copied side by side on the executor's threads,
+ * each into the room tg_draw_chunk_coarse set aside for it. */
+typedef struct chunk_copy {
+    size_t chunk, v0, t0;
+    int inner_culled;    /* drawn with the inner face culled (inner_wall.c) */
+} chunk_copy;
+
+typedef struct copy_list {
+    const tg_tube *t;
+    const lod_detail *details;
+    frame_mesh *f;
+    chunk_copy *copies;  /* one per chunk drawn, in order */
+    size_t count;
+    double eye[3];       /* in the tube's coordinates */
+    int reference;       /* the reference path: the far side's quads kept (far_side) */
+} copy_list;
+
+/* The marks' chunk (after the wall): a few thousand small quads with
+ * their own vertices, copied into the frame mesh as they are. Drawing them
+ * from the tube's arrays instead would size the vertex cache for the whole
+ * tube, their vertices being its last. */
+static inline int tg_chunk_copied_whole(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles; }
+
+/* A chunk of the wall whose rings share their vertices (lod_ok): its
+ * triangles are the strips between its rings in the order
+ * tg_draw_grid_part draws them (src/model/tube_wall.c), so at full detail the renderer
+ * need not read its indices. */
+static inline int tg_chunk_is_grid(const tg_tube *t, const tg_chunk *c)
+{
+    size_t n = (size_t)t->sides, rings = (size_t)c->segments + 1;
+    return c->lod_ok && !tg_chunk_copied_whole(t, c) && c->vertex_count == rings * n && c->triangle_count == 2 * n * (rings - 1);
+}
+
+/* lod_detail.c: each chunk's detail (full detail everywhere when lod is 0;
+ * inside: the eye is inside the tube). */
+void tg_lod_details(const tg_context *ctx, const tg_tube *t, int lod, int inside, lod_detail *details);
+
+/* lod_mesh.c: room in the frame mesh for the n chunks of order (0, or -1
+ * out of memory); a chunk drawn at its detail through the copy list, or
+ * copied whole (the marks). */
+int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const lod_detail *details, const chunk_order *order,
+                       size_t n);
+int tg_draw_chunk_coarse(tg_context *ctx, size_t i, int inner_culled, copy_list *l);
+int tg_draw_chunk_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, frame_mesh *f);
+
+/* far_arcs.c: the far arcs of the wall chunks order[0, walls) whose wall
+ * winds `way` (the others' count 0), eye in the tube's coordinates. */
+void tg_far_arcs(const tg_context *ctx, const tg_tube *t, const chunk_order *order, size_t walls, int way, const double eye[3],
+                 tg_quad_arc *arcs);
+
+#endif
