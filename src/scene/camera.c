@@ -19,7 +19,13 @@
 
 tg_scene tg_scene_make(const tg_centreline *line, const tg_tube *tube)
 {
-    tg_scene s = {line, tube, tg_centreline_bounds(line), tg_v3(0, 0, 0), 0};
+    tg_scene s = {
+        .line = line,
+        .tube = tube,
+        .centres = tg_centreline_bounds(line),
+        .sphere_centre = tg_v3(0, 0, 0),
+        .sphere_radius = 0,
+    };
     const tg_bounds *b = tube ? &tube->bounds : &s.centres;
     double lo[3] = {b->min.x, b->min.y, b->min.z}, hi[3] = {b->max.x, b->max.y, b->max.z};
     double centre[3], reach = 0, shift = 0;

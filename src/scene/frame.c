@@ -205,7 +205,15 @@ static layout_frame layout_frame_for(const tg_scene *s, tg_preset preset, tg_vec
     const tg_bounds *b = &s->centres;
     tg_vec3 m = box_middle(b);
     double d = 1.5 * fabs(m.y - b->max.y);
-    layout_frame f = {tg_v3_add(m, tg_v3((float)-d, 0, 0)), m, tg_v3(-1, 0, 0), 200, 0.8f, 0, 0};
+    layout_frame f = {
+        .eye = tg_v3_add(m, tg_v3((float)-d, 0, 0)),
+        .middle = m,
+        .toward = tg_v3(-1, 0, 0),
+        .far = 200,
+        .half = 0.8f,
+        .oblique = 0,
+        .over_lines = 0,
+    };
     if (preset == TG_PRESET_SEED) return f;
     double box = tg_v3_length(tg_v3_sub(b->max, m)), reach = 1.2 * box + 0.8;
     double eye = tg_v3_length(tg_v3_sub(main_eye, m));
