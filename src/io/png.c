@@ -39,23 +39,11 @@ static int opaque(const uint8_t *rgba, int w, int h)
     return all == 255;
 }
 
-static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int level, png_failure *fail)
+/* The image through png and info, which libpng left ready: every call may
+ * longjmp out (on_png_error). */
+static void write_image(png_structp png, png_infop info, FILE *f, const uint8_t *rgba, int w, int h, int level,
+                        png_bytep *rows)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
-    if (!png) return -1;
-    png_infop info = png_create_info_struct(png);
-    png_bytep *rows = malloc((size_t)h * sizeof *rows);
-    if (!info || !rows) {
-        free(rows);
-        png_destroy_write_struct(&png, info ? &info : NULL);
-        snprintf(fail->message, sizeof fail->message, "out of memory");
-        return -1;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        free(rows);
-        png_destroy_write_struct(&png, &info);
-        return -1;
-    }
     png_init_io(png, f);
     png_set_compression_level(png, level);
     /* At the fast levels (3dgen fly), no row filter: libpng's adaptive
@@ -72,9 +60,24 @@ static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int leve
     if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  /* on writing: drop the 4th byte of each pixel */
     png_write_image(png, rows);
     png_write_end(png, NULL);
+}
+
+static int write_png_stream(FILE *f, const uint8_t *rgba, int w, int h, int level, png_failure *fail)
+{
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
+    if (!png) return -1;
+    png_infop info = png_create_info_struct(png);
+    png_bytep *rows = malloc((size_t)h * sizeof *rows);
+    int rc = -1;  /* set only once nothing can longjmp, so it needs no volatile (C11 7.13.2.1) */
+    if (!info || !rows) {
+        snprintf(fail->message, sizeof fail->message, "out of memory");
+    } else if (!setjmp(png_jmpbuf(png))) {
+        write_image(png, info, f, rgba, w, h, level, rows);
+        rc = 0;
+    }
     free(rows);
-    png_destroy_write_struct(&png, &info);
-    return 0;
+    png_destroy_write_struct(&png, info ? &info : NULL);
+    return rc;
 }
 
 int tg_png_write_with(const char *path, const uint8_t *rgba, int w, int h, int level, const tg_temp_hook *hook,
@@ -96,24 +99,12 @@ int tg_png_write(const char *path, const uint8_t *rgba, int w, int h, int level,
     return tg_png_write_with(path, rgba, w, h, level, NULL, err, n);
 }
 
-static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
+/* The image through png and info into *pixels and *rows, which it
+ * allocates: every call may longjmp out (on_png_error), leaving them for
+ * the caller to free. */
+static void read_image(png_structp png, png_infop info, FILE *f, tg_image *out, uint8_t *volatile *pixels,
+                       png_bytep *volatile *rows)
 {
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
-    if (!png) return -1;
-    png_infop info = png_create_info_struct(png);
-    /* volatile: both change after setjmp and are freed after a longjmp (C11 7.13.2.1) */
-    png_bytep *volatile rows = NULL;
-    uint8_t *volatile pixels = NULL;
-    if (!info) {
-        png_destroy_read_struct(&png, NULL, NULL);
-        return -1;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        free(rows);
-        free(pixels);
-        png_destroy_read_struct(&png, &info, NULL);
-        return -1;
-    }
     png_init_io(png, f);
     png_read_info(png, info);
     png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
@@ -125,18 +116,37 @@ static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
     png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
     png_set_interlace_handling(png);
     png_read_update_info(png, info);
-    pixels = malloc((size_t)w * h * 4u);
-    rows = malloc(h * sizeof *rows);
-    if (!pixels || !rows) png_error(png, "out of memory");
-    for (png_uint_32 y = 0; y < h; y++) rows[y] = pixels + (size_t)y * w * 4u;
-    png_read_image(png, rows);
+    *pixels = malloc((size_t)w * h * 4u);
+    *rows = malloc(h * sizeof **rows);
+    if (!*pixels || !*rows) png_error(png, "out of memory");
+    for (png_uint_32 y = 0; y < h; y++) (*rows)[y] = *pixels + (size_t)y * w * 4u;
+    png_read_image(png, *rows);
     png_read_end(png, NULL);
-    free(rows);
-    png_destroy_read_struct(&png, &info, NULL);
     out->width = (int)w;
     out->height = (int)h;
-    out->rgba = pixels;
-    return 0;
+}
+
+static int read_png_stream(FILE *f, tg_image *out, png_failure *fail)
+{
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, fail, on_png_error, on_png_warning);
+    if (!png) return -1;
+    png_infop info = png_create_info_struct(png);
+    /* volatile: both change after setjmp and are freed after a longjmp (C11 7.13.2.1) */
+    png_bytep *volatile rows = NULL;
+    uint8_t *volatile pixels = NULL;
+    int rc = -1;  /* set only once nothing can longjmp, so it needs no volatile */
+    /* setjmp as the whole condition of its own if (C11 7.13.1.1) */
+    if (info) {
+        if (!setjmp(png_jmpbuf(png))) {
+            read_image(png, info, f, out, &pixels, &rows);
+            out->rgba = pixels;
+            rc = 0;
+        }
+    }
+    free(rows);
+    if (rc != 0) free(pixels);
+    png_destroy_read_struct(&png, info ? &info : NULL, NULL);
+    return rc;
 }
 
 int tg_png_read(const char *path, tg_image *out, char *err, size_t n)

@@ -298,6 +298,24 @@ done:
     return rc;
 }
 
+/* Each cell a path of its own, but for the cells that repeat an earlier
+ * cell's group id (duplicate_groups). */
+static int join_cells(builder *b, tg_polylines_result *result)
+{
+    const tg_polylines *pl = b->pl;
+    unsigned char *skip = calloc(pl->cell_count, 1);
+    int rc = skip ? duplicate_groups(pl, skip, &result->duplicate_groups) : -1;
+    if (rc != 0) fail(b->err, b->name, "expected to find memory for %zu cells, found none", pl->cell_count);
+    for (size_t c = 0; c < pl->cell_count && rc == 0; c++) {
+        if (skip[c]) continue;
+        result->cells_used++;
+        for (size_t k = pl->cell_start[c]; k < pl->cell_start[c + 1] && rc == 0; k++) rc = add_point(b, pl->cell_points[k]);
+        if (rc == 0) rc = close_path(b);
+    }
+    free(skip);
+    return rc;
+}
+
 int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const tg_polylines_options *opt,
                                tg_centreline *out, tg_polylines_result *result, tg_error *err)
 {
@@ -321,19 +339,7 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
         result->cells_used = pl->cell_count;
         rc = stitch(&b);
     } else {
-        unsigned char *skip = calloc(pl->cell_count, 1);
-        if (!skip) return fail(err, name, "expected to find memory for %zu cells, found none", pl->cell_count);
-        if (duplicate_groups(pl, skip, &result->duplicate_groups) != 0) {
-            free(skip);
-            return fail(err, name, "expected to find memory for %zu cells, found none", pl->cell_count);
-        }
-        for (size_t c = 0; c < pl->cell_count && rc == 0; c++) {
-            if (skip[c]) continue;
-            result->cells_used++;
-            for (size_t k = pl->cell_start[c]; k < pl->cell_start[c + 1] && rc == 0; k++) rc = add_point(&b, pl->cell_points[k]);
-            if (rc == 0) rc = close_path(&b);
-        }
-        free(skip);
+        rc = join_cells(&b, result);
     }
     if (rc == 0 && out->path_count == 0) rc = fail(err, name, "expected a line cell with two distinct points, found none");
     out->has_color = pl->point_rgb != NULL;

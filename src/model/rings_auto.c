@@ -160,20 +160,10 @@ size_t tg_rings_auto_count(const tg_centreline *c, double sharp_bend, size_t *pe
     return total;
 }
 
-int tg_rings_auto(const tg_centreline *c, double sharp_bend, tg_ring_list *out)
+/* Every path's rings into out, which has room for them, through pts, which
+ * has room for the longest path's points. */
+static void place_rings(const tg_centreline *c, double cos_sharp, point *pts, tg_ring_list *out)
 {
-    double cos_sharp = tg_cos_deg(sharp_bend);
-    size_t most = 0, longest = 0;
-    for (size_t p = 0; p < c->path_count; p++) {
-        size_t n = path_points(c, &c->paths[p], cos_sharp, NULL);
-        most += n;
-        if (n > longest) longest = n;
-    }
-    point *pts = malloc(longest * sizeof *pts);
-    if (!pts || tg_rings_alloc(out, most, c->path_count) != 0) {
-        free(pts);
-        return -1;
-    }
     size_t total = 0;
     for (size_t p = 0; p < c->path_count; p++) {
         size_t n = path_points(c, &c->paths[p], cos_sharp, pts);
@@ -184,6 +174,20 @@ int tg_rings_auto(const tg_centreline *c, double sharp_bend, tg_ring_list *out)
     }
     out->count = total;
     out->path_total = c->path_count;
+}
+
+int tg_rings_auto(const tg_centreline *c, double sharp_bend, tg_ring_list *out)
+{
+    double cos_sharp = tg_cos_deg(sharp_bend);
+    size_t most = 0, longest = 0;
+    for (size_t p = 0; p < c->path_count; p++) {
+        size_t n = path_points(c, &c->paths[p], cos_sharp, NULL);
+        most += n;
+        if (n > longest) longest = n;
+    }
+    point *pts = malloc(longest * sizeof *pts);
+    int rc = pts && tg_rings_alloc(out, most, c->path_count) == 0 ? 0 : -1;
+    if (rc == 0) place_rings(c, cos_sharp, pts, out);
     free(pts);
-    return 0;
+    return rc;
 }

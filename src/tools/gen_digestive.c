@@ -16,11 +16,11 @@ int main(int argc, char **argv)
     }
     size_t size;
     char *text = tg_digestive_model(!strcmp(argv[1], "3d"), &size);
+    int rc = 0;
     if (!text || fwrite(text, 1, size, stdout) != size || fflush(stdout) != 0) {
         fputs("gen-digestive: cannot write the model\n", stderr);
-        free(text);
-        return 1;
+        rc = 1;
     }
     free(text);
-    return 0;
+    return rc;
 }
