@@ -589,7 +589,7 @@ static void test_line_soup_joined(void **state)
     size_t start[] = {0, 2, 4, 6, 8, 10, 12, 14};
     size_t ids[] = {4, 3, 1, 0, 5, 4, 1, 2, 3, 2, 3, 6, 7, 6};
     tg_polylines pl = soup(8, start, 7, ids, "Radius");
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {0};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;
@@ -622,7 +622,7 @@ static void test_vmtk_groups_once(void **state)
     tg_poly_array *g = tg_polylines_add_array(&pl, 1, "GroupIds", 8, 1, 4);
     double groups[] = {0, 1, 0, 2};
     memcpy(g->values, groups, sizeof groups);
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {0};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;
@@ -648,7 +648,7 @@ static void test_radius_choice(void **state)
     tg_polylines pl = soup(3, start, 1, ids, "Thickness");
     tg_poly_array *t = tg_polylines_add_array(&pl, 0, "Tangent", 7, 3, 3);
     (void)t;
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {0};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;
@@ -693,7 +693,7 @@ static void test_repeated_points_dropped(void **state)
     size_t start[] = {0, 4, 6};
     size_t ids[] = {0, 1, 1, 2, 2, 2};  /* the second cell is one point twice: no path */
     tg_polylines pl = soup(3, start, 2, ids, "Radius");
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {0};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;
@@ -714,7 +714,7 @@ static void test_surface_refused(void **state)
                             "</Piece></PolyData></VTKFile>";
     tg_polylines pl = xml_ok((const unsigned char *)T, strlen(T));
     assert_int_equal(pl.polygon_cells, 1);
-    tg_polylines_options opt = {NULL, 1};
+    tg_polylines_options opt = {.radius = 1};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;

@@ -51,6 +51,10 @@ void tg_polylines_free(tg_polylines *pl);
 typedef struct tg_polylines_options {
     const char *radius_array; /* the point array giving the radius; NULL: MaximumInscribedSphereRadius or Radius */
     double radius;            /* > 0: this radius everywhere instead of an array */
+    /* Not NULL: on success *point_of_row is a malloc'd array (free() it) of
+     * the point each row was made from, row_count entries, so that a point
+     * array can be carried onto the rows (3dgen --color-by); NULL on failure. */
+    size_t **point_of_row;
 } tg_polylines_options;
 
 typedef struct tg_polylines_result {

@@ -81,7 +81,7 @@ static int load_polylines(const cli_options *o, tg_format format, tg_centreline 
                                             : tg_vtk_xml_parse(data, size, o->file, &pl, err);
     free(data);
     if (rc != 0) return -1;
-    tg_polylines_options opt = {o->radius_array, o->radius};
+    tg_polylines_options opt = {.radius_array = o->radius_array, .radius = o->radius};
     tg_polylines_result res;
     rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
     if (rc == 0 && src) {

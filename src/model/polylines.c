@@ -135,6 +135,8 @@ typedef struct builder {
     double fixed_radius;
     tg_centreline *out;
     size_t row_cap, path_cap, path_first;
+    size_t *point_of_row, point_cap;  /* kept when the options ask for it */
+    int keep_points;
     tg_error *err;
 } builder;
 
@@ -176,8 +178,10 @@ static int add_point(builder *b, size_t i)
         if (prev->x == p[0] && prev->y == p[1] && prev->z == p[2]) return 0;
     }
     if (c->row_count >= TG_MAX_ROWS) return fail(b->err, b->name, "expected at most %u points on paths, found more", TG_MAX_ROWS);
-    if (grow((void **)&c->rows, &b->row_cap, c->row_count + 1, sizeof *c->rows) != 0)
+    if (grow((void **)&c->rows, &b->row_cap, c->row_count + 1, sizeof *c->rows) != 0 ||
+        (b->keep_points && grow((void **)&b->point_of_row, &b->point_cap, c->row_count + 1, sizeof *b->point_of_row) != 0))
         return fail(b->err, b->name, "expected to find memory for another point, found none");
+    if (b->keep_points) b->point_of_row[c->row_count] = i;
     tg_row *row = &c->rows[c->row_count++];
     memset(row, 0, sizeof *row);
     row->x = p[0], row->y = p[1], row->z = p[2];
@@ -308,7 +312,8 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
     for (size_t k = 0; k < pl->cell_start[pl->cell_count]; k++)
         if (pl->cell_points[k] >= pl->point_count)
             return fail(err, name, "expected point ids below %zu (the points) in the line cells, found %zu", pl->point_count, pl->cell_points[k]);
-    builder b = {pl, name, NULL, opt->radius, out, 0, 0, 0, err};
+    builder b = {.pl = pl, .name = name, .fixed_radius = opt->radius, .out = out, .keep_points = opt->point_of_row != NULL, .err = err};
+    if (opt->point_of_row) *opt->point_of_row = NULL;
     if (choose_radius(pl, name, opt, &b.radius, result, err) != 0) return -1;
     int rc = 0;
     if (is_soup(pl)) {
@@ -331,6 +336,11 @@ int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const t
         free(skip);
     }
     if (rc == 0 && out->path_count == 0) rc = fail(err, name, "expected a line cell with two distinct points, found none");
-    if (rc != 0) tg_centreline_free(out);
+    if (rc != 0) {
+        tg_centreline_free(out);
+        free(b.point_of_row);
+    } else if (opt->point_of_row) {
+        *opt->point_of_row = b.point_of_row;
+    }
     return rc;
 }

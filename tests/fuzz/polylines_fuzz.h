@@ -16,7 +16,7 @@ static int fuzz_polylines(polylines_reader read, const uint8_t *data, size_t siz
     tg_error err;
     if (read(data, size, "fuzz", &pl, &err) != 0) return 0;
     for (int fixed = 0; fixed < 2; fixed++) {
-        tg_polylines_options opt = {NULL, fixed ? 1.0 : 0.0};
+        tg_polylines_options opt = {.radius = fixed ? 1.0 : 0.0};
         tg_polylines_result res;
         tg_centreline c;
         if (tg_polylines_to_centreline(&pl, "fuzz", &opt, &c, &res, &err) == 0) {
