@@ -1,5 +1,5 @@
-/* The colour maps and scales (3dgen/colormap.h), and the rows' values and
- * colours, without the command. */
+/* The colour maps and scales (3dgen/colormap.h), the rows' values and
+ * colours, and the up axis's turns (3dgen/scene.h), without the command. */
 #include "support.h"
 
 #include <math.h>
@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "3dgen/colormap.h"
+#include "3dgen/scene.h"
 #include "model/colormap_data.h"
 
 static void assert_color(tg_color c, double r, double g, double b)
@@ -107,6 +108,26 @@ static void test_rows_get_their_values_and_colours(void **state)
     tg_centreline_free(&c);
 }
 
+/* The up axis's turns: y is nothing; z and x take y there, are undone
+ * exactly, and turn a box into the box of the turned corners. */
+static void test_up_axis_turns(void **state)
+{
+    (void)state;
+    tg_vec3 p = tg_v3(1.5f, -2, 7);
+    tg_vec3 y = tg_up_to_world(TG_UP_Y, p), z = tg_up_to_world(TG_UP_Z, tg_v3(0, 1, 0)), x = tg_up_to_world(TG_UP_X, tg_v3(0, 1, 0));
+    assert_true(y.x == p.x && y.y == p.y && y.z == p.z);
+    assert_true(z.x == 0 && z.y == 0 && z.z == 1 && x.x == 1 && x.y == 0 && x.z == 0);
+    for (tg_up up = TG_UP_Y; up <= TG_UP_Z; up++) {
+        tg_vec3 back = tg_up_from_world(up, tg_up_to_world(up, p));
+        assert_true(back.x == p.x && back.y == p.y && back.z == p.z);
+    }
+    tg_vec3 front = tg_up_to_world(TG_UP_Z, tg_v3(0, 0, -1));  /* the front eye's side: -y */
+    assert_true(front.x == 0 && front.y == -1 && front.z == 0);
+    tg_bounds b = {tg_v3(-1, -2, -3), tg_v3(4, 5, 6)};
+    tg_bounds t = tg_up_bounds_from_world(TG_UP_X, b);  /* (x', y', z') = (-y, x, z) */
+    assert_true(t.min.x == -5 && t.max.x == 2 && t.min.y == -1 && t.max.y == 4 && t.min.z == -3 && t.max.z == 6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -114,6 +135,7 @@ int main(void)
         cmocka_unit_test(test_maps_are_linear_between_entries),
         cmocka_unit_test(test_scale_places_values),
         cmocka_unit_test(test_rows_get_their_values_and_colours),
+        cmocka_unit_test(test_up_axis_turns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -11,6 +11,18 @@
 
 typedef enum { TG_VIEW_INTERNAL, TG_VIEW_FRONT, TG_VIEW_BACK, TG_VIEW_LEFT, TG_VIEW_RIGHT, TG_VIEW_CUSTOM } tg_view_kind;
 
+/* Which world axis is up (3dgen --up): y, the thesis's, unless told. The
+ * views of a model whose up is x or z are the thesis's views of the model
+ * turned so that axis points where y did (src/scene/up_axis.c):
+ *   up   front eye   back   left   right   internal camera's up
+ *   y    -z          +z     +x     -x      (0, 1, 1)
+ *   z    -y          +y     -x     +x      (0, 1, 1)
+ *   x    -z          +z     -y     +y      (1, 0, 1)
+ * so that from the front, up is up and the remaining axis runs across the
+ * image (x to the left with y up, as the thesis's; x to the right with z
+ * up, as CAD programs' front views; y to the right with x up). */
+typedef enum { TG_UP_Y, TG_UP_X, TG_UP_Z } tg_up;
+
 typedef struct tg_view {
     tg_view_kind kind;
     size_t path;          /* internal: which path */
@@ -22,6 +34,7 @@ typedef struct tg_view {
     double rotate[3];     /* model spin about the world X, Y and Z axes, degrees */
     tg_vec3 eye, aim, up; /* TG_VIEW_CUSTOM */
     double fovy;          /* degrees; the thesis uses 90 */
+    tg_up up_axis;        /* the world's up for the external, layout and internal cameras */
 } tg_view;
 
 typedef enum { TG_PRESET_DEFAULT, TG_PRESET_SEED } tg_preset;
@@ -63,6 +76,13 @@ tg_view tg_view_start(void);                 /* --at 1: the thesis's start view 
 tg_style tg_style_for(tg_preset preset);
 /* Mesh options of a preset for this file (seed: thesis normals and colours). */
 tg_tube_options tg_preset_tube_options(tg_preset preset, const tg_centreline *line);
+
+/* A direction or point of the thesis's frame (y up) in the world whose up
+ * is `up`, and back: a turn that only swaps and negates coordinates, so it
+ * is exact, and nothing at all for TG_UP_Y. */
+tg_vec3 tg_up_to_world(tg_up up, tg_vec3 v);
+tg_vec3 tg_up_from_world(tg_up up, tg_vec3 v);
+tg_bounds tg_up_bounds_from_world(tg_up up, tg_bounds world);
 
 /* Eye, aim and up of a view (program-facts.md, "Camera and windows"). */
 tg_camera tg_view_camera(const tg_scene *scene, const tg_view *view);

@@ -10,7 +10,9 @@
  * The thesis's external distances suit its models of about 10 units; the
  * default preset instead frames the model's bounding sphere from the same
  * four sides (tg_style_camera), so a model in metres or micrometres, or one
- * with no height, is seen whole.
+ * with no height, is seen whole. With another axis up (--up), every camera
+ * is the one of the model turned so that axis points where y does
+ * (up_axis.c).
  */
 #include "3dgen/scene.h"
 
@@ -74,20 +76,22 @@ static tg_vec3 mid(const tg_bounds *b)
     return tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
 }
 
-static tg_camera external_camera(const tg_scene *s, tg_view_kind kind)
+/* The thesis's placement, worked out in its frame (y up) and turned into
+ * the world whose up is the view's (up_axis.c). */
+static tg_camera external_camera(const tg_scene *s, const tg_view *v)
 {
-    const tg_bounds *b = &s->centres;
-    tg_vec3 m = mid(b);
-    float back_off = (b->max.y - b->min.y) / 2 + 2;
-    float side = 1.5f * fabsf(m.y - b->max.y);
+    tg_bounds b = tg_up_bounds_from_world(v->up_axis, s->centres);
+    tg_vec3 m = mid(&b);
+    float back_off = (b.max.y - b.min.y) / 2 + 2;
+    float side = 1.5f * fabsf(m.y - b.max.y);
     tg_camera c = {m, m, tg_v3(0, 1, 0)};
-    switch (kind) {
-    case TG_VIEW_FRONT: c.eye = tg_v3(m.x, m.y, b->min.z - back_off); break;
-    case TG_VIEW_BACK: c.eye = tg_v3(m.x, m.y, b->max.z + back_off); break;
+    switch (v->kind) {
+    case TG_VIEW_FRONT: c.eye = tg_v3(m.x, m.y, b.min.z - back_off); break;
+    case TG_VIEW_BACK: c.eye = tg_v3(m.x, m.y, b.max.z + back_off); break;
     case TG_VIEW_LEFT: c.eye = tg_v3(m.x + side, m.y, m.z); break;
     default: c.eye = tg_v3(m.x - side, m.y, m.z); break;
     }
-    return c;
+    return (tg_camera){tg_up_to_world(v->up_axis, c.eye), tg_up_to_world(v->up_axis, c.aim), tg_up_to_world(v->up_axis, c.up)};
 }
 
 /* The thesis's four sides: the direction from the model to the eye. */
@@ -111,8 +115,8 @@ static tg_camera framed_camera(const tg_scene *s, const tg_view *v, double aspec
     double t = tg_sin_deg(half) / tg_cos_deg(half);
     if (aspect < 1) t *= aspect;
     double distance = FRAME_MARGIN * s->sphere_radius * sqrt(1 + t * t) / t;
-    tg_vec3 m = s->sphere_centre, side = external_side(v->kind);
-    tg_camera c = {m, m, tg_v3(0, 1, 0)};
+    tg_vec3 m = s->sphere_centre, side = tg_up_to_world(v->up_axis, external_side(v->kind));
+    tg_camera c = {m, m, tg_up_to_world(v->up_axis, tg_v3(0, 1, 0))};
     c.eye = tg_v3((float)(m.x + side.x * distance), (float)(m.y + side.y * distance), (float)(m.z + side.z * distance));
     return c;
 }
@@ -167,7 +171,7 @@ tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
     case TG_VIEW_INTERNAL:
         c.eye = path_point(s, v->path, v->at);
         c.aim = path_point(s, v->path, v->at + 1.0);
-        c.up = tg_v3(0, 1, 1);
+        c.up = tg_up_to_world(v->up_axis, tg_v3(0, 1, 1));
         if (v->look_back) {
             tg_vec3 t = c.eye;
             c.eye = c.aim;
@@ -178,7 +182,7 @@ tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
         c.eye = v->eye, c.aim = v->aim, c.up = v->up;
         break;
     default:
-        c = external_camera(s, v->kind);
+        c = external_camera(s, v);
     }
     if (v->kind == TG_VIEW_INTERNAL && (v->turn[0] != 0 || v->turn[1] != 0)) c.aim = turned_aim(&c, v->turn);
     /* gluLookAt is undefined when up is parallel to the view direction; the

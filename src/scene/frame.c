@@ -187,9 +187,13 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
  * eye on the model); paths in 3D (files without the thesis's angle column)
  * are seen from a corner of their box, so that depth shows, with the
  * square facing that eye and drawn over the lines, as a marker should,
- * and nearer than mid it shrinks to keep the size it has at mid on screen. */
+ * and nearer than mid it shrinks to keep the size it has at mid on screen.
+ *
+ * Either, with another axis up (--up x or z): the same of the model turned
+ * so that axis points where y does, turned back. */
 typedef struct layout_frame {
     tg_vec3 eye, middle, toward;  /* the layout camera, what it looks at, and from that to the eye */
+    tg_vec3 up, across;           /* the world's up, and the square's side in the thesis's view */
     double far;
     float half;           /* the square's half-size */
     int oblique, over_lines;
@@ -200,24 +204,36 @@ static tg_vec3 box_middle(const tg_bounds *b)
     return tg_v3((b->min.x + b->max.x) / 2, (b->min.y + b->max.y) / 2, (b->min.z + b->max.z) / 2);
 }
 
-static layout_frame layout_frame_for(const tg_scene *s, tg_preset preset, tg_vec3 main_eye)
+/* Worked out in the thesis's frame (y up), the model turned there when
+ * another axis is up (--up; up_axis.c). */
+static layout_frame layout_frame_in_thesis_axes(const tg_bounds *b, tg_preset preset, tg_vec3 main_eye, int oblique)
 {
-    const tg_bounds *b = &s->centres;
     tg_vec3 m = box_middle(b);
     double d = 1.5 * fabs(m.y - b->max.y);
-    layout_frame f = {tg_v3_add(m, tg_v3((float)-d, 0, 0)), m, tg_v3(-1, 0, 0), 200, 0.8f, 0, 0};
+    layout_frame f = {.eye = tg_v3_add(m, tg_v3((float)-d, 0, 0)), .middle = m, .toward = tg_v3(-1, 0, 0), .up = tg_v3(0, 1, 0),
+                      .across = tg_v3(0, 0, 1), .far = 200, .half = 0.8f};
     if (preset == TG_PRESET_SEED) return f;
     double box = tg_v3_length(tg_v3_sub(b->max, m)), reach = 1.2 * box + 0.8;
     double eye = tg_v3_length(tg_v3_sub(main_eye, m));
     if (eye > box) reach += 2.0 * (eye - box);  /* the main eye outside the box: in view, not on the lens */
     if (d < reach) d = reach;
-    f.oblique = !s->line->has_angle;
+    f.oblique = oblique;
     f.toward = f.oblique ? tg_v3_normalize(tg_v3(-0.75f, 0.45f, 0.5f)) : tg_v3(-1, 0, 0);
     f.eye = tg_v3_add(m, tg_v3_scale(f.toward, (float)d));
     f.far = d > 100 ? 2 * d : 200;
     /* The thesis's 0.8 suits its 10-unit models; larger ones get a marker that stays visible. */
     f.half = reach * 0.04 > 0.8 ? (float)(reach * 0.04) : 0.8f;
     f.over_lines = 1;
+    return f;
+}
+
+static layout_frame layout_frame_for(const tg_scene *s, const tg_view *v, tg_preset preset, tg_vec3 main_eye)
+{
+    tg_up up = v->up_axis;
+    tg_bounds b = tg_up_bounds_from_world(up, s->centres);
+    layout_frame f = layout_frame_in_thesis_axes(&b, preset, tg_up_from_world(up, main_eye), !s->line->has_angle);
+    f.eye = tg_up_to_world(up, f.eye), f.middle = tg_up_to_world(up, f.middle), f.toward = tg_up_to_world(up, f.toward);
+    f.up = tg_up_to_world(up, f.up), f.across = tg_up_to_world(up, f.across);
     return f;
 }
 
@@ -240,8 +256,8 @@ static void draw_centreline(tg_context *ctx, const tg_centreline *c)
 static void draw_marker(tg_context *ctx, const layout_frame *f, tg_vec3 e)
 {
     const tg_color yellow = {1, 1, 0, 1};
-    tg_vec3 across = f->oblique ? tg_v3_normalize(tg_v3_cross(f->toward, tg_v3(0, 1, 0))) : tg_v3(0, 0, 1);
-    tg_vec3 upward = f->oblique ? tg_v3_normalize(tg_v3_cross(across, f->toward)) : tg_v3(0, 1, 0);
+    tg_vec3 across = f->oblique ? tg_v3_normalize(tg_v3_cross(f->toward, f->up)) : f->across;
+    tg_vec3 upward = f->oblique ? tg_v3_normalize(tg_v3_cross(across, f->toward)) : f->up;
     float half = f->half;
     if (f->over_lines) {  /* the size it has at mid wherever it is, so a near eye does not hide the path */
         float depth = -tg_v3_dot(tg_v3_sub(e, f->eye), f->toward), mid = tg_v3_length(tg_v3_sub(f->middle, f->eye));
@@ -265,10 +281,10 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, cons
     /* Where the main camera is: its style's placement (the main window's
      * shape is not known here; the square one of the thesis is taken). */
     tg_vec3 main_eye = tg_style_camera(s, v, st, 1.0).eye;
-    layout_frame f = layout_frame_for(s, st->preset, main_eye);
+    layout_frame f = layout_frame_for(s, v, st->preset, main_eye);
     ctx->viewport = (tg_viewport){0, 0, fb->width, fb->height};
     ctx->projection = tg_perspective(90, (double)fb->width / fb->height, 0.1, f.far);
-    ctx->modelview = tg_look_at(f.eye, f.middle, tg_v3(0, 1, 0));
+    ctx->modelview = tg_look_at(f.eye, f.middle, f.up);
     ctx->lighting.enabled = 0;
     ctx->polygon_mode = TG_FILL;
     ctx->shade = TG_SHADE_SMOOTH;
