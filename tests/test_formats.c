@@ -763,7 +763,7 @@ static void test_info_on_the_sample(void **state)
     assert_non_null(strstr(out, "cell arrays:  'BranchIds' (1 component)\n"));
     assert_non_null(strstr(out, "radius from:  array 'MaximumInscribedSphereRadius'\n"));
     assert_non_null(strstr(out, "paths:        3\n"));
-    assert_non_null(strstr(out, "bounds:       (-6.823, 0, 0) to (6.823, 1.5, 33.106)\n"));
+    assert_non_null(strstr(out, "bounds:       x -6.823 to 6.823, y 0 to 1.5, z 0 to 33.106\n"));
     assert_non_null(strstr(out, "radius:       1.46 to 3\n"));
     free(out);
     out = capture("info data/bifurcation.vtp --radius 0.75", &status);

@@ -1,6 +1,14 @@
 /* 3dgen info FILE: what the file holds and what would be built from it. */
 #include "cli.h"
 
+/* A box as "x 0 to 10, y -1 to 1, z 0 to 5": each axis's least and
+ * greatest centre ("(a) to (b)" read like a path's start and end). */
+static const char *bounds_text(tg_bounds b, char *buf, size_t size)
+{
+    snprintf(buf, size, "x %g to %g, y %g to %g, z %g to %g", b.min.x, b.max.x, b.min.y, b.max.y, b.min.z, b.max.z);
+    return buf;
+}
+
 int cmd_info(int argc, char **argv)
 {
     cli_options o;
@@ -37,12 +45,13 @@ int cmd_info(int argc, char **argv)
     }
     printf("rows:         %zu\n", line.row_count);
     printf("paths:        %zu\n", line.path_count);
-    printf("bounds:       (%g, %g, %g) to (%g, %g, %g)\n", b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z);
+    char box[200];
+    printf("bounds:       %s\n", bounds_text(b, box, sizeof box));
     printf("path length:  %g\n", length);
     for (size_t p = 0; p < line.path_count && line.path_count > 1; p++) {
         tg_bounds pb = tg_path_bounds(&line, &line.paths[p]);
-        printf("  path %zu:     %zu rows, length %g, (%g, %g, %g) to (%g, %g, %g)\n", p + 1, line.paths[p].count,
-               tg_path_length(&line, &line.paths[p]), pb.min.x, pb.min.y, pb.min.z, pb.max.x, pb.max.y, pb.max.z);
+        printf("  path %zu:     %zu rows, length %g, %s\n", p + 1, line.paths[p].count, tg_path_length(&line, &line.paths[p]),
+               bounds_text(pb, box, sizeof box));
     }
     printf("radius:       %g to %g\n", rmin, rmax);
     tg_tube_options t = tg_preset_tube_options(o.preset, &line);
