@@ -353,9 +353,11 @@ static void test_options_read_numbers_as_files_do(void **state)
            "3dgen render: --aim: expected X,Y,Z each from -1e7 to 1e7, found '0,-1.5e7,0' (see 3dgen render --help)");
     /* Options that would be ignored are refused. */
     expect("render data/model2.txt --up 0,0,1 -o " OUT "/a.png", 2,
-           "3dgen render: --up: expected it with --eye and --aim, found no --eye (see 3dgen render --help)");
+           "3dgen render: --up X,Y,Z: expected it with --eye and --aim (x, y or z name the up axis of any view), found no --eye "
+           "(see 3dgen render --help)");
     expect("render data/model2.txt --at 4 --up 0,0,1 -o " OUT "/a.png", 2,
-           "3dgen render: --up: expected it with --eye and --aim, found no --eye (see 3dgen render --help)");
+           "3dgen render: --up X,Y,Z: expected it with --eye and --aim (x, y or z name the up axis of any view), found no --eye "
+           "(see 3dgen render --help)");
     expect("render data/model2.txt --stage depth --background 1,1,1 -o " OUT "/a.png", 2,
            "3dgen render: --background and --stage depth: expected one of them (the depth stage has a fixed background), "
            "found both (see 3dgen render --help)");
@@ -530,19 +532,20 @@ static void test_commands_take_their_options(void **state)
 {
     (void)state;
     static const char *const expected[][2] = {
-        {"view", "--preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
-                 "--radius-array --radius --help"},
+        {"view", "--up --preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
+                 "--radius-array --radius --color-by --colormap --range --help"},
         {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
                    "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
-                   "--max-memory --pipeline --radius-array --radius --help"},
-        {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --fov --layout --preset --sides --geometry "
-                "--normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory --pipeline "
-                "--radius-array --radius --help"},
-        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --radius-array --radius --help"},
+                   "--max-memory --pipeline --radius-array --radius --color-by --colormap --range --legend --help"},
+        {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
+                "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory "
+                "--pipeline --radius-array --radius --color-by --colormap --range --legend --help"},
+        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --radius-array --radius --color-by "
+                   "--colormap --range --help"},
         {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --radius-array --radius --help"},
         {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
                     "--geometry --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
-                    "--pipeline --radius-array --radius --help"},
+                    "--pipeline --radius-array --radius --color-by --colormap --range --help"},
     };
     size_t count;
     const cli_option *option = cli_options_table(&count);

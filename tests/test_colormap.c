@@ -1,5 +1,6 @@
 /* The colour maps and scales (3dgen/colormap.h), the rows' values and
- * colours, and the up axis's turns (3dgen/scene.h), without the command. */
+ * colours, the legend drawn into a framebuffer, the viewer's C key, and
+ * the up axis's turns (3dgen/scene.h), without the command. */
 #include "support.h"
 
 #include <math.h>
@@ -9,6 +10,7 @@
 #include "3dgen/colormap.h"
 #include "3dgen/scene.h"
 #include "model/colormap_data.h"
+#include "viewer/viewer.h"
 
 static void assert_color(tg_color c, double r, double g, double b)
 {
@@ -108,6 +110,72 @@ static void test_rows_get_their_values_and_colours(void **state)
     tg_centreline_free(&c);
 }
 
+static uint32_t rgb_at(const tg_framebuffer *fb, int x, int row)
+{
+    const uint8_t *p = fb->color + 4 * ((size_t)row * fb->width + x);
+    return (uint32_t)p[0] << 16 | (uint32_t)p[1] << 8 | p[2];
+}
+
+static uint32_t rgb_of(tg_color c) { return (uint32_t)tg_unit_to_byte(c.r) << 16 | (uint32_t)tg_unit_to_byte(c.g) << 8 | tg_unit_to_byte(c.b); }
+
+/* In a 500x500 image, labels "3", "2" and "1" under "radius": the panel
+ * is 48 pixels wide (6 + the name's 36 + 6) at x 444, 8 from the right
+ * edge; the bar, 12 wide at x 450, is a third of the height (166 rows)
+ * from row 28, its top row the map's top colour and its bottom row the
+ * map's bottom one; nothing outside the panel and its frame is touched. */
+static void test_legend_draws_the_map_in_the_corner(void **state)
+{
+    (void)state;
+    tg_framebuffer fb;
+    assert_int_equal(tg_framebuffer_init(&fb, 500, 500), 0);
+    const tg_color white = {1, 1, 1, 1};
+    tg_framebuffer_clear(&fb, white);
+    tg_legend l = {.scale = {TG_COLORMAP_CIVIDIS, 1, 3}, .name = "radius"};
+    tg_legend_draw(&fb, &l);
+    assert_int_equal(rgb_at(&fb, 455, 28), rgb_of(tg_colormap_at(TG_COLORMAP_CIVIDIS, 1)));
+    assert_int_equal(rgb_at(&fb, 455, 28 + 165), rgb_of(tg_colormap_at(TG_COLORMAP_CIVIDIS, 0)));
+    assert_int_equal(rgb_at(&fb, 450, 28 + 100), rgb_of(tg_colormap_at(TG_COLORMAP_CIVIDIS, 65.0 / 165)));
+    assert_int_equal(rgb_at(&fb, 461, 28 + 100), rgb_of(tg_colormap_at(TG_COLORMAP_CIVIDIS, 65.0 / 165)));
+    assert_int_equal(rgb_at(&fb, 449, 28 + 100), rgb_of((tg_color){0.9f, 0.9f, 0.9f, 1}));  /* the bar's frame */
+    size_t touched = 0;
+    for (int row = 0; row < 500; row++)
+        for (int x = 0; x < 500; x++) {
+            int inside = x >= 443 && x < 493 && row >= 7 && row < 7 + 197;
+            if (rgb_at(&fb, x, row) != 0xffffff) {
+                if (!inside) fail_msg("pixel %d,%d outside the legend changed", x, row);
+                touched++;
+            }
+        }
+    assert_int_equal(touched, 50 * 197);  /* the panel is opaque */
+    tg_framebuffer_free(&fb);
+}
+
+/* C shows and hides the legend, once there is one. */
+static void test_viewer_key_c_toggles_the_legend(void **state)
+{
+    (void)state;
+    tg_centreline c;
+    tg_error err;
+    const char *text = "0 0 0 1\n0 0 1 1\n0 0 2 1\n";
+    assert_int_equal(tg_centreline_parse(text, strlen(text), "t", &c, &err), 0);
+    tg_scene scene = tg_scene_make(&c, NULL);
+    tg_viewer v;
+    tg_viewer_init(&v, &scene, tg_style_for(TG_PRESET_DEFAULT), 500, 500);
+    tg_viewer_key(&v, 'c');
+    assert_false(v.show_legend);
+    assert_string_equal(v.message, "No colour legend: the colours are the file's (start with --color-by NAME)");
+    tg_legend l = {.scale = {TG_COLORMAP_VIRIDIS, 0, 1}, .name = "distance"};
+    tg_viewer_set_legend(&v, &l);
+    assert_true(v.show_legend && v.has_legend);
+    assert_string_equal(v.legend.name, "distance");
+    tg_viewer_key(&v, 'c');
+    assert_false(v.show_legend);
+    assert_string_equal(v.message, "Colour legend hidden");
+    tg_viewer_key(&v, 'c');
+    assert_true(v.show_legend);
+    tg_centreline_free(&c);
+}
+
 /* The up axis's turns: y is nothing; z and x take y there, are undone
  * exactly, and turn a box into the box of the turned corners. */
 static void test_up_axis_turns(void **state)
@@ -135,6 +203,8 @@ int main(void)
         cmocka_unit_test(test_maps_are_linear_between_entries),
         cmocka_unit_test(test_scale_places_values),
         cmocka_unit_test(test_rows_get_their_values_and_colours),
+        cmocka_unit_test(test_legend_draws_the_map_in_the_corner),
+        cmocka_unit_test(test_viewer_key_c_toggles_the_legend),
         cmocka_unit_test(test_up_axis_turns),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

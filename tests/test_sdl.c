@@ -1,7 +1,8 @@
 #define _POSIX_C_SOURCE 200809L
 /* The viewer under SDL's dummy video driver, with injected events: after a
  * sequence of keys the main window's image equals the matching `3dgen
- * render` image exactly, and the menu appears where clicked. */
+ * render` image exactly, so does the legend of --color-by, and the menu
+ * appears where clicked. */
 #include "support.h"
 
 #include <stdio.h>
@@ -100,6 +101,32 @@ static void test_keys_give_the_render_image(void **state)
     assert_false(app.viewer.quit);
 }
 
+/* --color-by's legend over the main window is render --legend's, pixel
+ * for pixel: its panel (61 x 195 at x 431, row 8, and its frame, for
+ * "radius" from 0.5 to 0.706 in a 500 x 500 window) is opaque; C hides it. */
+static void test_legend_is_the_render_legend(void **state)
+{
+    (void)state;
+    tg_legend legend = {.scale = {TG_COLORMAP_VIRIDIS, 0.5, 0.706}, .name = "radius"};
+    tg_viewer_set_legend(&app.viewer, &legend);
+    pump();
+    const char *bin = getenv("BIN") ? getenv("BIN") : "build/3dgen";
+    char cmd[512], err[600];
+    snprintf(cmd, sizeof cmd, "%s render data/model2.txt --view right --color-by radius --legend -o build/test-output/sdl-legend.png", bin);
+    assert_int_equal(system(cmd), 0);
+    tg_image img;
+    assert_int_equal(tg_png_read("build/test-output/sdl-legend.png", &img, err, sizeof err), 0);
+    for (int row = 7; row < 7 + 197; row++)
+        assert_memory_equal(img.rgba + 4 * ((size_t)row * img.width + 430), tg_framebuffer_pixel(&app.main.screen, 430, row), 4 * 63);
+    assert_true(memcmp(tg_framebuffer_pixel(&app.main.screen, 440, 100), tg_framebuffer_pixel(&app.main.scene, 440, 100), 4) != 0);
+    push_key(SDLK_c);
+    pump();
+    assert_false(app.viewer.show_legend);
+    for (int row = 7; row < 7 + 197; row++)
+        assert_memory_equal(tg_framebuffer_pixel(&app.main.scene, 430, row), tg_framebuffer_pixel(&app.main.screen, 430, row), 4 * 63);
+    tg_image_free(&img);
+}
+
 static void test_menu_appears_where_clicked(void **state)
 {
     (void)state;
@@ -132,6 +159,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_keys_give_the_render_image),
+        cmocka_unit_test(test_legend_is_the_render_legend),
         cmocka_unit_test(test_menu_appears_where_clicked),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

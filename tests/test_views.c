@@ -62,6 +62,18 @@ static void make_cases(void)
     add("digestive-at1200", "data/digestive.txt --at 1200");
     add("digestive-right", "data/digestive.txt --view right");
     add("digestive3d-custom", "data/digestive-3d.txt --eye 60,30,40 --aim 0,20,5");
+    /* Colour by a value, and its legend (unit 2 in the large image). */
+    add("bifurcation-radius-legend", "data/bifurcation.vtp --up z --view front --color-by radius --legend");
+    add("model3-distance-cividis", "data/model3.txt --view right --sides 24 --color-by distance --colormap cividis --range 0:20 --legend");
+    add("model3-seed-distance-magma", "data/model3.txt --preset seed --view right --sides 24 --color-by distance --colormap magma");
+    add("model2-stage-unlit-plasma", "data/model2.txt --at 4 --stage unlit --color-by distance --colormap plasma");
+    add("digestive-distance-legend", "data/digestive.txt --view right --sides 36 --color-by distance --colormap inferno --legend "
+                                     "--size 1000x1000");
+    /* Another axis up: external views (fitted and the thesis's), the layout, inside. */
+    add("model3-up-x-front", "data/model3.txt --up x --view front --sides 24");
+    add("model3-seed-up-z-left", "data/model3.txt --preset seed --up z --view left --sides 24");
+    add("model2-layout-up-x", "data/model2.txt --at 4 --layout --up x");
+    add("model2-at4-up-x", "data/model2.txt --at 4 --up x");
 }
 
 static char *stored_hashes;

@@ -4,12 +4,14 @@
 
 #include <stdio.h>
 
+#include "3dgen/colormap.h"
 #include "3dgen/image.h"
 #include "3dgen/model.h"
 #include "3dgen/pages.h"
 #include "3dgen/polylines.h"
 #include "3dgen/pool.h"
 #include "3dgen/scene.h"
+#include "../viewer/viewer.h"
 
 /* explain: how many --pixel options one run follows (each pixel keeps up
  * to TG_PROBE_MAX fragment records, about 9 KB). */
@@ -37,6 +39,8 @@ typedef struct cli_options {
     int eye_given, aim_given, up_given;
     tg_vec3 eye, aim, up;
     const char *eye_text, *aim_text, *up_text;  /* as given, for messages */
+    int up_is_axis;          /* --up x|y|z (up then holds that axis) rather than X,Y,Z */
+    tg_up up_axis;           /* the world's up for every view (default y) */
     int layout;
     tg_preset preset;
     int sides, geometry, two_sided, marks, normals;  /* -1: the preset decides */
@@ -56,6 +60,11 @@ typedef struct cli_options {
     tg_pipeline pipeline;    /* --pipeline reference|fast */
     const char *radius_array;/* --radius-array NAME: the VTK point array giving the radius */
     double radius;           /* --radius R: a VTK file's radius everywhere (0: not given) */
+    const char *color_by;    /* --color-by NAME (NULL: the file's colours) */
+    int colormap;            /* --colormap, a tg_colormap; -1: not given (viridis) */
+    int range_given;
+    double range[2];         /* --range LO:HI */
+    int legend;              /* --legend */
     int help;
 } cli_options;
 
@@ -77,6 +86,8 @@ typedef struct cli_source {
     char point_arrays[1024], cell_arrays[1024];
     char radius[TG_POLY_NAME + 32];
     char cells[160];
+    int colored;             /* --color-by coloured the rows: the legend says how */
+    tg_legend legend;
 } cli_source;
 
 /* Parses argv[first..] for `command` ("render"...) with the option table
@@ -94,6 +105,14 @@ int cli_load(const cli_options *o, tg_centreline *line, tg_tube *tube);
  * go to tg_centreline_load; VTK legacy and XML files (by their first bytes,
  * or by the names .vtk and .vtp) to the readers of 3dgen/polylines.h. */
 int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src);
+/* --color-by (color_by.c): each row's colour from the value NAME gives it,
+ * on --colormap from --range (default: the values' least and greatest);
+ * pl and point_of_row (the point each row came from) for a VTK file's
+ * arrays, NULL for a text file. 0 with the legend filled (nothing done
+ * without --color-by); -1 with err ("WHO: --color-by: expected ...") when
+ * NAME is not there or its values are not numbers. */
+int cli_color_rows(const cli_options *o, const char *who, tg_centreline *line, const tg_polylines *pl, const size_t *point_of_row,
+                   tg_legend *legend, tg_error *err);
 /* Builds the mesh of a loaded line with the options, on --threads threads;
  * on failure prints "WHO: message", frees the line and returns -1. */
 int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, const char *who);

@@ -35,6 +35,7 @@ typedef struct flight {
     const tg_scene *scene;
     const tg_style *style;
     const tg_temp_hook *hook;
+    const tg_legend *legend;  /* --legend: drawn over every frame; NULL */
     tg_view view;
     long next, last, written, wanted;
     int failed;
@@ -77,6 +78,7 @@ static const char *fly_frame(flight *fl, tg_context *ctx, long f, char *err, siz
     view.at = (double)(f - 1) / fl->o->per_row;
     if (fl->o->layout) tg_render_layout(ctx, fl->scene, &view, fl->style, cli_layout_background(fl->o));
     else if (tg_render_main(ctx, fl->scene, &view, fl->style) != 0) return "out of memory while rendering";
+    if (fl->legend) tg_legend_draw(ctx->fb, fl->legend);
     char name[4200];
     snprintf(name, sizeof name, "%s/frame-%05ld.png", fl->o->output, f);
     const tg_framebuffer *fb = ctx->fb;
@@ -135,7 +137,8 @@ int cmd_fly(int argc, char **argv)
     if (rc != EXIT_OK) return rc;
     tg_centreline line;
     tg_tube tube;
-    if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
+    cli_source src;
+    if (cli_load_source(&o, &line, &tube, &src) != 0) return EXIT_INPUT;
     rc = EXIT_OK;
     if (o.path < 1 || (size_t)o.path > line.path_count) {
         fprintf(stderr, "3dgen fly: --path: expected a path from 1 to %zu, found %d\n", line.path_count, o.path);
@@ -168,6 +171,7 @@ int cmd_fly(int argc, char **argv)
     flight fl;
     memset(&fl, 0, sizeof fl);
     fl.o = &o, fl.scene = &scene, fl.style = &style, fl.hook = cli_temporaries();
+    fl.legend = o.legend ? &src.legend : NULL;
     cli_view(&o, &line, &fl.view);
     fl.view.kind = TG_VIEW_INTERNAL;
     fl.view.path = (size_t)o.path - 1;

@@ -50,9 +50,11 @@ int cmd_render(int argc, char **argv)
     const tg_temp_hook *hook = cli_temporaries();
     tg_centreline line;
     tg_tube tube;
-    if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
+    cli_source src;
+    if (cli_load_source(&o, &line, &tube, &src) != 0) return EXIT_INPUT;
     tg_framebuffer fb;
     rc = cli_render_image(&o, &line, &tube, &fb);
+    if (rc == EXIT_OK && o.legend) tg_legend_draw(&fb, &src.legend);  /* over the scene, as the viewer draws it */
     if (rc == EXIT_OK && o.stage == TG_STAGE_OVERDRAW && fb.overdraw) {
         /* The numbers behind the picture, for the fill-rule exercise. */
         size_t count[4] = {0, 0, 0, 0}, n = (size_t)fb.width * fb.height;

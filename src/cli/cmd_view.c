@@ -7,17 +7,24 @@
 #include "../viewer/app.h"
 #include "cli.h"
 
-static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube)
+static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src)
 {
     size_t size;
     char *text = tg_digestive_model(0, &size);
     tg_error err;
+    memset(src, 0, sizeof *src);
     if (!text || tg_centreline_parse(text, size, "built-in digestive model", line, &err) != 0) {
         fprintf(stderr, "3dgen: cannot make the built-in model\n");
         free(text);
         return -1;
     }
     free(text);
+    src->colored = o->color_by != NULL;
+    if (cli_color_rows(o, "built-in digestive model", line, NULL, NULL, &src->legend, &err) != 0) {
+        fprintf(stderr, "%s\n", err.message);
+        tg_centreline_free(line);
+        return -1;
+    }
     return cli_build_tube(o, line, tube, "3dgen");
 }
 
@@ -31,7 +38,8 @@ int cmd_view(int argc, char **argv, int first)
     }
     tg_centreline line;
     tg_tube tube;
-    int loaded = o.file ? cli_load(&o, &line, &tube) : load_builtin(&o, &line, &tube);
+    cli_source src;
+    int loaded = o.file ? cli_load_source(&o, &line, &tube, &src) : load_builtin(&o, &line, &tube, &src);
     if (loaded != 0) return EXIT_INPUT;
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_app app;
@@ -39,6 +47,8 @@ int cmd_view(int argc, char **argv, int first)
     tg_pool *pool = cli_pool(&o);
     if (tg_app_open(&app, &scene, cli_style(&o)) == 0) {
         app.main.ctx.executor = tg_pool_executor(pool);
+        app.viewer.view.up_axis = o.up_axis;
+        if (src.colored) tg_viewer_set_legend(&app.viewer, &src.legend);
         rc = tg_app_run(&app) == 0 ? EXIT_OK : EXIT_INPUT;
         tg_app_close(&app);
     }

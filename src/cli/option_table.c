@@ -3,6 +3,7 @@
  * it, and an option a command does not take is unknown to it. The man page
  * (man/3dgen.1) is written by hand; tests/test_man.c checks it names every
  * option the help does. */
+#include <float.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -97,9 +98,25 @@ static int store_aim(cli_options *o, const cli_value *v)
     return CLI_STORED;
 }
 
+/* x, y or z: that axis is up for every view (and the up of --eye and
+ * --aim); X,Y,Z: the up of --eye and --aim, which fly and view have not. */
 static int store_up(cli_options *o, const cli_value *v)
 {
-    if (read_point(v, &o->up) != CLI_STORED) return CLI_REFUSED;
+    static const tg_up AXES[] = {TG_UP_X, TG_UP_Y, TG_UP_Z};
+    int axis = cli_read_word(v->text, "x|y|z", NULL);
+    if (axis >= 0) {
+        o->up_axis = AXES[axis], o->up_is_axis = 1;
+        o->up = tg_v3(axis == 0, axis == 1, axis == 2);
+    } else {
+        char buf[CLI_SHOWN];
+        int takes_eye = !strcmp(o->command, "render") || !strcmp(o->command, "explain");
+        if (!takes_eye) {
+            cli_usage_error(o, "%s: expected x, y or z, found '%s'", v->name, cli_shown(v->text, buf));
+            return CLI_REPORTED;
+        }
+        if (read_point(v, &o->up) != CLI_STORED) return CLI_REFUSED;
+        o->up_is_axis = 0;
+    }
     o->up_given = 1, o->up_text = v->text;
     return CLI_STORED;
 }
@@ -165,10 +182,39 @@ static int store_radius_array(cli_options *o, const cli_value *v)
     return CLI_REPORTED;
 }
 
+static int store_color_by(cli_options *o, const cli_value *v)
+{
+    if (v->text[0] && strlen(v->text) < TG_POLY_NAME + 8) {
+        o->color_by = v->text;
+        return CLI_STORED;
+    }
+    char buf[CLI_SHOWN];
+    cli_usage_error(o, "%s: expected radius, distance or the name of a point array (up to %d bytes), found '%s'", v->name, TG_POLY_NAME - 1,
+                    cli_shown(v->text, buf));
+    return CLI_REPORTED;
+}
+
+/* LO:HI, two numbers with LO below HI (any finite numbers: the scale
+ * works in halves, 3dgen/colormap.h). */
+static int store_range(cli_options *o, const cli_value *v)
+{
+    const char *colon = strchr(v->text, ':');
+    char first[160];
+    if (!colon || (size_t)(colon - v->text) >= sizeof first) return CLI_REFUSED;
+    memcpy(first, v->text, (size_t)(colon - v->text));
+    first[colon - v->text] = 0;
+    double lo, hi;
+    if (cli_read_decimal(first, -DBL_MAX, DBL_MAX, &lo) != 0 || cli_read_decimal(colon + 1, -DBL_MAX, DBL_MAX, &hi) != 0 || !(lo < hi))
+        return CLI_REFUSED;
+    o->range[0] = lo, o->range[1] = hi, o->range_given = 1;
+    return CLI_STORED;
+}
+
 /* The commands that draw a view the options set (fly: its frames), and
  * those with a screen or an image at all. */
 #define DRAWING (CLI_RENDER | CLI_FLY | CLI_EXPLAIN)
 #define PICTURE (DRAWING | CLI_VIEW)
+#define MESH (PICTURE | CLI_EXPORT)
 #define OFFSET(field) offsetof(cli_options, field)
 
 static const cli_option OPTIONS[] = {
@@ -217,9 +263,11 @@ static const cli_option OPTIONS[] = {
      .help = "any other camera: the eye, with --aim (not with --view\nor --at), each coordinate from -1e7 to 1e7"},
     {.name = "--aim", .commands = CLI_RENDER | CLI_EXPLAIN, .reading = CLI_TEXT, .store = store_aim, .metavar = "X,Y,Z",
      .expected = "X,Y,Z each from -1e7 to 1e7", .help = "the point the eye looks at, other than the eye"},
-    {.name = "--up", .commands = CLI_RENDER | CLI_EXPLAIN, .reading = CLI_TEXT, .store = store_up, .metavar = "X,Y,Z",
-     .expected = "X,Y,Z each from -1e7 to 1e7",
-     .help = "with --eye and --aim: the up direction, across the view\n(default 0,1,0, or 1,0,0 looking up or down)"},
+    {.name = "--up", .commands = PICTURE, .reading = CLI_TEXT, .store = store_up, .metavar = "x|y|z|X,Y,Z",
+     .expected = "x, y, z or X,Y,Z each from -1e7 to 1e7",
+     .help = "x, y or z: the world axis that is up in the external views,\nthe layout and the camera inside (default y); with --eye and\n"
+             "--aim, that axis or any direction X,Y,Z (default 0,1,0,\nor 1,0,0 looking up or down)",
+     .variant = {{CLI_FLY | CLI_VIEW, "x|y|z", "the world axis that is up for the camera inside, the layout\nand the external views (default y)"}}},
     {.name = "--fov", .commands = DRAWING, .reading = CLI_DECIMAL, .lo = 1, .hi = 179, .offset = OFFSET(fovy), .metavar = "DEG",
      .expected = "degrees from 1 to 179", .help = "vertical field of view (default 90)"},
     {.name = "--layout", .commands = CLI_RENDER | CLI_FLY, .reading = CLI_FLAG, .offset = OFFSET(layout),
@@ -270,6 +318,18 @@ static const cli_option OPTIONS[] = {
      .help = "a VTK file's point array giving the radius (default:\nMaximumInscribedSphereRadius or Radius)"},
     {.name = "--radius", .commands = CLI_EVERY, .reading = CLI_DECIMAL, .lo = 1e-9, .hi = TG_MAX_COORD, .offset = OFFSET(radius),
      .metavar = "R", .expected = "a radius above 0 and at most 1e7", .help = "a VTK file's radius everywhere (files with no radius array)"},
+    /* colouring by a value */
+    {.name = "--color-by", .commands = MESH, .reading = CLI_TEXT, .store = store_color_by, .metavar = "NAME",
+     .help = "colour each row by radius, distance (along its path) or a\npoint array of a VTK file (NAME:K its component K; the\n"
+             "length by default; any case if only one array matches)"},
+    {.name = "--colormap", .commands = MESH, .reading = CLI_WORD, .offset = OFFSET(colormap),
+     .metavar = "viridis|magma|inferno|plasma|cividis|grey", .help = "the colours of --color-by, low to high (default viridis)"},
+    {.name = "--range", .commands = MESH, .reading = CLI_TEXT, .store = store_range, .metavar = "LO:HI",
+     .expected = "LO:HI, two numbers with LO below HI",
+     .help = "the values at the ends of the colour map (default: the\nleast and the greatest of --color-by's; beyond: the ends)"},
+    {.name = "--legend", .commands = CLI_RENDER | CLI_FLY, .reading = CLI_FLAG, .offset = OFFSET(legend),
+     .help = "draw --color-by's colour bar, name and values in the\ntop-right corner", .variant = {{CLI_FLY, NULL,
+     "draw --color-by's colour bar, name and values in the\ntop-right corner of every frame"}}},
     {.name = "--help", .alias = "-h", .commands = CLI_EVERY, .reading = CLI_FLAG, .offset = OFFSET(help), .help = "print this help"},
 };
 

@@ -43,6 +43,7 @@ static void defaults(cli_options *o, const char *command)
     o->every = 1;
     o->path = 1;
     o->threads = 0;
+    o->colormap = -1;
 }
 
 static const char *const STAGE_NAMES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
@@ -132,7 +133,13 @@ static int check_together(const cli_options *o, const cli_command *command)
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
     if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
-    if (o->up_given && !o->eye_given) return cli_usage_error(o, "--up: expected it with --eye and --aim, found no --eye");
+    if (o->up_given && !o->up_is_axis && !o->eye_given)
+        return cli_usage_error(o, "--up X,Y,Z: expected it with --eye and --aim (x, y or z name the up axis of any view), found no --eye");
+    if (!o->color_by && (o->colormap >= 0 || o->range_given || o->legend))
+        return cli_usage_error(o, "%s: expected it with --color-by, found no --color-by",
+                               o->legend ? "--legend" : o->range_given ? "--range" : "--colormap");
+    if (o->legend && o->layout)
+        return cli_usage_error(o, "--legend and --layout: expected one of them (the layout window shows no colours), found both");
     if (o->background_given && (o->stage == TG_STAGE_WIREFRAME || o->stage == TG_STAGE_DEPTH || o->stage == TG_STAGE_OVERDRAW))
         return cli_usage_error(o, "--background and --stage %s: expected one of them (the %s stage has a fixed background), found both",
                                STAGE_NAMES[o->stage], STAGE_NAMES[o->stage]);
@@ -198,8 +205,8 @@ static int check_thesis_side(const cli_options *o, const tg_centreline *line, co
     if (!tg_camera_eye_at_aim(tg_view_camera(&scene, v))) return 0;
     fprintf(stderr,
             "3dgen %s: --view %s: expected a model with a height for the thesis camera of --preset seed, found one with "
-            "no extent in y (the default preset shows it)\n",
-            o->command, SIDE_NAMES[v->kind - TG_VIEW_FRONT]);
+            "no extent in %s (the default preset shows it)\n",
+            o->command, SIDE_NAMES[v->kind - TG_VIEW_FRONT], v->up_axis == TG_UP_X ? "x" : v->up_axis == TG_UP_Z ? "z" : "y");
     return -1;
 }
 
@@ -211,6 +218,7 @@ int cli_view(const cli_options *o, const tg_centreline *line, tg_view *v)
     v->look_back = o->look_back;
     v->turn[0] = o->turn[0], v->turn[1] = o->turn[1];
     for (int i = 0; i < 3; i++) v->rotate[i] = o->rotate[i];
+    v->up_axis = o->up_axis;
     if (o->view_given) {
         v->kind = o->view_kind;
         return check_thesis_side(o, line, v);

@@ -70,7 +70,20 @@ static void list_arrays(const tg_poly_array *a, size_t n, char *buf, size_t size
                                  a[i].components == 1 ? "" : "s");
 }
 
-/* A VTK file: read into points and cells, then made into paths. */
+/* What 3dgen info says of a VTK file. */
+static void describe(const tg_polylines *pl, const tg_polylines_result *res, cli_source *src)
+{
+    snprintf(src->format, sizeof src->format, "%s", pl->format);
+    list_arrays(pl->point_arrays, pl->point_array_count, src->point_arrays, sizeof src->point_arrays);
+    list_arrays(pl->cell_arrays, pl->cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
+    snprintf(src->radius, sizeof src->radius, "%s", res->radius_from);
+    snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl->cell_count, res->stitched ? " (two-point segments, joined)" : "",
+             res->duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res->cells_used);
+    src->is_polylines = 1;
+}
+
+/* A VTK file: read into points and cells, made into paths, and coloured
+ * (--color-by) while its point arrays are at hand. */
 static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
 {
     unsigned char *data;
@@ -81,41 +94,50 @@ static int load_polylines(const cli_options *o, tg_format format, tg_centreline 
                                             : tg_vtk_xml_parse(data, size, o->file, &pl, err);
     free(data);
     if (rc != 0) return -1;
-    tg_polylines_options opt = {.radius_array = o->radius_array, .radius = o->radius};
+    size_t *point_of_row = NULL;
+    tg_polylines_options opt = {.radius_array = o->radius_array, .radius = o->radius, .point_of_row = o->color_by ? &point_of_row : NULL};
     tg_polylines_result res;
     rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
-    if (rc == 0 && src) {
-        snprintf(src->format, sizeof src->format, "%s", pl.format);
-        list_arrays(pl.point_arrays, pl.point_array_count, src->point_arrays, sizeof src->point_arrays);
-        list_arrays(pl.cell_arrays, pl.cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
-        snprintf(src->radius, sizeof src->radius, "%s", res.radius_from);
-        snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
-                 res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
-        src->is_polylines = 1;
+    if (rc == 0) {
+        describe(&pl, &res, src);
+        char shown[CLI_SHOWN];
+        src->colored = o->color_by != NULL;
+        rc = cli_color_rows(o, cli_shown(o->file, shown), line, &pl, point_of_row, &src->legend, err);
+        if (rc != 0) tg_centreline_free(line);
     }
+    free(point_of_row);
     tg_polylines_free(&pl);
     return rc;
+}
+
+/* A text centreline: radius and distance are all it has to colour by. */
+static int load_text(const cli_options *o, tg_centreline *line, cli_source *src, tg_error *err)
+{
+    cli_job job = {o, 0};
+    if (o->radius_array || o->radius > 0) {
+        char shown[CLI_SHOWN];
+        snprintf(err->message, sizeof err->message,
+                 "%s: %s: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius",
+                 cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
+        return -1;
+    }
+    int rc = !strcmp(o->file, "-") ? load_stdin(line, &job, err) : tg_centreline_load_checked(o->file, cli_rows_check, &job, line, err);
+    if (rc != 0) return -1;
+    char shown[CLI_SHOWN];
+    src->colored = o->color_by != NULL;
+    if (cli_color_rows(o, cli_shown(cli_file_name(o), shown), line, NULL, NULL, &src->legend, err) == 0) return 0;
+    tg_centreline_free(line);
+    return -1;
 }
 
 int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src)
 {
     tg_error err;
-    if (src) memset(src, 0, sizeof *src);
-    cli_job job = {o, 0};
-    int from_stdin = !strcmp(o->file, "-");
-    tg_format format = from_stdin ? TG_FORMAT_TEXT : cli_detect(o->file);
-    int rc;
-    if (format == TG_FORMAT_TEXT) {
-        if (o->radius_array || o->radius > 0) {
-            char shown[CLI_SHOWN];
-            fprintf(stderr, "%s: %s: expected a VTK file (.vtk or .vtp), found a text centreline, which gives its own radius\n",
-                    cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
-            return -1;
-        }
-        rc = from_stdin ? load_stdin(line, &job, &err) : tg_centreline_load_checked(o->file, cli_rows_check, &job, line, &err);
-    } else {
-        rc = load_polylines(o, format, line, src, &err);
-    }
+    cli_source unused;
+    if (!src) src = &unused;
+    memset(src, 0, sizeof *src);
+    tg_format format = !strcmp(o->file, "-") ? TG_FORMAT_TEXT : cli_detect(o->file);
+    int rc = format == TG_FORMAT_TEXT ? load_text(o, line, src, &err) : load_polylines(o, format, line, src, &err);
     if (rc != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;

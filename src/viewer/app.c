@@ -177,6 +177,7 @@ static void compose_main(tg_app *app)
 {
     tg_window *w = &app->main;
     memcpy(w->screen.color, w->scene.color, (size_t)w->scene.width * w->scene.height * 4);
+    if (app->viewer.has_legend && app->viewer.show_legend) tg_legend_draw(&w->screen, &app->viewer.legend);
     if (app->viewer.show_status) tg_overlay_status(&app->viewer, &w->screen);
     if (app->viewer.show_help) tg_overlay_help(&w->screen);
     tg_menu_draw(&app->viewer.menu, &w->screen);

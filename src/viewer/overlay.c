@@ -49,6 +49,7 @@ static const char *const HELP[] = {
     "S              depth, normals, wireframe stages",
     "T              slow motion: fill triangle by triangle",
     "R              reference / fast pipeline (the same image)",
+    "C              colour legend of --color-by, on or off",
     ", .            slow motion slower / faster (1 to 2^20 a tick)",
     "P              save main and layout as PNG",
     "L              show or hide the layout window",

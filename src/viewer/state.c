@@ -8,7 +8,7 @@
  * by 5 degrees per tick; Esc exits; the right-click menu. Beyond the thesis:
  * zoom by wheel and +/-, drag to orbit or look around, Space to fly, Home and
  * End, B, 1-4 and I, P to save, H or F1 for help, L for the layout window,
- * R for the reference pipeline. */
+ * R for the reference pipeline, C for the colour legend of --color-by. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -181,6 +181,23 @@ static void switch_pipeline(tg_viewer *v)
                                : "Fast pipeline: batches, vertex cache, occlusion, wide lanes");
 }
 
+void tg_viewer_set_legend(tg_viewer *v, const tg_legend *legend)
+{
+    v->legend = *legend;
+    v->has_legend = v->show_legend = 1;
+    v->overlay_dirty = 1;
+}
+
+static void toggle_legend(tg_viewer *v)
+{
+    if (!v->has_legend) {
+        tg_viewer_say(v, "No colour legend: the colours are the file's (start with --color-by NAME)");
+        return;
+    }
+    v->show_legend = !v->show_legend;
+    tg_viewer_say(v, v->show_legend ? "Colour legend shown" : "Colour legend hidden");
+}
+
 static void menu_key(tg_viewer *v, int key)
 {
     tg_action a = tg_menu_key(&v->menu, key, v->width, v->height);
@@ -243,6 +260,7 @@ void tg_viewer_key(tg_viewer *v, int key)
         tg_viewer_say(v, v->show_layout ? "Layout window shown" : "Layout window hidden");
         break;
     case 's': cycle_stage(v); break;
+    case 'c': toggle_legend(v); break;
     case 'r': switch_pipeline(v); break;
     case 't':
         v->slow_motion = !v->slow_motion;

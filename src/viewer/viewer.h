@@ -7,6 +7,7 @@
 #ifndef TG_VIEWER_H
 #define TG_VIEWER_H
 
+#include "3dgen/colormap.h"
 #include "3dgen/scene.h"
 
 /* ---- font.c ---- */
@@ -14,6 +15,17 @@
 #define TG_GLYPH_HEIGHT 7
 int tg_text_width(const char *text, int scale);
 void tg_text_draw(tg_framebuffer *fb, int x, int row, const char *text, tg_color colour, int scale);
+
+/* ---- legend.c: the key to --color-by's colours ---- */
+typedef struct tg_legend {
+    tg_color_scale scale;
+    char name[160];        /* what the colours show: "radius", "distance", an array's name */
+} tg_legend;
+/* A vertical bar of the scale's map, high values at the top, with the name
+ * above it and the values at its ends and middle beside it, on a dark
+ * panel in the top-right corner of fb; drawn over whatever is there, so
+ * after the scene. Sizes are whole pixels, larger in large images. */
+void tg_legend_draw(tg_framebuffer *fb, const tg_legend *legend);
 
 /* ---- keys, independent of SDL ---- */
 enum {
@@ -88,6 +100,8 @@ typedef struct tg_viewer {
     size_t slow_budget;        /* triangles shown so far */
     size_t slow_step;          /* triangles added per tick (, and . change it), 1 to TG_SLOW_STEP_MAX */
     int slow_done;             /* the whole frame is drawn */
+    int has_legend, show_legend;  /* --color-by: its legend, and C showing it */
+    tg_legend legend;
 } tg_viewer;
 
 /* The most triangles slow motion adds in a tick: 2^20, 31 million a second,
@@ -110,6 +124,8 @@ void tg_viewer_say(tg_viewer *v, const char *message);
 /* The row count of the path the internal camera is on. */
 size_t tg_viewer_rows(const tg_viewer *v);
 void tg_viewer_do(tg_viewer *v, tg_action action);
+/* The colours are --color-by's: their legend, shown until C hides it. */
+void tg_viewer_set_legend(tg_viewer *v, const tg_legend *legend);
 
 /* ---- overlay.c ---- */
 void tg_overlay_status(const tg_viewer *v, tg_framebuffer *fb);
