@@ -87,7 +87,7 @@ static void test_closed_and_several(void **state)
     const tg_poly_array *r = tg_polylines_find(&pl, 0, "Radius");
     for (int i = 0; i < 5; i++) assert_true(r->values[i] == i + 1);
     assert_string_equal(pl.format, "3D Slicer markups (1 Curve and 1 ClosedCurve, LPS by default, um; 1 other markup left out)");
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {.radius_array = NULL};
     tg_polylines_result res;
     tg_centreline c;
     tg_error err;
@@ -176,7 +176,7 @@ static void test_the_sample(void **state)
     assert_non_null(strstr(info, "point arrays: 'Radius' (1 component)\n"));
     assert_non_null(strstr(info, "radius from:  array 'Radius'\n"));
     assert_non_null(strstr(info, "rows:         49\npaths:        1\n"));
-    assert_non_null(strstr(info, "bounds:       (-12, -12, 0) to (12, 12, 50.2655)\n"));
+    assert_non_null(strstr(info, "bounds:       x -12 to 12, y -12 to 12, z 0 to 50.2655\n"));
     assert_non_null(strstr(info, "radius:       1.4 to 3\n"));
     free(info);
     assert_int_equal(tg_run_3dgen(OUT, "info data/coil.mrk.json --radius 0.5", line, sizeof line), 0);

@@ -28,7 +28,7 @@ static neuron read_ok(const char *text)
     neuron n;
     tg_error err;
     if (tg_swc_parse((const unsigned char *)text, strlen(text), "t.swc", &n.pl, &err) != 0) fail_msg("%s", err.message);
-    tg_polylines_options opt = {NULL, 0};
+    tg_polylines_options opt = {.radius_array = NULL};
     if (tg_polylines_to_centreline(&n.pl, "t.swc", &opt, &n.line, &n.res, &err) != 0) fail_msg("%s", err.message);
     return n;
 }

@@ -97,64 +97,87 @@ static int read_polylines(const cli_options *o, tg_format format, tg_polylines *
     return rc;
 }
 
-/* A VTK, SWC, SimVascular or 3D Slicer file: read into points and cells, then made into paths. */
+/* What 3dgen info says of a file of points and lines. */
+static void describe(const tg_polylines *pl, const tg_polylines_result *res, const char *contours, cli_source *src)
+{
+    snprintf(src->format, sizeof src->format, "%s", pl->format);
+    list_arrays(pl->point_arrays, pl->point_array_count, src->point_arrays, sizeof src->point_arrays);
+    list_arrays(pl->cell_arrays, pl->cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
+    snprintf(src->radius, sizeof src->radius, "%s", contours[0] ? contours : res->radius_from);
+    snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl->cell_count, res->stitched ? " (two-point segments, joined)" : "",
+             res->duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res->cells_used);
+    snprintf(src->details, sizeof src->details, "%s", pl->details);
+    src->is_polylines = 1;
+}
+
+/* A VTK, SWC, SimVascular or 3D Slicer file: read into points and cells,
+ * made into paths, and coloured (--color-by) while its point arrays are at
+ * hand. */
 static int load_polylines(const cli_options *o, tg_format format, tg_centreline *line, cli_source *src, tg_error *err)
 {
+    char shown[CLI_SHOWN];
+    if (o->path_column) {
+        snprintf(err->message, sizeof err->message, "%s: --path-column: expected a text centreline file, found a VTK file, whose cells are its paths",
+                 cli_shown(cli_file_name(o), shown));
+        return -1;
+    }
     tg_polylines pl;
     char contours[TG_POLY_NAME + 32];
     if (read_polylines(o, format, &pl, contours, sizeof contours, err) != 0) return -1;
-    tg_polylines_options opt = {o->radius_array, o->radius};
+    size_t *point_of_row = NULL;
+    tg_polylines_options opt = {.radius_array = o->radius_array, .radius = o->radius, .point_of_row = o->color_by ? &point_of_row : NULL};
     tg_polylines_result res;
     int rc = tg_polylines_to_centreline(&pl, o->file, &opt, line, &res, err);
-    if (rc == 0 && src) {
-        snprintf(src->format, sizeof src->format, "%s", pl.format);
-        list_arrays(pl.point_arrays, pl.point_array_count, src->point_arrays, sizeof src->point_arrays);
-        list_arrays(pl.cell_arrays, pl.cell_array_count, src->cell_arrays, sizeof src->cell_arrays);
-        snprintf(src->radius, sizeof src->radius, "%s", contours[0] ? contours : res.radius_from);
-        snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl.cell_count, res.stitched ? " (two-point segments, joined)" : "",
-                 res.duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res.cells_used);
-        snprintf(src->details, sizeof src->details, "%s", pl.details);
-        src->is_polylines = 1;
+    if (rc == 0) {
+        describe(&pl, &res, contours, src);
+        src->colored = o->color_by != NULL;
+        rc = cli_color_rows(o, cli_shown(o->file, shown), line, &pl, point_of_row, &src->legend, err);
+        if (rc != 0) tg_centreline_free(line);
     }
+    free(point_of_row);
     tg_polylines_free(&pl);
     return rc;
+}
+
+/* A text centreline (warnings printed as they come): radius and distance
+ * are all it has to colour by. */
+static int load_text(const cli_options *o, tg_centreline *line, cli_source *src, tg_error *err)
+{
+    char shown[CLI_SHOWN];
+    cli_job job = {o, 0};
+    if (o->radius_array || o->radius > 0) {
+        snprintf(err->message, sizeof err->message,
+                 "%s: %s: expected a file of points and lines (.vtk, .vtp, .swc, .pth, .mrk.json), found a text centreline, which gives its own radius",
+                 cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
+        return -1;
+    }
+    tg_parse_options opt = {.path_column = o->path_column, .warn = print_warning, .check = cli_rows_check, .check_self = &job};
+    int rc = !strcmp(o->file, "-") ? load_stdin(line, &opt, err) : tg_centreline_load_with(o->file, &opt, line, err);
+    if (rc != 0) return -1;
+    src->colored = o->color_by != NULL;
+    if (cli_color_rows(o, cli_shown(cli_file_name(o), shown), line, NULL, NULL, &src->legend, err) == 0) return 0;
+    tg_centreline_free(line);
+    return -1;
 }
 
 int cli_load_source(const cli_options *o, tg_centreline *line, tg_tube *tube, cli_source *src)
 {
     tg_error err;
-    if (src) memset(src, 0, sizeof *src);
-    cli_job job = {o, 0};
-    int from_stdin = !strcmp(o->file, "-");
-    tg_format format = from_stdin ? TG_FORMAT_TEXT : cli_detect(o->file);
-    int rc;
-    if (o->contours && format != TG_FORMAT_SV_PATH) {
-        char shown[CLI_SHOWN];
-        fprintf(stderr, "%s: --contours: expected a SimVascular path (.pth), found another kind of file\n", cli_shown(cli_file_name(o), shown));
-        return -1;
-    }
-    if (format == TG_FORMAT_TEXT) {
-        if (o->radius_array || o->radius > 0) {
-            char shown[CLI_SHOWN];
-            fprintf(stderr, "%s: %s: expected a file of points and lines (.vtk, .vtp, .swc, .pth, .mrk.json), found a text centreline, which gives its own radius\n",
-                    cli_shown(cli_file_name(o), shown), o->radius_array ? "--radius-array" : "--radius");
-            return -1;
-        }
-        tg_parse_options opt = {.path_column = o->path_column, .warn = print_warning, .check = cli_rows_check, .check_self = &job};
-        rc = from_stdin ? load_stdin(line, &opt, &err) : tg_centreline_load_with(o->file, &opt, line, &err);
-    } else if (o->path_column) {
-        char shown[CLI_SHOWN];
-        fprintf(stderr, "%s: --path-column: expected a text centreline file, found a VTK file, whose cells are its paths\n",
-                cli_shown(cli_file_name(o), shown));
-        return -1;
-    } else {
-        rc = load_polylines(o, format, line, src, &err);
-    }
+    char shown[CLI_SHOWN];
+    cli_source unused;
+    if (!src) src = &unused;
+    memset(src, 0, sizeof *src);
+    tg_format format = !strcmp(o->file, "-") ? TG_FORMAT_TEXT : cli_detect(o->file);
+    int rc = -1;
+    if (o->contours && format != TG_FORMAT_SV_PATH)
+        snprintf(err.message, sizeof err.message, "%s: --contours: expected a SimVascular path (.pth), found another kind of file",
+                 cli_shown(cli_file_name(o), shown));
+    else
+        rc = format == TG_FORMAT_TEXT ? load_text(o, line, src, &err) : load_polylines(o, format, line, src, &err);
     if (rc != 0) {
         fprintf(stderr, "%s\n", err.message);
         return -1;
     }
-    char shown[CLI_SHOWN];
     return cli_build_tube(o, line, tube, cli_shown(cli_file_name(o), shown));
 }
 
