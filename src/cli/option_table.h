@@ -85,7 +85,7 @@ typedef struct cli_command {
 const cli_option *cli_options_table(size_t *count);
 /* The option called `name` (its name or its alias), or NULL. */
 const cli_option *cli_find_option(const char *name);
-/* The command called `name`, or NULL. */
+/* The command called `name`, or NULL (commands.c, as the next). */
 const cli_command *cli_find_command(const char *name);
 /* The commands in the order 3dgen --help lists them. */
 const cli_command *cli_commands_table(size_t *count);
