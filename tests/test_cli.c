@@ -532,19 +532,19 @@ static void test_commands_take_their_options(void **state)
 {
     (void)state;
     static const char *const expected[][2] = {
-        {"view", "--up --preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
+        {"view", "--up --preset --sides --geometry --resample --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
                  "--path-column --radius-array --radius --contours --color-by --colormap --range --help"},
         {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
-                   "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
+                   "--geometry --resample --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
                    "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
         {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
-                "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory "
+                "--geometry --resample --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory "
                 "--pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
-        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --color-by "
+        {"export", "--output --preset --sides --geometry --resample --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --color-by "
                    "--colormap --range --help"},
-        {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --help"},
+        {"info", "--preset --sides --geometry --resample --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --help"},
         {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
-                    "--geometry --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
+                    "--geometry --resample --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
                     "--pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --help"},
     };
     size_t count;

@@ -127,17 +127,18 @@ static void test_rows_over_the_mesh_at_these_sides(void **state)
     remove(OUT "/four-million.txt");
 }
 
-/* A million rows going back and forth: each reversal a rounded corner of
- * several rings, so that even at 3 sides the mesh is too big; the rings are
- * counted, not made, and the message says so rather than advising sides. */
+/* A million rows going back and forth, as given (--resample off): each
+ * reversal a rounded corner of several rings, so that even at 3 sides the
+ * mesh is too big; the rings are counted, not made, and the message says
+ * so rather than advising sides. */
 static void test_zigzag_refused_with_workable_advice(void **state)
 {
     (void)state;
     write_back_and_forth(OUT "/zigzag.txt", 1000000, "0.5");
-    expect(0, "info " OUT "/zigzag.txt --sides 3", 1,
+    expect(0, "info " OUT "/zigzag.txt --sides 3 --resample off", 1,
            OUT "/zigzag.txt: expected a mesh of at most 32000000 vertices, found 44999916 at --sides 3, the fewest: too many "
                "rows (1000000 rows make 8999984 rings with the rounded corners; about 711112 such rows fit)");
-    expect(0, "info " OUT "/zigzag.txt --sides 4", 1,
+    expect(0, "info " OUT "/zigzag.txt --sides 4 --resample off", 1,
            OUT "/zigzag.txt: expected a mesh of at most 32000000 vertices, found 53999900 at --sides 4 and 44999916 even at "
                "--sides 3, the fewest: too many rows (1000000 rows make 8999984 rings with the rounded corners; about "
                "711112 such rows fit)");

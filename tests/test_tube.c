@@ -268,10 +268,12 @@ static void semi_axes(const tg_ring *r, double *small, double *large)
     *large = sqrt(mean + root);
 }
 
+/* The auto geometry's rings of the rows as given (resampling has tests of
+ * its own, tests/test_resample.c). */
 static tg_ring_list auto_rings(const tg_centreline *c)
 {
     tg_ring_list rings;
-    assert_int_equal(tg_rings_auto(c, 120.0, &rings), 0);
+    assert_int_equal(tg_rings_auto(c, 120.0, 0, &rings), 0);
     return rings;
 }
 
@@ -382,6 +384,7 @@ static void test_sharp_bend_gets_a_rounded_corner(void **state)
     size_t ring_count = rings.count;
     tg_rings_free(&rings);
     tg_tube_options o = tg_tube_defaults(&c);
+    o.resample = 0;
     tg_tube t = build(&c, o);
     assert_int_equal(t.wall_triangles, (ring_count - 1) * 360 * 2);
     tg_tube_free(&t);
@@ -504,11 +507,13 @@ static void test_chunks_know_their_outside(void **state)
     tg_tube_free(&t);
     tg_centreline_free(&c);
 
-    used = 0;  /* half a circle of radius 0.3, the tube's radius 1 */
+    used = 0;  /* half a circle of radius 0.3, the tube's radius 1, its rows as given */
     for (int i = 0; i <= 16; i++)
         used += (size_t)snprintf(text + used, sizeof text - used, "%.6f %.6f 0 1\n", 0.3 * cos(3.14159265358979 * i / 16), 0.3 * sin(3.14159265358979 * i / 16));
     c = parse(text);
-    t = build(&c, tg_tube_defaults(&c));
+    tg_tube_options o = tg_tube_defaults(&c);
+    o.resample = 0;
+    t = build(&c, o);
     for (size_t i = 0; i < t.chunk_count; i++)
         if (t.chunks[i].first_triangle < t.wall_triangles) assert_int_equal(t.chunks[i].outward, 0);
     tg_tube_free(&t);

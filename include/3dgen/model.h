@@ -115,6 +115,11 @@ typedef struct tg_tube_options {
     int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
+    /* Auto geometry: 1 thins the rows to rings about half a radius apart
+     * and drops those whose rings would cross their neighbours'
+     * (src/model/resample.c); 0 makes a ring of every row as given. The
+     * seed geometry's rings are always the rows. */
+    int resample;
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
     tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
     /* Called with the mesh's size before any of its memory is taken (NULL:
@@ -124,8 +129,9 @@ typedef struct tg_tube_options {
     void *check_self;
 } tg_tube_options;
 
-/* Defaults: seed geometry for files with an angle column, auto otherwise;
- * smooth outward normals; 360 sides; ring colours; marks on; one thread; malloc. */
+/* Defaults: seed geometry for files with an angle column, auto otherwise
+ * (resampled); smooth outward normals; 360 sides; ring colours; marks on;
+ * one thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
@@ -187,6 +193,7 @@ typedef struct tg_tube {
     size_t chunk_count;
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;
+    size_t ring_count;       /* rings the wall was built from (resampling may make fewer than rows) */
     int sides;               /* each segment is sides quads, 2 triangles each */
     /* For the level of detail (src/scene/lod_mesh.c): with shared ring vertices,
      * every coarse_step[k]-th wall vertex's position and normal, side by

@@ -55,9 +55,10 @@ int cmd_info(int argc, char **argv)
                bounds_text(pb, box, sizeof box));
     }
     printf("radius:       %g to %g\n", rmin, rmax);
-    tg_tube_options t = tg_preset_tube_options(o.preset, &line);
-    if (o.geometry >= 0) t.geometry = o.geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
+    tg_tube_options t = cli_tube_options(&o, &line);
+    int resampled = t.geometry == TG_GEOMETRY_AUTO && t.resample;
     printf("geometry:     %s\n", t.geometry == TG_GEOMETRY_SEED ? "seed" : "auto");
+    printf("rings:        %zu%s\n", tube.ring_count, resampled ? " (the rows resampled)" : "");
     printf("mesh:         %zu vertices, %zu triangles (%zu wall, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
            tube.wall_triangles, tube.triangle_count - tube.wall_triangles);
     tg_tube_free(&tube);

@@ -33,7 +33,7 @@ static void defaults(cli_options *o, const char *command)
     o->zoom = 1.0;
     o->fovy = 90.0;
     o->preset = TG_PRESET_DEFAULT;
-    o->sides = o->geometry = o->two_sided = o->marks = o->normals = -1;
+    o->sides = o->geometry = o->two_sided = o->marks = o->normals = o->resample = -1;
     o->stage = TG_STAGE_FINAL;
     o->per_row = 8;
     o->fill_rule = 1;
@@ -138,6 +138,9 @@ static int check_together(const cli_options *o, const cli_command *command)
     if (!o->color_by && (o->colormap >= 0 || o->range_given || o->legend))
         return cli_usage_error(o, "%s: expected it with --color-by, found no --color-by",
                                o->legend ? "--legend" : o->range_given ? "--range" : "--colormap");
+    if (o->resample == 1 && (o->preset == TG_PRESET_SEED || o->geometry == 0))
+        return cli_usage_error(o, "--resample on and %s: expected one of them (the seed geometry's rings are the rows as given), found both",
+                               o->geometry == 0 ? "--geometry seed" : "--preset seed");
     if (o->legend && o->layout)
         return cli_usage_error(o, "--legend and --layout: expected one of them (the layout window shows no colours), found both");
     if (o->background_given && (o->stage == TG_STAGE_WIREFRAME || o->stage == TG_STAGE_DEPTH || o->stage == TG_STAGE_OVERDRAW))
@@ -259,6 +262,7 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     if (o->geometry >= 0) t.geometry = o->geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
     if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
     if (o->marks >= 0) t.marks = o->marks;
+    if (o->resample >= 0) t.resample = o->resample;
     return t;
 }
 
@@ -272,6 +276,12 @@ int cli_build_tube(const cli_options *o, tg_centreline *line, tg_tube *tube, con
 {
     tg_error err;
     tg_tube_options t = cli_tube_options(o, line);
+    if (o->resample == 1 && t.geometry == TG_GEOMETRY_SEED) {
+        fprintf(stderr, "%s: --resample on: expected a file without an angle column, or --geometry auto, found one with an angle column "
+                        "(the seed geometry's rings are the rows as given)\n", who);
+        tg_centreline_free(line);
+        return -1;
+    }
     tg_pool *pool = cli_pool(o);  /* the mesh is the same for any thread count */
     t.executor = tg_pool_executor(pool);
     t.allocator = cli_allocator(o);

@@ -30,11 +30,12 @@ typedef struct tg_ring_list {
 
 /* rings_seed.c: the thesis equations (section 4.7.1). */
 int tg_rings_seed(const tg_centreline *c, tg_ring_list *out);
-/* rings_auto.c: rotation-minimising frames and mitre ellipses. */
-int tg_rings_auto(const tg_centreline *c, double sharp_bend_degrees, tg_ring_list *out);
-/* The rings tg_rings_auto would make, without making them (per_path: each
- * path's, when not NULL). */
-size_t tg_rings_auto_count(const tg_centreline *c, double sharp_bend_degrees, size_t *per_path);
+/* rings_auto.c: rotation-minimising frames and mitre ellipses, of the
+ * rows resampled (resample.c) unless resample is 0. 0, or -1 out of memory. */
+int tg_rings_auto(const tg_centreline *c, double sharp_bend_degrees, int resample, tg_ring_list *out);
+/* The rings tg_rings_auto would make, in *total, without making them
+ * (per_path: each path's, when not NULL). 0, or -1 out of memory. */
+int tg_rings_auto_count(const tg_centreline *c, double sharp_bend_degrees, int resample, size_t *per_path, size_t *total);
 void tg_rings_free(tg_ring_list *list);
 int tg_rings_alloc(tg_ring_list *list, size_t rings, size_t paths);
 

@@ -14,22 +14,27 @@
  * outgoing cylinder meets the plane in the very same points, so neighbouring
  * segments join with neither overshoot (thesis 5.3.2, Figure 5.15) nor
  * pinching. Bends sharper than `sharp_bend` degrees are first replaced by a
- * rounded corner (a quadratic Bezier of 8 segments) so no ring becomes a spike.
+ * rounded corner (a quadratic Bezier of 8 segments; resampled, a circular
+ * arc) so no ring becomes a spike.
  *
  * Radius. Files without an angle column give the tube radius. Thesis files
  * store at a bend row the mitre's long radius (Appendix B: 0.706, about
  * 0.5 sqrt 2 at a right angle), so there the radius across is radius *
  * cos(bend / 2); with the revised format it is the minor radius.
+ *
+ * Resampling (tg_tube_options.resample, resample.c): the rows are thinned
+ * before the corners are rounded, and the points whose rings would cross
+ * a neighbour's are left out after; without it every row is a ring.
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "rings.h"
+#include "resample.h"
 
 #define CORNER_STEPS 8
 
-typedef struct { dvec3 p; double r; float rgb[3]; size_t row; } point;
+typedef tg_path_point point;
 
 static dvec3 row_centre(const tg_row *r) { return dv(r->x, r->y, r->z); }
 
@@ -50,10 +55,20 @@ static double radius_across(const tg_centreline *c, const tg_path *path, size_t 
     return r->major;
 }
 
-static point make_point(dvec3 p, double r, const tg_row *row, size_t index)
+/* The path's rows as points. */
+static void row_points(const tg_centreline *c, const tg_path *path, point *out)
 {
-    point q = {p, r, {row->r, row->g, row->b}, index};
-    return q;
+    for (size_t i = path->first; i < path->first + path->count; i++) {
+        const tg_row *row = &c->rows[i];
+        out[i - path->first] = (point){row_centre(row), radius_across(c, path, i), {row->r, row->g, row->b}, i};
+    }
+}
+
+static point moved(const point *q, dvec3 p)
+{
+    point m = *q;
+    m.p = p;
+    return m;
 }
 
 /* Appends q unless it repeats the last point; with pts NULL only counts
@@ -71,33 +86,85 @@ static void push(point *pts, size_t *n, point q)
     pts[(*n)++] = q;
 }
 
-/* The path's points, sharp corners replaced by quadratic Bezier arcs. */
-static size_t path_points(const tg_centreline *c, const tg_path *path, double cos_sharp, point *pts)
+/* Point k of the rounded corner from a past p to b: the quadratic Bezier
+ * a, p, b; or, when circular, the rational one with weight w = cos(turn / 2)
+ * at p, which is the circular arc tangent to both legs (Piegl and Tiller,
+ * The NURBS Book, section 7.3). The arc bends evenly, by its radius d /
+ * tan(turn / 2) throughout, where the Bezier's apex bends about
+ * cos(turn / 2) times as tightly: resampling rounds with it, so that a
+ * corner's rings cross where a path turns tighter than its tube is wide
+ * (resample.c) and not wherever it turns sharply. */
+static dvec3 corner_point(dvec3 a, dvec3 p, dvec3 b, int k, int circular, double w)
 {
-    size_t n = 0, end = path->first + path->count;
-    for (size_t i = path->first; i < end; i++) {
-        const tg_row *row = &c->rows[i];
-        dvec3 p = row_centre(row);
-        double r = radius_across(c, path, i);
-        if (i == path->first || i + 1 == end) {
-            push(pts, &n, make_point(p, r, row, i));
+    double s = (double)k / CORNER_STEPS, w0 = (1 - s) * (1 - s), w1 = 2 * (1 - s) * s, w2 = s * s;
+    if (!circular) return dv_add(dv_add(dv_scale(a, w0), dv_scale(p, w1)), dv_scale(b, w2));
+    w1 *= w;
+    return dv_scale(dv_add(dv_add(dv_scale(a, w0), dv_scale(p, w1)), dv_scale(b, w2)), 1 / (w0 + w1 + w2));
+}
+
+/* The m points in, sharp corners replaced by arcs (corner_point). */
+static size_t round_corners(const point *in, size_t m, double cos_sharp, int circular, point *pts)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < m; i++) {
+        dvec3 p = in[i].p;
+        if (i == 0 || i + 1 == m) {
+            push(pts, &n, in[i]);
             continue;
         }
-        dvec3 in = dv_sub(p, row_centre(row - 1)), out = dv_sub(row_centre(row + 1), p);
-        double lin = sqrt(dv_dot(in, in)), lout = sqrt(dv_dot(out, out));
-        dvec3 tin = dv_scale(in, 1 / lin), tout = dv_scale(out, 1 / lout);
+        dvec3 to = dv_sub(p, in[i - 1].p), from = dv_sub(in[i + 1].p, p);
+        double lin = sqrt(dv_dot(to, to)), lout = sqrt(dv_dot(from, from));
+        dvec3 tin = dv_scale(to, 1 / lin), tout = dv_scale(from, 1 / lout);
         if (dv_dot(tin, tout) >= cos_sharp) {
-            push(pts, &n, make_point(p, r, row, i));
+            push(pts, &n, in[i]);
             continue;
         }
-        double d = 0.45 * (lin < lout ? lin : lout);
+        double d = 0.45 * (lin < lout ? lin : lout), w = sqrt((1 + dv_dot(tin, tout)) / 2);
         dvec3 a = dv_sub(p, dv_scale(tin, d)), b = dv_add(p, dv_scale(tout, d));
-        for (int k = 0; k <= CORNER_STEPS; k++) {
-            double s = (double)k / CORNER_STEPS, w0 = (1 - s) * (1 - s), w1 = 2 * (1 - s) * s, w2 = s * s;
-            dvec3 q = dv_add(dv_add(dv_scale(a, w0), dv_scale(p, w1)), dv_scale(b, w2));
-            push(pts, &n, make_point(q, r, row, i));
-        }
+        for (int k = 0; k <= CORNER_STEPS; k++) push(pts, &n, moved(&in[i], corner_point(a, p, b, k, circular, w)));
     }
+    return n;
+}
+
+/* What making a path's points reuses from path to path. */
+typedef struct path_work {
+    point *rows, *thin, *pts;
+    size_t rows_room, thin_room, pts_room;
+    tg_unfold_scratch unfold;
+} path_work;
+
+static int room_for(point **buf, size_t *room, size_t n)
+{
+    if (*room >= n) return 0;
+    point *grown = realloc(*buf, (n ? n : 1) * sizeof *grown);
+    if (!grown) return -1;
+    *buf = grown, *room = n;
+    return 0;
+}
+
+static void path_work_free(path_work *w)
+{
+    free(w->rows), free(w->thin), free(w->pts);
+    tg_unfold_scratch_free(&w->unfold);
+}
+
+/* A path's points, in w->pts: its rows, thinned when resampling, sharp
+ * corners rounded, and unfolded when resampling. Their count, or
+ * (size_t)-1 out of memory. */
+static size_t path_points(const tg_centreline *c, const tg_path *path, double cos_sharp, int resample, path_work *w)
+{
+    size_t m = path->count;
+    if (room_for(&w->rows, &w->rows_room, m) != 0) return (size_t)-1;
+    row_points(c, path, w->rows);
+    const point *from = w->rows;
+    if (resample) {
+        if (room_for(&w->thin, &w->thin_room, m) != 0) return (size_t)-1;
+        m = tg_resample_thin(w->rows, m, w->thin);
+        from = w->thin;
+    }
+    if (room_for(&w->pts, &w->pts_room, round_corners(from, m, cos_sharp, resample, NULL)) != 0) return (size_t)-1;
+    size_t n = round_corners(from, m, cos_sharp, resample, w->pts);
+    if (resample && tg_resample_unfold(w->pts, &n, &w->unfold) != 0) return (size_t)-1;
     return n;
 }
 
@@ -148,46 +215,64 @@ static void rings_for_points(const point *pts, size_t n, tg_ring *rings)
     set_ring(&rings[n - 1], &pts[n - 1], t, R, t);
 }
 
-size_t tg_rings_auto_count(const tg_centreline *c, double sharp_bend, size_t *per_path)
+int tg_rings_auto_count(const tg_centreline *c, double sharp_bend, int resample, size_t *per_path, size_t *total)
 {
     double cos_sharp = tg_cos_deg(sharp_bend);
-    size_t total = 0;
-    for (size_t p = 0; p < c->path_count; p++) {
-        size_t n = path_points(c, &c->paths[p], cos_sharp, NULL);
-        if (per_path) per_path[p] = n;
-        total += n;
+    path_work w = {0};
+    int rc = 0;
+    *total = 0;
+    for (size_t p = 0; p < c->path_count && rc == 0; p++) {
+        size_t n = path_points(c, &c->paths[p], cos_sharp, resample, &w);
+        if (n == (size_t)-1) rc = -1;
+        else if (per_path) per_path[p] = n;
+        *total += rc == 0 ? n : 0;
     }
-    return total;
+    path_work_free(&w);
+    return rc;
 }
 
-/* Every path's rings into out, which has room for them, through pts, which
- * has room for the longest path's points. */
-static void place_rings(const tg_centreline *c, double cos_sharp, point *pts, tg_ring_list *out)
+/* Every path's points one after another in *all (path p's from
+ * out->path_first[p], out->path_count[p] of them), their total in *total:
+ * 0, or -1 out of memory. */
+static int all_points(const tg_centreline *c, double cos_sharp, int resample, tg_ring_list *out, point **all, size_t *total)
 {
-    size_t total = 0;
-    for (size_t p = 0; p < c->path_count; p++) {
-        size_t n = path_points(c, &c->paths[p], cos_sharp, pts);
-        rings_for_points(pts, n, out->rings + total);
-        out->path_first[p] = total;
+    path_work w = {0};
+    size_t room = 0;
+    int rc = 0;
+    *total = 0;
+    for (size_t p = 0; p < c->path_count && rc == 0; p++) {
+        size_t n = path_points(c, &c->paths[p], cos_sharp, resample, &w);
+        size_t need = *total + n;  /* room grows by half as much again at least, so copies stay few */
+        if (n == (size_t)-1 || (need > room && room_for(all, &room, need > room + room / 2 ? need : room + room / 2) != 0)) {
+            rc = -1;
+            break;
+        }
+        memcpy(*all + *total, w.pts, n * sizeof **all);
+        out->path_first[p] = *total;
         out->path_count[p] = n;
-        total += n;
+        *total += n;
     }
-    out->count = total;
-    out->path_total = c->path_count;
+    path_work_free(&w);
+    return rc;
 }
 
-int tg_rings_auto(const tg_centreline *c, double sharp_bend, tg_ring_list *out)
+int tg_rings_auto(const tg_centreline *c, double sharp_bend, int resample, tg_ring_list *out)
 {
-    double cos_sharp = tg_cos_deg(sharp_bend);
-    size_t most = 0, longest = 0;
-    for (size_t p = 0; p < c->path_count; p++) {
-        size_t n = path_points(c, &c->paths[p], cos_sharp, NULL);
-        most += n;
-        if (n > longest) longest = n;
+    point *all = NULL;
+    size_t total = 0;
+    tg_ring_list paths;  /* where each path's points start, before the rings are allocated */
+    int rc = tg_rings_alloc(&paths, 0, c->path_count);
+    if (rc == 0) rc = all_points(c, tg_cos_deg(sharp_bend), resample, &paths, &all, &total);
+    if (rc == 0) rc = tg_rings_alloc(out, total, c->path_count);
+    if (rc == 0) {
+        for (size_t p = 0; p < c->path_count; p++) {
+            out->path_first[p] = paths.path_first[p], out->path_count[p] = paths.path_count[p];
+            rings_for_points(all + paths.path_first[p], paths.path_count[p], out->rings + paths.path_first[p]);
+        }
+        out->count = total;
+        out->path_total = c->path_count;
     }
-    point *pts = malloc(longest * sizeof *pts);
-    int rc = pts && tg_rings_alloc(out, most, c->path_count) == 0 ? 0 : -1;
-    if (rc == 0) place_rings(c, cos_sharp, pts, out);
-    free(pts);
+    free(all);
+    tg_rings_free(&paths);
     return rc;
 }

@@ -24,6 +24,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
         .ring_colors = 1,
         .marks = 1,
         .sharp_bend = 120.0,
+        .resample = 1,
         .executor = (tg_executor){NULL, NULL, 1},
         .allocator = (tg_allocator){0},
         .check = NULL,
@@ -170,6 +171,7 @@ static int build_mesh(const tg_tube_options *o, mesh_size s, tg_ring_list *rings
 {
     if (allocate_all(t, b, o, s, rings->path_total) != 0 || build_walls(b, rings, t) != 0) return -1;
     size_t wall_vertices = b->v;
+    t->ring_count = rings->count;
     if (o->marks) build_marks(b, rings, t);
     t->vertex_count = b->v;
     t->triangle_count = b->tri;

@@ -26,7 +26,7 @@ mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o)
 
 int tg_make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *rings)
 {
-    return o->geometry == TG_GEOMETRY_SEED ? tg_rings_seed(c, rings) : tg_rings_auto(c, o->sharp_bend, rings);
+    return o->geometry == TG_GEOMETRY_SEED ? tg_rings_seed(c, rings) : tg_rings_auto(c, o->sharp_bend, o->resample, rings);
 }
 
 /* Each path's ring count (in path_count, path_total and count; the rest
@@ -38,8 +38,10 @@ int tg_count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_lis
     if (!counts->path_count) return -1;
     counts->path_total = c->path_count;
     if (o->geometry == TG_GEOMETRY_AUTO) {
-        counts->count = tg_rings_auto_count(c, o->sharp_bend, counts->path_count);
-        return 0;
+        if (tg_rings_auto_count(c, o->sharp_bend, o->resample, counts->path_count, &counts->count) == 0) return 0;
+        free(counts->path_count);
+        counts->path_count = NULL;
+        return -1;
     }
     for (size_t p = 0; p < c->path_count; p++) counts->path_count[p] = c->paths[p].count, counts->count += c->paths[p].count;
     return 0;

@@ -8,6 +8,7 @@
  *
  * default: the same head-light, but two-sided lighting so the inside and the
  * outside are both shaded, smooth outward normals, each ring its own colour,
+ * the auto geometry's rows resampled (src/model/resample.c),
  * a modest highlight, and a camera fitted to the model: external views framed
  * on its bounding sphere, near and far planes from its size (src/scene/frame.c).
  */
@@ -39,9 +40,10 @@ tg_style tg_style_for(tg_preset preset)
 tg_tube_options tg_preset_tube_options(tg_preset preset, const tg_centreline *line)
 {
     tg_tube_options o = tg_tube_defaults(line);
-    if (preset == TG_PRESET_SEED) {
+    if (preset == TG_PRESET_SEED) {  /* the thesis program's: a ring per row, whatever the geometry */
         o.normals = TG_NORMALS_SEED;
         o.ring_colors = 0;
+        o.resample = 0;
     }
     return o;
 }
