@@ -59,7 +59,7 @@ static void test_bad_usage(void **state)
     expect("render data/model2.txt --at one -o " OUT "/a.png", 2,
            "3dgen render: --at: expected a row number such as 4 or 4.5, found 'one' (see 3dgen render --help)");
     expect("render data/model2.txt --stage shiny -o " OUT "/a.png", 2,
-           "3dgen render: --stage: expected wireframe, depth, normals, flat, unlit or overdraw, found 'shiny' (see 3dgen render --help)");
+           "3dgen render: --stage: expected wireframe, depth, normals, flat, unlit, overdraw or facing, found 'shiny' (see 3dgen render --help)");
     expect("render data/model2.txt --pipeline slow -o " OUT "/a.png", 2,
            "3dgen render: --pipeline: expected reference or fast, found 'slow' (see 3dgen render --help)");
     expect("fly data/model2.txt --pipeline -o " OUT "/fly", 2,

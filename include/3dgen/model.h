@@ -164,6 +164,15 @@ typedef struct tg_chunk {
      * such a wall, its inner face shows only through the tube's open ends
      * (lod.c). */
     int outward;
+    /* +1 if its wall winds counter-clockwise seen from outside the tube
+     * where it does not fold, -1 clockwise: the side GL calls front is
+     * then the outer one (+1) or the inner one (-1). Always +1 for the auto
+     * geometry, whose rings turn with the path; for the seed geometry +1
+     * where the rows run the way their rings' planes face (the angle
+     * column's), as in every sample model, and -1 where they run against
+     * it. Of its segments' ways the more common (+1 if as many); the
+     * marks' chunk has the wall's. The facing stage reads it. */
+    int winding;
     /* For skipping rings (lod_detail.c), with ring step 2, 4 and 8 (level k for
      * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the
      * strips drawn instead, at most (sampled around each ring, each skipped

@@ -40,7 +40,8 @@ typedef struct tg_view {
 typedef enum { TG_PRESET_DEFAULT, TG_PRESET_SEED } tg_preset;
 typedef enum {
     TG_STAGE_FINAL, TG_STAGE_WIREFRAME, TG_STAGE_DEPTH, TG_STAGE_NORMALS,
-    TG_STAGE_FLAT, TG_STAGE_UNLIT, TG_STAGE_OVERDRAW
+    TG_STAGE_FLAT, TG_STAGE_UNLIT, TG_STAGE_OVERDRAW,
+    TG_STAGE_FACING  /* unlit, on black: white where a triangle's outer side faces the eye, red where its inner side does */
 } tg_stage;
 
 typedef struct tg_style {

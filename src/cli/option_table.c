@@ -49,8 +49,8 @@ static int store_view(cli_options *o, const cli_value *v)
 /* The words in help's order, then final (the default, not shown). */
 static int store_stage(cli_options *o, const cli_value *v)
 {
-    static const tg_stage STAGES[] = {TG_STAGE_WIREFRAME, TG_STAGE_DEPTH, TG_STAGE_NORMALS, TG_STAGE_FLAT,
-                                      TG_STAGE_UNLIT,     TG_STAGE_OVERDRAW, TG_STAGE_FINAL};
+    static const tg_stage STAGES[] = {TG_STAGE_WIREFRAME, TG_STAGE_DEPTH,    TG_STAGE_NORMALS, TG_STAGE_FLAT,
+                                      TG_STAGE_UNLIT,     TG_STAGE_OVERDRAW, TG_STAGE_FACING,  TG_STAGE_FINAL};
     o->stage = STAGES[v->word];
     return CLI_STORED;
 }
@@ -317,11 +317,12 @@ static const cli_option OPTIONS[] = {
      .help = "the reference marks on the tube (default on)"},
     {.name = "--background", .commands = PICTURE, .reading = CLI_TEXT, .store = store_background, .metavar = "R,G,B",
      .expected = "R,G,B from 0 to 1",
-     .help = "0 to 1 each, --layout images too (not with the wireframe,\ndepth or overdraw stage, whose backgrounds are fixed)",
-     .variant = {{CLI_EXPLAIN, NULL, "0 to 1 each (not with the wireframe, depth or overdraw\nstage, whose backgrounds are fixed)"},
+     .help = "0 to 1 each, --layout images too (not with the wireframe,\ndepth, overdraw or facing stage, whose backgrounds are\nfixed)",
+     .variant = {{CLI_EXPLAIN, NULL, "0 to 1 each (not with the wireframe, depth, overdraw or\nfacing stage, whose backgrounds are fixed)"},
                  {CLI_VIEW, NULL, "0 to 1 each"}}},
     {.name = "--stage", .commands = DRAWING, .reading = CLI_WORD, .also = "final", .store = store_stage,
-     .metavar = "wireframe|depth|normals|flat|unlit|overdraw", .help = "one pipeline stage"},
+     .metavar = "wireframe|depth|normals|flat|unlit|overdraw|facing",
+     .help = "one pipeline stage\n(facing: white where the wall's outer side faces the eye,\nred where its inner side does)"},
     {.name = "--fill-rule", .commands = DRAWING, .reading = CLI_WORD, .store = store_fill_rule, .metavar = "top-left|none",
      .help = "none draws shared edges twice (a classroom exercise)"},
     /* the machine */

@@ -46,7 +46,7 @@ static void defaults(cli_options *o, const char *command)
     o->colormap = -1;
 }
 
-static const char *const STAGE_NAMES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
+static const char *const STAGE_NAMES[] = {"final", "wireframe", "depth", "normals", "flat", "unlit", "overdraw", "facing"};
 
 /* The value as the table says to read it: CLI_STORED, or CLI_REFUSED. */
 static int read_value(const cli_option *opt, cli_value *v)
@@ -143,7 +143,8 @@ static int check_together(const cli_options *o, const cli_command *command)
                                o->geometry == 0 ? "--geometry seed" : "--preset seed");
     if (o->legend && o->layout)
         return cli_usage_error(o, "--legend and --layout: expected one of them (the layout window shows no colours), found both");
-    if (o->background_given && (o->stage == TG_STAGE_WIREFRAME || o->stage == TG_STAGE_DEPTH || o->stage == TG_STAGE_OVERDRAW))
+    if (o->background_given && (o->stage == TG_STAGE_WIREFRAME || o->stage == TG_STAGE_DEPTH || o->stage == TG_STAGE_OVERDRAW ||
+                                o->stage == TG_STAGE_FACING))
         return cli_usage_error(o, "--background and --stage %s: expected one of them (the %s stage has a fixed background), found both",
                                STAGE_NAMES[o->stage], STAGE_NAMES[o->stage]);
     return check_camera(o);

@@ -162,7 +162,7 @@ static void build_marks(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
         size_t wall = has_wall ? t->indices[3 * t->path_triangles[p]] : 0;  /* the path's first wall vertex */
         tg_marks_build(b, rings->rings + rings->path_first[p], rings->path_count[p], wall);
     }
-    if (b->tri > t->wall_triangles) tg_chunk_add(t, first_vertex, b->v, t->wall_triangles, b->tri);
+    if (b->tri > t->wall_triangles) tg_chunk_add(t, first_vertex, b->v, t->wall_triangles, b->tri)->winding = tg_wall_winding(t);
 }
 
 /* The mesh of size s from the rings, which it frees once the marks are

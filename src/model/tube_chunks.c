@@ -68,6 +68,28 @@ static int chunk_outward(const tube_builder *b, const tg_ring *rings, size_t s, 
     return way;
 }
 
+/* tg_chunk.winding of segments [s, e): seen from outside, the wall of
+ * segment i winds counter-clockwise when its ring's u x v, the normal of
+ * its plane that its points turn about (tube_wall.c's quads go from side
+ * k to k + 1 and on to the next ring), points the way the segment goes. */
+static int chunk_winding(const tg_ring *rings, size_t s, size_t e)
+{
+    long votes = 0;
+    for (size_t i = s; i < e; i++) {
+        double along = dv_dot(dv_cross(rings[i].u, rings[i].v), dv_sub(rings[i + 1].centre, rings[i].centre));
+        votes += along > 0 ? 1 : (along < 0 ? -1 : 0);
+    }
+    return votes < 0 ? -1 : 1;
+}
+
+int tg_wall_winding(const tg_tube *t)
+{
+    long votes = 0;
+    for (size_t i = 0; i < t->chunk_count; i++)
+        if (t->chunks[i].first_triangle < t->wall_triangles) votes += t->chunks[i].winding * t->chunks[i].segments;
+    return votes < 0 ? -1 : 1;
+}
+
 /* The largest ring radius of rings [s, e]. */
 static float tube_radius(const tg_ring *rings, size_t s, size_t e)
 {
@@ -120,5 +142,6 @@ void tg_chunks_lay(tube_builder *b, const tg_ring *rings, size_t m, size_t v_sta
         c->ring_spacing = ring_spacing(rings, s, e);
         c->axis = chunk_axis(rings, s, e);
         c->outward = shared ? chunk_outward(b, rings, s, e, t_start) : 0;
+        c->winding = chunk_winding(rings, s, e);
     }
 }

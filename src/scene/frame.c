@@ -8,6 +8,8 @@
 
 #include <math.h>
 
+#include "lod.h"
+
 /* gluPerspective with the field of view narrowed by the zoom factor:
  * cot(fov'/2) = zoom * cot(fov/2). */
 static tg_mat4 projection(const tg_view *v, double aspect, double n, double f)
@@ -75,13 +77,23 @@ static void depth_range(const tg_style *st, const tg_scene *s, const tg_view *v,
     }
 }
 
+/* The facing stage (docs/usage.md): the lighting equation (GL 1.5 spec
+ * 2.14.1) with no light, no ambient and no colour material leaves each
+ * vertex the emission of its face's material, and with two-sided lighting
+ * that is the front material's for a triangle seen from its front and the
+ * back material's from its back: white and red, exactly (1 and 0 reach 255
+ * and 0 through any interpolation). draw_facing makes the front the outer
+ * side. */
+static const tg_color FACING_OUTER = {1, 1, 1, 1}, FACING_INNER = {1, 0, 0, 1}, NO_EMISSION = {0, 0, 0, 1};
+
 static void set_lights(tg_context *ctx, const tg_style *st)
 {
     tg_lighting *L = &ctx->lighting;
+    int facing = st->stage == TG_STAGE_FACING;
     L->enabled = st->stage != TG_STAGE_UNLIT;
-    L->color_material = 1;
-    L->two_sided = st->two_sided;
-    L->light[0].enabled = 1;
+    L->color_material = !facing;
+    L->two_sided = st->two_sided || facing;
+    L->light[0].enabled = !facing;
     L->light[0].ambient = (tg_color){0, 0, 0, 1};
     if (st->preset == TG_PRESET_SEED) {
         L->model_ambient = (tg_color){0.65f, 0.65f, 0.65f, 1};
@@ -92,13 +104,36 @@ static void set_lights(tg_context *ctx, const tg_style *st)
         L->light[0].diffuse = (tg_color){0.75f, 0.75f, 0.75f, 1};
         L->light[0].specular = (tg_color){0.5f, 0.5f, 0.5f, 1};
     }
+    if (facing) L->model_ambient = (tg_color){0, 0, 0, 1};
     for (int side = 0; side < 2; side++) {
         float k = st->specular ? 0.5f : 0.0f;
         L->material[side].specular = (tg_color){k, k, k, 1};
         L->material[side].shininess = st->specular ? 24.0f : 10.0f;
+        L->material[side].emission = !facing ? NO_EMISSION : side == 0 ? FACING_OUTER : FACING_INNER;
     }
     /* At the eye: position (0,0,0,1) given with the modelview of gluLookAt. */
     L->light[0].position = (tg_vec4){0, 0, 0, 1};
+}
+
+/* The facing stage's draw: GL's front face (glFrontFace) is the outer side
+ * of each chunk's wall, counter-clockwise where it winds so seen from
+ * outside (tg_chunk.winding, always for the auto geometry) and clockwise
+ * where it winds the other way (seed rows running against their angles):
+ * a tube of either kind is drawn in one pass, one of both kinds in two,
+ * the depth buffer shared. A triangle that folds over (rings that cross)
+ * is wound against its chunk and shows the other colour. */
+static int draw_facing(tg_context *ctx, const tg_tube *t, const tg_style *st, int inside)
+{
+    int kinds = 0, rc = 0, own = ctx->front_ccw;
+    for (size_t i = 0; i < t->chunk_count; i++) kinds |= t->chunks[i].winding < 0 ? 2 : 1;
+    for (int way = 1; way >= -1 && rc == 0; way -= 2) {
+        if (kinds && !(kinds & (way > 0 ? 1 : 2))) continue;
+        ctx->front_ccw = way > 0;
+        rc = tg_render_chunks_winding(ctx, t, st->lod, inside, st->inner_cull && !inside, kinds == 3 ? way : 0);
+        if (kinds != 3) break;
+    }
+    ctx->front_ccw = own;
+    return rc;
 }
 
 /* Depth stage: the z-buffer as grey, stretched over the range present
@@ -149,7 +184,8 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
 {
     tg_framebuffer *fb = ctx->fb;
     if (st->stage == TG_STAGE_OVERDRAW && !fb->overdraw && tg_framebuffer_count_overdraw(fb) != 0) return -1;
-    tg_color bg = st->stage == TG_STAGE_WIREFRAME ? (tg_color){0, 0, 0, 1} : st->background;
+    int fixed_black = st->stage == TG_STAGE_WIREFRAME || st->stage == TG_STAGE_FACING;
+    tg_color bg = fixed_black ? (tg_color){0, 0, 0, 1} : st->background;
     tg_clear(ctx, bg);
     ctx->stats = (tg_frame_stats){0, 0, 0};
     double aspect = (double)fb->width / fb->height, range[2];
@@ -164,7 +200,8 @@ int tg_render_main(tg_context *ctx, const tg_scene *s, const tg_view *v, const t
     ctx->modelview = tg_mat4_mul(ctx->modelview, model_spin(v));
     configure_stage(ctx, st);
     ctx->pipeline = st->pipeline;
-    int rc = tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
+    int rc = st->stage == TG_STAGE_FACING ? draw_facing(ctx, s->tube, st, inside)
+                                          : tg_render_chunks(ctx, s->tube, st->lod, inside, st->inner_cull && !inside);
     tg_complete_clear(ctx);  /* for a frame with nothing drawn */
     if (st->stage == TG_STAGE_DEPTH) show_depth(fb);
     if (st->stage == TG_STAGE_OVERDRAW) show_overdraw(fb);

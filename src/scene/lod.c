@@ -17,11 +17,13 @@ static int nearer_first(const void *pa, const void *pb)
     return a->index < b->index ? -1 : (a->index > b->index);
 }
 
-static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_order *order, size_t *wall_chunks)
+/* The chunks in view (of those whose winding is `winding`, or all for 0). */
+static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, int winding, chunk_order *order, size_t *wall_chunks)
 {
     size_t n = 0, walls;
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
+        if (winding && c->winding != winding) continue;
         if (c->first_triangle >= t->wall_triangles || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
         if (c->repeats && ctx->depth_test && ctx->depth_write) continue;  /* hidden by the chunk it repeats */
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
@@ -31,7 +33,8 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, chunk_or
     *wall_chunks = walls;
     qsort(order, walls, sizeof *order, nearer_first);
     for (size_t i = 0; i < t->chunk_count; i++)
-        if (t->chunks[i].first_triangle >= t->wall_triangles && tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
+        if (t->chunks[i].first_triangle >= t->wall_triangles && (!winding || t->chunks[i].winding == winding) &&
+            tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
             order[n++] = (chunk_order){0, i};
     return n;
 }
@@ -51,6 +54,7 @@ static void eye_in_tube(const tg_context *ctx, double eye[3])
 typedef struct chunk_pass {
     const tg_tube *t;
     int lod, inside, inner_cull;  /* tg_render_chunks's */
+    int winding;                  /* only the chunks of this winding (0: all) */
     /* The reference path draws every chunk in view, and all of each: what
      * the fast path leaves out (chunks hidden by the occlusion summary, the
      * far side's quads) it draws, for the depth test and culling to
@@ -71,7 +75,7 @@ typedef struct chunk_pass {
 static int plan_pass(tg_context *ctx, chunk_pass *p)
 {
     tg_lod_details(ctx, p->t, p->lod, p->inside, p->details);
-    p->n = visible_in_order(ctx, p->t, p->order, &p->walls);
+    p->n = visible_in_order(ctx, p->t, p->winding, p->order, &p->walls);
     return p->lod ? tg_frame_mesh_init(&p->f, ctx, p->t, p->details, p->order, p->n) : 0;
 }
 
@@ -136,12 +140,18 @@ static int draw_pass(tg_context *ctx, chunk_pass *p)
 
 int tg_render_chunks(tg_context *ctx, const tg_tube *t, int lod, int inside, int inner_cull)
 {
+    return tg_render_chunks_winding(ctx, t, lod, inside, inner_cull, 0);
+}
+
+int tg_render_chunks_winding(tg_context *ctx, const tg_tube *t, int lod, int inside, int inner_cull, int winding)
+{
     size_t slots = t->chunk_count ? t->chunk_count : 1;
     chunk_pass p = {
         .t = t,
         .lod = lod,
         .inside = inside,
         .inner_cull = inner_cull,
+        .winding = winding,
         .reference = ctx->pipeline == TG_PIPELINE_REFERENCE,
         .details = malloc(slots * sizeof(lod_detail)),
         .order = malloc(slots * sizeof(chunk_order)),

@@ -57,6 +57,10 @@ typedef struct copy_list {
  * their own vertices, copied into the frame mesh as they are. Drawing them
  * from the tube's arrays instead would size the vertex cache for the whole
  * tube, their vertices being its last. */
+/* tg_render_chunks of the chunks whose tg_chunk.winding is `winding`
+ * alone (0: all of them), for the facing stage (frame.c). */
+int tg_render_chunks_winding(tg_context *ctx, const tg_tube *tube, int lod, int inside, int inner_cull, int winding);
+
 static inline int tg_chunk_copied_whole(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles; }
 
 /* A chunk of the wall whose rings share their vertices (lod_ok): its

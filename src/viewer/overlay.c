@@ -46,7 +46,7 @@ static const char *const HELP[] = {
     "Left / Right   spin speed -5 / +5 degrees",
     "+ - wheel      zoom",
     "drag           look around / orbit",
-    "S              depth, normals, wireframe stages",
+    "S              depth, normals, wireframe, facing stages",
     "T              slow motion: fill triangle by triangle",
     "R              reference / fast pipeline (the same image)",
     "C              colour legend of --color-by, on or off",

@@ -162,9 +162,10 @@ static void change_speed(tg_viewer *v, int delta)
 
 static void cycle_stage(tg_viewer *v)
 {
-    static const tg_stage cycle[] = {TG_STAGE_FINAL, TG_STAGE_DEPTH, TG_STAGE_NORMALS, TG_STAGE_WIREFRAME};
-    static const char *names[] = {"final image", "depth stage", "normals stage", "wireframe stage"};
-    v->stage_index = (v->stage_index + 1) % 4;
+    static const tg_stage cycle[] = {TG_STAGE_FINAL, TG_STAGE_DEPTH, TG_STAGE_NORMALS, TG_STAGE_WIREFRAME, TG_STAGE_FACING};
+    static const char *names[] = {"final image", "depth stage", "normals stage", "wireframe stage",
+                                  "facing stage: white the wall's outer side, red its inner side"};
+    v->stage_index = (v->stage_index + 1) % 5;
     v->style.stage = cycle[v->stage_index];
     changed(v);
     tg_viewer_say(v, names[v->stage_index]);
