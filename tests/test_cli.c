@@ -72,6 +72,42 @@ static void test_bad_usage(void **state)
     assert_int_equal(tg_count_entries(OUT, ".tmp"), 0);
 }
 
+/* --resample and the facing stage: the values taken, the options they
+ * cannot go with, and what info says of the rings. */
+static void test_resample_and_facing_options(void **state)
+{
+    (void)state;
+    expect("render data/vmtk-like.vtp --resample maybe -o " OUT "/a.png", 2,
+           "3dgen render: --resample: expected on or off, found 'maybe' (see 3dgen render --help)");
+    expect("render data/vmtk-like.vtp --preset seed --resample on -o " OUT "/a.png", 2,
+           "3dgen render: --resample on and --preset seed: expected one of them (the seed geometry's rings are the rows as given), "
+           "found both (see 3dgen render --help)");
+    expect("info data/vmtk-like.vtp --geometry seed --resample on", 2,
+           "3dgen info: --resample on and --geometry seed: expected one of them (the seed geometry's rings are the rows as given), "
+           "found both (see 3dgen info --help)");
+    expect("info data/model2.txt --resample on", 1,
+           "data/model2.txt: --resample on: expected a file without an angle column, or --geometry auto, found one with an angle "
+           "column (the seed geometry's rings are the rows as given)");
+    expect("render data/model2.txt --stage facing --background 1,1,1 -o " OUT "/a.png", 2,
+           "3dgen render: --background and --stage facing: expected one of them (the facing stage has a fixed background), found both "
+           "(see 3dgen render --help)");
+    assert_int_equal(tg_count_entries(OUT, ".png"), 0);
+    static const char *const infos[][2] = {
+        {"info data/vmtk-like.vtp", "rings:        58 (the rows resampled)\n"},
+        {"info data/vmtk-like.vtp --resample off", "rings:        1900\n"},
+        {"info data/vmtk-like.vtp --preset seed", "rings:        1900\n"},
+        {"info data/model2.txt --geometry auto --resample on", "rings:        28 (the rows resampled)\n"},
+        {"info data/model2.txt", "rings:        28\n"},
+    };
+    for (int i = 0; i < 5; i++) {
+        assert_int_equal(run(infos[i][0], NULL, 0), 0);
+        char *out = tg_read_text(OUT "/stdout.txt", NULL);
+        assert_non_null(out);
+        if (!strstr(out, infos[i][1])) fail_msg("3dgen %s: expected '%s' in\n%s", infos[i][0], infos[i][1], out);
+        free(out);
+    }
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -645,6 +681,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_usage),
+        cmocka_unit_test(test_resample_and_facing_options),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_failed_render_keeps_existing_output),
         cmocka_unit_test(test_version_help_info),
