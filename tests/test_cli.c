@@ -93,7 +93,7 @@ static void test_resample_and_facing_options(void **state)
            "(see 3dgen render --help)");
     assert_int_equal(tg_count_entries(OUT, ".png"), 0);
     static const char *const infos[][2] = {
-        {"info data/vmtk-like.vtp", "rings:        58 (the rows resampled)\n"},
+        {"info data/vmtk-like.vtp", "rings:        142 (the rows resampled)\n"},
         {"info data/vmtk-like.vtp --resample off", "rings:        1900\n"},
         {"info data/vmtk-like.vtp --preset seed", "rings:        1900\n"},
         {"info data/model2.txt --geometry auto --resample on", "rings:        28 (the rows resampled)\n"},

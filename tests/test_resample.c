@@ -121,10 +121,10 @@ static void test_dense_noisy_rows_fold_as_given_not_resampled(void **state)
                   as_given.count - 1, resampled.count);
     assert_true(folds > as_given.count / 10);
     assert_int_equal(crossing_pairs(&resampled), 0);
-    /* Rings about half a radius apart: the path is about 27 radii long. */
-    assert_true(resampled.count > 40 && resampled.count < 80);
-    /* The ends are the file's, and no row is more than half a radius off
-     * the resampled path (1% where only thinned: test_thinning_...). */
+    /* Rings about a fifth of a radius apart: the path is about 27 radii long. */
+    assert_true(resampled.count > 110 && resampled.count < 170);
+    /* The ends are the file's, and no row is more than 6% of the radius
+     * off the resampled path (1% where only thinned: test_thinning_...). */
     const tg_ring *first = &resampled.rings[0], *last = &resampled.rings[resampled.count - 1];
     assert_true(first->centre.x == c.rows[0].x && first->centre.y == c.rows[0].y && first->centre.z == c.rows[0].z);
     assert_true(last->centre.x == c.rows[c.row_count - 1].x && last->centre.z == c.rows[c.row_count - 1].z);
@@ -134,7 +134,7 @@ static void test_dense_noisy_rows_fold_as_given_not_resampled(void **state)
         worst = off > worst ? off : worst;
     }
     print_message("the farthest row is %.4f radii off the resampled path\n", worst);
-    assert_true(worst <= 0.5);
+    assert_true(worst <= 0.06);
     size_t ring_count = resampled.count;
     tg_rings_free(&as_given);
     tg_rings_free(&resampled);
@@ -150,7 +150,7 @@ static void test_dense_noisy_rows_fold_as_given_not_resampled(void **state)
 
 /* Thinning alone: no row left out is more than 1% of the least radius
  * between the two kept rows off the chord that joins them, and kept rows
- * are at most half that radius apart. */
+ * are at most a fifth of that radius apart. */
 static void test_thinning_moves_the_path_by_a_hundredth(void **state)
 {
     (void)state;
@@ -160,7 +160,7 @@ static void test_thinning_moves_the_path_by_a_hundredth(void **state)
     for (size_t i = 0; i < c.row_count; i++)
         in[i] = (tg_path_point){dv(c.rows[i].x, c.rows[i].y, c.rows[i].z), c.rows[i].major, {1, 1, 1}, i};
     size_t kept = tg_resample_thin(in, c.row_count, out);
-    assert_true(kept > 40 && kept < c.row_count / 10);
+    assert_true(kept > 110 && kept < c.row_count / 4);
     assert_int_equal(out[0].row, 0);
     assert_int_equal(out[kept - 1].row, c.row_count - 1);
     for (size_t k = 0; k + 1 < kept; k++) {
@@ -168,7 +168,7 @@ static void test_thinning_moves_the_path_by_a_hundredth(void **state)
         double least = in[a].r;
         for (size_t i = a; i <= b; i++) least = in[i].r < least ? in[i].r : least;
         dvec3 chord = dv_sub(in[b].p, in[a].p);
-        assert_true(sqrt(dv_dot(chord, chord)) <= 0.5 * least);
+        assert_true(sqrt(dv_dot(chord, chord)) <= 0.2 * least);
         for (size_t i = a + 1; i < b; i++) {
             dvec3 ap = dv_sub(in[i].p, in[a].p);
             double f = dv_dot(ap, chord) / dv_dot(chord, chord);
@@ -206,12 +206,12 @@ static void test_thinning_keeps_what_would_show(void **state)
         assert_true(fabs(sqrt(dv_dot(r->u, r->u)) - row->major) < 1e-12);
     }
     assert_true(seen[0] && seen[40] && seen[69] && seen[70] && seen[100]);
-    assert_true(rings.count < 20);  /* 2 radii of rows 0.02 apart: the rest go */
+    assert_true(rings.count < 25);  /* 2 radii of rows 0.02 apart: 10 rings and the 3 kept */
     tg_rings_free(&rings);
     tg_centreline_free(&c);
 }
 
-/* Rows already further apart than half their radius, with no corner
+/* Rows already further apart than a fifth of their radius, with no corner
  * sharp enough to round, make the same mesh, bit for bit, resampled or
  * not; the seed geometry is never resampled. */
 static void test_well_spaced_rows_and_the_seed_geometry_are_left_alone(void **state)

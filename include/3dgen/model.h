@@ -115,7 +115,7 @@ typedef struct tg_tube_options {
     int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
-    /* Auto geometry: 1 thins the rows to rings about half a radius apart
+    /* Auto geometry: 1 thins the rows to rings about a fifth of a radius apart
      * and drops those whose rings would cross their neighbours'
      * (src/model/resample.c); 0 makes a ring of every row as given. The
      * seed geometry's rings are always the rows. */
@@ -203,6 +203,7 @@ typedef struct tg_tube {
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;
     size_t ring_count;       /* rings the wall was built from (resampling may make fewer than rows) */
+    size_t *ring_rows;       /* ring i's row of the file, 0-based in the whole file; the paths' rings in order */
     int sides;               /* each segment is sides quads, 2 triangles each */
     /* For the level of detail (src/scene/lod_mesh.c): with shared ring vertices,
      * every coarse_step[k]-th wall vertex's position and normal, side by

@@ -303,7 +303,7 @@ static const cli_option OPTIONS[] = {
     {.name = "--geometry", .commands = CLI_EVERY, .reading = CLI_WORD, .offset = OFFSET(geometry), .metavar = "seed|auto",
      .help = "the rings as the thesis builds them, or turning with the\npath (default: seed for files with an angle column)"},
     {.name = "--resample", .commands = CLI_EVERY, .reading = CLI_SWITCH, .offset = OFFSET(resample), .metavar = "on|off",
-     .help = "auto geometry: rings about half a radius apart that never\ncross, from dense or noisy rows (default on; off with\n"
+     .help = "auto geometry: rings a fifth of a radius apart that do\nnot cross, from dense or noisy rows (default on; off with\n"
              "--preset seed); off makes a ring of every row"},
     {.name = "--normals", .commands = CLI_EVERY, .reading = CLI_WORD, .offset = OFFSET(normals), .metavar = "seed|smooth",
      .help = "the thesis's normals or smooth outward ones (default\nsmooth; seed with --preset seed)"},

@@ -39,19 +39,27 @@
  *
  * What is done, path by path, its first and last rows always kept:
  *  1. Thinning (tg_resample_thin): from each row kept, the rows after it
- *     are left out as far as the next row kept is at most half a radius
- *     (the least of the rows between) away, every row left out lies within
- *     1% of that radius of the chord between the two kept, and its radius
- *     and colour are within 1% of the radius and two 255ths of what the
- *     wall will have there: the kept rows' own, interpolated by arc length
- *     (the wall's vertices carry the kept rows' radii and colours, and the
- *     raster interpolates between them). So the wall moves by at most 1%
- *     of the radius; a bend keeps a ring wherever a chord would stray from
- *     its rows (at a curvature radius c, about every 0.28 sqrt(c r): closer
- *     than half a radius below c = 3 r); and the frame (rotation-minimising,
- *     from the chords, rings_auto.c) is smoothed, turning with the path
- *     rather than with the jitter of single rows, which chords half a
- *     radius long all but average away.
+ *     are left out as far as the next row kept is at most a fifth of a
+ *     radius (the least of the rows between) away, every row left out lies
+ *     within 1% of that radius of the chord between the two kept, and its
+ *     radius and colour are within 1% of the radius and two 255ths of what
+ *     the wall will have there: the kept rows' own, interpolated by arc
+ *     length (the wall's vertices carry the kept rows' radii and colours,
+ *     and the raster interpolates between them). So the wall moves by at
+ *     most 1% of the radius; a bend of curvature radius c turns by at most
+ *     r / (5 c) radians from ring to ring (under 12 degrees wherever it is
+ *     no tighter than the tube is wide), and tighter still keeps a ring
+ *     wherever a chord would stray from its rows (about every
+ *     0.28 sqrt(c r)); and the frame (rotation-minimising, from the chords,
+ *     rings_auto.c) is smoothed, turning with the path rather than with
+ *     the jitter of single rows, which chords a fifth of a radius long
+ *     average away. (A fifth: jitter d bends a ring by about 2 d / s over
+ *     steps of s, which (1) allows while s^2 > 2 r d, so rows a fifth of a
+ *     radius apart take jitter of up to 2% of it, VMTK's being a few tenths
+ *     of a percent; thinning further softens what the rows show, such as
+ *     data/digestive-3d.txt's haustra.) Rows a fifth of a radius apart
+ *     already stay as they are: all the sample models' but some of
+ *     data/digestive-3d.txt's (in its stomach, colon and tightest arcs).
  *  2. Sharp corners rounded (rings_auto.c), by circular arcs, which bend
  *     no tighter anywhere than the corner needs.
  *  3. Unfolding (tg_resample_unfold): while a segment breaks (1) by more
@@ -59,18 +67,22 @@
  *     row at radius 0.5, make mitres that touch exactly), one of its two
  *     points is left out: the one with the sharper bend, unless that one
  *     is an end of the path or leaving it out would put some point between
- *     the neighbours that remain more than half their least radius from
+ *     the neighbours that remain more than 5% of their least radius from
  *     the chord joining them; then the other, on the same terms. The
  *     segments whose bends that changes are checked again. A point goes at
- *     most once, and a check scans at most UNFOLD_POINTS points.
- * After step 3, (1) holds wherever the path does not turn tighter than
- * about its own radius. There (a hairpin, a path reversing onto itself)
- * no rows within half a radius of the file's make rings that do not
- * cross, and those are left as they come: the facing stage shows them.
+ *     most once, and a check scans at most UNFOLD_POINTS points. This mends
+ *     what jitter leaves after thinning (a short last step, a row that
+ *     stopped a chord early) without moving the path visibly.
+ * After step 3, (1) holds but where the path turns tighter than about its
+ * own radius (a hairpin, a coil such as data/digestive-3d.txt's small
+ * intestine, a path reversing onto itself), where no tube can keep its
+ * rings apart without cutting the corner, or where its rows stray by more
+ * than 5% of the radius: there the rings are left as they come, and the
+ * facing stage shows them.
  *
  * The rows stay the file's: --at K, the layout window and the viewer's
- * steps count them, and the eye on row K is within half a radius of the
- * tube's axis (1% of it where only thinned). The seed geometry is never
+ * steps count them, and the eye on row K is within 6% of the radius of the
+ * tube's axis (1% where only thinned). The seed geometry is never
  * resampled: its rings are the thesis's, one per row (rings_seed.c).
  */
 #include "resample.h"
@@ -78,12 +90,12 @@
 #include <math.h>
 #include <stdlib.h>
 
-#define THIN_SPACING 0.5         /* kept rows at most this many radii apart */
+#define THIN_SPACING 0.2         /* kept rows at most this many radii apart */
 #define THIN_TOLERANCE 0.01      /* a row left out: within this many radii of the wall that replaces it */
 #define THIN_COLOUR (2.0 / 255)  /* ... and its colour within this of the wall's */
 #define THIN_ROWS 256            /* at most this many rows to one kept row: the work stays linear */
 #define UNFOLD_SLACK 1e-6        /* (1) may fail by a millionth: rings may touch */
-#define UNFOLD_TOLERANCE 0.5     /* a point left out: within this many radii of the new chord */
+#define UNFOLD_TOLERANCE 0.05    /* a point left out: within this many radii of the new chord */
 #define UNFOLD_POINTS 1024       /* at most this many points between two kept ones */
 #define NONE ((size_t)-1)
 
@@ -184,7 +196,7 @@ static int segment_clear(const unfold *u, size_t i)
 }
 
 /* May interior point v go: its neighbours apart, and every point from one
- * to the other (those left out before too) within half their least radius
+ * to the other (those left out before too) within UNFOLD_TOLERANCE of their least radius
  * of the chord that would join them? */
 static int may_unfold(const unfold *u, size_t v)
 {

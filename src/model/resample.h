@@ -28,7 +28,7 @@ typedef struct tg_unfold_scratch {
  * last always among them. */
 size_t tg_resample_thin(const tg_path_point *in, size_t n, tg_path_point *out);
 /* Drops, in place, the points whose rings would cross a neighbour's, as
- * far as a path moved by at most half a radius allows; *n is updated.
+ * far as a path moved by at most 5% of the radius allows; *n is updated.
  * 0, or -1 out of memory (the points then as they were). */
 int tg_resample_unfold(tg_path_point *pts, size_t *n, tg_unfold_scratch *scratch);
 void tg_unfold_scratch_free(tg_unfold_scratch *scratch);

@@ -172,6 +172,9 @@ static int build_mesh(const tg_tube_options *o, mesh_size s, tg_ring_list *rings
     if (allocate_all(t, b, o, s, rings->path_total) != 0 || build_walls(b, rings, t) != 0) return -1;
     size_t wall_vertices = b->v;
     t->ring_count = rings->count;
+    t->ring_rows = malloc((rings->count ? rings->count : 1) * sizeof *t->ring_rows);
+    if (!t->ring_rows) return -1;
+    for (size_t i = 0; i < rings->count; i++) t->ring_rows[i] = rings->rings[i].row;
     if (o->marks) build_marks(b, rings, t);
     t->vertex_count = b->v;
     t->triangle_count = b->tri;
@@ -223,5 +226,6 @@ void tg_tube_free(tg_tube *t)
     tg_release(a, t->indices);
     free(t->chunks);
     free(t->path_triangles);
+    free(t->ring_rows);
     memset(t, 0, sizeof *t);
 }

@@ -83,10 +83,10 @@ void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube
 
 size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangles)
 {
-    /* The rows, the rings, and per vertex its position, normal and colour
+    /* The rows, the rings (and the row of each), and per vertex its position, normal and colour
      * (40 bytes) and the coarse copies for the level of detail (9 bytes);
      * three indices a triangle; a chunk per TG_CHUNK_SEGMENTS rings. */
-    double bytes = (double)rows * sizeof(tg_row) + (double)rings * (sizeof(tg_ring) + sizeof(ring_stats)) +
+    double bytes = (double)rows * sizeof(tg_row) + (double)rings * (sizeof(tg_ring) + sizeof(ring_stats) + sizeof(size_t)) +
                    (double)vertices * 49.0 + (double)triangles * 3 * sizeof(uint32_t) +
                    ((double)rings / TG_CHUNK_SEGMENTS + 2) * sizeof(tg_chunk);
     return bytes < (double)((size_t)-1 / 2) ? (size_t)bytes : (size_t)-1 / 2;

@@ -41,17 +41,26 @@ static void tell_vertex(tg_context *ctx, const tg_mesh *mesh, size_t index, vert
     }
 }
 
-/* Where a mesh triangle sits in the tube. */
-static void locate(const tg_tube *t, size_t tri, size_t *path, size_t *segment, size_t *side, int *mark)
+/* Where a mesh triangle sits in the tube: its path, segment and side,
+ * and the rows its segment's rings came from (resampling and rounded
+ * corners make them other than the segment's number). */
+static void locate(const tg_tube *t, const tg_centreline *line, size_t tri, pixel_story *s)
 {
-    *mark = tri >= t->wall_triangles;
-    *path = *segment = *side = 0;
-    if (*mark) return;
-    for (size_t p = 0; p < t->path_count; p++)
+    s->mark = tri >= t->wall_triangles;
+    s->path = s->segment = s->side = s->rows[0] = s->rows[1] = 0;
+    if (s->mark) return;
+    size_t per = 2 * (size_t)t->sides, ring = 0;
+    for (size_t p = 0; p < t->path_count; p++) {
+        size_t segments = (t->path_triangles[p + 1] - t->path_triangles[p]) / per;
         if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) {
-            size_t k = tri - t->path_triangles[p], per = 2 * (size_t)t->sides;
-            *path = p, *segment = k / per, *side = (k % per) / 2;
+            size_t k = tri - t->path_triangles[p];
+            s->path = p, s->segment = k / per, s->side = (k % per) / 2;
+            ring += s->segment;
+            for (int i = 0; i < 2 && t->ring_rows; i++) s->rows[i] = t->ring_rows[ring + (size_t)i] - line->paths[p].first + 1;
+            return;
         }
+        ring += segments + 1;
+    }
 }
 
 static int final_record(const tg_probe *p)
@@ -77,7 +86,7 @@ static void tell_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe
         tell_vertex(ctx, &s->tube->mesh, idx[i], &p->v[i]);
         p->planes |= tg_outcode(&planes, &p->v[i].clip);
     }
-    locate(s->tube, p->r->primitive, &p->path, &p->segment, &p->side, &p->mark);
+    locate(s->tube, s->line, p->r->primitive, p);
 }
 
 /* The report of one followed pixel, from its records. */

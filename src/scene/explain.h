@@ -30,6 +30,7 @@ typedef struct pixel_story {
     const tg_fragment_record *r;        /* that record, or NULL (the background) */
     vertex_story v[3];
     size_t path, segment, side;
+    size_t rows[2];                     /* the rows its segment's rings came from, 1-based in the path */
     int mark;
     unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
 } pixel_story;
