@@ -360,6 +360,57 @@ static void test_facing_stage_over_many_views(void **state)
     tg_centreline_free(&c);
 }
 
+/* The seed geometry's wall winds the way its rows run against their
+ * rings' planes: data/model2.txt, and beside it the same rows backwards
+ * (the angles as they are), wind opposite ways (tg_chunk.winding), and
+ * the facing stage still shows only their outer sides from outside and
+ * only their inner sides from inside. */
+static void test_facing_stage_on_seed_rows_run_either_way(void **state)
+{
+    (void)state;
+    char *text = tg_read_text("data/model2.txt", NULL), both[8192];
+    assert_non_null(text);
+    const char *rows = strstr(text, "Blue\n") + 5;
+    size_t used = (size_t)snprintf(both, sizeof both, "%s\n", text);
+    const char *lines[64];
+    int n = 0;
+    for (const char *l = rows; *l && n < 64; l = strchr(l, '\n') + 1) lines[n++] = l;
+    for (int i = n - 1; i >= 0; i--) {  /* backwards, 3 along x */
+        double x, y, z, angle, radius, r, g, b;
+        assert_int_equal(sscanf(lines[i], "%lf %lf %lf %lf %lf %lf %lf %lf", &x, &y, &z, &angle, &radius, &r, &g, &b), 8);
+        used += (size_t)snprintf(both + used, sizeof both - used, "%g %g %g %g %g %g %g %g\n", x + 3, y, z, angle, radius, r, g, b);
+    }
+    free(text);
+    tg_centreline c;
+    tg_error err;
+    assert_int_equal(tg_centreline_parse(both, used, "both", &c, &err), 0);
+    assert_int_equal(c.path_count, 2);
+    tg_tube t = build(&c, 1);
+    for (size_t i = 0; i < t.chunk_count; i++) {
+        const tg_chunk *k = &t.chunks[i];
+        if (k->first_triangle < t.wall_triangles) assert_int_equal(k->winding, k->first_triangle < t.path_triangles[1] ? 1 : -1);
+    }
+    tg_scene scene = tg_scene_make(&c, &t);
+    static const tg_view_kind sides[] = {TG_VIEW_FRONT, TG_VIEW_BACK, TG_VIEW_LEFT, TG_VIEW_RIGHT};
+    for (int v = 0; v < 4; v++)
+        for (int cull = 0; cull < 2; cull++) {
+            tg_view view = tg_view_start();
+            view.kind = sides[v];
+            facing_count out = render_facing(&scene, &view, cull);
+            assert_true(out.outer > 1000);
+            assert_int_equal(out.inner, 0);
+        }
+    for (size_t path = 0; path < 2; path++) {
+        tg_view view = tg_view_start();
+        view.path = path, view.at = 3;
+        facing_count in = render_facing(&scene, &view, 1);
+        assert_int_equal(in.outer, 0);
+        assert_true(in.inner > SIZE * SIZE / 2);
+    }
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
 /* data/vmtk-like.vtp is what data/vmtk-like.py writes (skipped without python3). */
 static void test_vmtk_like_sample_is_its_script(void **state)
 {
@@ -377,6 +428,7 @@ int main(void)
         cmocka_unit_test(test_well_spaced_rows_and_the_seed_geometry_are_left_alone),
         cmocka_unit_test(test_sharp_corners_resampled_are_circular_arcs),
         cmocka_unit_test(test_facing_stage_over_many_views),
+        cmocka_unit_test(test_facing_stage_on_seed_rows_run_either_way),
         cmocka_unit_test(test_vmtk_like_sample_is_its_script),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

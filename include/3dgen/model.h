@@ -170,8 +170,9 @@ typedef struct tg_chunk {
      * geometry, whose rings turn with the path; for the seed geometry +1
      * where the rows run the way their rings' planes face (the angle
      * column's), as in every sample model, and -1 where they run against
-     * it. Of its segments' ways the more common (+1 if as many); the
-     * marks' chunk has the wall's. The facing stage reads it. */
+     * it. Of its segments' ways the more common (+1 if as many); a marks'
+     * chunk holds the marks of paths that wind one way. The facing stage
+     * reads it. */
     int winding;
     /* For skipping rings (lod_detail.c), with ring step 2, 4 and 8 (level k for
      * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the
@@ -198,7 +199,7 @@ typedef struct tg_tube {
     size_t vertex_count, triangle_count;
     size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; marks follow */
     tg_bounds bounds;        /* of the vertices */
-    tg_chunk *chunks;        /* in drawing order: the wall's, then one for all the marks */
+    tg_chunk *chunks;        /* in drawing order: the wall's, then one for the marks (two if paths wind both ways) */
     size_t chunk_count;
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;

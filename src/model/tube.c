@@ -4,7 +4,8 @@
  * (tube_size.c), makes the rings (rings_seed.c, rings_auto.c), and builds
  * each path's wall (tube_wall.c) and chunks (tube_chunks.c); after the
  * whole wall come the reference marks (tube_marks.c, thesis 5.3.3) with one
- * chunk for all of them. Once every vertex is stored: the chunks' spheres
+ * chunk for all of them (two where some paths wind one way and some the
+ * other: tg_chunk.winding). Once every vertex is stored: the chunks' spheres
  * and skip errors (tube_chunk_bounds.c), the mesh's box (tube_box.c) and
  * the chunks that repeat an earlier one (tube_repeats.c).
  */
@@ -58,7 +59,7 @@ static int allocate(tg_tube *t, mesh_size s)
     t->normals = tg_alloc(&t->allocator, s.vertices * 3 * sizeof(float));
     t->colors = tg_alloc(&t->allocator, s.vertices * 4 * sizeof(float));
     t->indices = tg_alloc(&t->allocator, s.triangles * 3 * sizeof(uint32_t));
-    t->chunks = malloc((s.chunks + 1) * sizeof *t->chunks);
+    t->chunks = malloc((s.chunks + 2) * sizeof *t->chunks);  /* and the marks' one or two */
     return t->positions && t->normals && t->colors && t->indices && t->chunks ? 0 : -1;
 }
 
@@ -153,16 +154,22 @@ static int build_walls(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
     return 0;
 }
 
-/* The marks of every path, after the whole wall, and one chunk for them all. */
+/* The marks of every path, after the whole wall, in one chunk: those of
+ * the paths whose wall winds counter-clockwise seen from outside, then in
+ * a chunk of their own any of paths that wind the other way, so that each
+ * chunk winds one way as the wall's do (the marks wind as their wall). */
 static void build_marks(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
 {
-    size_t first_vertex = b->v;
-    for (size_t p = 0; p < rings->path_total; p++) {
-        int has_wall = t->path_triangles[p] < t->path_triangles[p + 1];
-        size_t wall = has_wall ? t->indices[3 * t->path_triangles[p]] : 0;  /* the path's first wall vertex */
-        tg_marks_build(b, rings->rings + rings->path_first[p], rings->path_count[p], wall);
+    for (int way = 1; way >= -1; way -= 2) {
+        size_t first_vertex = b->v, first_triangle = b->tri;
+        for (size_t p = 0; p < rings->path_total; p++) {
+            if (tg_path_winding(t, p) != way) continue;
+            int has_wall = t->path_triangles[p] < t->path_triangles[p + 1];
+            size_t wall = has_wall ? t->indices[3 * t->path_triangles[p]] : 0;  /* the path's first wall vertex */
+            tg_marks_build(b, rings->rings + rings->path_first[p], rings->path_count[p], wall);
+        }
+        if (b->tri > first_triangle) tg_chunk_add(t, first_vertex, b->v, first_triangle, b->tri)->winding = way;
     }
-    if (b->tri > t->wall_triangles) tg_chunk_add(t, first_vertex, b->v, t->wall_triangles, b->tri)->winding = tg_wall_winding(t);
 }
 
 /* The mesh of size s from the rings, which it frees once the marks are

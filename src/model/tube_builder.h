@@ -86,8 +86,8 @@ void tg_marks_build(tube_builder *b, const tg_ring *rings, size_t m, size_t wall
  * v_start and triangle t_start on; one chunk of the given ranges. */
 void tg_chunks_lay(tube_builder *b, const tg_ring *rings, size_t m, size_t v_start, size_t t_start);
 tg_chunk *tg_chunk_add(tg_tube *t, size_t v0, size_t v1, size_t t0, size_t t1);
-/* The way most of the wall's segments wind (tg_chunk.winding), for the marks. */
-int tg_wall_winding(const tg_tube *t);
+/* The way most of path p's wall segments wind (tg_chunk.winding), for its marks. */
+int tg_path_winding(const tg_tube *t, size_t p);
 /* tube_chunk_bounds.c: every chunk's sphere and skip errors, once all
  * vertices are stored (rings: the ring stats, or NULL). */
 void tg_chunks_finish(tg_tube *t, const tg_executor *executor, const ring_stats *rings);

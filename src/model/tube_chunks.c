@@ -82,11 +82,13 @@ static int chunk_winding(const tg_ring *rings, size_t s, size_t e)
     return votes < 0 ? -1 : 1;
 }
 
-int tg_wall_winding(const tg_tube *t)
+int tg_path_winding(const tg_tube *t, size_t p)
 {
     long votes = 0;
-    for (size_t i = 0; i < t->chunk_count; i++)
-        if (t->chunks[i].first_triangle < t->wall_triangles) votes += t->chunks[i].winding * t->chunks[i].segments;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->path_triangles[p] && c->first_triangle < t->path_triangles[p + 1]) votes += c->winding * c->segments;
+    }
     return votes < 0 ? -1 : 1;
 }
 
