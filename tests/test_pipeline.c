@@ -71,8 +71,8 @@ static void make_cases(void)
                 view_case *c = add(name, files[m], (tg_preset)p);
                 c->place = views[v].place, c->at = views[v].at, c->kind = views[v].kind, c->layout = views[v].layout;
             }
-    static const char *stages[] = {"wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
-    for (int s = 0; s < 6; s++) {
+    static const char *stages[] = {"wireframe", "depth", "normals", "flat", "unlit", "overdraw", "facing"};
+    for (int s = 0; s < 7; s++) {
         snprintf(name, sizeof name, "model2-stage-%s", stages[s]);
         view_case *c = add(name, files[0], TG_PRESET_DEFAULT);
         c->at = 4, c->stage = (tg_stage)(TG_STAGE_WIREFRAME + s);
@@ -255,7 +255,7 @@ static void test_both_paths_give_the_same_bits(void **state)
     }
     tg_pool_destroy(pool);
     free(stored_hashes);
-    assert_int_equal(case_count, 51 + 4);
+    assert_int_equal(case_count, 53 + 4);
     assert_int_equal(failures, 0);
 }
 

@@ -50,8 +50,8 @@ static void make_cases(void)
                 snprintf(args, sizeof args, "data/%s.txt --preset %s %s", models[m], presets[p], views[v][1]);
                 add(name, args);
             }
-    static const char *stages[] = {"wireframe", "depth", "normals", "flat", "unlit", "overdraw"};
-    for (int s = 0; s < 6; s++) {
+    static const char *stages[] = {"wireframe", "depth", "normals", "flat", "unlit", "overdraw", "facing"};
+    for (int s = 0; s < 7; s++) {
         snprintf(name, sizeof name, "model2-stage-%s", stages[s]);
         snprintf(args, sizeof args, "data/model2.txt --at 4 --stage %s", stages[s]);
         add(name, args);
@@ -62,6 +62,10 @@ static void make_cases(void)
     add("digestive-at1200", "data/digestive.txt --at 1200");
     add("digestive-right", "data/digestive.txt --view right");
     add("digestive3d-custom", "data/digestive-3d.txt --eye 60,30,40 --aim 0,20,5");
+    /* A centreline as dense and noisy as VMTK's, resampled (the default) and as given: its folds in the facing stage. */
+    add("vmtk-like-front", "data/vmtk-like.vtp --up z --view front");
+    add("vmtk-like-facing-front", "data/vmtk-like.vtp --up z --view front --stage facing");
+    add("vmtk-like-facing-front-as-given", "data/vmtk-like.vtp --up z --view front --stage facing --resample off");
     /* Colour by a value, and its legend (unit 2 in the large image). */
     add("bifurcation-radius-legend", "data/bifurcation.vtp --up z --view front --color-by radius --legend");
     add("model3-distance-cividis", "data/model3.txt --view right --sides 24 --color-by distance --colormap cividis --range 0:20 --legend");
