@@ -211,6 +211,30 @@ static void test_thinning_keeps_what_would_show(void **state)
     tg_centreline_free(&c);
 }
 
+/* A path that comes back onto a point it left (a tiny loop, under 1% of
+ * the radius) is not thinned into a segment of no length, which would
+ * have no direction. */
+static void test_thinning_never_joins_a_point_to_itself(void **state)
+{
+    (void)state;
+    const char *text = "0 0 0 1\n0 0.004 0.001 1\n0 0 0 1\n0 0 0.3 1\n0 0 0.6 1\n";
+    tg_centreline c;
+    tg_error err;
+    assert_int_equal(tg_centreline_parse(text, strlen(text), "loop", &c, &err), 0);
+    tg_ring_list rings;
+    assert_int_equal(tg_rings_auto(&c, 120.0, 1, &rings), 0);
+    for (size_t i = 0; i + 1 < rings.count; i++) {
+        dvec3 d = dv_sub(rings.rings[i + 1].centre, rings.rings[i].centre);
+        assert_true(dv_dot(d, d) > 0);
+        assert_true(rings.rings[i].u.x == rings.rings[i].u.x);  /* not NaN */
+    }
+    tg_rings_free(&rings);
+    tg_tube t = build(&c, 1);
+    for (size_t i = 0; i < 3 * t.vertex_count; i++) assert_true(t.positions[i] == t.positions[i] && t.normals[i] == t.normals[i]);
+    tg_tube_free(&t);
+    tg_centreline_free(&c);
+}
+
 /* Rows already further apart than a fifth of their radius, with no corner
  * sharp enough to round, make the same mesh, bit for bit, resampled or
  * not; the seed geometry is never resampled. */
@@ -425,6 +449,7 @@ int main(void)
         cmocka_unit_test(test_dense_noisy_rows_fold_as_given_not_resampled),
         cmocka_unit_test(test_thinning_moves_the_path_by_a_hundredth),
         cmocka_unit_test(test_thinning_keeps_what_would_show),
+        cmocka_unit_test(test_thinning_never_joins_a_point_to_itself),
         cmocka_unit_test(test_well_spaced_rows_and_the_seed_geometry_are_left_alone),
         cmocka_unit_test(test_sharp_corners_resampled_are_circular_arcs),
         cmocka_unit_test(test_facing_stage_over_many_views),

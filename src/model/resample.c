@@ -111,6 +111,14 @@ static double distance_to_segment(dvec3 p, dvec3 a, dvec3 b)
     return sqrt(dv_dot(off, off));
 }
 
+/* Two points a mesh can tell apart: different once rounded to float, as
+ * the rows of a path are (precision.c). A path that comes back onto itself
+ * must not become a segment of no length. */
+static int apart_in_float(dvec3 a, dvec3 b)
+{
+    return (float)a.x != (float)b.x || (float)a.y != (float)b.y || (float)a.z != (float)b.z;
+}
+
 static double least_radius(const tg_path_point *q, size_t a, size_t b)
 {
     double r = q[a].r;
@@ -123,7 +131,7 @@ static int may_thin(const tg_path_point *in, size_t a, size_t b)
 {
     double r = least_radius(in, a, b), total = 0, along = 0;
     dvec3 chord = dv_sub(in[b].p, in[a].p);
-    if (dv_dot(chord, chord) > THIN_SPACING * r * THIN_SPACING * r) return 0;
+    if (dv_dot(chord, chord) > THIN_SPACING * r * THIN_SPACING * r || !apart_in_float(in[a].p, in[b].p)) return 0;
     for (size_t k = a + 1; k <= b; k++) {
         dvec3 d = dv_sub(in[k].p, in[k - 1].p);
         total += sqrt(dv_dot(d, d));
@@ -202,7 +210,7 @@ static int may_unfold(const unfold *u, size_t v)
 {
     size_t a = u->prev[v], b = u->next[v];
     dvec3 chord = dv_sub(u->q[b].p, u->q[a].p);
-    if (b - a > UNFOLD_POINTS || !(dv_dot(chord, chord) > 0)) return 0;
+    if (b - a > UNFOLD_POINTS || !(dv_dot(chord, chord) > 0) || !apart_in_float(u->q[a].p, u->q[b].p)) return 0;
     double reach = UNFOLD_TOLERANCE * least_radius(u->q, a, b);
     for (size_t k = a + 1; k < b; k++)
         if (distance_to_segment(u->q[k].p, u->q[a].p, u->q[b].p) > reach) return 0;

@@ -119,7 +119,8 @@ static size_t round_corners(const point *in, size_t m, double cos_sharp, int cir
             push(pts, &n, in[i]);
             continue;
         }
-        double d = 0.45 * (lin < lout ? lin : lout), w = sqrt((1 + dv_dot(tin, tout)) / 2);
+        double d = 0.45 * (lin < lout ? lin : lout), half = (1 + dv_dot(tin, tout)) / 2;
+        double w = sqrt(half > 0 ? half : 0);  /* a reversal's can round below 0 */
         dvec3 a = dv_sub(p, dv_scale(tin, d)), b = dv_add(p, dv_scale(tout, d));
         for (int k = 0; k <= CORNER_STEPS; k++) push(pts, &n, moved(&in[i], corner_point(a, p, b, k, circular, w)));
     }
