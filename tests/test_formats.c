@@ -822,7 +822,7 @@ static void test_bad_vtk_files(void **state)
         cases++;
     }
     free(table);
-    assert_int_equal(cases, 10);
+    assert_int_equal(cases, 11);
 }
 
 static void test_vtk_writers(void **state)

@@ -90,19 +90,17 @@ static int source_read(source *s, unsigned char *out, size_t n, const char *what
     return 0;
 }
 
+/* A block header's word, UInt32 or UInt64 as header_type says, exactly
+ * (a UInt64 never goes through a double: above 2^53 it would round, and
+ * near 2^64 not fit back). */
 static int read_word(source *s, uint64_t *v, const char *what)
 {
     unsigned char b[8];
     int n = s->x->header64 ? 8 : 4;
-    size_t at = s->pos;
     if (source_read(s, b, (size_t)n, what) != 0) return -1;
-    *v = (uint64_t)decode_value(b, s->x->header64 ? K_U64 : K_U32, s->x->big_endian);
-    if (s->x->header64) {  /* exactly, not through a double */
-        uint64_t w = 0;
-        for (int i = 0; i < 8; i++) w |= (uint64_t)b[s->x->big_endian ? 7 - i : i] << (8 * i);
-        *v = w;
-    }
-    (void)at;
+    uint64_t w = 0;
+    for (int i = 0; i < n; i++) w |= (uint64_t)b[s->x->big_endian ? n - 1 - i : i] << (8 * i);
+    *v = w;
     return 0;
 }
 
