@@ -22,7 +22,7 @@
  *     gives the same pixels (fb.color) and depths (fb.depth), bit for bit,
  *     with every C11 compiler, optimisation level, CPU and thread count,
  *     when the library is built as its Makefile builds it (-std=c11
- *     -ffp-contract=off, never -ffast-math: README.md, "Determinism"). So
+ *     -ffp-contract=off, never -ffast-math: docs/determinism.md). So
  *     do the meshes of 3dgen/model.h and the views of 3dgen/scene.h.
  *     Compare decoded pixels, not PNG files: their compressed bytes are
  *     zlib's and may differ between zlib versions.
