@@ -37,6 +37,13 @@ config() {
   if [ -n "$runner" ] && ! command -v ${runner%% *} >/dev/null 2>&1; then
     skip=$((skip + 1)); echo "built, not run: $name (${runner%% *} not installed)"; return
   fi
+  # A kernel without 32-bit support (or an emulator that cannot start) runs
+  # not even an empty program of this compiler: that is "not run", not a
+  # failure of the renderer.
+  printf 'int main(void) { return 0; }\n' >"$OUT/empty.c"
+  if $cc -o "$OUT/empty-$name" "$OUT/empty.c" >/dev/null 2>&1 && ! $runner "$OUT/empty-$name" >/dev/null 2>&1; then
+    skip=$((skip + 1)); echo "built, not run: $name (this machine cannot execute its programs, not even an empty one)"; return
+  fi
   $runner "$exe" >"$OUT/$name.txt" 2>"$OUT/$name.err" || { fail=$((fail + 1)); failed="$failed $name"; echo "FAILED: $name exited non-zero"; return; }
   tr -d '\r' <"$OUT/$name.txt" >"$OUT/$name.out"
   compare "$name" "$OUT/$name.out"
