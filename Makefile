@@ -164,7 +164,7 @@ $(BUILD)/tests/test_sdl: $(BUILD)/tests/test_sdl.o $(BUILD)/tests/support.o $(BU
 
 # test_cli reads the option table and calls cli_parse itself: it links the
 # parts of the command that hold them.
-CLI_TABLE_OBJ := $(addprefix $(BUILD)/src/cli/,option_table.o options.o help.o values.o memory.o)
+CLI_TABLE_OBJ := $(addprefix $(BUILD)/src/cli/,option_table.o option_stores.o options.o help.o values.o memory.o)
 $(BUILD)/tests/test_cli: $(BUILD)/tests/test_cli.o $(BUILD)/tests/support.o $(CLI_TABLE_OBJ) $(LIBVIEW) $(LIBIMG) $(LIBFMT) $(LIB)
 	$(CC) $(CFLAGS) -o $@ $^ $(CMOCKA_LIBS) $(PNG_LIBS) $(ZLIB_LIBS) -lm -lpthread $(LDFLAGS)
 
