@@ -156,7 +156,7 @@ typedef struct tg_chunk {
      * clockwise, and each ring lies wholly beyond the plane of the one
      * before (no fold between them); 0 if that was not shown. From outside
      * such a wall, its inner face shows only through the tube's open ends
-     * (lod.c). */
+     * (src/scene/inner_wall.c). */
     int outward;
     /* For skipping rings (lod_detail.c), with ring step 2, 4 and 8 (level k for
      * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the

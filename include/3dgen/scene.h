@@ -53,7 +53,7 @@ typedef struct tg_style {
     tg_color background;
     tg_stage stage;
     int top_left_rule;    /* 0 only for the classroom exercise: shared edges drawn twice */
-    int lod;              /* level of detail by screen size (src/scene/lod.c); 0 = full detail */
+    int lod;              /* level of detail by screen size (src/scene/lod_detail.c); 0 = full detail */
     int inner_cull;       /* from outside: the wall's inner face skipped where it must be hidden
                              (src/scene/inner_wall.c), at any detail; 0 draws it */
     tg_pipeline pipeline; /* which path draws the tube (tg_render_main sets the context's): the

@@ -23,7 +23,7 @@ static double stray(const float *a, const float *b, const float *q, double f)
 #define SKIP_SAMPLES 16  /* vertices sampled around a ring */
 
 /* tg_chunk.skip_*: chunk c's rings from vertex v0 on, n to a ring, drawn
- * with every step-th ring (its first and last always, as lod.c does). */
+ * with every step-th ring (its first and last always, as lod_mesh.c does). */
 static void chunk_skip_errors(const tg_tube *t, tg_chunk *c, size_t v0, size_t n)
 {
     /* Rings of fewer sides than samples: each vertex once (the samples

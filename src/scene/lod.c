@@ -3,7 +3,8 @@
  * (lod_detail.c, copied into the frame's own mesh by lod_mesh.c) or at
  * full detail, where the wall's far side is left out when its inner face
  * is culled (far_arcs.c). Chunks that the depth buffer's summary shows
- * hidden behind the walls already drawn are skipped (occlusion.c). */
+ * hidden behind the walls already drawn are skipped
+ * (src/render/fast/occlusion.c). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
