@@ -200,8 +200,7 @@ check-layers: $(LIB)
 	python3 tests/check_layers.py $(BUILD)
 
 # The style's sizes (tests/check_sizes.py): no file of src/ or include/ over
-# 400 lines, no C function over 80. Not yet in make test: some folders are
-# still being split.
+# 400 lines, no C function over 80 (make test runs it).
 check-sizes:
 	python3 tests/check_sizes.py .
 
