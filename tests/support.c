@@ -215,3 +215,69 @@ void tg_expect_bad_corpus(const char *dir, int cases)
     free(text);
     assert_int_equal(rows, cases);
 }
+
+/* ---- closed meshes: positions welded exactly, then every edge's triangles ---- */
+
+static const float *weld_positions;  /* qsort's comparison has no context of its own */
+
+static int by_position(const void *pa, const void *pb)
+{
+    const float *a = weld_positions + 3 * *(const uint32_t *)pa, *b = weld_positions + 3 * *(const uint32_t *)pb;
+    for (int k = 0; k < 3; k++)
+        if (a[k] != b[k]) return a[k] < b[k] ? -1 : 1;  /* compared as numbers: -0 is 0 */
+    return 0;
+}
+
+/* Each vertex's welded id: vertices at the same position share one. */
+static uint32_t *weld(const float *positions, size_t count)
+{
+    uint32_t *order = malloc((count ? count : 1) * sizeof *order), *id = malloc((count ? count : 1) * sizeof *id);
+    assert_non_null(order);
+    assert_non_null(id);
+    for (size_t i = 0; i < count; i++) order[i] = (uint32_t)i;
+    weld_positions = positions;
+    qsort(order, count, sizeof *order, by_position);
+    uint32_t next = 0;
+    for (size_t i = 0; i < count; i++) {
+        if (i > 0 && by_position(&order[i - 1], &order[i]) != 0) next++;
+        id[order[i]] = next;
+    }
+    free(order);
+    return id;
+}
+
+typedef struct { uint32_t lo, hi; int forward; } welded_edge;
+
+static int by_edge(const void *pa, const void *pb)
+{
+    const welded_edge *a = pa, *b = pb;
+    if (a->lo != b->lo) return a->lo < b->lo ? -1 : 1;
+    if (a->hi != b->hi) return a->hi < b->hi ? -1 : 1;
+    return a->forward - b->forward;
+}
+
+int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32_t *indices, size_t triangles, char *why,
+                       size_t why_size)
+{
+    uint32_t *id = weld(positions, vertex_count);
+    welded_edge *e = malloc((3 * triangles + 1) * sizeof *e);
+    assert_non_null(e);
+    int ok = 1;
+    for (size_t i = 0; i < triangles && ok; i++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = id[indices[3 * i + (size_t)k]], b = id[indices[3 * i + (size_t)(k + 1) % 3]];
+            if (a == b) ok = 0, snprintf(why, why_size, "triangle %zu has two corners at one place", i);
+            e[3 * i + (size_t)k] = (welded_edge){a < b ? a : b, a < b ? b : a, a < b};
+        }
+    if (ok) qsort(e, 3 * triangles, sizeof *e, by_edge);
+    for (size_t i = 0; i < 3 * triangles && ok;) {
+        size_t j = i;
+        while (j < 3 * triangles && e[j].lo == e[i].lo && e[j].hi == e[i].hi) j++;
+        if (j - i != 2 || e[i].forward == e[i + 1].forward)
+            ok = 0, snprintf(why, why_size, "an edge is walked by %zu triangles%s", j - i, j - i == 2 ? " the same way" : "");
+        i = j;
+    }
+    free(e);
+    free(id);
+    return ok;
+}

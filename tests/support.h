@@ -62,5 +62,11 @@ void tg_write_text(const char *path, const char *text);
  * existing OUT.png as it was. Fails unless every row holds and there are
  * `cases` of them. */
 void tg_expect_bad_corpus(const char *dir, int cases);
+/* Triangles [0, triangles) of a mesh, its positions (vertex_count of
+ * them) welded exactly: 1 if every edge is shared by exactly two triangles
+ * walking it opposite ways (closed, manifold, one winding) and no triangle
+ * has two corners at one place; else 0, with what is wrong in why. */
+int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32_t *indices, size_t triangles, char *why,
+                       size_t why_size);
 
 #endif

@@ -101,6 +101,13 @@ double tg_path_length(const tg_centreline *c, const tg_path *p);
 /* ---- the tube mesh ---- */
 typedef enum { TG_GEOMETRY_SEED, TG_GEOMETRY_AUTO } tg_geometry;
 typedef enum { TG_NORMALS_SEED, TG_NORMALS_SMOOTH } tg_normals;
+/* The tube's open ends (docs/usage.md, --caps): left open, as the thesis
+ * draws them (the view from inside looks out of them); closed by a flat
+ * disc in the end ring's plane; or by a rounded dome, half an ellipsoid on
+ * the end ring as deep as the ring's smaller radius. Only ends that meet no
+ * other row of the file are closed: an end at the centre of another row
+ * (a junction of paths, or a loop closing on itself) stays open. */
+typedef enum { TG_CAPS_OFF, TG_CAPS_FLAT, TG_CAPS_ROUND } tg_caps;
 
 /* What a mesh will take, known before any of its memory is: from `rows`
  * rows, `rings` rings and the vertices and triangles; `bytes` is about all
@@ -115,6 +122,7 @@ typedef struct tg_tube_options {
     int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
+    tg_caps caps;          /* the open ends closed or not (TG_CAPS_OFF) */
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
     tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
     /* Called with the mesh's size before any of its memory is taken (NULL:
@@ -125,7 +133,8 @@ typedef struct tg_tube_options {
 } tg_tube_options;
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise;
- * smooth outward normals; 360 sides; ring colours; marks on; one thread; malloc. */
+ * smooth outward normals; 360 sides; ring colours; marks on; open ends;
+ * one thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
@@ -172,6 +181,16 @@ typedef struct tg_chunk {
      * every fragment of it fails (GL_LESS at equal depth): lod.c leaves it
      * out, so that such a path costs per distinct chunk, not per row. */
     int repeats;
+    /* Caps (tg_tube_options.caps): cap is 1 for a chunk closing its path's
+     * first ring, 2 for one closing its last, 0 elsewhere. A cap's vertices
+     * are cap_rings rings of `sides` vertices, the first where the end ring
+     * is, then its apex; its triangles are the strips between those rings,
+     * then the fan to the apex (src/model/tube_caps.c). cap_wall is the wall
+     * chunk holding the end ring, whose side step the level of detail draws
+     * the cap with. On a wall chunk, capped has bit 0 set when its path's
+     * first ring (in the chunk) is closed, bit 1 when its last is. */
+    int cap, cap_rings, capped;
+    size_t cap_wall;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8
@@ -181,9 +200,10 @@ typedef struct tg_tube {
     float *positions, *normals, *colors;
     uint32_t *indices;
     size_t vertex_count, triangle_count;
-    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; marks follow */
+    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; then the caps, then the marks */
+    size_t cap_triangles;    /* the caps are triangles [wall_triangles, wall_triangles + cap_triangles) */
     tg_bounds bounds;        /* of the vertices */
-    tg_chunk *chunks;        /* in drawing order: the wall's, then one for all the marks */
+    tg_chunk *chunks;        /* in drawing order: the wall's, one a cap, then one for all the marks */
     size_t chunk_count;
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;

@@ -1,10 +1,11 @@
 /* From rings to a triangle mesh: the hollow tube (thesis 4.7.2).
  *
- * tg_tube_build refuses a mesh too large before it takes any memory
- * (tube_size.c), makes the rings (rings_seed.c, rings_auto.c), and builds
- * each path's wall (tube_wall.c) and chunks (tube_chunks.c); after the
- * whole wall come the reference marks (tube_marks.c, thesis 5.3.3) with one
- * chunk for all of them. Once every vertex is stored: the chunks' spheres
+ * tg_tube_build finds the ends to close (tube_cap_ends.c, with caps only),
+ * refuses a mesh too large before it takes any memory (tube_size.c), makes
+ * the rings (rings_seed.c, rings_auto.c), and builds each path's wall
+ * (tube_wall.c) and chunks (tube_chunks.c); after the whole wall come the
+ * caps (tube_caps.c), a chunk each, and the reference marks (tube_marks.c,
+ * thesis 5.3.3) with one chunk for all of them. Once every vertex is stored: the chunks' spheres
  * and skip errors (tube_chunk_bounds.c), the mesh's box (tube_box.c) and
  * the chunks that repeat an earlier one (tube_repeats.c).
  */
@@ -24,6 +25,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
         .ring_colors = 1,
         .marks = 1,
         .sharp_bend = 120.0,
+        .caps = TG_CAPS_OFF,
         .executor = (tg_executor){NULL, NULL, 1},
         .allocator = (tg_allocator){0},
         .check = NULL,
@@ -93,7 +95,7 @@ static void free_builder(tube_builder *b)
  * hold, too many vertices, or one the caller's check refuses, before its
  * rings or its arrays take any memory; else its size in *s. 0, or -1 with
  * err filled. */
-static int check_size(const tg_centreline *c, const tg_tube_options *o, mesh_size *s, tg_error *err)
+static int check_size(const tg_centreline *c, const tg_tube_options *o, size_t caps, mesh_size *s, tg_error *err)
 {
     if (o->sides < TG_MIN_SIDES || o->sides > TG_MAX_SIDES) {
         snprintf(err->message, sizeof err->message, "expected a side count from %d to %d, found %d", TG_MIN_SIDES,
@@ -106,10 +108,10 @@ static int check_size(const tg_centreline *c, const tg_tube_options *o, mesh_siz
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
         return -1;
     }
-    *s = tg_mesh_size_for(&counts, o);
+    *s = tg_mesh_size_for(&counts, o, caps);
     size_t ring_total = counts.count;
     int too_many = s->vertices > TG_MAX_VERTICES || s->triangles > ((size_t)-1) / 16;
-    if (too_many) tg_too_many_vertices(&counts, c->row_count, o, err);
+    if (too_many) tg_too_many_vertices(&counts, c->row_count, o, caps, err);
     free(counts.path_count);
     if (too_many) return -1;
     tg_mesh_need need = {
@@ -131,7 +133,8 @@ static int allocate_all(tg_tube *t, tube_builder *b, const tg_tube_options *o, m
     if (!t->path_triangles) return -1;
     t->path_count = paths;
     t->sides = o->sides;
-    size_t wall_vertices = s.vertices - 4 * s.marks;
+    size_t cap_vertices = s.caps * ((size_t)tg_cap_rings(o->caps, o->sides) * (size_t)o->sides + 1);
+    size_t wall_vertices = s.vertices - 4 * s.marks - cap_vertices;
     if (tg_shared_vertices(o)) b->ring_stats = malloc((wall_vertices / (size_t)o->sides + 1) * sizeof *b->ring_stats);
     if (tg_shared_vertices(o) && !b->ring_stats) return -1;
     return allocate_coarse(t, o, wall_vertices);
@@ -155,21 +158,23 @@ static int build_walls(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
 /* The marks of every path, after the whole wall, and one chunk for them all. */
 static void build_marks(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
 {
-    size_t first_vertex = b->v;
+    size_t first_vertex = b->v, first_triangle = b->tri;
     for (size_t p = 0; p < rings->path_total; p++) {
         int has_wall = t->path_triangles[p] < t->path_triangles[p + 1];
         size_t wall = has_wall ? t->indices[3 * t->path_triangles[p]] : 0;  /* the path's first wall vertex */
         tg_marks_build(b, rings->rings + rings->path_first[p], rings->path_count[p], wall);
     }
-    if (b->tri > t->wall_triangles) tg_chunk_add(t, first_vertex, b->v, t->wall_triangles, b->tri);
+    if (b->tri > first_triangle) tg_chunk_add(t, first_vertex, b->v, first_triangle, b->tri);
 }
 
 /* The mesh of size s from the rings, which it frees once the marks are
- * built: 0, or -1 out of memory. */
-static int build_mesh(const tg_tube_options *o, mesh_size s, tg_ring_list *rings, tube_builder *b, tg_tube *t)
+ * built, with caps on the ends given: 0, or -1 out of memory. */
+static int build_mesh(const tg_tube_options *o, mesh_size s, tg_ring_list *rings, const cap_ends *ends, tube_builder *b,
+                      tg_tube *t)
 {
     if (allocate_all(t, b, o, s, rings->path_total) != 0 || build_walls(b, rings, t) != 0) return -1;
     size_t wall_vertices = b->v;
+    if (ends->flags) tg_caps_build(b, rings, ends);
     if (o->marks) build_marks(b, rings, t);
     t->vertex_count = b->v;
     t->triangle_count = b->tri;
@@ -193,18 +198,24 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
     memset(t, 0, sizeof *t);
     t->allocator = o->allocator;
     mesh_size s;
-    if (check_size(c, o, &s, err) != 0) return -1;
+    cap_ends ends;
+    if (tg_cap_ends_find(c, o->caps, &ends) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory finding the ends to close");
+        return -1;
+    }
     tg_ring_list rings = {0};
     tube_builder b;
     memset(&b, 0, sizeof b);
     int rc = -1;
+    if (check_size(c, o, ends.count, &s, err) != 0) goto cleanup;
     if (tg_make_rings(c, o, &rings) != 0) {
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
         goto cleanup;
     }
-    rc = build_mesh(o, s, &rings, &b, t);
+    rc = build_mesh(o, s, &rings, &ends, &b, t);
     if (rc != 0) snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
 cleanup:
+    tg_cap_ends_free(&ends);
     free_builder(&b);
     tg_rings_free(&rings);
     if (rc != 0) tg_tube_free(t);

@@ -26,7 +26,12 @@ typedef struct tube_builder {
     struct ring_stats *ring_stats;  /* shared ring vertices: one per ring (note_ring), else NULL */
 } tube_builder;
 
-typedef struct { size_t vertices, triangles, marks, chunks; } mesh_size;
+typedef struct { size_t vertices, triangles, marks, chunks, caps; } mesh_size;
+
+/* Which path ends get a cap (tube_cap_ends.c): flags[p] has bit 0 set when
+ * path p's first row is closed, bit 1 when its last is; count caps in all.
+ * flags is NULL without caps. */
+typedef struct cap_ends { unsigned char *flags; size_t count; } cap_ends;
 
 /* One shared vertex per ring side: smooth normals and ring colours. */
 static inline int tg_shared_vertices(const tg_tube_options *o) { return o->normals == TG_NORMALS_SMOOTH && o->ring_colors; }
@@ -71,11 +76,27 @@ static inline void emit_quad(tube_builder *b, size_t a, size_t bb, size_t c, siz
     b->tri += 2;
 }
 
-/* tube_size.c: the mesh's size before it is built. */
+/* The rings of a cap of each kind: the end ring's and those of the dome
+ * (a quarter turn from the rim to the apex in a quarter as many steps as
+ * the ring has sides, from 2 to 8); 0 without caps. */
+static inline int tg_cap_rings(tg_caps caps, int sides)
+{
+    int quarter = sides / 4 < 2 ? 2 : (sides / 4 > 8 ? 8 : sides / 4);
+    return caps == TG_CAPS_ROUND ? quarter : (caps == TG_CAPS_FLAT ? 1 : 0);
+}
+
+/* tube_size.c: the mesh's size before it is built, with `caps` caps. */
 int tg_make_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *rings);
 int tg_count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_list *counts);
-mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o);
-void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, tg_error *err);
+mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o, size_t caps);
+void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, size_t caps, tg_error *err);
+
+/* tube_cap_ends.c: the ends to close (0, or -1 out of memory), and their
+ * release. */
+int tg_cap_ends_find(const tg_centreline *c, tg_caps caps, cap_ends *out);
+void tg_cap_ends_free(cap_ends *e);
+/* tube_caps.c: every cap, after the whole wall (a chunk each). */
+void tg_caps_build(tube_builder *b, const tg_ring_list *rings, const cap_ends *ends);
 
 /* tube_wall.c: the wall of a path of m rings; 0, or -1 out of memory. */
 int tg_wall_build(tube_builder *b, const tg_ring *rings, size_t m);

@@ -8,9 +8,9 @@
 
 #include "tube_builder.h"
 
-mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o)
+mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o, size_t caps)
 {
-    mesh_size s = {0, 0, 0, 0};
+    mesh_size s = {0, 0, 0, 0, 0};
     size_t n = (size_t)o->sides;
     for (size_t p = 0; p < rings->path_total; p++) {
         size_t m = rings->path_count[p], segments = m - 1;
@@ -21,6 +21,15 @@ mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o)
     }
     s.vertices += 4 * s.marks;
     s.triangles += 2 * s.marks;
+    /* A cap: its rings and its apex; the strips between the rings and the
+     * fan to the apex (tube_caps.c); a chunk of its own. */
+    size_t cap_rings = (size_t)tg_cap_rings(o->caps, o->sides);
+    if (cap_rings) {
+        s.caps = caps;
+        s.vertices += caps * (cap_rings * n + 1);
+        s.triangles += caps * ((cap_rings - 1) * 2 * n + n);
+        s.chunks += caps;
+    }
     return s;
 }
 
@@ -48,18 +57,23 @@ int tg_count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_lis
 size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
 {
     tg_ring_list rings;
-    if (tg_make_rings(c, o, &rings) != 0) return 0;
-    mesh_size s = tg_mesh_size_for(&rings, o);
-    tg_rings_free(&rings);
-    return s.triangles;
+    cap_ends ends;
+    if (tg_cap_ends_find(c, o->caps, &ends) != 0) return 0;
+    size_t triangles = 0;
+    if (tg_make_rings(c, o, &rings) == 0) {
+        triangles = tg_mesh_size_for(&rings, o, ends.count).triangles;
+        tg_rings_free(&rings);
+    }
+    tg_cap_ends_free(&ends);
+    return triangles;
 }
 
 /* The advice of a mesh over TG_MAX_VERTICES: the sides that would fit, or,
  * when not even the fewest do, that the file has too many rows. */
-void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, tg_error *err)
+void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube_options *o, size_t caps, tg_error *err)
 {
-    mesh_size s = tg_mesh_size_for(counts, o);
-    size_t marks = 4 * s.marks;  /* the marks' vertices are the same at any side count */
+    mesh_size s = tg_mesh_size_for(counts, o, caps);
+    size_t marks = 4 * s.marks + s.caps;  /* the marks' vertices and the caps' apexes are the same at any side count */
     size_t per_side = (s.vertices - marks + (size_t)o->sides - 1) / (size_t)o->sides;
     size_t fit = marks < TG_MAX_VERTICES && per_side ? (TG_MAX_VERTICES - marks) / per_side : 0;
     if (fit >= TG_MIN_SIDES) {
@@ -69,7 +83,7 @@ void tg_too_many_vertices(const tg_ring_list *counts, size_t rows, const tg_tube
     }
     tg_tube_options fewest = *o;
     fewest.sides = TG_MIN_SIDES;
-    mesh_size least = tg_mesh_size_for(counts, &fewest);
+    mesh_size least = tg_mesh_size_for(counts, &fewest, caps);
     char also[80] = "";
     if (o->sides != TG_MIN_SIDES) snprintf(also, sizeof also, " and %zu even at --sides %d", least.vertices, TG_MIN_SIDES);
     snprintf(err->message, sizeof err->message,
