@@ -8,9 +8,12 @@
  *
  *   1. the eye is outside every chunk's bounding sphere, farther than the
  *      near plane reaches, so that the near plane cuts no wall open, and
- *   2. the eye lies on the inner side of every end ring's plane (a line of
- *      sight crosses a plane once: from there it can only leave the tube
- *      through that end, never enter),
+ *   2. the eye lies on the inner side of every open end ring's plane (a
+ *      line of sight crosses a plane once: from there it can only leave the
+ *      tube through that end, never enter); an end closed by a cap
+ *      (tg_chunk.capped, src/model/tube_caps.c) is no way in, the caps
+ *      being drawn whole and their edges the end rings' own, so long as
+ *      the near plane cuts no cap either (1, for the caps' spheres too),
  *
  * the faces turned away from the eye (GL's back-face culling, spec 2.14.1)
  * in chunks that wind one way seen from outside and do not fold
@@ -72,16 +75,18 @@ tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *t, int *wa
     size_t n = (size_t)t->sides;
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
-        if (c->first_triangle >= t->wall_triangles) continue;  /* the marks */
-        if (!c->lod_ok || (c->outward && *way && c->outward != *way)) return TG_CULL_NONE;
+        int wall = c->first_triangle < t->wall_triangles;
+        if (!wall && !c->cap) continue;  /* the marks */
+        if (wall && (!c->lod_ok || (c->outward && *way && c->outward != *way))) return TG_CULL_NONE;
         if (c->outward) *way = c->outward;
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
         double distance = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z);
         if (!(distance - c->radius > reach)) return TG_CULL_NONE;
+        if (!wall) continue;  /* a cap: the near plane cuts it no hole */
         size_t last = c->first_vertex + (size_t)c->segments * n;
-        if (c->first_of_path && !eye_behind_end(ctx, t, c->first_vertex, c->first_vertex + n, c->tube_radius))
+        if (c->first_of_path && !(c->capped & 1) && !eye_behind_end(ctx, t, c->first_vertex, c->first_vertex + n, c->tube_radius))
             return TG_CULL_NONE;
-        if (c->last_of_path && !eye_behind_end(ctx, t, last, last - n, c->tube_radius)) return TG_CULL_NONE;
+        if (c->last_of_path && !(c->capped & 2) && !eye_behind_end(ctx, t, last, last - n, c->tube_radius)) return TG_CULL_NONE;
     }
     if (!*way) return TG_CULL_NONE;
     int outside_is_front = (*way > 0) == (ctx->front_ccw != 0);  /* way > 0: counter-clockwise from outside */

@@ -100,6 +100,7 @@ static int draw_one(tg_context *ctx, chunk_pass *p, copy_list *copy, size_t k, i
     const tg_tube *t = p->t;
     const tg_chunk *c = &t->chunks[p->order[k].index];
     if (p->lod && c->lod_ok) return tg_draw_chunk_coarse(ctx, p->order[k].index, inner_culled, copy);
+    if (p->lod && c->cap) return tg_draw_cap_coarse(ctx, t, c, p->details, &p->f);
     if (p->lod && tg_chunk_copied_whole(t, c)) return tg_draw_chunk_copied(ctx, t, c, &p->f);
     if (tg_chunk_is_grid(t, c))
         return tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle,

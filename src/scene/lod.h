@@ -53,10 +53,11 @@ typedef struct copy_list {
     int reference;       /* the reference path: the far side's quads kept (far_side) */
 } copy_list;
 
-/* The marks' chunk (after the wall): a few thousand small quads with
- * their own vertices, copied into the frame mesh as they are. Drawing them
- * from the tube's arrays instead would size the vertex cache for the whole
- * tube, their vertices being its last. */
+/* The chunks after the wall: the caps (drawn into the frame mesh at their
+ * wall's side step, lod_caps.c) and the marks' chunk, a few thousand small
+ * quads with their own vertices, copied into the frame mesh as they are.
+ * Drawing them from the tube's arrays instead would size the vertex cache
+ * for the whole tube, their vertices being its last. */
 static inline int tg_chunk_copied_whole(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles; }
 
 /* A chunk of the wall whose rings share their vertices (lod_ok): its
@@ -80,6 +81,11 @@ int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const l
                        size_t n);
 int tg_draw_chunk_coarse(tg_context *ctx, size_t i, int inner_culled, copy_list *l);
 int tg_draw_chunk_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, frame_mesh *f);
+
+/* lod_caps.c: the room a cap takes in the frame mesh, and the cap drawn
+ * with the side step of the wall chunk it closes. */
+void tg_cap_coarse_size(const tg_tube *t, const tg_chunk *c, const lod_detail *details, size_t *vertices, size_t *triangles);
+int tg_draw_cap_coarse(tg_context *ctx, const tg_tube *t, const tg_chunk *c, const lod_detail *details, frame_mesh *f);
 
 /* far_arcs.c: the far arcs of the wall chunks order[0, walls) whose wall
  * winds `way` (the others' count 0), eye in the tube's coordinates. */

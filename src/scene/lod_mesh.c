@@ -216,6 +216,7 @@ int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const l
         size_t v, tr;
         const tg_chunk *c = &t->chunks[order[k].index];
         if (c->lod_ok) chunk_size(t, order[k].index, details, &v, &tr);
+        else if (c->cap) tg_cap_coarse_size(t, c, details, &v, &tr);
         else if (tg_chunk_copied_whole(t, c)) v = c->vertex_count, tr = c->triangle_count;
         else continue;
         vertices += v, triangles += tr;
