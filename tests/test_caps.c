@@ -249,6 +249,83 @@ static void test_cap_normals_follow_the_wall(void **state)
     tg_centreline_free(&c);
 }
 
+#define OUT "build/test-output/caps"
+
+/* A binary STL file's triangles as a mesh of 3 vertices each. */
+static void read_stl(const char *path, float **positions, uint32_t **indices, size_t *triangles)
+{
+    size_t size;
+    char *data = tg_read_text(path, &size);
+    assert_non_null(data);
+    assert_true(size >= 84);
+    const unsigned char *u = (const unsigned char *)data + 80;
+    *triangles = (size_t)u[0] | (size_t)u[1] << 8 | (size_t)u[2] << 16 | (size_t)u[3] << 24;
+    assert_int_equal(size, 84 + 50 * *triangles);
+    *positions = malloc(9 * *triangles * sizeof(float) + 1);
+    *indices = malloc(3 * *triangles * sizeof(uint32_t) + 1);
+    assert_non_null(*positions);
+    assert_non_null(*indices);
+    for (size_t i = 0; i < *triangles; i++)
+        for (int k = 0; k < 9; k++) {
+            const unsigned char *b = (const unsigned char *)data + 84 + 50 * i + 12 + 4 * (size_t)k;  /* after the normal */
+            uint32_t bits = (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24;
+            memcpy(*positions + 9 * i + (size_t)k, &bits, sizeof bits);
+            if (k % 3 == 0) (*indices)[3 * i + (size_t)k / 3] = (uint32_t)(3 * i + (size_t)k / 3);
+        }
+    free(data);
+}
+
+static int stl_closed(const char *path)
+{
+    float *positions;
+    uint32_t *indices;
+    size_t triangles;
+    char why[200] = "";
+    read_stl(path, &positions, &indices, &triangles);
+    int closed = tg_closed_manifold(positions, 3 * triangles, indices, triangles, why, sizeof why);
+    free(positions);
+    free(indices);
+    return closed;
+}
+
+/* Through the command: the exported STL of the capped network (its
+ * triangles' corners welded where they meet) is closed, with the marks
+ * off and either cap; without caps it is not; --caps off writes the very
+ * bytes no --caps does; info counts the caps' triangles; explain names a
+ * cap's triangle. */
+static void test_command_line_caps(void **state)
+{
+    (void)state;
+    assert_int_equal(system("mkdir -p " OUT), 0);
+    tg_expect_3dgen(OUT, "export data/network.txt --caps on --marks off -o " OUT "/round.stl", 0, "");
+    tg_expect_3dgen(OUT, "export data/network.txt --caps flat --marks off --sides 24 -o " OUT "/flat.stl", 0, "");
+    tg_expect_3dgen(OUT, "export data/network.txt --marks off -o " OUT "/open.stl", 0, "");
+    assert_true(stl_closed(OUT "/round.stl"));
+    assert_true(stl_closed(OUT "/flat.stl"));
+    assert_false(stl_closed(OUT "/open.stl"));
+    tg_expect_3dgen(OUT, "export data/model2.txt --caps off -o " OUT "/off.ply", 0, "");
+    tg_expect_3dgen(OUT, "export data/model2.txt -o " OUT "/plain.ply", 0, "");
+    size_t a, b;
+    char *off = tg_read_text(OUT "/off.ply", &a), *plain = tg_read_text(OUT "/plain.ply", &b);
+    assert_non_null(off);
+    assert_non_null(plain);
+    assert_int_equal(a, b);
+    assert_memory_equal(off, plain, a);
+    free(off);
+    free(plain);
+    tg_expect_3dgen(OUT, "info data/network.txt --caps flat --sides 24", 0, "");
+    char *info = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(info);
+    assert_non_null(strstr(info, "mesh:         1124 vertices, 1758 triangles (1536 wall, 192 in caps, 30 in marks)\n"));
+    free(info);
+    tg_expect_3dgen(OUT, "explain data/network.txt --caps on --lod off --eye 11.6,7.2,0.9 --aim 11,6,0 --size 300x300 --pixel 150,150",
+                    0, "");
+    char *story = tg_read_text(OUT "/stdout.txt", NULL);
+    assert_non_null(story);
+    assert_non_null(strstr(story, "\ntriangle 31568 of the mesh: the cap on path 1's last row (row 6), side 125 of 360\n"));
+    free(story);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -256,6 +333,7 @@ int main(void)
         cmocka_unit_test(test_cap_counts),
         cmocka_unit_test(test_junctions_stay_open),
         cmocka_unit_test(test_cap_normals_follow_the_wall),
+        cmocka_unit_test(test_command_line_caps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

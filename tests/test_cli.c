@@ -65,6 +65,9 @@ static void test_bad_usage(void **state)
     expect("fly data/model2.txt --pipeline -o " OUT "/fly", 2,
            "3dgen fly: --pipeline: expected reference or fast, found '-o' (see 3dgen fly --help)");
     expect("info data/model2.txt --pipeline fast", 2, "3dgen info: unknown option '--pipeline' (see 3dgen info --help)");
+    expect("export data/model2.txt --caps closed -o " OUT "/a.ply", 2,
+           "3dgen export: --caps: expected off, on, flat or round, found 'closed' (see 3dgen export --help)");
+    expect("info data/model2.txt --caps", 2, "3dgen info: --caps: expected a value, found the end of the command (see 3dgen info --help)");
     expect("export data/model2.txt -o " OUT "/a.dxf", 2,
            "3dgen export: -o: expected a file name ending in .obj, .ply or .stl, found 'build/test-output/cli/a.dxf' (see 3dgen export --help)");
     expect("frobnicate", 2, "3dgen: unknown command 'frobnicate' (expected view, render, fly, export, info, explain or a model file; see 3dgen --help)");
@@ -532,20 +535,20 @@ static void test_commands_take_their_options(void **state)
 {
     (void)state;
     static const char *const expected[][2] = {
-        {"view", "--up --preset --sides --geometry --normals --lod --two-sided --marks --background --threads --max-memory --pipeline "
+        {"view", "--up --preset --sides --geometry --normals --lod --two-sided --marks --caps --background --threads --max-memory --pipeline "
                  "--path-column --radius-array --radius --contours --color-by --colormap --range --help"},
         {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
-                   "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads "
-                   "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
+                   "--geometry --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule "
+                   "--threads --max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
         {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
-                "--geometry --normals --lod --inner-cull --two-sided --marks --background --stage --fill-rule --threads --max-memory "
-                "--pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
-        {"export", "--output --preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --color-by "
+                "--geometry --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule --threads "
+                "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
+        {"export", "--output --preset --sides --geometry --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --color-by "
                    "--colormap --range --help"},
-        {"info", "--preset --sides --geometry --normals --marks --threads --max-memory --path-column --radius-array --radius --contours --help"},
+        {"info", "--preset --sides --geometry --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --help"},
         {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
-                    "--geometry --normals --lod --two-sided --marks --background --stage --fill-rule --threads --max-memory "
-                    "--pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --help"},
+                    "--geometry --normals --lod --two-sided --marks --caps --background --stage --fill-rule --threads "
+                    "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --help"},
     };
     size_t count;
     const cli_option *option = cli_options_table(&count);
@@ -587,6 +590,8 @@ static void assert_vec(tg_vec3 v, float x, float y, float z)
 static void test_each_option_stores_its_own_field(void **state)
 {
     (void)state;
+    tg_centreline line;  /* an empty one: the mesh options of no particular file */
+    memset(&line, 0, sizeof line);
     cli_options *o = parsed("render", "--lod", "off", NULL);
     assert_true(o->lod == 0 && o->inner_cull == 1 && o->two_sided == -1 && o->marks == -1);
     o = parsed("render", "--inner-cull", "off", NULL);
@@ -621,6 +626,16 @@ static void test_each_option_stores_its_own_field(void **state)
     assert_true(o->max_memory_given && o->max_memory == (size_t)512 << 20);
     o = parsed("explain", "--pixel", "3,4", "--json", "--pixel", "5,6", "--size", "64x48", NULL);
     assert_true(o->json && o->pixel_count == 2 && o->pixel[1].x == 5 && o->pixel[1].row == 6 && o->width == 64 && o->height == 48);
+    o = parsed("export", "--caps", "on", NULL);
+    assert_true(cli_tube_options(o, &line).caps == TG_CAPS_ROUND && o->marks == -1);
+    o = parsed("render", "--caps", "flat", "--marks", "off", NULL);
+    assert_true(cli_tube_options(o, &line).caps == TG_CAPS_FLAT && o->marks == 0);
+    o = parsed("info", "--caps", "round", NULL);
+    assert_true(cli_tube_options(o, &line).caps == TG_CAPS_ROUND);
+    o = parsed("view", "--caps", "on", "--caps", "off", NULL);
+    assert_true(cli_tube_options(o, &line).caps == TG_CAPS_OFF);
+    o = parsed("render", NULL);
+    assert_true(cli_tube_options(o, &line).caps == TG_CAPS_OFF);
     o = parsed("info", "-h", NULL);
     assert_true(o->help);
 }

@@ -44,6 +44,7 @@ typedef struct cli_options {
     int layout;
     tg_preset preset;
     int sides, geometry, two_sided, marks, normals;  /* -1: the preset decides */
+    int caps;                /* --caps off|on|flat|round: the word's place (0, off, by default) */
     int background_given;
     tg_color background;
     tg_stage stage;

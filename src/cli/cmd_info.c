@@ -58,8 +58,11 @@ int cmd_info(int argc, char **argv)
     tg_tube_options t = tg_preset_tube_options(o.preset, &line);
     if (o.geometry >= 0) t.geometry = o.geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
     printf("geometry:     %s\n", t.geometry == TG_GEOMETRY_SEED ? "seed" : "auto");
-    printf("mesh:         %zu vertices, %zu triangles (%zu wall, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
-           tube.wall_triangles, tube.triangle_count - tube.wall_triangles);
+    size_t marks = tube.triangle_count - tube.wall_triangles - tube.cap_triangles;
+    char caps[64] = "";
+    if (tube.cap_triangles) snprintf(caps, sizeof caps, ", %zu in caps", tube.cap_triangles);
+    printf("mesh:         %zu vertices, %zu triangles (%zu wall%s, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
+           tube.wall_triangles, caps, marks);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return EXIT_OK;

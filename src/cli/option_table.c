@@ -89,6 +89,8 @@ static const cli_option OPTIONS[] = {
      .help = "light both faces of the wall (default on; off with --preset seed)"},
     {.name = "--marks", .commands = CLI_EVERY, .reading = CLI_SWITCH, .offset = OFFSET(marks), .metavar = "on|off",
      .help = "the reference marks on the tube (default on)"},
+    {.name = "--caps", .commands = CLI_EVERY, .reading = CLI_WORD, .offset = OFFSET(caps), .metavar = "off|on|flat|round",
+     .help = "close the tube's open ends: a flat disc or a round dome\n(on: round); ends where paths meet stay open (default off)"},
     {.name = "--background", .commands = PICTURE, .reading = CLI_TEXT, .store = cli_store_background, .metavar = "R,G,B",
      .expected = "R,G,B from 0 to 1",
      .help = "0 to 1 each, --layout images too (not with the wireframe,\ndepth or overdraw stage, whose backgrounds are fixed)",

@@ -259,6 +259,8 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     if (o->geometry >= 0) t.geometry = o->geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;
     if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
     if (o->marks >= 0) t.marks = o->marks;
+    static const tg_caps CAPS[] = {TG_CAPS_OFF, TG_CAPS_ROUND, TG_CAPS_FLAT, TG_CAPS_ROUND};  /* on: round, the usual end of a vessel */
+    t.caps = CAPS[o->caps];
     return t;
 }
 

@@ -41,17 +41,41 @@ static void tell_vertex(tg_context *ctx, const tg_mesh *mesh, size_t index, vert
     }
 }
 
-/* Where a mesh triangle sits in the tube. */
-static void locate(const tg_tube *t, size_t tri, size_t *path, size_t *segment, size_t *side, int *mark)
+/* The path whose wall holds triangle tri, or path_count. */
+static size_t path_of(const tg_tube *t, size_t tri)
 {
-    *mark = tri >= t->wall_triangles;
-    *path = *segment = *side = 0;
-    if (*mark) return;
     for (size_t p = 0; p < t->path_count; p++)
-        if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) {
-            size_t k = tri - t->path_triangles[p], per = 2 * (size_t)t->sides;
-            *path = p, *segment = k / per, *side = (k % per) / 2;
-        }
+        if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) return p;
+    return t->path_count;
+}
+
+/* A cap's triangle: which end of which path, and its side (the strips of
+ * two triangles a side between its rings, then the fan of one a side). */
+static void locate_cap(const tg_tube *t, size_t tri, pixel_story *p)
+{
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i], *wall = &t->chunks[c->cap_wall];
+        if (!c->cap || tri < c->first_triangle || tri >= c->first_triangle + c->triangle_count) continue;
+        size_t k = tri - c->first_triangle, n = (size_t)t->sides, strips = 2 * n * (size_t)(c->cap_rings - 1);
+        p->cap = c->cap;
+        p->path = path_of(t, wall->first_triangle);
+        p->segment = (wall->first_triangle - t->path_triangles[p->path]) / (2 * n) + (c->cap == 2 ? (size_t)wall->segments - 1 : 0);
+        p->side = k < strips ? (k % (2 * n)) / 2 : k - strips;
+    }
+}
+
+/* Where a mesh triangle sits in the tube. */
+static void locate(const tg_tube *t, size_t tri, pixel_story *p)
+{
+    p->mark = tri >= t->wall_triangles + t->cap_triangles;
+    p->path = p->segment = p->side = 0;
+    if (p->mark) return;
+    if (tri >= t->wall_triangles) {
+        locate_cap(t, tri, p);
+        return;
+    }
+    size_t path = path_of(t, tri), k = tri - t->path_triangles[path], per = 2 * (size_t)t->sides;
+    p->path = path, p->segment = k / per, p->side = (k % per) / 2;
 }
 
 static int final_record(const tg_probe *p)
@@ -77,7 +101,7 @@ static void tell_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe
         tell_vertex(ctx, &s->tube->mesh, idx[i], &p->v[i]);
         p->planes |= tg_outcode(&planes, &p->v[i].clip);
     }
-    locate(s->tube, p->r->primitive, &p->path, &p->segment, &p->side, &p->mark);
+    locate(s->tube, p->r->primitive, p);
 }
 
 /* The report of one followed pixel, from its records. */

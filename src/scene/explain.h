@@ -31,6 +31,7 @@ typedef struct pixel_story {
     vertex_story v[3];
     size_t path, segment, side;
     int mark;
+    int cap;                            /* a cap's triangle: 1 on its path's first row, 2 its last (tg_chunk.cap) */
     unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
 } pixel_story;
 

@@ -101,8 +101,9 @@ void tg_explain_json(FILE *out, const tg_context *ctx, const tg_scene *s, const 
     fprintf(out, "{\"pixel\":[%d,%d],\"size\":[%d,%d],\"fragments\":%d", p->probe->x, p->probe->row, ctx->fb->width, ctx->fb->height,
             p->probe->total);
     if (r) {
-        fprintf(out, ",\"triangle\":%zu,\"mark\":%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
-                r->primitive, p->mark ? "true" : "false", p->path + 1, p->segment + 1, p->side + 1, s->tube->sides);
+        fprintf(out, ",\"triangle\":%zu,\"mark\":%s%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
+                r->primitive, p->mark ? "true" : "false", p->cap ? (p->cap == 1 ? ",\"cap\":\"first\"" : ",\"cap\":\"last\"") : "",
+                p->path + 1, p->segment + 1, p->side + 1, s->tube->sides);
         for (int i = 0; i < 3; i++) {
             if (i) fputc(',', out);
             json_vertex(out, &p->v[i]);

@@ -160,6 +160,12 @@ void tg_explain_text(FILE *out, const tg_context *ctx, const tg_scene *s, const 
     } else {
         fprintf(out, "; the last to pass the depth test, number %d, wrote it.\n\n", p->winner + 1);
         if (p->mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
+        else if (p->cap == 1)
+            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's first row, side %zu of %d\n", r->primitive, p->path + 1,
+                    p->side + 1, s->tube->sides);
+        else if (p->cap)
+            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's last row (row %zu), side %zu of %d\n", r->primitive,
+                    p->path + 1, s->line->paths[p->path].count, p->side + 1, s->tube->sides);
         else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", r->primitive,
                      p->path + 1, p->segment + 1, p->segment + 1, p->segment + 2, p->side + 1, s->tube->sides);
         for (int i = 0; i < 3; i++) text_vertex(out, i, &p->v[i], ctx);
