@@ -74,6 +74,11 @@ static void make_cases(void)
     add("model3-seed-up-z-left", "data/model3.txt --preset seed --up z --view left --sides 24");
     add("model2-layout-up-x", "data/model2.txt --at 4 --layout --up x");
     add("model2-at4-up-x", "data/model2.txt --at 4 --up x");
+    /* Caps, from outside: the network's riser end and branch, each shape; the thesis model, both presets. */
+    add("network-caps-round", "data/network.txt --caps round --eye 10.8,-5.6,2.2 --aim 9,-2.6,0.3 --fov 60");
+    add("network-caps-flat", "data/network.txt --caps flat --eye 10.8,-5.6,2.2 --aim 9,-2.6,0.3 --fov 60");
+    add("model3-caps-round-right", "data/model3.txt --caps round --view right --sides 24");
+    add("model3-seed-caps-flat-front", "data/model3.txt --preset seed --caps flat --view front --sides 24");
 }
 
 static char *stored_hashes;
