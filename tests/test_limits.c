@@ -196,7 +196,7 @@ static void test_max_memory(void **state)
     assert_int_equal(entries, 0);
     write_keep();
     expect(0, "render data/digestive.txt --threads 1 --max-memory 100M -o " OUT "/out.png", 1,
-           "3dgen render: this job needs about 228.2 MiB (a mesh of at least 983880 vertices, --size 500x500), over --max-memory 100 MiB");
+           "3dgen render: this job needs about 228.3 MiB (a mesh of at least 983880 vertices, --size 500x500), over --max-memory 100 MiB");
     /* The exact mesh, once its rings are counted: more than the rows alone. */
     expect(0, "info data/digestive.txt --threads 1 --max-memory 77.3M", 1,
            "3dgen info: this job needs about 77.4 MiB (a mesh of 989344 vertices), over --max-memory 77.3 MiB");
