@@ -8,6 +8,7 @@
 
 #include "3dgen/model.h"
 #include "3dgen/render.h"
+#include "3dgen/tree.h"
 
 typedef enum { TG_VIEW_INTERNAL, TG_VIEW_FRONT, TG_VIEW_BACK, TG_VIEW_LEFT, TG_VIEW_RIGHT, TG_VIEW_CUSTOM } tg_view_kind;
 
@@ -28,6 +29,8 @@ typedef struct tg_view {
     size_t path;          /* internal: which path */
     double at;            /* internal: eye position in rows from the path's first row (0-based,
                              fractional in a flythrough); the aim is one row further on */
+    const tg_route *route;/* internal: not NULL, the eye is on this route instead, `at` its rows
+                             from its first (3dgen/tree.h); path is then not used */
     int look_back;        /* View Direction > Back: eye and aim swapped */
     double turn[2];       /* internal: looking around from the eye, yaw and pitch in degrees */
     double zoom;          /* optical zoom: 1 = none, 2 = Zoom IN, 0.5 = Zoom OUT */
@@ -115,8 +118,17 @@ tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *tube, int 
  * the thesis draws it. */
 void tg_render_layout(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style,
                       tg_color background);
+/* A run of a path's rows (0-based within it, first < last) that the layout
+ * window draws in a colour of its own instead of white: the viewer marks
+ * the branches at a junction so. */
+typedef struct tg_layout_run { size_t path, first, last; tg_color color; } tg_layout_run;
+/* tg_render_layout with those runs (a segment in two of them has the later's colour). */
+void tg_render_layout_runs(tg_context *ctx, const tg_scene *scene, const tg_view *view, const tg_style *style,
+                           tg_color background, const tg_layout_run *runs, size_t count);
 /* Row index (0-based, global) of the internal eye, rounded down. */
 size_t tg_view_row(const tg_scene *scene, const tg_view *view);
+/* The rows the internal eye's way has: its route's, else its path's. */
+size_t tg_view_rows(const tg_scene *scene, const tg_view *view);
 
 /* 3dgen explain: renders the view at width x height once and reports how
  * each of the n pixels (each inside the image, counted from the top-left)

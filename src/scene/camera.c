@@ -3,7 +3,9 @@
  *
  * Internal: the eye at row k, aiming at row k+1, up (0, 1, 1); the arrow
  * keys step k. Back swaps eye and aim. A fractional k (flythrough) moves the
- * eye and the aim along the centreline between rows.
+ * eye and the aim along the centreline between rows. The rows are a path's,
+ * or a route's through the network (3dgen/tree.h), whose rows run on from
+ * one path into the next at a junction.
  * External: the aim at the middle of the centres' bounding box, up (0,1,0),
  * and the eye in front of, behind, left or right of the model.
  *
@@ -57,24 +59,33 @@ tg_view tg_view_start(void)
 
 static tg_vec3 row_point(const tg_row *r) { return tg_v3((float)r->x, (float)r->y, (float)r->z); }
 
-/* The centreline of a path at fractional row u, clamped to its ends. */
-static tg_vec3 path_point(const tg_scene *s, size_t path, double u)
+size_t tg_view_rows(const tg_scene *s, const tg_view *v) { return v->route ? v->route->row_count : s->line->paths[v->path].count; }
+
+/* Row k of the internal eye's way: of its route, or of its path. */
+static const tg_row *way_row(const tg_scene *s, const tg_view *v, size_t k)
 {
-    const tg_path *p = &s->line->paths[path];
-    double last = (double)(p->count - 1);
+    return &s->line->rows[v->route ? tg_route_row(v->route, s->line, k) : s->line->paths[v->path].first + k];
+}
+
+/* The centreline of the eye's way at fractional row u, clamped to its ends. */
+static tg_vec3 way_point(const tg_scene *s, const tg_view *v, double u)
+{
+    size_t count = tg_view_rows(s, v);
+    double last = (double)(count - 1);
     if (u < 0) u = 0;
     if (u > last) u = last;
     size_t i = (size_t)floor(u);
-    if (i >= p->count - 1) return row_point(&s->line->rows[p->first + p->count - 1]);
+    if (i >= count - 1) return row_point(way_row(s, v, count - 1));
     double f = u - (double)i;
-    tg_vec3 a = row_point(&s->line->rows[p->first + i]), b = row_point(&s->line->rows[p->first + i + 1]);
+    tg_vec3 a = row_point(way_row(s, v, i)), b = row_point(way_row(s, v, i + 1));
     if (f == 0.0) return a;
     return tg_v3((float)(a.x + f * (b.x - a.x)), (float)(a.y + f * (b.y - a.y)), (float)(a.z + f * (b.z - a.z)));
 }
 
 size_t tg_view_row(const tg_scene *s, const tg_view *v)
 {
-    return s->line->paths[v->path].first + (size_t)floor(v->at);
+    size_t k = (size_t)floor(v->at);
+    return v->route ? tg_route_row(v->route, s->line, k) : s->line->paths[v->path].first + k;
 }
 
 static tg_vec3 mid(const tg_bounds *b)
@@ -175,8 +186,8 @@ tg_camera tg_view_camera(const tg_scene *s, const tg_view *v)
     tg_camera c;
     switch (v->kind) {
     case TG_VIEW_INTERNAL:
-        c.eye = path_point(s, v->path, v->at);
-        c.aim = path_point(s, v->path, v->at + 1.0);
+        c.eye = way_point(s, v, v->at);
+        c.aim = way_point(s, v, v->at + 1.0);
         c.up = tg_up_to_world(v->up_axis, tg_v3(0, 1, 1));
         if (v->look_back) {
             tg_vec3 t = c.eye;

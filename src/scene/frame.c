@@ -28,12 +28,13 @@ static tg_mat4 model_spin(const tg_view *v)
  * those of the segment it is on and of the next, which it looks along. */
 static double radius_at_eye(const tg_scene *s, const tg_view *v)
 {
-    const tg_path *p = &s->line->paths[v->path];
+    size_t count = tg_view_rows(s, v);
     size_t first = v->at > 0 ? (size_t)floor(v->at) : 0, last = first + 2;
-    if (last > p->count - 1) last = p->count - 1;
+    if (last > count - 1) last = count - 1;
     double r = -1;
     for (size_t i = first; i <= last; i++) {
-        const tg_row *row = &s->line->rows[p->first + i];
+        size_t at = v->route ? tg_route_row(v->route, s->line, i) : s->line->paths[v->path].first + i;
+        const tg_row *row = &s->line->rows[at];
         double ri = row->minor < row->major ? row->minor : row->major;
         if (r < 0 || ri < r) r = ri;
     }
@@ -246,14 +247,24 @@ static layout_frame layout_frame_for(const tg_scene *s, const tg_view *v, tg_pre
     return f;
 }
 
-static void draw_centreline(tg_context *ctx, const tg_centreline *c)
+/* The colour of the segment from row j - 1 to row j of path p: the last
+ * run's that holds it, else white. */
+static tg_color segment_colour(size_t p, size_t j, const tg_layout_run *runs, size_t count)
 {
-    const tg_color white = {1, 1, 1, 1};
+    tg_color colour = {1, 1, 1, 1};
+    for (size_t k = 0; k < count; k++)
+        if (runs[k].path == p && runs[k].first < j && j <= runs[k].last) colour = runs[k].color;
+    return colour;
+}
+
+static void draw_centreline(tg_context *ctx, const tg_centreline *c, const tg_layout_run *runs, size_t count)
+{
     for (size_t p = 0; p < c->path_count; p++)
         for (size_t i = c->paths[p].first + 1; i < c->paths[p].first + c->paths[p].count; i++) {
+            tg_color colour = segment_colour(p, i - c->paths[p].first, runs, count);
             tg_vertex seg[2] = {
-                {tg_v3((float)c->rows[i - 1].x, (float)c->rows[i - 1].y, (float)c->rows[i - 1].z), tg_v3(0, 0, 1), white},
-                {tg_v3((float)c->rows[i].x, (float)c->rows[i].y, (float)c->rows[i].z), tg_v3(0, 0, 1), white},
+                {tg_v3((float)c->rows[i - 1].x, (float)c->rows[i - 1].y, (float)c->rows[i - 1].z), tg_v3(0, 0, 1), colour},
+                {tg_v3((float)c->rows[i].x, (float)c->rows[i].y, (float)c->rows[i].z), tg_v3(0, 0, 1), colour},
             };
             tg_draw_lines(ctx, seg, 2);
         }
@@ -285,6 +296,12 @@ static void draw_marker(tg_context *ctx, const layout_frame *f, tg_vec3 e)
 
 void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st, tg_color background)
 {
+    tg_render_layout_runs(ctx, s, v, st, background, NULL, 0);
+}
+
+void tg_render_layout_runs(tg_context *ctx, const tg_scene *s, const tg_view *v, const tg_style *st, tg_color background,
+                           const tg_layout_run *runs, size_t count)
+{
     tg_framebuffer *fb = ctx->fb;
     tg_framebuffer_clear(fb, background);
     /* Where the main camera is: its style's placement (the main window's
@@ -298,6 +315,6 @@ void tg_render_layout(tg_context *ctx, const tg_scene *s, const tg_view *v, cons
     ctx->polygon_mode = TG_FILL;
     ctx->shade = TG_SHADE_SMOOTH;
     ctx->vertex_output = TG_VERTEX_COLOR;
-    draw_centreline(ctx, s->line);
+    draw_centreline(ctx, s->line, runs, count);
     draw_marker(ctx, &f, main_eye);
 }
