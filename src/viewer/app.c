@@ -224,7 +224,9 @@ void tg_app_update(tg_app *app)
         v->layout_dirty = v->show_layout;
     }
     if (v->layout_dirty && app->layout_visible) {
-        tg_render_layout(&app->layout.ctx, &app->scene, &v->view, &v->style, (tg_color){0, 0, 0, 1});
+        tg_layout_run runs[8];
+        size_t marked = tg_viewer_layout_runs(v, runs, sizeof runs / sizeof runs[0]);
+        tg_render_layout_runs(&app->layout.ctx, &app->scene, &v->view, &v->style, (tg_color){0, 0, 0, 1}, runs, marked);
         memcpy(app->layout.screen.color, app->layout.scene.color, (size_t)app->layout.scene.width * app->layout.scene.height * 4);
         present(&app->layout);
         v->layout_dirty = 0;

@@ -36,9 +36,10 @@ void tg_overlay_status(const tg_viewer *v, tg_framebuffer *fb)
 static const char *const HELP[] = {
     "3Dgen keys",
     "",
-    "Up / Down      one row forward / back",
-    "Space          fly along the path; [ ] speed",
-    "Home / End     start / end of the path",
+    "Up / Down      one row forward / back along the route",
+    "J              next branch at the junction ahead (layout: green)",
+    "Space          fly along the route; [ ] speed",
+    "Home / End     start / end of the route",
     "B              turn round (view direction)",
     "1 2 3 4        external Front Back Left Right",
     "I              back inside",

@@ -8,7 +8,9 @@
  * by 5 degrees per tick; Esc exits; the right-click menu. Beyond the thesis:
  * zoom by wheel and +/-, drag to orbit or look around, Space to fly, Home and
  * End, B, 1-4 and I, P to save, H or F1 for help, L for the layout window,
- * R for the reference pipeline, C for the colour legend of --color-by. */
+ * R for the reference pipeline, C for the colour legend of --color-by, J for
+ * the next branch at a junction. Moving along the path or the route:
+ * travel.c. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -25,7 +27,7 @@ void tg_viewer_say(tg_viewer *v, const char *message)
     v->overlay_dirty = 1;
 }
 
-static void changed(tg_viewer *v)
+void tg_viewer_changed(tg_viewer *v)
 {
     v->dirty = 1;
     v->layout_dirty = 1;
@@ -44,38 +46,16 @@ void tg_viewer_init(tg_viewer *v, const tg_scene *scene, tg_style style, int wid
     v->fly_speed = 4.0;
     v->show_layout = 1;
     v->show_status = 1;
-    changed(v);
+    tg_viewer_changed(v);
     tg_viewer_say(v, "Right-click for the menu, H for help");
 }
 
-size_t tg_viewer_rows(const tg_viewer *v) { return v->scene->line->paths[v->view.path].count; }
-
-static double last_position(const tg_viewer *v) { return (double)(tg_viewer_rows(v) - 2); }
-
-static void go_inside(tg_viewer *v)
+void tg_viewer_go_inside(tg_viewer *v)
 {
     if (v->view.kind != TG_VIEW_INTERNAL) {
         v->view.kind = TG_VIEW_INTERNAL;
-        changed(v);
+        tg_viewer_changed(v);
     }
-}
-
-/* Up and Down: one row along the path, forward being the view direction. */
-static void step(tg_viewer *v, int forward)
-{
-    if (v->view.kind != TG_VIEW_INTERNAL) {
-        tg_viewer_say(v, "Up and Down move the camera inside: press I");
-        return;
-    }
-    int towards_higher = forward != v->view.look_back;
-    double at = v->view.at;
-    double next = towards_higher ? floor(at) + 1 : ceil(at) - 1;
-    if (next < 0 || next > last_position(v)) {
-        tg_viewer_say(v, towards_higher ? "At the end of the path" : "At the start of the path");
-        return;
-    }
-    v->view.at = next;
-    changed(v);
 }
 
 static void set_direction(tg_viewer *v, int back)
@@ -84,9 +64,9 @@ static void set_direction(tg_viewer *v, int back)
         tg_viewer_say(v, back ? "View direction is already back" : "View direction is already front");
         return;
     }
-    go_inside(v);
+    tg_viewer_go_inside(v);
     v->view.look_back = back;
-    changed(v);
+    tg_viewer_changed(v);
     tg_viewer_say(v, back ? "View direction is back" : "View direction is front");
 }
 
@@ -94,7 +74,7 @@ static void set_external(tg_viewer *v, tg_view_kind kind, const char *name)
 {
     v->view.kind = kind;
     v->flying = 0;
-    changed(v);
+    tg_viewer_changed(v);
     char msg[64];
     snprintf(msg, sizeof msg, "External view: %s", name);
     tg_viewer_say(v, msg);
@@ -107,7 +87,7 @@ static void zoom_by(tg_viewer *v, double factor)
     if (z > ZOOM_MAX) z = ZOOM_MAX;
     if (z == v->view.zoom) return;
     v->view.zoom = z;
-    changed(v);
+    tg_viewer_changed(v);
     char msg[64];
     snprintf(msg, sizeof msg, "Zoom %.2fx", z);
     tg_viewer_say(v, msg);
@@ -118,18 +98,8 @@ void tg_viewer_do(tg_viewer *v, tg_action a)
     switch (a) {
     case TG_ACT_DIRECTION_FRONT: set_direction(v, 0); break;
     case TG_ACT_DIRECTION_BACK: set_direction(v, 1); break;
-    case TG_ACT_START:
-        go_inside(v);
-        v->view.at = 0, v->view.look_back = 0;
-        changed(v);
-        tg_viewer_say(v, "Start position");
-        break;
-    case TG_ACT_END:
-        go_inside(v);
-        v->view.at = last_position(v), v->view.look_back = 0;
-        changed(v);
-        tg_viewer_say(v, "End position");
-        break;
+    case TG_ACT_START: tg_viewer_go_to(v, 0); break;
+    case TG_ACT_END: tg_viewer_go_to(v, 1); break;
     case TG_ACT_EXTERNAL_FRONT: set_external(v, TG_VIEW_FRONT, "Front"); break;
     case TG_ACT_EXTERNAL_BACK: set_external(v, TG_VIEW_BACK, "Back"); break;
     case TG_ACT_EXTERNAL_LEFT: set_external(v, TG_VIEW_LEFT, "Left"); break;
@@ -166,7 +136,7 @@ static void cycle_stage(tg_viewer *v)
     static const char *names[] = {"final image", "depth stage", "normals stage", "wireframe stage"};
     v->stage_index = (v->stage_index + 1) % 4;
     v->style.stage = cycle[v->stage_index];
-    changed(v);
+    tg_viewer_changed(v);
     tg_viewer_say(v, names[v->stage_index]);
 }
 
@@ -176,7 +146,7 @@ static void switch_pipeline(tg_viewer *v)
 {
     int reference = v->style.pipeline != TG_PIPELINE_REFERENCE;
     v->style.pipeline = reference ? TG_PIPELINE_REFERENCE : TG_PIPELINE_FAST;
-    changed(v);
+    tg_viewer_changed(v);
     tg_viewer_say(v, reference ? "Reference pipeline: one triangle at a time through the stage files"
                                : "Fast pipeline: batches, vertex cache, occlusion, wide lanes");
 }
@@ -220,15 +190,16 @@ void tg_viewer_key(tg_viewer *v, int key)
             v->quit = 1;
         }
         break;
-    case TG_KEY_UP: step(v, 1); break;
-    case TG_KEY_DOWN: step(v, 0); break;
+    case TG_KEY_UP: tg_viewer_step(v, 1); break;
+    case TG_KEY_DOWN: tg_viewer_step(v, 0); break;
+    case 'j': tg_viewer_next_branch(v); break;
     case TG_KEY_LEFT: change_speed(v, -5); break;
     case TG_KEY_RIGHT: change_speed(v, 5); break;
     case 'x': case 'y': case 'z': toggle_spin(v, key - 'x'); break;
     case '+': case '=': zoom_by(v, 1.25); break;
     case '-': zoom_by(v, 0.8); break;
     case ' ':
-        go_inside(v);
+        tg_viewer_go_inside(v);
         v->flying = !v->flying;
         tg_viewer_say(v, v->flying ? "Flying (Space stops, [ and ] change speed)" : "Stopped");
         break;
@@ -247,7 +218,7 @@ void tg_viewer_key(tg_viewer *v, int key)
     case '3': tg_viewer_do(v, TG_ACT_EXTERNAL_LEFT); break;
     case '4': tg_viewer_do(v, TG_ACT_EXTERNAL_RIGHT); break;
     case 'i':
-        go_inside(v);
+        tg_viewer_go_inside(v);
         tg_viewer_say(v, "Internal view");
         break;
     case 'p': v->save_requested = 1; break;
@@ -265,7 +236,7 @@ void tg_viewer_key(tg_viewer *v, int key)
     case 't':
         v->slow_motion = !v->slow_motion;
         v->slow_budget = 0, v->slow_done = 0;
-        changed(v);
+        tg_viewer_changed(v);
         tg_viewer_say(v, v->slow_motion ? "Slow motion: triangle by triangle, < > for speed; rejected fragments flash red"
                                         : "Slow motion off");
         break;
@@ -335,7 +306,7 @@ void tg_viewer_mouse_move(tg_viewer *v, int x, int y)
         v->view.rotate[1] = wrap_degrees(v->view.rotate[1] + dx * 0.5);
         v->view.rotate[0] = wrap_degrees(v->view.rotate[0] + dy * 0.5);
     }
-    changed(v);
+    tg_viewer_changed(v);
 }
 
 void tg_viewer_wheel(tg_viewer *v, int steps)
@@ -376,21 +347,11 @@ void tg_viewer_tick(tg_viewer *v, double seconds)
         if (ticks < 1) ticks = 1;
         for (int a = 0; a < 3; a++)
             if (v->spin[a]) v->view.rotate[a] = wrap_degrees(v->view.rotate[a] + (double)v->spin_speed * ticks);
-        changed(v);
+        tg_viewer_changed(v);
     }
     if (v->slow_motion && !v->slow_done) {
         v->slow_budget += v->slow_step;
         v->dirty = 1;
     }
-    if (v->flying && v->view.kind == TG_VIEW_INTERNAL) {
-        double d = v->fly_speed * seconds * (v->view.look_back ? -1 : 1);
-        double at = v->view.at + d, end = last_position(v);
-        if (at <= 0 || at >= end) {
-            at = at <= 0 ? 0 : end;
-            v->flying = 0;
-            tg_viewer_say(v, "Flight ended at the end of the path");
-        }
-        v->view.at = at;
-        changed(v);
-    }
+    if (v->flying && v->view.kind == TG_VIEW_INTERNAL) tg_viewer_fly(v, seconds);
 }

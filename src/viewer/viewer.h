@@ -1,8 +1,9 @@
 /* The interactive viewer: the thesis's two windows, menus and keys.
  *
  * Everything but app.c is plain C on top of the renderer: the state machine
- * (state.c), the popup menu (menu.c), the overlays (overlay.c) and the font
- * (font.c) are tested without a display. app.c connects them to SDL2, which
+ * (state.c, with moving along a path or a route in travel.c and the
+ * junctions of a network in junction.c), the popup menu (menu.c), the
+ * overlays (overlay.c) and the font (font.c) are tested without a display. app.c connects them to SDL2, which
  * is used for windows, input and presenting pixels only. */
 #ifndef TG_VIEWER_H
 #define TG_VIEWER_H
@@ -102,6 +103,8 @@ typedef struct tg_viewer {
     int slow_done;             /* the whole frame is drawn */
     int has_legend, show_legend;  /* --color-by: its legend, and C showing it */
     tg_legend legend;
+    const tg_tree *tree;       /* the network of the paths (NULL: the view's path alone) */
+    tg_route *route;           /* the route Up, Down and flying follow, the caller's: J changes it */
 } tg_viewer;
 
 /* The most triangles slow motion adds in a tick: 2^20, 31 million a second,
@@ -121,11 +124,47 @@ void tg_viewer_resize(tg_viewer *v, int width, int height);
 void tg_viewer_tick(tg_viewer *v, double seconds);
 int tg_viewer_animating(const tg_viewer *v);
 void tg_viewer_say(tg_viewer *v, const char *message);
-/* The row count of the path the internal camera is on. */
-size_t tg_viewer_rows(const tg_viewer *v);
 void tg_viewer_do(tg_viewer *v, tg_action action);
+/* What must be drawn again after the view changed: both windows. */
+void tg_viewer_changed(tg_viewer *v);
+/* The internal view, if another was shown. */
+void tg_viewer_go_inside(tg_viewer *v);
 /* The colours are --color-by's: their legend, shown until C hides it. */
 void tg_viewer_set_legend(tg_viewer *v, const tg_legend *legend);
+
+/* ---- travel.c: along the path or the route inside ---- */
+
+/* The row count of the path or the route the internal camera is on. */
+size_t tg_viewer_rows(const tg_viewer *v);
+/* From now on the camera inside follows `route` through `tree` (both the
+ * caller's, kept until the viewer's last use), from its first row. */
+void tg_viewer_set_route(tg_viewer *v, const tg_tree *tree, tg_route *route);
+/* Up and Down: one row on, forward being the view direction. */
+void tg_viewer_step(tg_viewer *v, int forward);
+/* Home (0) and End (1): the first or the last place of the way. */
+void tg_viewer_go_to(tg_viewer *v, int end);
+/* Flying (Space): `seconds` of flight on, stopping at an end. */
+void tg_viewer_fly(tg_viewer *v, double seconds);
+
+/* The junction ahead on the route: the first of its rows from the eye's
+ * (rounded up) towards the route's end where the network offers a branch
+ * other than the one the route came in by and the one it goes on along
+ * (or, at the route's last row, any branch on). */
+typedef struct tg_junction {
+    size_t node;       /* the tree's node */
+    size_t row;        /* the route's row there */
+    size_t arriving;   /* the edge the route comes in by (TG_NO_NODE at its first row) */
+    size_t leaving;    /* the edge it goes on along (TG_NO_NODE at its last row) */
+    size_t branches;   /* the node's edges but `arriving`: the branches J picks from */
+} tg_junction;
+/* 1 with *j filled when there is a junction ahead, else 0. */
+int tg_viewer_junction(const tg_viewer *v, tg_junction *j);
+/* J: the route takes the next branch at the junction ahead, in the order of
+ * the node's edges, and goes on from it to the farthest end point. */
+void tg_viewer_next_branch(tg_viewer *v);
+/* The layout window's marks: the junction ahead's branches, the one the
+ * route takes green, the others each in a colour of its own (up to max). */
+size_t tg_viewer_layout_runs(const tg_viewer *v, tg_layout_run *runs, size_t max);
 
 /* ---- overlay.c ---- */
 void tg_overlay_status(const tg_viewer *v, tg_framebuffer *fb);
