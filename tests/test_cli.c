@@ -535,18 +535,18 @@ static void test_commands_take_their_options(void **state)
 {
     (void)state;
     static const char *const expected[][2] = {
-        {"view", "--up --preset --sides --geometry --normals --lod --two-sided --marks --caps --background --threads --max-memory --pipeline "
+        {"view", "--route --up --preset --sides --geometry --normals --lod --two-sided --marks --caps --background --threads --max-memory --pipeline "
                  "--path-column --radius-array --radius --contours --color-by --colormap --range --help"},
-        {"render", "--output --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
+        {"render", "--output --route --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
                    "--geometry --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule "
                    "--threads --max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
-        {"fly", "--output --per-row --every --frames --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
+        {"fly", "--output --per-row --every --frames --route --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
                 "--geometry --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule --threads "
                 "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
         {"export", "--output --preset --sides --geometry --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --color-by "
                    "--colormap --range --help"},
         {"info", "--preset --sides --geometry --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --help"},
-        {"explain", "--pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
+        {"explain", "--route --pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
                     "--geometry --normals --lod --two-sided --marks --caps --background --stage --fill-rule --threads "
                     "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --help"},
     };

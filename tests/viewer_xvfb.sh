@@ -64,5 +64,32 @@ if kill -0 $VPID 2>/dev/null; then bad "Esc exits"; else
   status=$?
   if [ $status -eq 0 ]; then ok "Esc exits with status 0"; else bad "Esc exits with status 0 (got $status)"; fi
 fi
+# A network: the layout marks the branches at the junction ahead (the
+# route's green), J sends the route down the other one, and Up follows it.
+green() { convert "$1" -fill black -opaque white -fuzz 4% -fill white -opaque "rgb(51,255,77)" -fill black +opaque white \
+  -format '%[fx:int(mean*w*h+0.5)]' info:; }
+"$BIN" data/bifurcation.vtp >"$OUT/viewer-tree.log" 2>&1 &
+VPID=$!
+W=$(timeout 10 xdotool search --sync --name '^3Dgen$' | head -1)
+L=$(timeout 10 xdotool search --sync --name '^Layout$' | head -1)
+if [ -z "$W" ] || [ -z "$L" ]; then bad "the viewer opened on data/bifurcation.vtp"; else
+  sleep 1
+  import -window "$L" "$OUT/tree-layout.png"
+  xdotool key --window "$W" j
+  sleep 1
+  import -window "$L" "$OUT/tree-layout-j.png"
+  a=$(green "$OUT/tree-layout.png") b=$(green "$OUT/tree-layout-j.png")
+  if [ "$a" -gt 10 ] && [ "$b" -gt 10 ] && ! cmp -s "$OUT/tree-layout.png" "$OUT/tree-layout-j.png"; then
+    ok "the layout marks the route's branch in green, and J moves the mark ($a, $b pixels)"
+  else bad "the layout marks the route's branch in green, and J moves the mark ($a, $b pixels)"; fi
+  for _ in $(seq 11); do xdotool key --window "$W" Up; done
+  sleep 1.5
+  import -window "$W" "$OUT/tree-main.png"
+  "$BIN" render data/bifurcation.vtp --route root:E2 --at 12 -o "$OUT/expected-tree-main.png"
+  if same_rows "$OUT/tree-main.png" "$OUT/expected-tree-main.png" 487; then ok "after J, Up follows the other branch (render --route root:E2 --at 12)"
+  else bad "after J, Up follows the other branch (render --route root:E2 --at 12)"; fi
+  xdotool key --window "$W" Escape 2>/dev/null
+  for _ in $(seq 50); do kill -0 $VPID 2>/dev/null || break; sleep 0.1; done
+fi
 echo "xvfb viewer: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -49,6 +49,8 @@ typedef struct cli_options {
     tg_color background;
     tg_stage stage;
     int per_row, every, path, frame_first, frame_last, frames_given;  /* fly */
+    int path_given;          /* --path N: that path alone, not a route */
+    const char *route;       /* --route A:B as given (two names, checked by the parser) */
     int threads;
     size_t pixel_count;      /* explain: the --pixel options, in order */
     tg_pixel pixel[CLI_MAX_PIXELS];
@@ -132,6 +134,28 @@ tg_style cli_style(const cli_options *o);
 tg_color cli_layout_background(const cli_options *o);
 /* The view the options describe; -1 (with a message) if --at is outside the data. */
 int cli_view(const cli_options *o, const tg_centreline *line, tg_view *view);
+
+/* The way the camera inside follows (route.c): the file's network, and
+ * the route through it --route A:B names, the path --path N names alone,
+ * or by default the route from the root to the farthest end point. */
+typedef struct cli_way {
+    tg_tree tree;
+    tg_route route;
+} cli_way;
+/* EXIT_OK, or an exit code after a message (a name the file lacks, no
+ * route between the two, a path it lacks, out of memory). */
+int cli_way_open(const cli_options *o, const tg_centreline *line, cli_way *way);
+void cli_way_close(cli_way *way);
+/* The node names of a network as a message lists them: "root, E1 to E4
+ * and J1". */
+const char *cli_node_names(const tg_tree *t, char *buf, size_t size);
+/* The view the options describe, on --route's route (way opened here,
+ * closed by the caller after the view's last use) when it is given: --at
+ * then counts the route's rows. An exit code, after a message. */
+int cli_view_on_way(const cli_options *o, const tg_centreline *line, cli_way *way, tg_view *view);
+/* 3dgen info's lines on the network: end points, junctions, parts and
+ * the default route (tree_info.c). */
+void cli_print_network(const cli_options *o, const tg_centreline *line);
 int cli_usage_error(const cli_options *o, const char *fmt, ...);
 /* An argument as messages quote it: escaped (3dgen/text.h), shortened. */
 #define CLI_SHOWN 256

@@ -32,9 +32,10 @@ int cmd_explain(int argc, char **argv)
     tg_centreline line;
     tg_tube tube;
     if (cli_load(&o, &line, &tube) != 0) return EXIT_INPUT;
-    int rc = EXIT_OK;
+    int rc;
     tg_view view;
-    if (cli_view(&o, &line, &view) != 0) rc = EXIT_INPUT;
+    cli_way way;
+    rc = cli_view_on_way(&o, &line, &way, &view);
     if (rc == EXIT_OK) {
         tg_scene scene = tg_scene_make(&line, &tube);
         tg_style style = cli_style(&o);
@@ -46,6 +47,7 @@ int cmd_explain(int argc, char **argv)
         }
         tg_pool_destroy(pool);
     }
+    cli_way_close(&way);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;

@@ -1,9 +1,11 @@
 /* 3dgen fly FILE -o DIR: the internal flythrough as numbered PNG frames.
  *
- * The eye moves along the centreline of a path from its first row to its
+ * The eye moves along a route (3dgen/tree.h: by default from the root to
+ * the farthest end point, through the junctions of a network; --route A:B
+ * another; --path N one path alone) from its first row to its
  * second-to-last, aiming one row ahead, --per-row frames per row (the camera
  * glides between rows rather than jumping). Frame f (1-based) has its eye
- * (f - 1) / per-row rows along the path, so frame 1 is `render --at 1`, and
+ * (f - 1) / per-row rows along the route, so frame 1 is `render --at 1`, and
  * --frames A:B renders a sub-range with the same numbering, to split a long
  * flythrough across processes. --every N keeps every N-th frame.
  *
@@ -114,6 +116,14 @@ static void fly_all(flight *fl, int workers)
     for (int i = 0; i < started; i++) pthread_join(threads[i], NULL);
 }
 
+/* Which way through a network the frames go, before they are drawn. */
+static void say_route(const cli_way *w)
+{
+    const tg_route *r = &w->route;
+    fprintf(stderr, "3dgen fly: following %s to %s (%zu rows, %zu piece%s; 3dgen info lists the end points for --route A:B)\n",
+            w->tree.nodes[r->from].name, w->tree.nodes[r->to].name, r->row_count, r->piece_count, r->piece_count == 1 ? "" : "s");
+}
+
 static double seconds_now(void)
 {
     struct timespec t;
@@ -139,13 +149,9 @@ int cmd_fly(int argc, char **argv)
     tg_tube tube;
     cli_source src;
     if (cli_load_source(&o, &line, &tube, &src) != 0) return EXIT_INPUT;
-    rc = EXIT_OK;
-    if (o.path < 1 || (size_t)o.path > line.path_count) {
-        fprintf(stderr, "3dgen fly: --path: expected a path from 1 to %zu, found %d\n", line.path_count, o.path);
-        rc = EXIT_INPUT;
-    }
-    const tg_path *path = rc == EXIT_OK ? &line.paths[o.path - 1] : NULL;
-    long total = path ? (long)(path->count - 2) * o.per_row + 1 : 0;
+    cli_way way;
+    rc = cli_way_open(&o, &line, &way);
+    long total = rc == EXIT_OK ? (long)(way.route.row_count - 2) * o.per_row + 1 : 0;
     long first = o.frames_given ? o.frame_first : 1, last = o.frames_given ? o.frame_last : total;
     if (rc == EXIT_OK && (first < 1 || last > total)) {  /* first <= last: cli_parse checked */
         fprintf(stderr, "3dgen fly: --frames: expected frames from 1 to %ld, found %ld:%ld\n", total, first, last);
@@ -162,10 +168,12 @@ int cmd_fly(int argc, char **argv)
     if (rc == EXIT_OK) rc = cli_make_frame_directory(&o, o.output);
     if (rc == EXIT_OK) rc = cli_check_frames(&o, o.output, &run);
     if (rc != EXIT_OK) {
+        cli_way_close(&way);
         tg_tube_free(&tube);
         tg_centreline_free(&line);
         return rc;
     }
+    if (line.path_count > 1 && !o.path_given) say_route(&way);
     tg_scene scene = tg_scene_make(&line, &tube);
     tg_style style = cli_style(&o);
     flight fl;
@@ -174,7 +182,7 @@ int cmd_fly(int argc, char **argv)
     fl.legend = o.legend ? &src.legend : NULL;
     cli_view(&o, &line, &fl.view);
     fl.view.kind = TG_VIEW_INTERNAL;
-    fl.view.path = (size_t)o.path - 1;
+    fl.view.route = &way.route;
     fl.next = first, fl.last = last, fl.wanted = (last - first) / o.every + 1;
     pthread_mutex_init(&fl.lock, NULL);
     int workers = o.threads > 0 ? o.threads : tg_cpu_count();
@@ -190,6 +198,7 @@ int cmd_fly(int argc, char **argv)
     } else
         fprintf(stderr, "\n3dgen fly: wrote %ld frames to %s in %.2f s (%.0f frames a second)\n", fl.written, o.output,
                 seconds, seconds > 0 ? (double)fl.written / seconds : 0.0);
+    cli_way_close(&way);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;

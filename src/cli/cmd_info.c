@@ -54,6 +54,7 @@ int cmd_info(int argc, char **argv)
         printf("  path %zu:     %zu rows, length %g, %s\n", p + 1, line.paths[p].count, tg_path_length(&line, &line.paths[p]),
                bounds_text(pb, box, sizeof box));
     }
+    if (line.path_count > 1) cli_print_network(&o, &line);
     printf("radius:       %g to %g\n", rmin, rmax);
     tg_tube_options t = tg_preset_tube_options(o.preset, &line);
     if (o.geometry >= 0) t.geometry = o.geometry == 0 ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO;

@@ -9,10 +9,13 @@
 int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_tube *tube, tg_framebuffer *fb)
 {
     tg_view view;
-    if (cli_view(o, line, &view) != 0) return EXIT_INPUT;
+    cli_way way;
+    int rc = cli_view_on_way(o, line, &way, &view);
+    if (rc != EXIT_OK) return rc;
     if (tg_framebuffer_init(fb, o->width, o->height) != 0) {
         fprintf(stderr, "3dgen %s: --size %dx%d: expected a size that fits in memory, found none\n", o->command, o->width, o->height);
-        return EXIT_INPUT;
+        rc = EXIT_INPUT;
+        goto done;
     }
     tg_scene scene = tg_scene_make(line, tube);
     tg_style style = cli_style(o);
@@ -20,7 +23,6 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
     tg_context_init(&ctx, fb);
     tg_pool *pool = cli_pool(o);
     ctx.executor = tg_pool_executor(pool);
-    int rc = 0;
     if (o->layout) tg_render_layout(&ctx, &scene, &view, &style, cli_layout_background(o));
     else rc = tg_render_main(&ctx, &scene, &view, &style);
     tg_context_free(&ctx);
@@ -28,9 +30,11 @@ int cli_render_image(const cli_options *o, const tg_centreline *line, const tg_t
     if (rc != 0) {
         fprintf(stderr, "3dgen %s: out of memory while rendering\n", o->command);
         tg_framebuffer_free(fb);
-        return EXIT_INPUT;
+        rc = EXIT_INPUT;
     }
-    return EXIT_OK;
+done:
+    cli_way_close(&way);
+    return rc;
 }
 
 int cmd_render(int argc, char **argv)

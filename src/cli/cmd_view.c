@@ -1,6 +1,7 @@
 /* 3dgen [view] [FILE]: the interactive viewer. With no file, the digestive
- * model built into the binary. Load errors are reported before any window
- * opens. */
+ * model built into the binary. Load errors, and a --route the file has not,
+ * are reported before any window opens. Up and Down follow the route
+ * (src/cli/route.c). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,6 +29,25 @@ static int load_builtin(const cli_options *o, tg_centreline *line, tg_tube *tube
     return cli_build_tube(o, line, tube, "3dgen");
 }
 
+/* The windows on the loaded model, the camera inside on the way's route. */
+static int run_viewer(const cli_options *o, const tg_centreline *line, const tg_tube *tube, const cli_source *src, cli_way *way)
+{
+    tg_scene scene = tg_scene_make(line, tube);
+    tg_app app;
+    int rc = EXIT_INPUT;
+    tg_pool *pool = cli_pool(o);
+    if (tg_app_open(&app, &scene, cli_style(o)) == 0) {
+        app.main.ctx.executor = tg_pool_executor(pool);
+        app.viewer.view.up_axis = o->up_axis;
+        tg_viewer_set_route(&app.viewer, &way->tree, &way->route);
+        if (src->colored) tg_viewer_set_legend(&app.viewer, &src->legend);
+        rc = tg_app_run(&app) == 0 ? EXIT_OK : EXIT_INPUT;
+        tg_app_close(&app);
+    }
+    tg_pool_destroy(pool);
+    return rc;
+}
+
 int cmd_view(int argc, char **argv, int first)
 {
     cli_options o;
@@ -41,18 +61,10 @@ int cmd_view(int argc, char **argv, int first)
     cli_source src;
     int loaded = o.file ? cli_load_source(&o, &line, &tube, &src) : load_builtin(&o, &line, &tube, &src);
     if (loaded != 0) return EXIT_INPUT;
-    tg_scene scene = tg_scene_make(&line, &tube);
-    tg_app app;
-    int rc = EXIT_INPUT;
-    tg_pool *pool = cli_pool(&o);
-    if (tg_app_open(&app, &scene, cli_style(&o)) == 0) {
-        app.main.ctx.executor = tg_pool_executor(pool);
-        app.viewer.view.up_axis = o.up_axis;
-        if (src.colored) tg_viewer_set_legend(&app.viewer, &src.legend);
-        rc = tg_app_run(&app) == 0 ? EXIT_OK : EXIT_INPUT;
-        tg_app_close(&app);
-    }
-    tg_pool_destroy(pool);
+    cli_way way;
+    int rc = cli_way_open(&o, &line, &way);
+    if (rc == EXIT_OK) rc = run_viewer(&o, &line, &tube, &src, &way);
+    cli_way_close(&way);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return rc;

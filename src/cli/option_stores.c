@@ -148,6 +148,25 @@ int cli_store_frames(cli_options *o, const cli_value *v)
     return CLI_STORED;
 }
 
+/* The range is the file's: the route's opening checks it (route.c). */
+int cli_store_path(cli_options *o, const cli_value *v)
+{
+    o->path = (int)v->number, o->path_given = 1;
+    return CLI_STORED;
+}
+
+/* A:B, two different names with no colon in them; which names the file
+ * has, the route's opening checks (route.c). */
+int cli_store_route(cli_options *o, const cli_value *v)
+{
+    const char *colon = strchr(v->text, ':');
+    if (!colon || colon == v->text || !colon[1] || strchr(colon + 1, ':')) return CLI_REFUSED;
+    size_t n = (size_t)(colon - v->text);
+    if (strlen(colon + 1) == n && !strncmp(v->text, colon + 1, n)) return CLI_REFUSED;
+    o->route = v->text;
+    return CLI_STORED;
+}
+
 int cli_store_pixel(cli_options *o, const cli_value *v)
 {
     double t[2];

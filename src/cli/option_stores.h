@@ -20,6 +20,8 @@ int cli_store_aim(cli_options *o, const cli_value *v);
 int cli_store_up(cli_options *o, const cli_value *v);
 int cli_store_background(cli_options *o, const cli_value *v);
 int cli_store_frames(cli_options *o, const cli_value *v);
+int cli_store_path(cli_options *o, const cli_value *v);
+int cli_store_route(cli_options *o, const cli_value *v);
 int cli_store_pixel(cli_options *o, const cli_value *v);
 int cli_store_max_memory(cli_options *o, const cli_value *v);
 int cli_store_path_column(cli_options *o, const cli_value *v);

@@ -28,9 +28,13 @@ static const cli_option OPTIONS[] = {
      .metavar = "N", .expected = "a whole number from 1 to 1000000", .help = "keep every N-th frame (default 1: all)"},
     {.name = "--frames", .commands = CLI_FLY, .reading = CLI_TEXT, .store = cli_store_frames, .metavar = "A:B",
      .expected = "A:B, whole frame numbers with A <= B", .help = "only frames A to B (numbering unchanged), to split the work"},
-    /* The range is the file's: cmd_fly checks it. */
-    {.name = "--path", .commands = CLI_FLY, .reading = CLI_WHOLE, .lo = -2000000000.0, .hi = 2000000000.0, .offset = OFFSET(path),
-     .metavar = "P", .expected = "a whole path number", .help = "which path of a network to fly (default 1)"},
+    {.name = "--route", .commands = CLI_FLY | CLI_VIEW | CLI_RENDER | CLI_EXPLAIN, .reading = CLI_TEXT, .store = cli_store_route,
+     .metavar = "A:B", .expected = "A:B, the names of two end points or junctions (3dgen info lists them)",
+     .help = "fly from end point A to B through the network (3dgen info\nnames them; default: from the root to the farthest end point)",
+     .variant = {{CLI_VIEW, NULL, "Up and Down step along the route from end point A to B\n(3dgen info names them; default: from the root to the farthest)"},
+                 {CLI_RENDER | CLI_EXPLAIN, NULL, "the eye on the route from end point A to B (3dgen info\nnames them), --at counting its rows"}}},
+    {.name = "--path", .commands = CLI_FLY, .reading = CLI_WHOLE, .lo = -2000000000.0, .hi = 2000000000.0, .store = cli_store_path,
+     .metavar = "P", .expected = "a whole path number", .help = "fly path P alone, from its first row to its last"},
     /* explain's */
     {.name = "--pixel", .commands = CLI_EXPLAIN, .reading = CLI_TEXT, .store = cli_store_pixel, .metavar = "X,Y",
      .expected = "X,Y in whole pixels from the top-left corner",

@@ -133,6 +133,8 @@ static int check_together(const cli_options *o, const cli_command *command)
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
     if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
+    if (o->route && (o->path_given || o->view_given || o->eye_given))
+        return cli_usage_error(o, "--route and %s: expected one of them, found both", o->path_given ? "--path" : o->view_given ? "--view" : "--eye");
     if (o->up_given && !o->up_is_axis && !o->eye_given)
         return cli_usage_error(o, "--up X,Y,Z: expected it with --eye and --aim (x, y or z name the up axis of any view), found no --eye");
     if (!o->color_by && (o->colormap >= 0 || o->range_given || o->legend))
