@@ -56,6 +56,15 @@ int format_fail(tg_error *err, const char *fmt, ...)
     return -1;
 }
 
+int text_fail_at(tg_error *err, const char *name, const unsigned char *d, size_t n, size_t pos, const char *fmt, va_list ap)
+{
+    char what[480];
+    vsnprintf(what, sizeof what, fmt, ap);
+    size_t line, column;
+    text_position(d, n, pos, &line, &column);
+    return format_fail(err, "%s:%zu:%zu: %s", name, line, column, what);
+}
+
 const char *excerpt(const unsigned char *s, size_t n, char *buf, size_t size)
 {
     size_t k = n < 24 ? n : 24, o = 0;

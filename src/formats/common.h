@@ -2,6 +2,7 @@
 #ifndef TG_FORMATS_COMMON_H
 #define TG_FORMATS_COMMON_H
 
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -24,6 +25,9 @@ int format_fail(tg_error *err, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;
+/* "NAME:LINE:COLUMN: " of byte pos of the text d of n bytes, then the
+ * message, into err; returns -1. Each text reader's *_fail is this. */
+int text_fail_at(tg_error *err, const char *name, const unsigned char *d, size_t n, size_t pos, const char *fmt, va_list ap);
 /* The line and column (both from 1) of byte pos of text s of n bytes. */
 void text_position(const unsigned char *s, size_t n, size_t pos, size_t *line, size_t *column);
 /* A short quoted excerpt of bytes for a message: 'abc' or 'abcdef...'. */

@@ -13,14 +13,11 @@
 
 int json_fail(const json_doc *j, size_t pos, const char *fmt, ...)
 {
-    char what[480];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
+    int rc = text_fail_at(j->err, j->name, j->d, j->n, pos, fmt, ap);
     va_end(ap);
-    size_t line, column;
-    text_position(j->d, j->n, pos, &line, &column);
-    return format_fail(j->err, "%s:%zu:%zu: %s", j->name, line, column, what);
+    return rc;
 }
 
 static int is_space(unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }

@@ -12,14 +12,11 @@
 
 int swc_fail(const swc_file *f, size_t pos, const char *fmt, ...)
 {
-    char what[480];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
+    int rc = text_fail_at(f->err, f->name, f->d, f->n, pos, fmt, ap);
     va_end(ap);
-    size_t line, column;
-    text_position(f->d, f->n, pos, &line, &column);
-    return format_fail(f->err, "%s:%zu:%zu: %s", f->name, line, column, what);
+    return rc;
 }
 
 static const char *const COLUMN[7] = {

@@ -14,14 +14,11 @@
 
 int vtkx_fail_text(xml *x, size_t pos, const char *fmt, ...)
 {
-    char what[480];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(what, sizeof what, fmt, ap);
+    int rc = text_fail_at(x->err, x->name, x->d, x->n, pos, fmt, ap);
     va_end(ap);
-    size_t line, column;
-    text_position(x->d, x->n, pos, &line, &column);
-    return format_fail(x->err, "%s:%zu:%zu: %s", x->name, line, column, what);
+    return rc;
 }
 
 int vtkx_fail_byte(xml *x, size_t pos, const char *fmt, ...)
