@@ -56,15 +56,18 @@ static tg_centreline arch(void)
     return c;
 }
 
-static tg_tube build(const tg_centreline *c, int resample)
+static tg_tube build_capped(const tg_centreline *c, int resample, tg_caps caps)
 {
     tg_tube_options o = tg_tube_defaults(c);
     o.resample = resample;
+    o.caps = caps;
     tg_tube t;
     tg_error err;
     assert_int_equal(tg_tube_build(c, &o, &t, &err), 0);
     return t;
 }
+
+static tg_tube build(const tg_centreline *c, int resample) { return build_capped(c, resample, TG_CAPS_OFF); }
 
 static dvec3 on_ring(const tg_ring *r, int k)
 {
@@ -325,12 +328,13 @@ static facing_count render_facing(const tg_scene *scene, const tg_view *view, in
 }
 
 /* From outside: eyes all round the arch, from just above its open ends to
- * overhead, every face drawn or the inner culled. Sums over the views. */
-static facing_count outside(const tg_scene *scene, int inner_cull)
+ * overhead (and from below, its ends closed: `below`), every face drawn or
+ * the inner culled. Sums over the views. */
+static facing_count outside(const tg_scene *scene, int inner_cull, int below)
 {
     facing_count sum = {0, 0, 0};
-    static const double elevations[] = {8, 30, 55, 80};
-    for (int e = 0; e < 4; e++)
+    static const double elevations[] = {8, 30, 55, 80, -30, -60};
+    for (int e = 0; e < (below ? 6 : 4); e++)
         for (int yaw = 0; yaw < 360; yaw += 30) {
             tg_view v = tg_view_start();
             double el = elevations[e] * PI / 180, az = yaw * PI / 180, d = 30;
@@ -368,7 +372,7 @@ static void test_facing_stage_over_many_views(void **state)
     for (int resample = 0; resample < 2; resample++) {
         tg_tube t = build(&c, resample);
         tg_scene scene = tg_scene_make(&c, &t);
-        facing_count out = outside(&scene, 1), out_all = outside(&scene, 0), in = inside(&scene, &c);
+        facing_count out = outside(&scene, 1, 0), out_all = outside(&scene, 0, 0), in = inside(&scene, &c);
         print_message("resample %s: outside %ld white %ld red (every face drawn: %ld red), inside %ld red %ld white\n",
                       resample ? "on" : "off", out.outer, out.inner, out_all.inner, in.inner, in.outer);
         assert_int_equal(out.other + out_all.other + in.other, 0);  /* white, red and the black background alone */
@@ -379,6 +383,26 @@ static void test_facing_stage_over_many_views(void **state)
         } else {  /* the folds show, both ways */
             assert_true(out.inner > 1000 && out_all.inner > 1000 && in.outer > 1000);
         }
+        tg_tube_free(&t);
+    }
+    tg_centreline_free(&c);
+}
+
+/* Capped (--caps), the arch is a closed surface: from everywhere outside,
+ * below its ends too, only its outer side shows once resampled, and its
+ * folds as given. */
+static void test_facing_stage_of_the_capped_arch_from_everywhere(void **state)
+{
+    (void)state;
+    tg_centreline c = arch();
+    for (int resample = 0; resample < 2; resample++) {
+        tg_tube t = build_capped(&c, resample, TG_CAPS_ROUND);
+        tg_scene scene = tg_scene_make(&c, &t);
+        facing_count out = outside(&scene, 1, 1);
+        print_message("capped, resample %s: outside %ld white %ld red\n", resample ? "on" : "off", out.outer, out.inner);
+        assert_int_equal(out.other, 0);
+        if (resample) assert_int_equal(out.inner, 0);
+        else assert_true(out.inner > 1000);
         tg_tube_free(&t);
     }
     tg_centreline_free(&c);
@@ -453,6 +477,7 @@ int main(void)
         cmocka_unit_test(test_well_spaced_rows_and_the_seed_geometry_are_left_alone),
         cmocka_unit_test(test_sharp_corners_resampled_are_circular_arcs),
         cmocka_unit_test(test_facing_stage_over_many_views),
+        cmocka_unit_test(test_facing_stage_of_the_capped_arch_from_everywhere),
         cmocka_unit_test(test_facing_stage_on_seed_rows_run_either_way),
         cmocka_unit_test(test_vmtk_like_sample_is_its_script),
     };

@@ -101,6 +101,13 @@ double tg_path_length(const tg_centreline *c, const tg_path *p);
 /* ---- the tube mesh ---- */
 typedef enum { TG_GEOMETRY_SEED, TG_GEOMETRY_AUTO } tg_geometry;
 typedef enum { TG_NORMALS_SEED, TG_NORMALS_SMOOTH } tg_normals;
+/* The tube's open ends (docs/usage.md, --caps): left open, as the thesis
+ * draws them (the view from inside looks out of them); closed by a flat
+ * disc in the end ring's plane; or by a rounded dome, half an ellipsoid on
+ * the end ring as deep as the ring's smaller radius. Only ends that meet no
+ * other row of the file are closed: an end at the centre of another row
+ * (a junction of paths, or a loop closing on itself) stays open. */
+typedef enum { TG_CAPS_OFF, TG_CAPS_FLAT, TG_CAPS_ROUND } tg_caps;
 
 /* What a mesh will take, known before any of its memory is: from `rows`
  * rows, `rings` rings and the vertices and triangles; `bytes` is about all
@@ -120,6 +127,7 @@ typedef struct tg_tube_options {
      * (src/model/resample.c); 0 makes a ring of every row as given. The
      * seed geometry's rings are always the rows. */
     int resample;
+    tg_caps caps;          /* the open ends closed or not (TG_CAPS_OFF) */
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
     tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
     /* Called with the mesh's size before any of its memory is taken (NULL:
@@ -131,7 +139,7 @@ typedef struct tg_tube_options {
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise
  * (resampled); smooth outward normals; 360 sides; ring colours; marks on;
- * one thread; malloc. */
+ * open ends; one thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
@@ -162,7 +170,7 @@ typedef struct tg_chunk {
      * clockwise, and each ring lies wholly beyond the plane of the one
      * before (no fold between them); 0 if that was not shown. From outside
      * such a wall, its inner face shows only through the tube's open ends
-     * (lod.c). */
+     * (src/scene/inner_wall.c). */
     int outward;
     /* +1 if its wall winds counter-clockwise seen from outside the tube
      * where it does not fold, -1 clockwise: the side GL calls front is
@@ -170,9 +178,9 @@ typedef struct tg_chunk {
      * geometry, whose rings turn with the path; for the seed geometry +1
      * where the rows run the way their rings' planes face (the angle
      * column's), as in every sample model, and -1 where they run against
-     * it. Of its segments' ways the more common (+1 if as many); a marks'
-     * chunk holds the marks of paths that wind one way. The facing stage
-     * reads it. */
+     * it. Of its segments' ways the more common (+1 if as many); a cap's
+     * chunk has its wall's, and a marks' chunk holds the marks of paths
+     * that wind one way. The facing stage reads it. */
     int winding;
     /* For skipping rings (lod_detail.c), with ring step 2, 4 and 8 (level k for
      * step 2^(k+1)), where lod_ok: how far the skipped rings stray from the
@@ -188,6 +196,16 @@ typedef struct tg_chunk {
      * every fragment of it fails (GL_LESS at equal depth): lod.c leaves it
      * out, so that such a path costs per distinct chunk, not per row. */
     int repeats;
+    /* Caps (tg_tube_options.caps): cap is 1 for a chunk closing its path's
+     * first ring, 2 for one closing its last, 0 elsewhere. A cap's vertices
+     * are cap_rings rings of `sides` vertices, the first where the end ring
+     * is, then its apex; its triangles are the strips between those rings,
+     * then the fan to the apex (src/model/tube_caps.c). cap_wall is the wall
+     * chunk holding the end ring, whose side step the level of detail draws
+     * the cap with. On a wall chunk, capped has bit 0 set when its path's
+     * first ring (in the chunk) is closed, bit 1 when its last is. */
+    int cap, cap_rings, capped;
+    size_t cap_wall;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8
@@ -197,9 +215,10 @@ typedef struct tg_tube {
     float *positions, *normals, *colors;
     uint32_t *indices;
     size_t vertex_count, triangle_count;
-    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; marks follow */
+    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; then the caps, then the marks */
+    size_t cap_triangles;    /* the caps are triangles [wall_triangles, wall_triangles + cap_triangles) */
     tg_bounds bounds;        /* of the vertices */
-    tg_chunk *chunks;        /* in drawing order: the wall's, then one for the marks (two if paths wind both ways) */
+    tg_chunk *chunks;        /* in drawing order: the wall's, one a cap, then the marks' (two if paths wind both ways) */
     size_t chunk_count;
     size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
     size_t path_count;

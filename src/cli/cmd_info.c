@@ -54,13 +54,17 @@ int cmd_info(int argc, char **argv)
         printf("  path %zu:     %zu rows, length %g, %s\n", p + 1, line.paths[p].count, tg_path_length(&line, &line.paths[p]),
                bounds_text(pb, box, sizeof box));
     }
+    if (line.path_count > 1) cli_print_network(&o, &line);
     printf("radius:       %g to %g\n", rmin, rmax);
     tg_tube_options t = cli_tube_options(&o, &line);
     int resampled = t.geometry == TG_GEOMETRY_AUTO && t.resample;
     printf("geometry:     %s\n", t.geometry == TG_GEOMETRY_SEED ? "seed" : "auto");
     printf("rings:        %zu%s\n", tube.ring_count, resampled ? " (the rows resampled)" : "");
-    printf("mesh:         %zu vertices, %zu triangles (%zu wall, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
-           tube.wall_triangles, tube.triangle_count - tube.wall_triangles);
+    size_t marks = tube.triangle_count - tube.wall_triangles - tube.cap_triangles;
+    char caps[64] = "";
+    if (tube.cap_triangles) snprintf(caps, sizeof caps, ", %zu in caps", tube.cap_triangles);
+    printf("mesh:         %zu vertices, %zu triangles (%zu wall%s, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
+           tube.wall_triangles, caps, marks);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return EXIT_OK;

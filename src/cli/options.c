@@ -133,6 +133,8 @@ static int check_together(const cli_options *o, const cli_command *command)
     if ((o->eye_given || o->aim_given) && (o->view_given || o->at_given))
         return cli_usage_error(o, "--eye/--aim: expected them without --view or --at, found both");
     if (o->eye_given != o->aim_given) return cli_usage_error(o, "--eye and --aim: expected both, found one");
+    if (o->route && (o->path_given || o->view_given || o->eye_given))
+        return cli_usage_error(o, "--route and %s: expected one of them, found both", o->path_given ? "--path" : o->view_given ? "--view" : "--eye");
     if (o->up_given && !o->up_is_axis && !o->eye_given)
         return cli_usage_error(o, "--up X,Y,Z: expected it with --eye and --aim (x, y or z name the up axis of any view), found no --eye");
     if (!o->color_by && (o->colormap >= 0 || o->range_given || o->legend))
@@ -264,6 +266,8 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
     if (o->marks >= 0) t.marks = o->marks;
     if (o->resample >= 0) t.resample = o->resample;
+    static const tg_caps CAPS[] = {TG_CAPS_OFF, TG_CAPS_ROUND, TG_CAPS_FLAT, TG_CAPS_ROUND};  /* on: round, the usual end of a vessel */
+    t.caps = CAPS[o->caps];
     return t;
 }
 

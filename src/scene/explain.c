@@ -41,26 +41,52 @@ static void tell_vertex(tg_context *ctx, const tg_mesh *mesh, size_t index, vert
     }
 }
 
-/* Where a mesh triangle sits in the tube: its path, segment and side,
- * and the rows its segment's rings came from (resampling and rounded
- * corners make them other than the segment's number). */
-static void locate(const tg_tube *t, const tg_centreline *line, size_t tri, pixel_story *s)
+/* The path whose wall holds triangle tri, or path_count. */
+static size_t path_of(const tg_tube *t, size_t tri)
 {
-    s->mark = tri >= t->wall_triangles;
-    s->path = s->segment = s->side = s->rows[0] = s->rows[1] = 0;
-    if (s->mark) return;
-    size_t per = 2 * (size_t)t->sides, ring = 0;
-    for (size_t p = 0; p < t->path_count; p++) {
-        size_t segments = (t->path_triangles[p + 1] - t->path_triangles[p]) / per;
-        if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) {
-            size_t k = tri - t->path_triangles[p];
-            s->path = p, s->segment = k / per, s->side = (k % per) / 2;
-            ring += s->segment;
-            for (int i = 0; i < 2 && t->ring_rows; i++) s->rows[i] = t->ring_rows[ring + (size_t)i] - line->paths[p].first + 1;
-            return;
-        }
-        ring += segments + 1;
+    for (size_t p = 0; p < t->path_count; p++)
+        if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) return p;
+    return t->path_count;
+}
+
+/* A cap's triangle: which end of which path, and its side (the strips of
+ * two triangles a side between its rings, then the fan of one a side). */
+static void locate_cap(const tg_tube *t, size_t tri, pixel_story *p)
+{
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i], *wall = &t->chunks[c->cap_wall];
+        if (!c->cap || tri < c->first_triangle || tri >= c->first_triangle + c->triangle_count) continue;
+        size_t k = tri - c->first_triangle, n = (size_t)t->sides, strips = 2 * n * (size_t)(c->cap_rings - 1);
+        p->cap = c->cap;
+        p->path = path_of(t, wall->first_triangle);
+        p->segment = (wall->first_triangle - t->path_triangles[p->path]) / (2 * n) + (c->cap == 2 ? (size_t)wall->segments - 1 : 0);
+        p->side = k < strips ? (k % (2 * n)) / 2 : k - strips;
     }
+}
+
+/* The rows of the file that segment `segment` of path `path` was made
+ * from (resampling and rounded corners make them other than its number),
+ * 1-based in the path, into p->rows. */
+static void segment_rows(const tg_tube *t, const tg_centreline *line, size_t path, size_t segment, pixel_story *p)
+{
+    size_t per = 2 * (size_t)t->sides, ring = segment;
+    for (size_t q = 0; q < path; q++) ring += (t->path_triangles[q + 1] - t->path_triangles[q]) / per + 1;
+    for (int i = 0; i < 2 && t->ring_rows; i++) p->rows[i] = t->ring_rows[ring + (size_t)i] - line->paths[path].first + 1;
+}
+
+/* Where a mesh triangle sits in the tube. */
+static void locate(const tg_tube *t, const tg_centreline *line, size_t tri, pixel_story *p)
+{
+    p->mark = tri >= t->wall_triangles + t->cap_triangles;
+    p->path = p->segment = p->side = p->rows[0] = p->rows[1] = 0;
+    if (p->mark) return;
+    if (tri >= t->wall_triangles) {
+        locate_cap(t, tri, p);
+        return;
+    }
+    size_t path = path_of(t, tri), k = tri - t->path_triangles[path], per = 2 * (size_t)t->sides;
+    p->path = path, p->segment = k / per, p->side = (k % per) / 2;
+    segment_rows(t, line, path, p->segment, p);
 }
 
 static int final_record(const tg_probe *p)

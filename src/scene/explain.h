@@ -32,6 +32,7 @@ typedef struct pixel_story {
     size_t path, segment, side;
     size_t rows[2];                     /* the rows its segment's rings came from, 1-based in the path */
     int mark;
+    int cap;                            /* a cap's triangle: 1 on its path's first row, 2 its last (tg_chunk.cap) */
     unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
 } pixel_story;
 

@@ -3,7 +3,8 @@
  * (lod_detail.c, copied into the frame's own mesh by lod_mesh.c) or at
  * full detail, where the wall's far side is left out when its inner face
  * is culled (far_arcs.c). Chunks that the depth buffer's summary shows
- * hidden behind the walls already drawn are skipped (occlusion.c). */
+ * hidden behind the walls already drawn are skipped
+ * (src/render/fast/occlusion.c). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -103,6 +104,7 @@ static int draw_one(tg_context *ctx, chunk_pass *p, copy_list *copy, size_t k, i
     const tg_tube *t = p->t;
     const tg_chunk *c = &t->chunks[p->order[k].index];
     if (p->lod && c->lod_ok) return tg_draw_chunk_coarse(ctx, p->order[k].index, inner_culled, copy);
+    if (p->lod && c->cap) return tg_draw_cap_coarse(ctx, t, c, p->details, &p->f);
     if (p->lod && tg_chunk_copied_whole(t, c)) return tg_draw_chunk_copied(ctx, t, c, &p->f);
     if (tg_chunk_is_grid(t, c))
         return tg_draw_grid_part_bounded(ctx, &t->mesh, c->first_vertex, t->sides, (size_t)c->segments + 1, c->first_triangle,
