@@ -281,3 +281,27 @@ int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32
     free(id);
     return ok;
 }
+
+tg_centreline tg_test_load(const char *path)
+{
+    tg_centreline c;
+    tg_error err;
+    if (tg_centreline_load(path, &c, &err) != 0) fail_msg("%s", err.message);
+    return c;
+}
+
+tg_centreline tg_test_parse(const char *text)
+{
+    tg_centreline c;
+    tg_error err;
+    if (tg_centreline_parse(text, strlen(text), "t.txt", &c, &err) != 0) fail_msg("%s", err.message);
+    return c;
+}
+
+tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o)
+{
+    tg_tube t;
+    tg_error err;
+    if (tg_tube_build(c, &o, &t, &err) != 0) fail_msg("%s", err.message);
+    return t;
+}

@@ -34,10 +34,31 @@ tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant);
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define TG_SANITIZED 1
+#include "3dgen/model.h"
+/* A centreline read from a file, or parsed from text named "t.txt", and a
+ * tube built from it; each fails the test with the library's message. */
+tg_centreline tg_test_load(const char *path);
+tg_centreline tg_test_parse(const char *text);
+tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
+
 #endif
+#include "3dgen/model.h"
+/* A centreline read from a file, or parsed from text named "t.txt", and a
+ * tube built from it; each fails the test with the library's message. */
+tg_centreline tg_test_load(const char *path);
+tg_centreline tg_test_parse(const char *text);
+tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
+
 #endif
 #ifndef TG_SANITIZED
 #define TG_SANITIZED 0
+#include "3dgen/model.h"
+/* A centreline read from a file, or parsed from text named "t.txt", and a
+ * tube built from it; each fails the test with the library's message. */
+tg_centreline tg_test_load(const char *path);
+tg_centreline tg_test_parse(const char *text);
+tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
+
 #endif
 
 /* The 3dgen under test: $BIN, or build/3dgen. */
@@ -68,5 +89,12 @@ void tg_expect_bad_corpus(const char *dir, int cases);
  * has two corners at one place; else 0, with what is wrong in why. */
 int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32_t *indices, size_t triangles, char *why,
                        size_t why_size);
+
+#include "3dgen/model.h"
+/* A centreline read from a file, or parsed from text named "t.txt", and a
+ * tube built from it; each fails the test with the library's message. */
+tg_centreline tg_test_load(const char *path);
+tg_centreline tg_test_parse(const char *text);
+tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
 
 #endif

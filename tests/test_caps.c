@@ -11,30 +11,6 @@
 
 #include "3dgen/model.h"
 
-static tg_centreline load(const char *path)
-{
-    tg_centreline c;
-    tg_error err;
-    if (tg_centreline_load(path, &c, &err) != 0) fail_msg("%s", err.message);
-    return c;
-}
-
-static tg_centreline parse(const char *text)
-{
-    tg_centreline c;
-    tg_error err;
-    if (tg_centreline_parse(text, strlen(text), "t.txt", &c, &err) != 0) fail_msg("%s", err.message);
-    return c;
-}
-
-static tg_tube build(const tg_centreline *c, tg_tube_options o)
-{
-    tg_tube t;
-    tg_error err;
-    if (tg_tube_build(c, &o, &t, &err) != 0) fail_msg("%s", err.message);
-    return t;
-}
-
 static const float *position(const tg_tube *t, size_t i) { return t->positions + 3 * i; }
 
 static void expect_closed(const tg_tube *t, size_t count, const char *what)
@@ -55,7 +31,7 @@ static tg_centreline elliptic_arc(void)
         used += (size_t)snprintf(text + used, sizeof text - used, "0 %.9f %.9f %.9f 0.6 0.4 0.9 0.5 0.3\n", 5 * sin(phi),
                                  5 * (1 - cos(phi)), 9.0 * i - 90.0);
     }
-    return parse(text);
+    return tg_test_parse(text);
 }
 
 /* With caps, the wall and the caps (the marks are patches of their own)
@@ -79,7 +55,7 @@ static void test_capped_meshes_are_closed(void **state)
     static const int sides[] = {3, 4, 24, 360};
     char what[200];
     for (size_t f = 0; f < sizeof cases / sizeof cases[0]; f++) {
-        tg_centreline c = cases[f].file ? load(cases[f].file) : elliptic_arc();
+        tg_centreline c = cases[f].file ? tg_test_load(cases[f].file) : elliptic_arc();
         for (int k = 0; k < 4; k++)
             for (int shape = TG_CAPS_FLAT; shape <= TG_CAPS_ROUND; shape++) {
                 tg_tube_options o = tg_tube_defaults(&c);
@@ -87,7 +63,7 @@ static void test_capped_meshes_are_closed(void **state)
                 o.sides = sides[k], o.caps = (tg_caps)shape;
                 o.normals = k == 1 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH, o.ring_colors = k != 2;
                 o.marks = k != 3;
-                tg_tube t = build(&c, o);
+                tg_tube t = tg_test_build(&c, o);
                 snprintf(what, sizeof what, "%s, %s geometry, %d sides, %s caps", cases[f].file ? cases[f].file : "the arc",
                          cases[f].geometry == TG_GEOMETRY_AUTO ? "auto" : "seed", sides[k], shape == TG_CAPS_FLAT ? "flat" : "round");
                 assert_true(t.cap_triangles > 0);
@@ -96,7 +72,7 @@ static void test_capped_meshes_are_closed(void **state)
             }
         tg_tube_options o = tg_tube_defaults(&c);
         o.geometry = cases[f].geometry;
-        tg_tube open = build(&c, o);
+        tg_tube open = tg_test_build(&c, o);
         char why[200];
         assert_int_equal(open.cap_triangles, 0);
         assert_false(tg_closed_manifold(open.positions, open.vertex_count, open.indices, open.wall_triangles, why, sizeof why));
@@ -112,16 +88,16 @@ static void test_capped_meshes_are_closed(void **state)
 static void test_cap_counts(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model3.txt");
+    tg_centreline c = tg_test_load("data/model3.txt");
     static const int sides[] = {3, 12, 24, 360};
     static const int round_rings[] = {2, 3, 6, 8};
     for (int k = 0; k < 4; k++)
         for (int shape = TG_CAPS_OFF; shape <= TG_CAPS_ROUND; shape++) {
             tg_tube_options o = tg_tube_defaults(&c);
             o.sides = sides[k], o.caps = (tg_caps)shape;
-            tg_tube t = build(&c, o), plain;
+            tg_tube t = tg_test_build(&c, o), plain;
             o.caps = TG_CAPS_OFF;
-            plain = build(&c, o);
+            plain = tg_test_build(&c, o);
             size_t n = (size_t)sides[k], rings = shape == TG_CAPS_OFF ? 0 : shape == TG_CAPS_FLAT ? 1 : (size_t)round_rings[k];
             size_t caps = shape == TG_CAPS_OFF ? 0 : 2, cap_vertices = rings * n + 1, cap_triangles = rings ? (rings - 1) * 2 * n + n : 0;
             assert_int_equal(t.vertex_count, plain.vertex_count + caps * cap_vertices);
@@ -169,7 +145,7 @@ static size_t cap_path(const tg_tube *t, const tg_chunk *cap)
 static void test_junctions_stay_open(void **state)
 {
     (void)state;
-    tg_centreline c = parse("0 0 0 1\n6 0 0 1\n\n"
+    tg_centreline c = tg_test_parse("0 0 0 1\n6 0 0 1\n\n"
                             "6 0 0 1\n12 4 0 1\n\n"
                             "6 0 0 1\n12 -4 0 1\n\n"
                             "0 20 0 1\n6 20 0 1\n6 26 0 1\n0 20 0 1\n\n"
@@ -180,7 +156,7 @@ static void test_junctions_stay_open(void **state)
     for (int shape = TG_CAPS_FLAT; shape <= TG_CAPS_ROUND; shape++) {
         tg_tube_options o = tg_tube_defaults(&c);
         o.sides = 24, o.caps = (tg_caps)shape;
-        tg_tube t = build(&c, o);
+        tg_tube t = tg_test_build(&c, o);
         int found[6] = {0};
         size_t caps = 0;
         for (size_t i = 0; i < t.chunk_count; i++)
@@ -214,13 +190,13 @@ static int facing(const tg_tube *t, size_t i)
 static void test_cap_normals_follow_the_wall(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model3.txt");
+    tg_centreline c = tg_test_load("data/model3.txt");
     int smooth_side = 0;
     for (int variant = 0; variant < 4; variant++) {
         tg_tube_options o = tg_tube_defaults(&c);
         o.sides = 24, o.caps = variant % 2 ? TG_CAPS_ROUND : TG_CAPS_FLAT, o.marks = 0;
         if (variant >= 2) o.normals = TG_NORMALS_SEED;
-        tg_tube t = build(&c, o);
+        tg_tube t = tg_test_build(&c, o);
         int wall_side = facing(&t, 0), n = t.sides;
         assert_int_not_equal(wall_side, 0);
         if (variant == 0) smooth_side = wall_side;

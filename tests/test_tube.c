@@ -10,30 +10,6 @@
 #include "3dgen/model.h"
 #include "model/rings.h"
 
-static tg_centreline load(const char *path)
-{
-    tg_centreline c;
-    tg_error err;
-    if (tg_centreline_load(path, &c, &err) != 0) fail_msg("%s", err.message);
-    return c;
-}
-
-static tg_centreline parse(const char *text)
-{
-    tg_centreline c;
-    tg_error err;
-    if (tg_centreline_parse(text, strlen(text), "t.txt", &c, &err) != 0) fail_msg("%s", err.message);
-    return c;
-}
-
-static tg_tube build(const tg_centreline *c, tg_tube_options o)
-{
-    tg_tube t;
-    tg_error err;
-    if (tg_tube_build(c, &o, &t, &err) != 0) fail_msg("%s", err.message);
-    return t;
-}
-
 static tg_vec3 vertex(const tg_tube *t, size_t i)
 {
     return tg_v3(t->positions[3 * i], t->positions[3 * i + 1], t->positions[3 * i + 2]);
@@ -50,11 +26,11 @@ static tg_vec3 normal(const tg_tube *t, size_t i)
 static void test_model2_vertices_follow_thesis_equations(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model2.txt");
+    tg_centreline c = tg_test_load("data/model2.txt");
     tg_tube_options o = tg_tube_defaults(&c);
     o.normals = TG_NORMALS_SEED;
     o.marks = 0;
-    tg_tube t = build(&c, o);
+    tg_tube t = tg_test_build(&c, o);
     assert_int_equal(t.triangle_count, 27 * 360 * 2);
     assert_int_equal(t.vertex_count, 27 * 360 * 4);
     double worst = 0;
@@ -108,8 +84,8 @@ static void check_outward(const tg_tube *t, const tg_centreline *c, int expect_o
 static void test_normals_orientation_for_both_row_orders(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model3.txt");
-    tg_centreline rev = load("data/model3.txt");
+    tg_centreline c = tg_test_load("data/model3.txt");
+    tg_centreline rev = tg_test_load("data/model3.txt");
     for (size_t i = 0; i < rev.row_count; i++) rev.rows[i] = c.rows[c.row_count - 1 - i];
     for (size_t i = 0; i < rev.row_count; i++) rev.rows[i].angle = c.rows[c.row_count - 1 - i].angle;
     tg_tube_options o = tg_tube_defaults(&c);
@@ -118,7 +94,7 @@ static void test_normals_orientation_for_both_row_orders(void **state)
      * tube's axis, for both orders. */
     for (int order = 0; order < 2; order++) {
         const tg_centreline *src = order ? &rev : &c;
-        tg_tube t = build(src, o);
+        tg_tube t = tg_test_build(src, o);
         for (size_t i = 0; i < t.vertex_count; i++) {
             tg_vec3 n = normal(&t, i), p = vertex(&t, i);
             assert_true(fabsf(tg_v3_length(n) - 1) < 1e-5f);
@@ -132,7 +108,7 @@ static void test_normals_orientation_for_both_row_orders(void **state)
     /* Thesis normals: the face winding is consistent, so the normals agree
      * with the faces one way for the sample order and the other way reversed. */
     o.normals = TG_NORMALS_SEED;
-    tg_tube a = build(&c, o), b = build(&rev, o);
+    tg_tube a = tg_test_build(&c, o), b = tg_test_build(&rev, o);
     tg_vec3 na = normal(&a, 0), nb = normal(&b, 0);
     tg_vec3 pa = vertex(&a, 0), pb = vertex(&b, 0);
     tg_vec3 ca = tg_v3((float)c.rows[0].x, (float)c.rows[0].y, (float)c.rows[0].z);
@@ -176,10 +152,10 @@ static tg_vec3 thesis_face(const tg_row *r0, const tg_row *r1, int k)
 static void test_seed_normals_sum_this_and_the_next_segment(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model2.txt");
+    tg_centreline c = tg_test_load("data/model2.txt");
     tg_tube_options o = tg_tube_defaults(&c);
     o.normals = TG_NORMALS_SEED, o.ring_colors = 0, o.marks = 0;
-    tg_tube t = build(&c, o);
+    tg_tube t = tg_test_build(&c, o);
     double worst = 0;
     for (size_t s = 0; s + 1 < 27; s++)
         for (int k = 0; k < 360; k++) {
@@ -202,10 +178,10 @@ static void test_seed_normals_sum_this_and_the_next_segment(void **state)
 static void test_seed_marks_are_the_programs(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model2.txt");  /* 28 rows: 14 marked segments */
+    tg_centreline c = tg_test_load("data/model2.txt");  /* 28 rows: 14 marked segments */
     tg_tube_options o = tg_tube_defaults(&c);
     o.normals = TG_NORMALS_SEED, o.ring_colors = 0;
-    tg_tube t = build(&c, o);
+    tg_tube t = tg_test_build(&c, o);
     assert_int_equal(t.triangle_count - t.wall_triangles, 14 * 5 * 2);
     assert_int_equal(tg_tube_triangle_count(&c, &o), t.triangle_count);
     size_t first = 27 * 360 * 4;  /* the marks' vertices follow the wall's */
@@ -233,9 +209,9 @@ static void test_seed_marks_are_the_programs(void **state)
 static void test_counts_marks_and_colours(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model2.txt");
+    tg_centreline c = tg_test_load("data/model2.txt");
     tg_tube_options o = tg_tube_defaults(&c);
-    tg_tube t = build(&c, o);
+    tg_tube t = tg_test_build(&c, o);
     /* Shared ring vertices, 2 triangles per quad, a white mark on every
      * second segment (13 of 27). */
     assert_int_equal(t.wall_triangles, 27 * 360 * 2);
@@ -252,7 +228,7 @@ static void test_counts_marks_and_colours(void **state)
     /* Fewer sides. */
     o.sides = 12;
     o.marks = 0;
-    t = build(&c, o);
+    t = tg_test_build(&c, o);
     assert_int_equal(t.triangle_count, 27 * 12 * 2);
     assert_true(t.bounds.min.x == -0.706f || fabsf(t.bounds.min.x + 0.706f) < 1e-6f);
     tg_tube_free(&t);
@@ -280,7 +256,7 @@ static tg_ring_list auto_rings(const tg_centreline *c)
 static void test_mitre_at_right_angle(void **state)
 {
     (void)state;
-    tg_centreline c = parse("0 0 0 0.5\n0 1 0 0.5\n0 1 1 0.5\n");
+    tg_centreline c = tg_test_parse("0 0 0 0.5\n0 1 0 0.5\n0 1 1 0.5\n");
     tg_ring_list rings = auto_rings(&c);
     assert_int_equal(rings.count, 3);
     double small, large;
@@ -292,7 +268,7 @@ static void test_mitre_at_right_angle(void **state)
     tg_centreline_free(&c);
     /* Thesis data stores the mitre's long radius at a bend (0.706): across
      * the bend the tube keeps its 0.5. */
-    c = load("data/model2.txt");
+    c = tg_test_load("data/model2.txt");
     rings = auto_rings(&c);
     semi_axes(&rings.rings[7], &small, &large);
     assert_true(fabs(small - 0.706 / sqrt(2.0)) < 1e-9 && fabs(large - 0.706) < 1e-9);
@@ -304,7 +280,7 @@ static dvec3 row_point(const tg_row *r) { return dv(r->x, r->y, r->z); }
 
 static void check_planes_bisect_and_rings_do_not_cross(const char *path)
 {
-    tg_centreline c = load(path);
+    tg_centreline c = tg_test_load(path);
     tg_ring_list rings = auto_rings(&c);
     assert_int_equal(rings.count, c.row_count);  /* no sharp corners in the samples */
     for (size_t i = 1; i + 1 < c.row_count; i++) {
@@ -339,7 +315,7 @@ static void test_auto_rings_bisect_bends_and_do_not_intersect(void **state)
 static void test_straight_tube_has_no_twist_and_3d_paths_work(void **state)
 {
     (void)state;
-    tg_centreline c = parse("0 0 0 1\n1 2 3 1\n2 4 6 1\n3 6 9 1\n10 20 30 1\n");
+    tg_centreline c = tg_test_parse("0 0 0 1\n1 2 3 1\n2 4 6 1\n3 6 9 1\n10 20 30 1\n");
     tg_ring_list rings = auto_rings(&c);
     for (size_t i = 1; i < rings.count; i++) {
         assert_true(fabs(rings.rings[i].u.x - rings.rings[0].u.x) < 1e-12);
@@ -356,7 +332,7 @@ static void test_straight_tube_has_no_twist_and_3d_paths_work(void **state)
         snprintf(row, sizeof row, "%.6f %.6f %.6f 0.3\n", 2 * cos(i * 0.3), 2 * sin(i * 0.3), 0.2 * i);
         strcat(text, row);
     }
-    c = parse(text);
+    c = tg_test_parse(text);
     rings = auto_rings(&c);
     for (size_t i = 1; i < rings.count; i++) {
         double du = dv_dot(dv_normalize(rings.rings[i].u), dv_normalize(rings.rings[i - 1].u));
@@ -373,7 +349,7 @@ static void test_sharp_bend_gets_a_rounded_corner(void **state)
 {
     (void)state;
     /* 150 degrees: a mitre would stretch to r / cos(75) = 3.9 r. */
-    tg_centreline c = parse("0 0 0 0.2\n0 4 0 0.2\n0 0.536 2 0.2\n");
+    tg_centreline c = tg_test_parse("0 0 0 0.2\n0 4 0 0.2\n0 0.536 2 0.2\n");
     tg_ring_list rings = auto_rings(&c);
     assert_true(rings.count > 3);
     for (size_t i = 0; i < rings.count; i++) {
@@ -385,7 +361,7 @@ static void test_sharp_bend_gets_a_rounded_corner(void **state)
     tg_rings_free(&rings);
     tg_tube_options o = tg_tube_defaults(&c);
     o.resample = 0;
-    tg_tube t = build(&c, o);
+    tg_tube t = tg_test_build(&c, o);
     assert_int_equal(t.wall_triangles, (ring_count - 1) * 360 * 2);
     tg_tube_free(&t);
     tg_centreline_free(&c);
@@ -414,13 +390,13 @@ static void test_culling_chunks_cover_the_mesh(void **state)
     (void)state;
     const char *files[] = {"data/model2.txt", "data/network.txt"};
     for (int f = 0; f < 2; f++) {
-        tg_centreline c = load(files[f]);
+        tg_centreline c = tg_test_load(files[f]);
         tg_tube_options o = tg_tube_defaults(&c);
         o.sides = 16;
         for (int mode = 0; mode < 3; mode++) {
             o.normals = mode == 1 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
             o.ring_colors = mode != 2;
-            tg_tube t = build(&c, o);
+            tg_tube t = tg_test_build(&c, o);
             assert_true(t.chunk_count > 1);
             check_chunks(&t);
             tg_tube_free(&t);
@@ -439,9 +415,9 @@ static void test_mesh_is_the_same_built_in_tasks(void **state)
     assert_int_equal(tg_centreline_load("data/digestive-3d.txt", &c, &err), 0);
     tg_tube_options o = tg_tube_defaults(&c);
     o.sides = 36;
-    tg_tube serial = build(&c, o);
+    tg_tube serial = tg_test_build(&c, o);
     o.executor = (tg_executor){tg_run_backwards, NULL, 2};
-    tg_tube tasks = build(&c, o);
+    tg_tube tasks = tg_test_build(&c, o);
     assert_int_equal(serial.vertex_count, tasks.vertex_count);
     assert_int_equal(serial.triangle_count, tasks.triangle_count);
     assert_memory_equal(serial.positions, tasks.positions, serial.vertex_count * 3 * sizeof(float));
@@ -460,12 +436,12 @@ static void test_mesh_is_the_same_built_in_tasks(void **state)
 static void test_mesh_arrays_come_from_the_allocator(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/model2.txt");
+    tg_centreline c = tg_test_load("data/model2.txt");
     tg_tube_options o = tg_tube_defaults(&c);
-    tg_tube plain = build(&c, o);
+    tg_tube plain = tg_test_build(&c, o);
     tg_counted_memory m;
     o.allocator = tg_counting_allocator(&m, -1);
-    tg_tube counted = build(&c, o);
+    tg_tube counted = tg_test_build(&c, o);
     assert_true(m.live >= 4);  /* positions, normals, colours, indices, and the coarse copies */
     assert_memory_equal(plain.positions, counted.positions, plain.vertex_count * 3 * sizeof(float));
     assert_memory_equal(plain.normals, counted.normals, plain.vertex_count * 3 * sizeof(float));
@@ -498,8 +474,8 @@ static void test_chunks_know_their_outside(void **state)
     char text[4096];
     size_t used = 0;
     for (int i = 0; i < 40; i++) used += (size_t)snprintf(text + used, sizeof text - used, "0 %d 0 0.5\n", i);
-    tg_centreline c = parse(text);
-    tg_tube t = build(&c, tg_tube_defaults(&c));
+    tg_centreline c = tg_test_parse(text);
+    tg_tube t = tg_test_build(&c, tg_tube_defaults(&c));
     int way = t.chunks[0].outward;
     assert_int_not_equal(way, 0);
     for (size_t i = 0; i < t.chunk_count; i++)
@@ -510,10 +486,10 @@ static void test_chunks_know_their_outside(void **state)
     used = 0;  /* half a circle of radius 0.3, the tube's radius 1, its rows as given */
     for (int i = 0; i <= 16; i++)
         used += (size_t)snprintf(text + used, sizeof text - used, "%.6f %.6f 0 1\n", 0.3 * cos(3.14159265358979 * i / 16), 0.3 * sin(3.14159265358979 * i / 16));
-    c = parse(text);
+    c = tg_test_parse(text);
     tg_tube_options o = tg_tube_defaults(&c);
     o.resample = 0;
-    t = build(&c, o);
+    t = tg_test_build(&c, o);
     for (size_t i = 0; i < t.chunk_count; i++)
         if (t.chunks[i].first_triangle < t.wall_triangles) assert_int_equal(t.chunks[i].outward, 0);
     tg_tube_free(&t);
@@ -526,7 +502,7 @@ static tg_centreline straight_path(const char *odd)
     char text[4096];
     size_t used = 0;
     for (int i = 0; i < 40; i++) used += (size_t)snprintf(text + used, sizeof text - used, "0 %d 0 %s\n", i, i % 2 ? odd : "0.5");
-    return parse(text);
+    return tg_test_parse(text);
 }
 
 /* What skipping rings would cost: nothing on a straight even tube, the
@@ -537,7 +513,7 @@ static void test_chunks_know_what_skipping_rings_costs(void **state)
     (void)state;
     for (int bumpy = 0; bumpy < 2; bumpy++) {
         tg_centreline c = straight_path(bumpy ? "0.6" : "0.5");
-        tg_tube t = build(&c, tg_tube_defaults(&c));
+        tg_tube t = tg_test_build(&c, tg_tube_defaults(&c));
         const tg_chunk *k = &t.chunks[0];
         assert_true(k->lod_ok && k->segments == TG_CHUNK_SEGMENTS);
         for (int level = 0; level < TG_CHUNK_SKIP_LEVELS; level++) {
@@ -552,8 +528,8 @@ static void test_chunks_know_what_skipping_rings_costs(void **state)
     for (int i = 0; i <= 8; i++)
         used += (size_t)snprintf(text + used, sizeof text - used, "%.6f %.6f 0 0.5\n", 5 * cos(3.14159265358979 * i / 16),
                                  5 * sin(3.14159265358979 * i / 16));
-    tg_centreline c = parse(text);
-    tg_tube t = build(&c, tg_tube_defaults(&c));
+    tg_centreline c = tg_test_parse(text);
+    tg_tube t = tg_test_build(&c, tg_tube_defaults(&c));
     assert_true(t.chunks[0].skip_turn[2] > 0.1 && t.chunks[0].skip_turn[2] > t.chunks[0].skip_turn[0]);
     tg_tube_free(&t);
     tg_centreline_free(&c);
@@ -564,8 +540,8 @@ static void test_chunks_know_what_skipping_rings_costs(void **state)
 static void test_coarse_copies_are_the_vertices(void **state)
 {
     (void)state;
-    tg_centreline c = load("data/digestive.txt");
-    tg_tube t = build(&c, tg_tube_defaults(&c));
+    tg_centreline c = tg_test_load("data/digestive.txt");
+    tg_tube t = tg_test_build(&c, tg_tube_defaults(&c));
     size_t wall = 0;
     for (size_t i = 0; i < t.chunk_count; i++)
         if (t.chunks[i].first_triangle < t.wall_triangles && t.chunks[i].first_vertex + t.chunks[i].vertex_count > wall)
