@@ -571,19 +571,19 @@ static void test_commands_take_their_options(void **state)
 {
     (void)state;
     static const char *const expected[][2] = {
-        {"view", "--route --up --preset --sides --geometry --resample --normals --lod --two-sided --marks --caps --background --threads --max-memory --pipeline "
+        {"view", "--route --up --preset --sides --geometry --resample --normals --lod --two-sided --marks --caps --junctions --background --threads --max-memory --pipeline "
                  "--path-column --radius-array --radius --contours --color-by --colormap --range --help"},
         {"render", "--output --route --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --layout --preset --sides "
-                   "--geometry --resample --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule "
+                   "--geometry --resample --normals --lod --inner-cull --two-sided --marks --caps --junctions --background --stage --fill-rule "
                    "--threads --max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
         {"fly", "--output --per-row --every --frames --route --path --size --look --zoom --rotate --up --fov --layout --preset --sides "
-                "--geometry --resample --normals --lod --inner-cull --two-sided --marks --caps --background --stage --fill-rule --threads "
+                "--geometry --resample --normals --lod --inner-cull --two-sided --marks --caps --junctions --background --stage --fill-rule --threads "
                 "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --legend --help"},
-        {"export", "--output --preset --sides --geometry --resample --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --color-by "
+        {"export", "--output --preset --sides --geometry --resample --normals --marks --caps --junctions --threads --max-memory --path-column --radius-array --radius --contours --color-by "
                    "--colormap --range --help"},
-        {"info", "--preset --sides --geometry --resample --normals --marks --caps --threads --max-memory --path-column --radius-array --radius --contours --help"},
+        {"info", "--preset --sides --geometry --resample --normals --marks --caps --junctions --threads --max-memory --path-column --radius-array --radius --contours --help"},
         {"explain", "--route --pixel --json --size --at --look --turn --view --zoom --rotate --eye --aim --up --fov --preset --sides "
-                    "--geometry --resample --normals --lod --two-sided --marks --caps --background --stage --fill-rule --threads "
+                    "--geometry --resample --normals --lod --two-sided --marks --caps --junctions --background --stage --fill-rule --threads "
                     "--max-memory --pipeline --path-column --radius-array --radius --contours --color-by --colormap --range --help"},
     };
     size_t count;

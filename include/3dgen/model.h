@@ -128,6 +128,12 @@ typedef struct tg_tube_options {
      * seed geometry's rings are always the rows. */
     int resample;
     tg_caps caps;          /* the open ends closed or not (TG_CAPS_OFF) */
+    /* Auto geometry with shared ring vertices: 1 joins the paths of a tree
+     * where they meet (3dgen/tree.h), each junction one piece of wall
+     * (src/model/tube_joins.c): the walls stop short of it and the piece
+     * closes the gap, a soma's ball wrapped in it; 0 builds each path's
+     * tube on its own, overlapping at the junctions. */
+    int junctions;
     tg_executor executor;  /* threads for building rings (none by default); the mesh is the same */
     tg_allocator allocator;/* of the mesh's arrays (the C library's by default); the mesh is the same */
     /* Called with the mesh's size before any of its memory is taken (NULL:
@@ -139,7 +145,7 @@ typedef struct tg_tube_options {
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise
  * (resampled); smooth outward normals; 360 sides; ring colours; marks on;
- * open ends; one thread; malloc. */
+ * open ends; junctions joined; one thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
@@ -206,6 +212,9 @@ typedef struct tg_chunk {
      * first ring (in the chunk) is closed, bit 1 when its last is. */
     int cap, cap_rings, capped;
     size_t cap_wall;
+    /* A junction's piece (tg_tube_options.junctions): 1 + the tree node it
+     * joins the walls at (3dgen/tree.h); 0 for every other chunk. */
+    size_t junction;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8
@@ -215,15 +224,22 @@ typedef struct tg_tube {
     float *positions, *normals, *colors;
     uint32_t *indices;
     size_t vertex_count, triangle_count;
-    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; then the caps, then the marks */
+    size_t wall_triangles;   /* triangles [0, wall_triangles) are the wall; then the caps, the junctions, the marks */
     size_t cap_triangles;    /* the caps are triangles [wall_triangles, wall_triangles + cap_triangles) */
+    size_t join_triangles;   /* the junctions' pieces: the join_triangles after the caps */
+    size_t junctions, unjoined;  /* junctions joined by a piece, and those left as separate tubes */
     tg_bounds bounds;        /* of the vertices */
     tg_chunk *chunks;        /* in drawing order: the wall's, one a cap, then the marks' (two if paths wind both ways) */
     size_t chunk_count;
-    size_t *path_triangles;  /* path p's wall is triangles [path_triangles[p], path_triangles[p+1]) */
-    size_t path_count;
+    /* The wall in runs: a path's rings from an end or a junction's port to
+     * the next (one run a path without junctions). Run r's wall is
+     * triangles [path_triangles[r], path_triangles[r+1]), of run_path[r]'s
+     * path (0-based), its rings ring_rows[run_ring[r]] on. */
+    size_t *path_triangles;
+    size_t path_count;       /* runs */
+    size_t *run_path, *run_ring;
     size_t ring_count;       /* rings the wall was built from (resampling may make fewer than rows) */
-    size_t *ring_rows;       /* ring i's row of the file, 0-based in the whole file; the paths' rings in order */
+    size_t *ring_rows;       /* ring i's row of the file, 0-based in the whole file; the runs' rings in order */
     int sides;               /* each segment is sides quads, 2 triangles each */
     /* For the level of detail (src/scene/lod_mesh.c): with shared ring vertices,
      * every coarse_step[k]-th wall vertex's position and normal, side by

@@ -45,6 +45,7 @@ typedef struct cli_options {
     tg_preset preset;
     int sides, geometry, two_sided, marks, normals;  /* -1: the preset decides */
     int resample;            /* --resample on|off; -1: the preset decides (on, off with --preset seed) */
+    int junctions;           /* --junctions on|off; -1: on */
     int caps;                /* --caps off|on|flat|round: the word's place (0, off, by default) */
     int background_given;
     tg_color background;

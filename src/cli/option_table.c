@@ -98,6 +98,8 @@ static const cli_option OPTIONS[] = {
      .help = "the reference marks on the tube (default on)"},
     {.name = "--caps", .commands = CLI_EVERY, .reading = CLI_WORD, .offset = OFFSET(caps), .metavar = "off|on|flat|round",
      .help = "close the tube's open ends: a flat disc or a round dome\n(on: round); ends where paths meet stay open (default off)"},
+    {.name = "--junctions", .commands = CLI_EVERY, .reading = CLI_SWITCH, .offset = OFFSET(junctions), .metavar = "on|off",
+     .help = "join a tree's tubes where they meet, one piece of wall\na junction (default on; the auto geometry only)"},
     {.name = "--background", .commands = PICTURE, .reading = CLI_TEXT, .store = cli_store_background, .metavar = "R,G,B",
      .expected = "R,G,B from 0 to 1",
      .help = "0 to 1 each, --layout images too (not with the wireframe,\ndepth, overdraw or facing stage, whose backgrounds are\nfixed)",

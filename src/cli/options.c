@@ -33,7 +33,7 @@ static void defaults(cli_options *o, const char *command)
     o->zoom = 1.0;
     o->fovy = 90.0;
     o->preset = TG_PRESET_DEFAULT;
-    o->sides = o->geometry = o->two_sided = o->marks = o->normals = o->resample = -1;
+    o->sides = o->geometry = o->two_sided = o->marks = o->normals = o->resample = o->junctions = -1;
     o->stage = TG_STAGE_FINAL;
     o->per_row = 8;
     o->fill_rule = 1;
@@ -266,6 +266,7 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     if (o->normals >= 0) t.normals = o->normals == 0 ? TG_NORMALS_SEED : TG_NORMALS_SMOOTH;
     if (o->marks >= 0) t.marks = o->marks;
     if (o->resample >= 0) t.resample = o->resample;
+    if (o->junctions >= 0) t.junctions = o->junctions;
     static const tg_caps CAPS[] = {TG_CAPS_OFF, TG_CAPS_ROUND, TG_CAPS_FLAT, TG_CAPS_ROUND};  /* on: round, the usual end of a vessel */
     t.caps = CAPS[o->caps];
     return t;

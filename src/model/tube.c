@@ -29,6 +29,7 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
         .sharp_bend = 120.0,
         .resample = 1,
         .caps = TG_CAPS_OFF,
+        .junctions = 1,
         .executor = (tg_executor){NULL, NULL, 1},
         .allocator = (tg_allocator){0},
         .check = NULL,
@@ -137,24 +138,45 @@ static int allocate_all(tg_tube *t, tube_builder *b, const tg_tube_options *o, m
     t->path_count = paths;
     t->sides = o->sides;
     size_t cap_vertices = s.caps * ((size_t)tg_cap_rings(o->caps, o->sides) * (size_t)o->sides + 1);
-    size_t wall_vertices = s.vertices - 4 * s.marks - cap_vertices;
+    size_t wall_vertices = s.vertices - 4 * s.marks - cap_vertices - s.joins;
     if (tg_shared_vertices(o)) b->ring_stats = malloc((wall_vertices / (size_t)o->sides + 1) * sizeof *b->ring_stats);
     if (tg_shared_vertices(o) && !b->ring_stats) return -1;
     return allocate_coarse(t, o, wall_vertices);
 }
 
-/* Each path's wall and its chunks: 0, or -1 out of memory. */
-static int build_walls(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
+/* Each run's wall and its chunks, run_vertex[r] its first vertex: 0, or -1 out of memory. */
+static int build_walls(tube_builder *b, const tg_ring_list *runs, tg_tube *t, size_t *run_vertex)
 {
-    for (size_t p = 0; p < rings->path_total; p++) {
-        const tg_ring *path = rings->rings + rings->path_first[p];
-        size_t m = rings->path_count[p], v_start = b->v, t_start = b->tri;
+    for (size_t p = 0; p < runs->path_total; p++) {
+        const tg_ring *path = runs->rings + runs->path_first[p];
+        size_t m = runs->path_count[p], v_start = b->v, t_start = b->tri;
         t->path_triangles[p] = t_start;
+        run_vertex[p] = v_start;
         if (tg_wall_build(b, path, m) != 0) return -1;
         tg_chunks_lay(b, path, m, v_start, t_start);
     }
-    t->path_triangles[rings->path_total] = b->tri;
+    t->path_triangles[runs->path_total] = b->tri;
     t->wall_triangles = b->tri;
+    return 0;
+}
+
+/* The tube's record of its runs: their paths and rings (for explain). */
+static int note_runs(tg_tube *t, const wall_runs *w)
+{
+    const tg_ring_list *runs = &w->walls;
+    size_t room = runs->path_total ? runs->path_total : 1;
+    t->run_path = malloc(room * sizeof *t->run_path);
+    t->run_ring = malloc(room * sizeof *t->run_ring);
+    t->ring_count = runs->count;
+    t->ring_rows = malloc((runs->count ? runs->count : 1) * sizeof *t->ring_rows);
+    if (!t->run_path || !t->run_ring || !t->ring_rows) return -1;
+    size_t i = 0;
+    for (size_t r = 0; r < runs->path_total; r++) {
+        t->run_path[r] = w->run_path[r], t->run_ring[r] = i;
+        for (size_t k = 0; k < runs->path_count[r]; k++) t->ring_rows[i++] = runs->rings[runs->path_first[r] + k].row;
+    }
+    for (size_t s = 0; s < w->joins.site_count; s++) t->junctions += w->joins.sites[s].joined;
+    t->unjoined = w->joins.unjoined;
     return 0;
 }
 
@@ -176,22 +198,22 @@ static void build_marks(tube_builder *b, const tg_ring_list *rings, tg_tube *t)
     }
 }
 
-/* The mesh of size s from the rings, which it frees once the marks are
- * built, with caps on the ends given: 0, or -1 out of memory. */
-static int build_mesh(const tg_tube_options *o, mesh_size s, tg_ring_list *rings, const cap_ends *ends, tube_builder *b,
-                      tg_tube *t)
+/* The mesh of size s from the runs of rings, with caps on the ends given
+ * and the junctions' pieces: 0, or -1 out of memory. */
+static int build_mesh(const tg_tube_options *o, mesh_size s, const wall_runs *w, tube_builder *b, tg_tube *t)
 {
-    if (allocate_all(t, b, o, s, rings->path_total) != 0 || build_walls(b, rings, t) != 0) return -1;
+    const tg_ring_list *runs = &w->walls;
+    size_t *run_vertex = malloc((runs->path_total ? runs->path_total : 1) * sizeof *run_vertex);
+    int ok = run_vertex && allocate_all(t, b, o, s, runs->path_total) == 0 && build_walls(b, runs, t, run_vertex) == 0;
+    ok = ok && note_runs(t, w) == 0;
     size_t wall_vertices = b->v;
-    t->ring_count = rings->count;
-    t->ring_rows = malloc((rings->count ? rings->count : 1) * sizeof *t->ring_rows);
-    if (!t->ring_rows) return -1;
-    for (size_t i = 0; i < rings->count; i++) t->ring_rows[i] = rings->rings[i].row;
-    if (ends->flags) tg_caps_build(b, rings, ends);
-    if (o->marks) build_marks(b, rings, t);
+    if (ok && w->caps.flags) tg_caps_build(b, runs, &w->caps);
+    if (ok) tg_joins_build(b, w, run_vertex);
+    if (ok && o->marks) build_marks(b, runs, t);
+    free(run_vertex);
+    if (!ok) return -1;
     t->vertex_count = b->v;
     t->triangle_count = b->tri;
-    tg_rings_free(rings);
     tg_chunks_finish(t, &o->executor, b->ring_stats);
     if (tg_tube_box(t, &o->executor, b->ring_stats, wall_vertices) != 0) return -1;
     tg_chunks_mark_repeats(t);
@@ -225,8 +247,18 @@ int tg_tube_build(const tg_centreline *c, const tg_tube_options *o, tg_tube *t, 
         snprintf(err->message, sizeof err->message, "out of memory building the rings");
         goto cleanup;
     }
-    rc = build_mesh(o, s, &rings, &ends, &b, t);
-    if (rc != 0) snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+    wall_runs runs;
+    if (tg_runs_make(c, o, &rings, &ends, &runs) != 0) {
+        snprintf(err->message, sizeof err->message, "out of memory joining the junctions");
+        goto cleanup;
+    }
+    s = tg_runs_size(&runs, o);
+    if (s.vertices > TG_MAX_VERTICES)
+        snprintf(err->message, sizeof err->message, "expected a mesh of at most %u vertices, found %zu with the junctions",
+                 TG_MAX_VERTICES, s.vertices);
+    else if ((rc = build_mesh(o, s, &runs, &b, t)) != 0)
+        snprintf(err->message, sizeof err->message, "out of memory for a mesh of %zu triangles", s.triangles);
+    tg_runs_free(&runs);
 cleanup:
     tg_cap_ends_free(&ends);
     free_builder(&b);
@@ -245,6 +277,8 @@ void tg_tube_free(tg_tube *t)
     tg_release(a, t->indices);
     free(t->chunks);
     free(t->path_triangles);
+    free(t->run_path);
+    free(t->run_ring);
     free(t->ring_rows);
     memset(t, 0, sizeof *t);
 }

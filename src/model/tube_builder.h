@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "junction.h"
 #include "rings.h"
 
 #define SEED_PATCHES 5  /* quads a marked segment draws: four of its own, one left over (tube_marks.c) */
@@ -26,7 +27,7 @@ typedef struct tube_builder {
     struct ring_stats *ring_stats;  /* shared ring vertices: one per ring (note_ring), else NULL */
 } tube_builder;
 
-typedef struct { size_t vertices, triangles, marks, chunks, caps; } mesh_size;
+typedef struct { size_t vertices, triangles, marks, chunks, caps, joins; } mesh_size;  /* joins: the junction pieces' vertices */
 
 /* Which path ends get a cap (tube_cap_ends.c): flags[p] has bit 0 set when
  * path p's first row is closed, bit 1 when its last is; count caps in all.
@@ -97,6 +98,53 @@ int tg_cap_ends_find(const tg_centreline *c, tg_caps caps, cap_ends *out);
 void tg_cap_ends_free(cap_ends *e);
 /* tube_caps.c: every cap, after the whole wall (a chunk each). */
 void tg_caps_build(tube_builder *b, const tg_ring_list *rings, const cap_ends *ends);
+
+/* tube_joins.c: the junctions joined (tg_tube_options.junctions). An arm
+ * of a junction is one of the tree's edges at it, walked outward over its
+ * path's rings from `near` to `far` (ring-list indices, either way), its
+ * port the ring where its wall stops (NONE: the arm ends inside, or is a
+ * ball: a lone path about the centre, such as an SWC soma). */
+typedef struct join_arm { size_t path, near, far; int far_is_tip, is_ball; size_t port; } join_arm;
+typedef struct join_site {
+    size_t node;              /* the tree's node (3dgen/tree.h) */
+    dvec3 centre;
+    size_t first_arm, arm_count;
+    int joined;               /* 1: its piece is in mesh, its arms' rings before the ports left out */
+    tg_junction_mesh mesh;
+} join_site;
+typedef struct join_plan {
+    int sides;
+    double *cosines, *sines;  /* as the builder's */
+    join_site *sites;
+    size_t site_count;
+    join_arm *arms;
+    size_t arm_count, arm_room;
+    size_t unjoined;          /* sites left as separate tubes */
+} join_plan;
+/* The sites of c's tree over its rings; owner[ring] (rings->count of them)
+ * is 1 + the site that leaves the ring out of the walls, 0 for a ring the
+ * walls keep. 0, or -1 out of memory. */
+int tg_joins_find(const tg_centreline *c, const tg_ring_list *rings, int sides, join_plan *plan, size_t *owner);
+void tg_joins_free(join_plan *plan);
+
+/* tube_runs.c: the walls' runs of rings (a path's rings between its ends
+ * and the ports of joined junctions), as a ring list of its own over the
+ * full list's rings (walls.rings is borrowed), with the path of each run
+ * and the ends of each to cap. With junctions off every path is one run. */
+typedef struct wall_runs {
+    tg_ring_list walls;
+    size_t *run_path;
+    cap_ends caps;
+    join_plan joins;
+} wall_runs;
+int tg_runs_make(const tg_centreline *c, const tg_tube_options *o, const tg_ring_list *rings, const cap_ends *ends,
+                 wall_runs *out);
+void tg_runs_free(wall_runs *w);
+/* tube_size.c: the mesh's size from the runs, the junctions' pieces with it. */
+mesh_size tg_runs_size(const wall_runs *w, const tg_tube_options *o);
+/* The joined sites' pieces, after the caps: a chunk each. run_vertex[r]
+ * is run r's first wall vertex (its rings' shared vertices in order). */
+void tg_joins_build(tube_builder *b, const wall_runs *w, const size_t *run_vertex);
 
 /* tube_wall.c: the wall of a path of m rings; 0, or -1 out of memory. */
 int tg_wall_build(tube_builder *b, const tg_ring *rings, size_t m);

@@ -10,7 +10,7 @@
 
 mesh_size tg_mesh_size_for(const tg_ring_list *rings, const tg_tube_options *o, size_t caps)
 {
-    mesh_size s = {0, 0, 0, 0, 0};
+    mesh_size s = {0, 0, 0, 0, 0, 0};
     size_t n = (size_t)o->sides;
     for (size_t p = 0; p < rings->path_total; p++) {
         size_t m = rings->path_count[p], segments = m - 1;
@@ -56,14 +56,28 @@ int tg_count_rings(const tg_centreline *c, const tg_tube_options *o, tg_ring_lis
     return 0;
 }
 
+mesh_size tg_runs_size(const wall_runs *w, const tg_tube_options *o)
+{
+    mesh_size s = tg_mesh_size_for(&w->walls, o, w->caps.count);
+    for (size_t i = 0; i < w->joins.site_count; i++) {
+        const join_site *site = &w->joins.sites[i];
+        if (!site->joined) continue;
+        s.vertices += site->mesh.vertex_count, s.joins += site->mesh.vertex_count;
+        s.triangles += site->mesh.triangle_count;
+        s.chunks++;
+    }
+    return s;
+}
+
 size_t tg_tube_triangle_count(const tg_centreline *c, const tg_tube_options *o)
 {
     tg_ring_list rings;
     cap_ends ends;
+    wall_runs runs;
     if (tg_cap_ends_find(c, o->caps, &ends) != 0) return 0;
     size_t triangles = 0;
     if (tg_make_rings(c, o, &rings) == 0) {
-        triangles = tg_mesh_size_for(&rings, o, ends.count).triangles;
+        if (tg_runs_make(c, o, &rings, &ends, &runs) == 0) triangles = tg_runs_size(&runs, o).triangles, tg_runs_free(&runs);
         tg_rings_free(&rings);
     }
     tg_cap_ends_free(&ends);

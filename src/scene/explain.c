@@ -8,6 +8,7 @@
  * lighting with its terms, divide and viewport, snap) to show every
  * coordinate system in turn. The story of each pixel is printed as text
  * (explain_text.c) or JSON (explain_json.c). */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,52 +42,84 @@ static void tell_vertex(tg_context *ctx, const tg_mesh *mesh, size_t index, vert
     }
 }
 
-/* The path whose wall holds triangle tri, or path_count. */
-static size_t path_of(const tg_tube *t, size_t tri)
+/* The wall run holding triangle tri, or path_count (tg_tube.path_triangles). */
+static size_t run_of(const tg_tube *t, size_t tri)
 {
-    for (size_t p = 0; p < t->path_count; p++)
-        if (tri >= t->path_triangles[p] && tri < t->path_triangles[p + 1]) return p;
+    for (size_t r = 0; r < t->path_count; r++)
+        if (tri >= t->path_triangles[r] && tri < t->path_triangles[r + 1]) return r;
     return t->path_count;
+}
+
+/* Segment `segment` of run `run` as the path's (0-based) and its segment
+ * counted from the path's first ring kept, with the rows of the file it
+ * was made from (resampling and rounded corners make them other than its
+ * number; junctions leave rings out), 1-based in the path, into p. */
+static void place_segment(const tg_tube *t, const tg_centreline *line, size_t run, size_t segment, pixel_story *p)
+{
+    size_t path = t->run_path[run], first = run;
+    while (first > 0 && t->run_path[first - 1] == path) first--;
+    p->path = path;
+    p->segment = segment + t->run_ring[run] - t->run_ring[first] - (run - first);  /* a run's rings, less the joins between */
+    size_t ring = t->run_ring[run] + segment;
+    for (int i = 0; i < 2 && t->ring_rows; i++) p->rows[i] = t->ring_rows[ring + (size_t)i] - line->paths[path].first + 1;
 }
 
 /* A cap's triangle: which end of which path, and its side (the strips of
  * two triangles a side between its rings, then the fan of one a side). */
-static void locate_cap(const tg_tube *t, size_t tri, pixel_story *p)
+static void locate_cap(const tg_tube *t, const tg_centreline *line, size_t tri, pixel_story *p)
 {
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i], *wall = &t->chunks[c->cap_wall];
         if (!c->cap || tri < c->first_triangle || tri >= c->first_triangle + c->triangle_count) continue;
         size_t k = tri - c->first_triangle, n = (size_t)t->sides, strips = 2 * n * (size_t)(c->cap_rings - 1);
+        size_t run = run_of(t, wall->first_triangle);
         p->cap = c->cap;
-        p->path = path_of(t, wall->first_triangle);
-        p->segment = (wall->first_triangle - t->path_triangles[p->path]) / (2 * n) + (c->cap == 2 ? (size_t)wall->segments - 1 : 0);
+        place_segment(t, line, run, (wall->first_triangle - t->path_triangles[run]) / (2 * n) + (c->cap == 2 ? (size_t)wall->segments - 1 : 0), p);
         p->side = k < strips ? (k % (2 * n)) / 2 : k - strips;
     }
 }
 
-/* The rows of the file that segment `segment` of path `path` was made
- * from (resampling and rounded corners make them other than its number),
- * 1-based in the path, into p->rows. */
-static void segment_rows(const tg_tube *t, const tg_centreline *line, size_t path, size_t segment, pixel_story *p)
+/* A junction piece's triangle: the tree node it joins at (1-based, 0 if none). */
+static size_t junction_of(const tg_tube *t, size_t tri)
 {
-    size_t per = 2 * (size_t)t->sides, ring = segment;
-    for (size_t q = 0; q < path; q++) ring += (t->path_triangles[q + 1] - t->path_triangles[q]) / per + 1;
-    for (int i = 0; i < 2 && t->ring_rows; i++) p->rows[i] = t->ring_rows[ring + (size_t)i] - line->paths[path].first + 1;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->junction && tri >= c->first_triangle && tri < c->first_triangle + c->triangle_count) return c->junction;
+    }
+    return 0;
+}
+
+/* The name of p's junction node, as 3dgen info lists it. */
+static void name_junction(const tg_centreline *line, pixel_story *p)
+{
+    tg_tree tree;
+    tg_error err;
+    snprintf(p->junction_name, sizeof p->junction_name, "node %zu", p->junction);
+    if (tg_tree_build(line, "", &tree, &err) != 0) return;
+    if (p->junction - 1 < tree.node_count) snprintf(p->junction_name, sizeof p->junction_name, "%s", tree.nodes[p->junction - 1].name);
+    tg_tree_free(&tree);
 }
 
 /* Where a mesh triangle sits in the tube. */
 static void locate(const tg_tube *t, const tg_centreline *line, size_t tri, pixel_story *p)
 {
-    p->mark = tri >= t->wall_triangles + t->cap_triangles;
+    size_t joins_end = t->wall_triangles + t->cap_triangles + t->join_triangles;
+    p->mark = tri >= joins_end;
     p->path = p->segment = p->side = p->rows[0] = p->rows[1] = 0;
+    p->junction = 0;
     if (p->mark) return;
-    if (tri >= t->wall_triangles) {
-        locate_cap(t, tri, p);
+    if (tri >= t->wall_triangles + t->cap_triangles) {
+        p->junction = junction_of(t, tri);
+        name_junction(line, p);
         return;
     }
-    size_t path = path_of(t, tri), k = tri - t->path_triangles[path], per = 2 * (size_t)t->sides;
-    p->path = path, p->segment = k / per, p->side = (k % per) / 2;
-    segment_rows(t, line, path, p->segment, p);
+    if (tri >= t->wall_triangles) {
+        locate_cap(t, line, tri, p);
+        return;
+    }
+    size_t run = run_of(t, tri), k = tri - t->path_triangles[run], per = 2 * (size_t)t->sides;
+    place_segment(t, line, run, k / per, p);
+    p->side = (k % per) / 2;
 }
 
 static int final_record(const tg_probe *p)

@@ -9,6 +9,7 @@
 
 #include "../render/pipeline.h"
 #include "3dgen/scene.h"
+#include "3dgen/tree.h"
 
 typedef struct vertex_story {
     size_t index;
@@ -33,6 +34,8 @@ typedef struct pixel_story {
     size_t rows[2];                     /* the rows its segment's rings came from, 1-based in the path */
     int mark;
     int cap;                            /* a cap's triangle: 1 on its path's first row, 2 its last (tg_chunk.cap) */
+    size_t junction;                    /* a junction piece's triangle: 1 + its tree node (tg_chunk.junction), else 0 */
+    char junction_name[TG_NODE_NAME];   /* that node's name ("J1"; "root") */
     unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
 } pixel_story;
 

@@ -101,6 +101,7 @@ void tg_explain_json(FILE *out, const tg_context *ctx, const tg_scene *s, const 
     fprintf(out, "{\"pixel\":[%d,%d],\"size\":[%d,%d],\"fragments\":%d", p->probe->x, p->probe->row, ctx->fb->width, ctx->fb->height,
             p->probe->total);
     if (r) {
+        if (p->junction) fprintf(out, ",\"junction\":\"%s\"", p->junction_name);
         fprintf(out, ",\"triangle\":%zu,\"mark\":%s%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
                 r->primitive, p->mark ? "true" : "false", p->cap ? (p->cap == 1 ? ",\"cap\":\"first\"" : ",\"cap\":\"last\"") : "",
                 p->path + 1, p->segment + 1, p->side + 1, s->tube->sides);

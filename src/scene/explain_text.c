@@ -160,6 +160,8 @@ void tg_explain_text(FILE *out, const tg_context *ctx, const tg_scene *s, const 
     } else {
         fprintf(out, "; the last to pass the depth test, number %d, wrote it.\n\n", p->winner + 1);
         if (p->mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
+        else if (p->junction)
+            fprintf(out, "triangle %zu of the mesh: the piece of wall joining the paths at junction %s\n", r->primitive, p->junction_name);
         else if (p->cap == 1)
             fprintf(out, "triangle %zu of the mesh: the cap on path %zu's first row, side %zu of %d\n", r->primitive, p->path + 1,
                     p->side + 1, s->tube->sides);

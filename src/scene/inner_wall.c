@@ -76,13 +76,13 @@ tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *t, int *wa
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
         int wall = c->first_triangle < t->wall_triangles;
-        if (!wall && !c->cap) continue;  /* the marks */
+        if (!wall && !c->cap && !c->junction) continue;  /* the marks */
         if (wall && (!c->lod_ok || (c->outward && *way && c->outward != *way))) return TG_CULL_NONE;
         if (c->outward) *way = c->outward;
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
         double distance = sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z);
         if (!(distance - c->radius > reach)) return TG_CULL_NONE;
-        if (!wall) continue;  /* a cap: the near plane cuts it no hole */
+        if (!wall) continue;  /* a cap or a junction's piece: the near plane cuts it no hole */
         size_t last = c->first_vertex + (size_t)c->segments * n;
         if (c->first_of_path && !(c->capped & 1) && !eye_behind_end(ctx, t, c->first_vertex, c->first_vertex + n, c->tube_radius))
             return TG_CULL_NONE;
