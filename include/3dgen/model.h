@@ -118,7 +118,7 @@ size_t tg_tube_bytes(size_t rows, size_t rings, size_t vertices, size_t triangle
 typedef struct tg_tube_options {
     tg_geometry geometry;
     tg_normals normals;
-    int sides;             /* ring vertices; the thesis uses 360 (1 degree) */
+    int sides;             /* ring vertices; the thesis uses 360 (1 degree); default tg_tube_auto_sides */
     int ring_colors;       /* 1: each ring its own row's colour; 0: a segment its first row's (thesis) */
     int marks;             /* the thesis's white reference patches (section 5.3.3) */
     double sharp_bend;     /* auto geometry: bends sharper than this (degrees) get a rounded corner */
@@ -138,9 +138,21 @@ typedef struct tg_tube_options {
 } tg_tube_options;
 
 /* Defaults: seed geometry for files with an angle column, auto otherwise
- * (resampled); smooth outward normals; 360 sides; ring colours; marks on;
- * open ends; one thread; malloc. */
+ * (resampled); smooth outward normals; tg_tube_auto_sides sides (360 but
+ * for a large resampled tree); ring colours; marks on; open ends; one
+ * thread; malloc. */
 tg_tube_options tg_tube_defaults(const tg_centreline *c);
+
+/* The default side count for c built with options o: with the auto
+ * geometry resampled (the build choosing the rings), the largest of 360,
+ * 240, 180, 120, 96, 72, 48 and 32 for which the wall's rings x sides is at
+ * most TG_AUTO_SIDES_VERTICES (32 when none is); 360, the thesis's, where
+ * the rings are the rows as given (the seed geometry, resample 0). It
+ * counts the rings without making them (a pass over the rows). Call it
+ * again after changing o's geometry, resample or sharp_bend; a side count
+ * the caller chooses needs none of it. */
+#define TG_AUTO_SIDES_VERTICES (1u << 19)
+int tg_tube_auto_sides(const tg_centreline *c, const tg_tube_options *o);
 
 /* A run of consecutive segments with its bounding sphere, so that a view
  * can skip the parts of the tube it cannot see (frustum culling). */

@@ -60,6 +60,11 @@ int cmd_info(int argc, char **argv)
     int resampled = t.geometry == TG_GEOMETRY_AUTO && t.resample;
     printf("geometry:     %s\n", t.geometry == TG_GEOMETRY_SEED ? "seed" : "auto");
     printf("rings:        %zu%s\n", tube.ring_count, resampled ? " (the rows resampled)" : "");
+    if (o.sides < 0 && tube.sides < 360)  /* the default, fewer for a large resampled tree (tg_tube_auto_sides) */
+        printf("sides:        %d (the default: the most of 360, 240, 180, ... with rings x sides at most %u)\n", tube.sides,
+               TG_AUTO_SIDES_VERTICES);
+    else
+        printf("sides:        %d\n", tube.sides);
     size_t marks = tube.triangle_count - tube.wall_triangles - tube.cap_triangles;
     char caps[64] = "";
     if (tube.cap_triangles) snprintf(caps, sizeof caps, ", %zu in caps", tube.cap_triangles);

@@ -268,6 +268,9 @@ tg_tube_options cli_tube_options(const cli_options *o, const tg_centreline *line
     if (o->resample >= 0) t.resample = o->resample;
     static const tg_caps CAPS[] = {TG_CAPS_OFF, TG_CAPS_ROUND, TG_CAPS_FLAT, TG_CAPS_ROUND};  /* on: round, the usual end of a vessel */
     t.caps = CAPS[o->caps];
+    /* The default side count depends on the rings, so on the options just
+     * set (a preset's or --resample's); --sides always wins. */
+    if (o->sides < 0) t.sides = tg_tube_auto_sides(line, &t);
     return t;
 }
 

@@ -20,7 +20,7 @@
 
 tg_tube_options tg_tube_defaults(const tg_centreline *c)
 {
-    return (tg_tube_options){
+    tg_tube_options o = {
         .geometry = c->has_angle ? TG_GEOMETRY_SEED : TG_GEOMETRY_AUTO,
         .normals = TG_NORMALS_SMOOTH,
         .sides = 360,
@@ -34,6 +34,8 @@ tg_tube_options tg_tube_defaults(const tg_centreline *c)
         .check = NULL,
         .check_self = NULL,
     };
+    o.sides = tg_tube_auto_sides(c, &o);  /* of the options above: a caller changing them calls it again */
+    return o;
 }
 
 /* tg_tube.coarse_*: side steps 4 and 8 of the wall's shared ring vertices
