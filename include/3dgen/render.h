@@ -157,6 +157,15 @@ void tg_executor_run(const tg_executor *ex, size_t n, tg_task_fn fn, void *data)
 #define TG_PROBE_MAX 32
 typedef struct tg_fragment_record {
     size_t primitive;        /* mesh triangle index (or the call's polygon) */
+    const struct tg_mesh *mesh;  /* the mesh drawn (NULL for a polygon) */
+    /* Set by the scene for a triangle of its level of detail's own mesh
+     * (src/scene/lod_mesh.c): mesh is then the tube's, vertex[] the tube
+     * vertices the drawn triangle's corners are copies of, drawn its index
+     * in the frame's mesh, and primitive is left for the caller to find
+     * (3dgen explain: the tube triangle it stands for). 0 elsewhere. */
+    int coarse;
+    uint32_t vertex[3];
+    size_t drawn;
     int clipped;             /* it went through the clipper */
     int64_t x[3], y[3];      /* the rasterised triangle, snapped, positive orientation */
     int64_t area2, bias[3], edge[3];   /* edge functions at the pixel centre */
@@ -181,6 +190,7 @@ typedef struct tg_probe {    /* one followed pixel */
 
 typedef struct tg_probes {
     size_t primitive;        /* set by assembly before each primitive */
+    const struct tg_mesh *mesh;  /* the mesh it is of, set with it */
     int clipping;            /* set while a clipped primitive is rasterised */
     tg_probe *pixel;         /* the followed pixels, each once */
     size_t count;

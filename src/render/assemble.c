@@ -116,6 +116,7 @@ static void draw_reference_triangle(tg_context *ctx, const tg_transform *xf, con
     }
     if (ctx->probe) {
         ctx->probe->primitive = primitive;
+        ctx->probe->mesh = mesh;
         ctx->probe->clipping = (tg_outcode(planes, &v[0]) | tg_outcode(planes, &v[1]) | tg_outcode(planes, &v[2])) != 0;
     }
     tg_draw_clip_polygon(ctx, planes, v, 3, 2);  /* GL_TRIANGLES: the last vertex provokes */

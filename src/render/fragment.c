@@ -199,6 +199,8 @@ static tg_fragment_record *probe_record(const tg_context *ctx, const tg_triangle
     if (p->count == TG_PROBE_MAX) return NULL;
     tg_fragment_record *r = &p->record[p->count++];
     r->primitive = probes->primitive;
+    r->mesh = probes->mesh;
+    r->coarse = 0;
     r->clipped = probes->clipping;
     for (int i = 0; i < 3; i++) {
         r->x[i] = t->x[i], r->y[i] = t->y[i], r->bias[i] = t->bias[i], r->edge[i] = e[i];

@@ -8,6 +8,7 @@
  * lighting with its terms, divide and viewport, snap) to show every
  * coordinate system in turn. The story of each pixel is printed as text
  * (explain_text.c) or JSON (explain_json.c). */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -89,6 +90,75 @@ static void locate(const tg_tube *t, const tg_centreline *line, size_t tri, pixe
     segment_rows(t, line, path, p->segment, p);
 }
 
+/* The start of the sides s[0..2] of a ring of n, going round (they may
+ * straddle side 0), and in *span how far they reach from it. */
+static size_t first_side(const size_t s[3], size_t n, size_t *span)
+{
+    for (int c = 0; c < 3; c++) {
+        size_t reach = 0;
+        for (int j = 0; j < 3; j++) {
+            size_t d = (s[j] + n - s[c]) % n;
+            reach = d > reach ? d : reach;
+        }
+        if (reach <= n / 2) {
+            *span = reach;
+            return s[c];
+        }
+    }
+    *span = 0;
+    return s[0];
+}
+
+/* A triangle of a cap or a mark drawn from the frame's mesh: the tube's
+ * triangle with the same corners (a mark, or a cap at full detail), else
+ * the first of its chunk's that has its first corner. */
+static size_t copied_triangle(const tg_tube *t, const uint32_t v[3])
+{
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        const tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle < t->wall_triangles || v[0] < c->first_vertex || v[0] >= c->first_vertex + c->vertex_count) continue;
+        size_t touching = SIZE_MAX;
+        for (size_t k = c->first_triangle; k < c->first_triangle + c->triangle_count; k++) {
+            const uint32_t *idx = t->indices + 3 * k;
+            if (idx[0] == v[0] && idx[1] == v[1] && idx[2] == v[2]) return k;
+            if (touching == SIZE_MAX && (idx[0] == v[0] || idx[1] == v[0] || idx[2] == v[0])) touching = k;
+        }
+        if (touching != SIZE_MAX) return touching;
+    }
+    return t->triangle_count;  /* not found: told as a mark, the mesh's last part */
+}
+
+/* Where a triangle drawn at the level of detail sits, from the tube
+ * vertices its corners copy (ring v / sides, side v % sides on the wall,
+ * whose rings share their vertices); *tri becomes the tube triangle at its
+ * first segment and side, (a, b, c) of that quad if two corners are on
+ * the lower ring, else (a, c, d). */
+static void locate_coarse(const tg_tube *t, const tg_centreline *line, const uint32_t v[3], size_t *tri, pixel_story *p)
+{
+    size_t n = (size_t)t->sides, ring[3], side[3], low = SIZE_MAX, high = 0, on_low = 0;
+    if (v[0] >= t->ring_count * n || v[1] >= t->ring_count * n || v[2] >= t->ring_count * n) {
+        *tri = copied_triangle(t, v);
+        locate(t, line, *tri, p);
+        return;
+    }
+    for (int j = 0; j < 3; j++) {
+        ring[j] = v[j] / n, side[j] = v[j] % n;
+        low = ring[j] < low ? ring[j] : low, high = ring[j] > high ? ring[j] : high;
+    }
+    for (int j = 0; j < 3; j++) on_low += ring[j] == low;
+    size_t path = 0, first_ring = 0;
+    for (; path + 1 < t->path_count; path++) {
+        size_t rings = (t->path_triangles[path + 1] - t->path_triangles[path]) / (2 * n) + 1;
+        if (low < first_ring + rings) break;
+        first_ring += rings;
+    }
+    size_t start = first_side(side, n, &p->side_span);
+    *tri = t->path_triangles[path] + 2 * ((low - first_ring) * n + start) + (on_low == 2 ? 0 : 1);
+    locate(t, line, *tri, p);
+    p->segment_span = high - low;
+    if (t->ring_rows) p->rows[1] = t->ring_rows[high] - line->paths[path].first + 1;
+}
+
 static int final_record(const tg_probe *p)
 {
     int last = -1;
@@ -105,14 +175,18 @@ static void tell_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe
     p->winner = final_record(probe);
     p->r = p->winner >= 0 ? &probe->record[p->winner] : NULL;
     if (!p->r) return;
-    const uint32_t *idx = s->tube->mesh.indices + 3 * p->r->primitive;
+    size_t tri = p->r->primitive;
+    p->coarse = p->r->coarse;
+    if (p->coarse) locate_coarse(s->tube, s->line, p->r->vertex, &tri, p);
+    const uint32_t *idx = p->coarse ? p->r->vertex : s->tube->mesh.indices + 3 * tri;
     tg_clip_planes planes;
     tg_clip_planes_for(ctx, &planes);
     for (int i = 0; i < 3; i++) {
         tell_vertex(ctx, &s->tube->mesh, idx[i], &p->v[i]);
         p->planes |= tg_outcode(&planes, &p->v[i].clip);
     }
-    locate(s->tube, s->line, p->r->primitive, p);
+    if (!p->coarse) locate(s->tube, s->line, tri, p);
+    p->triangle = tri;
 }
 
 /* The report of one followed pixel, from its records. */

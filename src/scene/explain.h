@@ -33,6 +33,13 @@ typedef struct pixel_story {
     size_t rows[2];                     /* the rows its segment's rings came from, 1-based in the path */
     int mark;
     int cap;                            /* a cap's triangle: 1 on its path's first row, 2 its last (tg_chunk.cap) */
+    /* Drawn at the level of detail (tg_fragment_record.coarse): the tube
+     * triangle at its first segment and side stands for it, and it spans
+     * segments [segment, segment + segment_span) and sides [side, side +
+     * side_span] (mod sides) of its path's wall. */
+    int coarse;
+    size_t segment_span, side_span;
+    size_t triangle;                    /* the tube's triangle (the record's, or the one standing for it) */
     unsigned planes;                    /* the clip planes the triangle crosses, one bit each */
 } pixel_story;
 

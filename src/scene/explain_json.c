@@ -102,13 +102,17 @@ void tg_explain_json(FILE *out, const tg_context *ctx, const tg_scene *s, const 
             p->probe->total);
     if (r) {
         fprintf(out, ",\"triangle\":%zu,\"mark\":%s%s,\"path\":%zu,\"segment\":%zu,\"side\":%zu,\"sides\":%d,\"vertices\":[",
-                r->primitive, p->mark ? "true" : "false", p->cap ? (p->cap == 1 ? ",\"cap\":\"first\"" : ",\"cap\":\"last\"") : "",
+                p->triangle, p->mark ? "true" : "false", p->cap ? (p->cap == 1 ? ",\"cap\":\"first\"" : ",\"cap\":\"last\"") : "",
                 p->path + 1, p->segment + 1, p->side + 1, s->tube->sides);
         for (int i = 0; i < 3; i++) {
             if (i) fputc(',', out);
             json_vertex(out, &p->v[i]);
         }
         fputc(']', out);
+        if (p->coarse)  /* drawn at the level of detail: what of the tube it covers (explain.h pixel_story) */
+            fprintf(out, ",\"lod\":{\"drawn\":%zu,\"segments\":[%zu,%zu],\"sides\":[%zu,%zu]}", r->drawn, p->segment + 1,
+                    p->segment + (p->segment_span ? p->segment_span : 1), p->side + 1,
+                    (p->side + p->side_span) % (size_t)s->tube->sides + 1);
         json_fragment(out, p);
     }
     const uint8_t *px = p->written;

@@ -144,6 +144,19 @@ static void text_fragment(FILE *out, const pixel_story *p, int x, int row)
     fputc('\n', out);
 }
 
+/* What a triangle drawn at the level of detail covers of the tube. */
+static void text_coarse(FILE *out, const tg_scene *s, const pixel_story *p)
+{
+    size_t n = (size_t)s->tube->sides;
+    fprintf(out, "drawn at the level of detail: triangle %zu of the frame's own mesh, corners copied from tube vertices %zu, %zu, %zu",
+            p->r->drawn, p->v[0].index, p->v[1].index, p->v[2].index);
+    if (!p->mark && !p->cap)
+        fprintf(out, ", over segments %zu-%zu (rows %zu-%zu) and sides %zu-%zu of %zu; the triangle above is the tube's at its first "
+                     "segment and side", p->segment + 1, p->segment + (p->segment_span ? p->segment_span : 1), p->rows[0], p->rows[1],
+                p->side + 1, (p->side + p->side_span) % n + 1, n);
+    fputs("\n", out);
+}
+
 void tg_explain_text(FILE *out, const tg_context *ctx, const tg_scene *s, const pixel_story *p)
 {
     const tg_probe *probe = p->probe;
@@ -159,15 +172,16 @@ void tg_explain_text(FILE *out, const tg_context *ctx, const tg_scene *s, const 
         fprintf(out, "; none passed the depth test, so it keeps the background.\n");
     } else {
         fprintf(out, "; the last to pass the depth test, number %d, wrote it.\n\n", p->winner + 1);
-        if (p->mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", r->primitive);
+        if (p->mark) fprintf(out, "triangle %zu of the mesh: a reference mark (thesis 5.3.3)\n", p->triangle);
         else if (p->cap == 1)
-            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's first row, side %zu of %d\n", r->primitive, p->path + 1,
+            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's first row, side %zu of %d\n", p->triangle, p->path + 1,
                     p->side + 1, s->tube->sides);
         else if (p->cap)
-            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's last row (row %zu), side %zu of %d\n", r->primitive,
+            fprintf(out, "triangle %zu of the mesh: the cap on path %zu's last row (row %zu), side %zu of %d\n", p->triangle,
                     p->path + 1, s->line->paths[p->path].count, p->side + 1, s->tube->sides);
-        else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", r->primitive,
+        else fprintf(out, "triangle %zu of the mesh: path %zu, segment %zu (rows %zu-%zu), side %zu of %d\n", p->triangle,
                      p->path + 1, p->segment + 1, p->rows[0], p->rows[1], p->side + 1, s->tube->sides);
+        if (p->coarse) text_coarse(out, s, p);
         for (int i = 0; i < 3; i++) text_vertex(out, i, &p->v[i], ctx);
         fprintf(out, "clipping: ");
         if (!p->planes) fprintf(out, "none, every vertex inside the near and far planes and the guard band\n");

@@ -163,6 +163,7 @@ int tg_render_chunks_winding(tg_context *ctx, const tg_tube *t, int lod, int ins
     int rc = p.details && p.order && p.copies && (lod || p.arcs) ? 0 : -1;
     if (rc == 0) rc = plan_pass(ctx, &p);
     if (rc == 0) rc = draw_pass(ctx, &p);
+    if (p.lod) tg_frame_mesh_probes(ctx, &p.f, t);
     free(p.details);
     free(p.order);
     free(p.copies);

@@ -33,7 +33,17 @@ typedef struct frame_mesh {
     uint32_t *indices;
     size_t vertices, triangles;  /* used so far */
     tg_mesh mesh;                /* the arrays, as a mesh to draw */
+    /* Only while pixels are followed (3dgen explain): the tube vertex each
+     * frame vertex is a copy of, so that a fragment of the frame's mesh can
+     * be told as the tube's (tg_frame_mesh_probes). NULL otherwise. */
+    uint32_t *source;
 } frame_mesh;
+
+/* The frame vertex `to` is a copy of tube vertex `from` (for explain). */
+static inline void tg_frame_source(frame_mesh *f, size_t from, size_t to)
+{
+    if (f->source) f->source[to] = (uint32_t)from;
+}
 
 /* A chunk's copy, made when its batch is drawn (tg_draw_mesh_part_filled):
  * the chunks of a batch are copied side by side on the executor's threads,
@@ -85,6 +95,9 @@ int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const l
                        size_t n);
 int tg_draw_chunk_coarse(tg_context *ctx, size_t i, int inner_culled, copy_list *l);
 int tg_draw_chunk_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, frame_mesh *f);
+/* After the frame mesh's draws: each followed pixel's records of it told
+ * as the tube's (tg_fragment_record.coarse), and f->source freed. */
+void tg_frame_mesh_probes(tg_context *ctx, frame_mesh *f, const tg_tube *t);
 
 /* lod_caps.c: the room a cap takes in the frame mesh, and the cap drawn
  * with the side step of the wall chunk it closes. */

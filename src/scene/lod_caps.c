@@ -27,6 +27,7 @@ void tg_cap_coarse_size(const tg_tube *t, const tg_chunk *c, const lod_detail *d
 /* Tube vertex `from` to frame vertex `to`. */
 static void copy_vertex(frame_mesh *f, const tg_mesh *m, size_t from, size_t to)
 {
+    tg_frame_source(f, from, to);
     memcpy(f->positions + 3 * to, m->positions + 3 * from, 3 * sizeof(float));
     if (f->normals) memcpy(f->normals + 3 * to, m->normals + 3 * from, 3 * sizeof(float));
     if (f->colors) memcpy(f->colors + 4 * to, m->colors + 4 * from, 4 * sizeof(float));

@@ -9,6 +9,7 @@
  * inside a chunk are seen by no other chunk, and its first and last rings
  * are always drawn, so skipping opens no crack either. At full detail
  * the indices are exactly the mesh's own, in the same order. */
+#include <stdlib.h>
 #include <string.h>
 
 #include "lod.h"
@@ -135,6 +136,7 @@ static void copy_ring(const frame_mesh *f, const tg_tube *t, const tg_chunk *c, 
     /* A ring has one colour (lod_ok: ring colours): read once, not once a vertex. */
     const float *ring_color = f->colors ? f->tube->colors + 4 * first : NULL;
     for (size_t k = 0; k < n; k += (size_t)step, from += stride, to++) {
+        if (f->source) f->source[to] = (uint32_t)(first + k);
         memcpy(f->positions + 3 * to, positions + 3 * from, 3 * sizeof(float));
         if (f->normals) memcpy(f->normals + 3 * to, normals + 3 * from, 3 * sizeof(float));
         if (ring_color) memcpy(f->colors + 4 * to, ring_color, 4 * sizeof(float));
@@ -198,6 +200,7 @@ int tg_draw_chunk_copied(tg_context *ctx, const tg_tube *t, const tg_chunk *c, f
     memcpy(f->positions + 3 * v0, t->mesh.positions + 3 * c->first_vertex, 3 * n * sizeof(float));
     if (f->normals) memcpy(f->normals + 3 * v0, t->mesh.normals + 3 * c->first_vertex, 3 * n * sizeof(float));
     if (f->colors) memcpy(f->colors + 4 * v0, t->mesh.colors + 4 * c->first_vertex, 4 * n * sizeof(float));
+    for (size_t i = 0; i < n && f->source; i++) f->source[v0 + i] = (uint32_t)(c->first_vertex + i);
     const uint32_t *from = t->mesh.indices + 3 * c->first_triangle;
     for (size_t i = 0; i < 3 * c->triangle_count; i++)
         f->indices[3 * t0 + i] = (uint32_t)(from[i] - c->first_vertex + v0);
@@ -227,6 +230,7 @@ int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const l
     size_t need = vertices * per_vertex + triangles * 3 * sizeof(uint32_t) + 1;
     tg_scratch *s = tg_caller_scratch(ctx);
     if (!s || tg_scratch_reserve(s, &ctx->allocator, need) != 0) return -1;
+    if (ctx->probe && !(f->source = malloc((vertices ? vertices : 1) * sizeof *f->source))) return -1;
     float *next = s->data;
     f->positions = next, next += 3 * vertices;
     if (t->mesh.normals) f->normals = next, next += 3 * vertices;
@@ -243,3 +247,25 @@ int tg_frame_mesh_init(frame_mesh *f, tg_context *ctx, const tg_tube *t, const l
     return 0;
 }
 
+
+/* 3dgen explain with the level of detail: a fragment's triangle index is
+ * the frame mesh's, which names nothing in the tube (and is reused by the
+ * next frame). While the frame mesh is still whole, each record of it is
+ * told by the tube vertices its corners copy (bit for bit: positions,
+ * normals, and the ring's one colour), for explain to find the tube
+ * triangle it stands for. */
+void tg_frame_mesh_probes(tg_context *ctx, frame_mesh *f, const tg_tube *t)
+{
+    const tg_probes *probes = ctx->probe;
+    for (size_t i = 0; probes && f->source && i < probes->count; i++)
+        for (int k = 0; k < probes->pixel[i].count; k++) {
+            tg_fragment_record *r = &probes->pixel[i].record[k];
+            if (r->mesh != &f->mesh || r->coarse) continue;
+            for (int j = 0; j < 3; j++) r->vertex[j] = f->source[f->indices[3 * r->primitive + (size_t)j]];
+            r->mesh = &t->mesh;
+            r->coarse = 1;
+            r->drawn = r->primitive;
+        }
+    free(f->source);
+    f->source = NULL;
+}

@@ -54,6 +54,7 @@ static void draw_triangle(mesh_draw *d, const uint32_t idx[3])
     const screen_vertex *v[3] = {&d->screen[idx[0]], &d->screen[idx[1]], &d->screen[idx[2]]};
     if (d->ctx->probe) {
         d->ctx->probe->primitive = (size_t)(idx - d->mesh->indices) / 3;
+        d->ctx->probe->mesh = d->mesh;
         d->ctx->probe->clipping = (v[0]->code | v[1]->code | v[2]->code) != 0;
     }
     if (v[0]->code & v[1]->code & v[2]->code) return;  /* wholly outside one plane */
