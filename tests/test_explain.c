@@ -230,6 +230,51 @@ static void test_grid_reports_are_strict_json(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The integer after "key": in json (the first), or -1. */
+static long json_integer(const char *json, const char *key)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\":", key);
+    const char *at = strstr(json, pattern);
+    return at ? strtol(at + strlen(pattern), NULL, 10) : -1;
+}
+
+/* With the level of detail (the default) a far chunk is drawn from the
+ * frame's own coarse mesh: explain must name the tube's segment and side it
+ * stands for, not read the frame mesh's triangle number as the tube's. At
+ * full detail the same pixel's triangle lies in the span the coarse one
+ * reports (one segment or side of slack: the coarse surface cuts the
+ * corners of the fine one). */
+static void test_level_of_detail_names_the_tube_triangle(void **state)
+{
+    (void)state;
+    static const int pixels[][2] = {{240, 215}, {300, 275}, {210, 140}, {260, 330}};
+    int coarse = 0;
+    for (size_t i = 0; i < sizeof pixels / sizeof pixels[0]; i++) {
+        char args[256];
+        snprintf(args, sizeof args, "explain data/digestive.txt --view right --pixel %d,%d --json --lod off", pixels[i][0], pixels[i][1]);
+        char *fine = strdup(run(args));
+        snprintf(args, sizeof args, "explain data/digestive.txt --view right --pixel %d,%d --json", pixels[i][0], pixels[i][1]);
+        const char *lod = run(args);
+        assert_non_null(strstr(fine, "\"triangle\":"));
+        assert_int_equal(json_integer(lod, "path"), json_integer(fine, "path"));
+        double segments[2], sides[2];
+        if (numbers(lod, "segments", segments, 2) == 2 && numbers(lod, "sides", sides, 2) == 2) {
+            coarse++;
+            long segment = json_integer(fine, "segment"), side = json_integer(fine, "side"), n = json_integer(fine, "sides");
+            assert_int_equal(json_integer(lod, "segment"), (long)segments[0]);
+            assert_int_equal(json_integer(lod, "side"), (long)sides[0]);
+            assert_true(segment >= (long)segments[0] - 1 && segment <= (long)segments[1] + 1);
+            long from = (long)sides[0], reach = ((long)sides[1] - from + n) % n, off = (side - from + n) % n;
+            assert_true(off <= reach + 1 || off >= n - 1);
+        } else {
+            assert_int_equal(json_integer(lod, "segment"), json_integer(fine, "segment"));
+        }
+        free(fine);
+    }
+    assert_true(coarse >= 3);  /* the test sees coarse triangles, or it proves nothing */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -239,6 +284,7 @@ int main(void)
         cmocka_unit_test(test_pixel_limits),
         cmocka_unit_test(test_undefined_divide_has_a_reason),
         cmocka_unit_test(test_grid_reports_are_strict_json),
+        cmocka_unit_test(test_level_of_detail_names_the_tube_triangle),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
