@@ -80,7 +80,7 @@ static const cli_option OPTIONS[] = {
      .help = "seed reproduces the thesis program"},
     {.name = "--sides", .commands = CLI_EVERY, .reading = CLI_WHOLE, .lo = TG_MIN_SIDES, .hi = TG_MAX_SIDES, .offset = OFFSET(sides),
      .metavar = "N", .expected = "a whole number from " CLI_STR(TG_MIN_SIDES) " to " CLI_STR(TG_MAX_SIDES),
-     .help = "sides of each ring, " CLI_STR(TG_MIN_SIDES) " to " CLI_STR(TG_MAX_SIDES) " (default 360)"},
+     .help = "sides of each ring, " CLI_STR(TG_MIN_SIDES) " to " CLI_STR(TG_MAX_SIDES) " (default 360, fewer for a large resampled tree)"},
     {.name = "--geometry", .commands = CLI_EVERY, .reading = CLI_WORD, .offset = OFFSET(geometry), .metavar = "seed|auto",
      .help = "the rings as the thesis builds them, or turning with the\npath (default: seed for files with an angle column)"},
     {.name = "--resample", .commands = CLI_EVERY, .reading = CLI_SWITCH, .offset = OFFSET(resample), .metavar = "on|off",
