@@ -65,11 +65,14 @@ int cmd_info(int argc, char **argv)
                TG_AUTO_SIDES_VERTICES);
     else
         printf("sides:        %d\n", tube.sides);
-    size_t marks = tube.triangle_count - tube.wall_triangles - tube.cap_triangles;
-    char caps[64] = "";
+    if (tube.junctions || tube.unjoined)
+        printf("junctions:    %zu joined, %zu left as separate tubes\n", tube.junctions, tube.unjoined);
+    size_t marks = tube.triangle_count - tube.wall_triangles - tube.cap_triangles - tube.join_triangles;
+    char caps[64] = "", joins[64] = "";
     if (tube.cap_triangles) snprintf(caps, sizeof caps, ", %zu in caps", tube.cap_triangles);
-    printf("mesh:         %zu vertices, %zu triangles (%zu wall%s, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
-           tube.wall_triangles, caps, marks);
+    if (tube.join_triangles) snprintf(joins, sizeof joins, ", %zu in junctions", tube.join_triangles);
+    printf("mesh:         %zu vertices, %zu triangles (%zu wall%s%s, %zu in marks)\n", tube.vertex_count, tube.triangle_count,
+           tube.wall_triangles, caps, joins, marks);
     tg_tube_free(&tube);
     tg_centreline_free(&line);
     return EXIT_OK;
