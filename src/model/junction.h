@@ -53,6 +53,10 @@ typedef struct tg_junction_mesh {
  * arm's port (or its shape) in front of it. The caller moves the ports
  * farther out, or leaves the junction unjoined. */
 #define TG_JUNCTION_PORTS_OVERLAP 1
+/* The arguments are malformed: no arm, fewer than 3 sides, an arm without
+ * axis samples, a radius or coordinate that is not a positive finite
+ * number, a port whose normal points back to the centre. */
+#define TG_JUNCTION_BAD_INPUT (-2)
 
 /* The piece joining the arms around `centre`, itself a ball of radius
  * centre_radius (0: none beyond the arms), each port ring of `sides`
