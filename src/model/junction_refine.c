@@ -7,6 +7,7 @@
  * the triangles' order, so the result is the same on every run. */
 #include "junction_parts.h"
 
+#include <math.h>
 #include <stdlib.h>
 
 #define MAX_PASSES 40
@@ -55,33 +56,16 @@ static size_t slot_of(const edge_map *e, uint64_t key)
     return i;
 }
 
-static int too_long(const jmesh *m, uint32_t a, uint32_t b, double max2)
+/* A port's chord (two vertices of one port) is never split. */
+static int splittable(const jmesh *m, uint32_t a, uint32_t b)
 {
-    if (m->ring[a] != TG_JUNCTION_NO_RING && m->ring[a] == m->ring[b]) return 0;  /* a port's chord */
-    dvec3 d = dv_sub(m->p[a], m->p[b]);
-    return dv_dot(d, d) > max2;
+    return m->ring[a] == TG_JUNCTION_NO_RING || m->ring[a] != m->ring[b];
 }
 
-/* Marks the pass's long edges, each with its projected midpoint: the
- * number of edges split, or -1 out of memory, -2 a projection failed. */
-static long split_edges(jmesh *m, const jshape *s, edge_map *e, double max2)
+static double dist2v(dvec3 a, dvec3 b)
 {
-    long split = 0;
-    size_t triangles = m->triangle_count;
-    for (size_t t = 0; t < triangles; t++)
-        for (int k = 0; k < 3; k++) {
-            uint32_t a = m->tri[3 * t + (size_t)k], b = m->tri[3 * t + (size_t)(k + 1) % 3];
-            if (!too_long(m, a, b, max2)) continue;
-            size_t i = slot_of(e, edge_key(a, b));
-            if (e->key[i] != UINT64_MAX) continue;
-            dvec3 on;
-            jsample at;
-            if (tg_jshape_project(s, dv_scale(dv_add(m->p[a], m->p[b]), 0.5), &on, &at) != 0) return -2;
-            e->key[i] = edge_key(a, b), e->mid[i] = (uint32_t)m->vertex_count;
-            if (tg_jmesh_add_vertex(m, on, TG_JUNCTION_NO_RING) != 0) return -1;
-            split++;
-        }
-    return split;
+    dvec3 d = dv_sub(a, b);
+    return dv_dot(d, d);
 }
 
 static double dist2(const jmesh *m, uint32_t a, uint32_t b)
@@ -90,31 +74,119 @@ static double dist2(const jmesh *m, uint32_t a, uint32_t b)
     return dv_dot(d, d);
 }
 
-/* The triangle (v0, v1, v2) cut by its split edges: mid[k] is edge
- * v[k] -> v[k + 1]'s midpoint or UINT32_MAX; the pieces keep its winding. */
-static int cut_triangle(jmesh *m, const uint32_t v[3], const uint32_t mid[3])
+/* The triangle's longest splittable edge (k: from corner k to k + 1),
+ * ties to the lower key so that both triangles on an edge agree; -1 if
+ * none can be split. */
+static int longest_edge(const jmesh *m, const uint32_t *t)
 {
-    int n = (mid[0] != UINT32_MAX) + (mid[1] != UINT32_MAX) + (mid[2] != UINT32_MAX);
-    int r = 0;
-    if (n == 3) {
-        r |= tg_jmesh_add_triangle(m, v[0], mid[0], mid[2]);
-        r |= tg_jmesh_add_triangle(m, mid[0], v[1], mid[1]);
-        r |= tg_jmesh_add_triangle(m, mid[2], mid[1], v[2]);
-        return r | tg_jmesh_add_triangle(m, mid[0], mid[1], mid[2]);
+    int best = -1;
+    double best_len = -1;
+    for (int k = 0; k < 3; k++) {
+        uint32_t a = t[k], b = t[(k + 1) % 3];
+        if (!splittable(m, a, b)) continue;
+        double len = dist2(m, a, b);
+        if (len > best_len || (len == best_len && edge_key(a, b) < edge_key(t[best], t[(best + 1) % 3])))
+            best = k, best_len = len;
     }
-    /* Turn the corners so that the split edges come first. */
-    int first = 0;
-    while (n == 1 ? mid[first] == UINT32_MAX : mid[(first + 2) % 3] != UINT32_MAX) first++;
-    uint32_t a = v[first], b = v[(first + 1) % 3], c = v[(first + 2) % 3];
-    uint32_t mab = mid[first], mbc = mid[(first + 1) % 3];
-    if (n == 1) return tg_jmesh_add_triangle(m, a, mab, c) | tg_jmesh_add_triangle(m, mab, b, c);
-    r |= tg_jmesh_add_triangle(m, mab, b, mbc);
-    if (dist2(m, a, mbc) <= dist2(m, mab, c))  /* the quad a, mab, mbc, c by its shorter diagonal */
-        return r | tg_jmesh_add_triangle(m, a, mab, mbc) | tg_jmesh_add_triangle(m, a, mbc, c);
-    return r | tg_jmesh_add_triangle(m, a, mab, c) | tg_jmesh_add_triangle(m, mab, mbc, c);
+    return best;
 }
 
-static int cut_triangles(jmesh *m, const edge_map *e, double max2)
+static int is_marked(const edge_map *e, uint32_t a, uint32_t b) { return e->key[slot_of(e, edge_key(a, b))] != UINT64_MAX; }
+
+static int mark(edge_map *e, uint32_t a, uint32_t b)
+{
+    size_t i = slot_of(e, edge_key(a, b));
+    if (e->key[i] != UINT64_MAX) return 0;
+    e->key[i] = edge_key(a, b), e->mid[i] = UINT32_MAX;
+    return 1;
+}
+
+/* Longest-edge bisection: a triangle with an edge too long has its
+ * longest edge split, and a triangle with any edge split has its longest
+ * split too (repeated until nothing changes), so that each is cut from
+ * its longest edge's midpoint and keeps its shape. The number marked. */
+static long mark_edges(const jmesh *m, edge_map *e, double max2)
+{
+    long marked = 0;
+    for (size_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *v = m->tri + 3 * t;
+        int too_long = 0;
+        for (int k = 0; k < 3; k++) too_long |= splittable(m, v[k], v[(k + 1) % 3]) && dist2(m, v[k], v[(k + 1) % 3]) > max2;
+        int l = too_long ? longest_edge(m, v) : -1;
+        if (l >= 0) marked += mark(e, v[l], v[(l + 1) % 3]);
+    }
+    for (long changed = marked; changed;) {
+        changed = 0;
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            const uint32_t *v = m->tri + 3 * t;
+            int any = is_marked(e, v[0], v[1]) || is_marked(e, v[1], v[2]) || is_marked(e, v[2], v[0]);
+            int l = any ? longest_edge(m, v) : -1;
+            if (l >= 0) changed += mark(e, v[l], v[(l + 1) % 3]);
+        }
+        marked += changed;
+    }
+    return marked;
+}
+
+/* The point of the surface halfway between a and b. Projecting the
+ * chord's midpoint from the centre would land nearer the end farther from
+ * the centre (the ray through it leans that way), and the edge would be
+ * cut into a long part and a short one; so the ray is turned between the
+ * two ends' directions until the new point is about as far from each. */
+static int split_point(const jshape *s, dvec3 a, dvec3 b, dvec3 *on)
+{
+    dvec3 da = dv_normalize(dv_sub(a, s->centre)), db = dv_normalize(dv_sub(b, s->centre));
+    double t = 0.5;
+    for (int step = 0; step < 4; step++) {
+        dvec3 dir = dv_add(dv_scale(da, 1 - t), dv_scale(db, t));
+        jsample at;
+        dvec3 guess = dv_add(s->centre, dv_scale(dir, 0.5 * (sqrt(dv_dot(dv_sub(a, s->centre), dv_sub(a, s->centre))) +
+                                                            sqrt(dv_dot(dv_sub(b, s->centre), dv_sub(b, s->centre))))));
+        if (tg_jshape_project(s, guess, on, &at) != 0) return -1;
+        double la = sqrt(dist2v(*on, a)), lb = sqrt(dist2v(*on, b)), share = la / (la + lb);
+        if (fabs(share - 0.5) < 0.05) break;
+        t += 0.5 - share;
+        t = t < 0.1 ? 0.1 : (t > 0.9 ? 0.9 : t);
+    }
+    return 0;
+}
+
+/* The marked edges' midpoints, projected, in the triangles' order: 0, -1
+ * out of memory, 1 a projection failed. */
+static int make_midpoints(jmesh *m, const jshape *s, edge_map *e)
+{
+    size_t triangles = m->triangle_count;
+    for (size_t t = 0; t < triangles; t++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = m->tri[3 * t + (size_t)k], b = m->tri[3 * t + (size_t)(k + 1) % 3];
+            size_t i = slot_of(e, edge_key(a, b));
+            if (e->key[i] == UINT64_MAX || e->mid[i] != UINT32_MAX) continue;
+            dvec3 on;
+            if (split_point(s, m->p[a], m->p[b], &on) != 0) return 1;
+            e->mid[i] = (uint32_t)m->vertex_count;
+            if (tg_jmesh_add_vertex(m, on, TG_JUNCTION_NO_RING) != 0) return -1;
+        }
+    return 0;
+}
+
+/* The triangle v cut by its marked edges (mid[k]: edge v[k] -> v[k + 1]'s
+ * midpoint or UINT32_MAX), its longest among them; the pieces keep its
+ * winding. */
+static int cut_triangle(jmesh *m, const uint32_t v[3], const uint32_t mid[3])
+{
+    int l = longest_edge(m, v);
+    if (l < 0 || mid[l] == UINT32_MAX) return tg_jmesh_add_triangle(m, v[0], v[1], v[2]);
+    uint32_t a = v[l], b = v[(l + 1) % 3], c = v[(l + 2) % 3], mab = mid[l];
+    uint32_t mbc = mid[(l + 1) % 3], mca = mid[(l + 2) % 3];
+    int r = 0;
+    if (mbc == UINT32_MAX) r |= tg_jmesh_add_triangle(m, mab, b, c);
+    else r |= tg_jmesh_add_triangle(m, mab, b, mbc) | tg_jmesh_add_triangle(m, mab, mbc, c);
+    if (mca == UINT32_MAX) r |= tg_jmesh_add_triangle(m, a, mab, c);
+    else r |= tg_jmesh_add_triangle(m, a, mab, mca) | tg_jmesh_add_triangle(m, mca, mab, c);
+    return r;
+}
+
+static int cut_triangles(jmesh *m, const edge_map *e)
 {
     size_t old = m->triangle_count;
     uint32_t *tri = m->tri;
@@ -123,8 +195,8 @@ static int cut_triangles(jmesh *m, const edge_map *e, double max2)
     for (size_t t = 0; t < old && r == 0; t++) {
         uint32_t mid[3];
         for (int k = 0; k < 3; k++) {
-            uint32_t a = tri[3 * t + (size_t)k], b = tri[3 * t + (size_t)(k + 1) % 3];
-            mid[k] = too_long(m, a, b, max2) ? e->mid[slot_of(e, edge_key(a, b))] : UINT32_MAX;
+            size_t i = slot_of(e, edge_key(tri[3 * t + (size_t)k], tri[3 * t + (size_t)(k + 1) % 3]));
+            mid[k] = e->key[i] == UINT64_MAX ? UINT32_MAX : e->mid[i];
         }
         r = cut_triangle(m, tri + 3 * t, mid);
     }
@@ -141,11 +213,11 @@ int tg_jmesh_refine(jmesh *m, const jshape *s, double max_edge)
         edge_map e = {malloc(cap * sizeof *e.key), malloc(cap * sizeof *e.mid), cap - 1};
         if (!e.key || !e.mid) { free(e.key), free(e.mid); return -1; }
         for (size_t i = 0; i < cap; i++) e.key[i] = UINT64_MAX;
-        long split = split_edges(m, s, &e, max2);
-        int r = split > 0 ? cut_triangles(m, &e, max2) : 0;
+        long split = mark_edges(m, &e, max2);
+        int r = split > 0 ? make_midpoints(m, s, &e) : 0;
+        if (r == 0 && split > 0) r = cut_triangles(m, &e) ? -1 : 0;
         free(e.key), free(e.mid);
-        if (split < 0) return split == -1 ? -1 : 1;
-        if (r) return -1;
+        if (r != 0) return r;
         if (split == 0) return 0;
     }
     return 0;
