@@ -36,6 +36,9 @@
 #include "tube_builder.h"
 
 #define NONE ((size_t)-1)
+#define REACH_TRIES 16   /* reaches tried, each REACH_STEP times the one before */
+#define REACH_STEP 1.2
+#define CLEARANCE 0.05  /* of the larger radius: between a port's plane and the other arms */
 
 static double ring_radius(const tg_ring *r)
 {
@@ -97,42 +100,54 @@ static int node_arms(const tg_centreline *c, const tg_tree *tree, const tg_ring_
 static size_t arm_ring(const join_arm *a, size_t k) { return a->near <= a->far ? a->near + k : a->near - k; }
 static size_t arm_length(const join_arm *a) { return (a->near <= a->far ? a->far - a->near : a->near - a->far) + 1; }
 
-/* Which way arm a leaves the centre: toward its first ring a radius out. */
-static dvec3 arm_direction(const tg_ring_list *rings, const join_arm *a, dvec3 centre)
+/* Where the search for the reach starts: 1.5 times the largest radius
+ * of a branch out, and beyond any ball by three quarters of it. */
+static double first_reach(const tg_ring_list *rings, const join_plan *plan, const join_site *s)
 {
-    size_t m = arm_length(a);
-    for (size_t k = 0; k < m; k++) {
-        const tg_ring *r = &rings->rings[arm_ring(a, k)];
-        if (distance(r->centre, centre) >= ring_radius(r) || k + 1 == m) return dv_normalize(dv_sub(r->centre, centre));
-    }
-    return dv(0, 0, 0);
-}
-
-/* The site's reach (see the top). */
-static double site_reach(const tg_ring_list *rings, const join_plan *plan, const join_site *s)
-{
-    double r_max = 0, cot_max = 0, ball = 0;
+    double r_max = 0, ball = 0;
     for (size_t i = 0; i < s->arm_count; i++) {
         const join_arm *a = &plan->arms[s->first_arm + i];
         double r = ring_radius(&rings->rings[a->near]);
-        r_max = r > r_max ? r : r_max;
-        if (a->is_ball)
-            for (size_t k = 0; k < arm_length(a); k++) {
-                const tg_ring *q = &rings->rings[arm_ring(a, k)];
-                double e = distance(q->centre, s->centre) + ring_radius(q);
-                ball = e > ball ? e : ball;
-            }
-        for (size_t j = 0; j < i && !a->is_ball; j++) {
-            const join_arm *b = &plan->arms[s->first_arm + j];
-            if (b->is_ball) continue;
-            double cosine = dv_dot(arm_direction(rings, a, s->centre), arm_direction(rings, b, s->centre));
-            cosine = cosine > 0.999 ? 0.999 : cosine;
-            double cot = sqrt((1 + cosine) / (1 - cosine));  /* cot(theta / 2) */
-            cot_max = cot > cot_max ? cot : cot_max;
+        if (!a->is_ball) r_max = r > r_max ? r : r_max;
+        for (size_t k = 0; a->is_ball && k < arm_length(a); k++) {
+            const tg_ring *q = &rings->rings[arm_ring(a, k)];
+            double e = distance(q->centre, s->centre) + ring_radius(q);
+            ball = e > ball ? e : ball;
         }
     }
-    double reach = r_max * (1.2 * cot_max > 1.5 ? 1.2 * cot_max : 1.5);
-    return ball + 0.75 * r_max > reach ? ball + 0.75 * r_max : reach;
+    return 1.5 * r_max > ball + 0.75 * r_max ? 1.5 * r_max : ball + 0.75 * r_max;
+}
+
+/* The rings arm b has inside the junction: those up to its port, or all. */
+static size_t inner_count(const join_arm *b)
+{
+    return b->port == NONE ? arm_length(b) : (b->port > b->near ? b->port - b->near : b->near - b->port) + 1;
+}
+
+/* Every other arm of s, up to its port, wholly behind each port's plane
+ * by CLEARANCE of the larger radius (each of its rings, u and v across,
+ * reaches sqrt((u.n)^2 + (v.n)^2) along the plane's normal n): the ports
+ * then face out of the piece, no arm pokes through another's port, and
+ * each port ring is a face of their hull. */
+static int ports_clear(const tg_ring_list *rings, const join_plan *plan, const join_site *s)
+{
+    for (size_t i = 0; i < s->arm_count; i++) {
+        const join_arm *a = &plan->arms[s->first_arm + i];
+        if (a->port == NONE) continue;
+        const tg_ring *p = &rings->rings[a->port];
+        dvec3 out = p->plane_normal;
+        if (dv_dot(out, dv_sub(p->centre, s->centre)) < 0) out = dv_scale(out, -1.0);
+        for (size_t j = 0; j < s->arm_count; j++) {
+            const join_arm *b = &plan->arms[s->first_arm + j];
+            for (size_t k = 0; j != i && k < inner_count(b); k++) {
+                const tg_ring *q = &rings->rings[arm_ring(b, k)];
+                double r = ring_radius(q), big = r > ring_radius(p) ? r : ring_radius(p);
+                double across = sqrt(dv_dot(q->u, out) * dv_dot(q->u, out) + dv_dot(q->v, out) * dv_dot(q->v, out));
+                if (dv_dot(dv_sub(q->centre, p->centre), out) + across > -CLEARANCE * big) return 0;
+            }
+        }
+    }
+    return 1;
 }
 
 /* Arm a's port at `reach`: its first ring that far out with a ring after
@@ -270,9 +285,10 @@ static int claim_rings(const join_plan *plan, size_t site, size_t *owner, size_t
 static int join_site_rings(const tg_ring_list *rings, join_plan *plan, size_t site, size_t *owner, size_t *port_of)
 {
     join_site *s = &plan->sites[site];
-    double reach = site_reach(rings, plan, s);
-    for (int attempt = 0; attempt < 2 && !s->joined; attempt++, reach *= 1.5) {
-        if (place_ports(rings, plan, s, reach) != 0) break;
+    double reach = first_reach(rings, plan, s);
+    for (int attempt = 0; attempt < REACH_TRIES && !s->joined; attempt++, reach *= REACH_STEP) {
+        if (place_ports(rings, plan, s, reach) != 0) break;  /* an arm to another junction is too short */
+        if (!ports_clear(rings, plan, s)) continue;
         int rc = build_piece(rings, plan, s);
         if (rc == TG_JUNCTION_NO_MEMORY) return -1;
         if (rc != TG_JUNCTION_OK) continue;
