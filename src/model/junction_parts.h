@@ -57,6 +57,8 @@ jsample tg_jshape_eval(const jshape *s, dvec3 p);
  * the ray does not cross it once, outward (the surface is not star-shaped
  * about the centre there). */
 int tg_jshape_project(const jshape *s, dvec3 p, dvec3 *on, jsample *at);
+/* Moves p, near the surface, along the gradient onto it: 0, or -1. */
+int tg_jshape_settle(const jshape *s, dvec3 p, dvec3 *on, jsample *at);
 
 /* The convex hull of n points (n >= 4), as triangles counter-clockwise
  * seen from outside, in *tri (count * 3 indices, malloc'd). 0; -1 out of
@@ -83,6 +85,10 @@ int tg_jmesh_add_triangle(jmesh *m, uint32_t a, uint32_t b, uint32_t c);
  * projected, until none is left. 0; -1 out of memory; 1 a projection
  * failed. */
 int tg_jmesh_refine(jmesh *m, const jshape *s, double max_edge);
+
+/* junction_flips.c: edges flipped toward a Delaunay mesh on the surface
+ * (never a port's chord, never a fold). 0, or -1 out of memory. */
+int tg_jmesh_flip(jmesh *m, dvec3 centre);
 
 /* junction_fans.c: every coarse chord of a port (between its coarse
  * vertices: coarse[v] is port vertex v's place among them, -1 if it is not

@@ -1,10 +1,10 @@
-/* Refinement of the junction piece: every edge longer than the target is
- * split at its midpoint, projected onto the surface, and each triangle is
- * cut by the pattern of its split edges (red-green: one, two or all
- * three), pass after pass until no edge is too long. The decision to
- * split is a function of an edge's two ends alone, so both triangles on
- * an edge agree and the mesh stays conforming; new vertices are made in
- * the triangles' order, so the result is the same on every run. */
+/* Refinement of the junction piece by longest-edge bisection: each pass
+ * splits the longest edge of every triangle with an edge too long, and of
+ * every triangle next to a split edge (so the mesh stays conforming and
+ * each triangle is cut from its longest side), each new vertex put on the
+ * surface halfway between the edge's ends; then edges are flipped
+ * (junction_flips.c). Splits depend on the edges' ends alone and new
+ * vertices are made in the triangles' order: the same result every run. */
 #include "junction_parts.h"
 
 #include <math.h>
@@ -128,27 +128,48 @@ static long mark_edges(const jmesh *m, edge_map *e, double max2)
     return marked;
 }
 
-/* The point of the surface halfway between a and b. Projecting the
- * chord's midpoint from the centre would land nearer the end farther from
- * the centre (the ray through it leans that way), and the edge would be
- * cut into a long part and a short one; so the ray is turned between the
- * two ends' directions until the new point is about as far from each. */
-static int split_point(const jshape *s, dvec3 a, dvec3 b, dvec3 *on)
+/* Whether p is on or in front of a port's plane (where the wall is). */
+static int past_a_port(const jshape *s, dvec3 p)
+{
+    for (size_t i = 0; i < s->arm_count; i++) {
+        const tg_junction_arm *arm = &s->arms[i];
+        if (arm->ring && dv_dot(dv_sub(p, arm->port_centre), arm->port_normal) > -s->tolerance) return 1;
+    }
+    return 0;
+}
+
+static int along_ray(const jshape *s, dvec3 a, dvec3 b, dvec3 *on)
 {
     dvec3 da = dv_normalize(dv_sub(a, s->centre)), db = dv_normalize(dv_sub(b, s->centre));
     double t = 0.5;
-    for (int step = 0; step < 4; step++) {
+    for (int step = 0; step < 2; step++) {
         dvec3 dir = dv_add(dv_scale(da, 1 - t), dv_scale(db, t));
         jsample at;
         dvec3 guess = dv_add(s->centre, dv_scale(dir, 0.5 * (sqrt(dv_dot(dv_sub(a, s->centre), dv_sub(a, s->centre))) +
                                                             sqrt(dv_dot(dv_sub(b, s->centre), dv_sub(b, s->centre))))));
         if (tg_jshape_project(s, guess, on, &at) != 0) return -1;
         double la = sqrt(dist2v(*on, a)), lb = sqrt(dist2v(*on, b)), share = la / (la + lb);
-        if (fabs(share - 0.5) < 0.05) break;
+        if (fabs(share - 0.5) < 0.1) break;
         t += 0.5 - share;
         t = t < 0.1 ? 0.1 : (t > 0.9 ? 0.9 : t);
     }
     return 0;
+}
+
+/* The point of the surface halfway between a and b. Projecting the
+ * chord's midpoint from the centre would land nearer the end farther from
+ * the centre (the ray through it leans that way), and the edge would be
+ * cut into a long part and a short one; so the ray is turned between the
+ * two ends' directions until the new point is about as far from each.
+ * Where the ray would carry a point just behind a port past the port's
+ * plane (a chord of the port's tube lies inside it), the midpoint is
+ * moved along the gradient instead (tg_jshape_settle), square to the arm. */
+static int split_point(const jshape *s, dvec3 a, dvec3 b, dvec3 *on)
+{
+    int status = along_ray(s, a, b, on);
+    if (status == 0 && !past_a_port(s, *on)) return 0;
+    jsample near;
+    return tg_jshape_settle(s, dv_scale(dv_add(a, b), 0.5), on, &near) == 0 && !past_a_port(s, *on) ? 0 : -1;
 }
 
 /* The marked edges' midpoints, projected, in the triangles' order: 0, -1
@@ -207,6 +228,7 @@ static int cut_triangles(jmesh *m, const edge_map *e)
 int tg_jmesh_refine(jmesh *m, const jshape *s, double max_edge)
 {
     double max2 = max_edge * max_edge;
+    if (tg_jmesh_flip(m, s->centre) != 0) return -1;
     for (int pass = 0; pass < MAX_PASSES; pass++) {
         size_t cap = 64;
         while (cap < 4 * m->triangle_count) cap *= 2;
@@ -217,6 +239,7 @@ int tg_jmesh_refine(jmesh *m, const jshape *s, double max_edge)
         int r = split > 0 ? make_midpoints(m, s, &e) : 0;
         if (r == 0 && split > 0) r = cut_triangles(m, &e) ? -1 : 0;
         free(e.key), free(e.mid);
+        if (r == 0) r = tg_jmesh_flip(m, s->centre);
         if (r != 0) return r;
         if (split == 0) return 0;
     }

@@ -101,3 +101,20 @@ int tg_jshape_project(const jshape *s, dvec3 p, dvec3 *on, jsample *at)
     }
     return -1;
 }
+
+/* Newton's method along the gradient, for a point already near the
+ * surface: it keeps a point of a straight arm at its place along the
+ * axis, where the ray from the centre would push a point just behind a
+ * port past the port's plane. */
+int tg_jshape_settle(const jshape *s, dvec3 p, dvec3 *on, jsample *at)
+{
+    for (int step = 0; step < 12; step++) {
+        jsample v = tg_jshape_eval(s, p);
+        if (fabs(v.distance) <= s->tolerance) {
+            *on = p, *at = v;
+            return dv_dot(v.gradient, dv_sub(p, s->centre)) > 0 ? 0 : -1;
+        }
+        p = dv_sub(p, dv_scale(v.gradient, v.distance));
+    }
+    return -1;
+}
