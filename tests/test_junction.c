@@ -219,11 +219,12 @@ static void expect_ports_first(const scene *s, const char *what)
     }
 }
 
-/* Each vertex's normal, and each triangle's, away from the centre (the
- * piece is star-shaped about it); normals of unit length. */
+/* Each vertex's normal but the ports' (given), and each triangle's, away
+ * from the centre (the piece is star-shaped about it); normals of unit
+ * length. */
 static void expect_facing_out(const scene *s, const char *what)
 {
-    for (size_t v = 0; v < s->piece.vertex_count; v++) {
+    for (size_t v = s->arm_count * (size_t)s->sides; v < s->piece.vertex_count; v++) {  /* the ports' are the caller's */
         const float *p = s->piece.positions + 3 * v, *n = s->piece.normals + 3 * v;
         double out = p[0] * (double)n[0] + p[1] * (double)n[1] + p[2] * (double)n[2];
         double len = sqrt(n[0] * (double)n[0] + n[1] * (double)n[1] + n[2] * (double)n[2]);
@@ -307,24 +308,18 @@ static junction_case soma(void)
 typedef junction_case (*case_fn)(void);
 typedef struct sided_case { case_fn make; int sides; } sided_case;
 
-/* The junctions this piece is sound for so far. */
-static const sided_case SOUND[] = {{symmetric_y, 24}, {symmetric_y, 48}, {symmetric_y, 360}, {sleeve, 24}, {sleeve, 48},
-                                   {sleeve, 360},      {tee, 24},         {tee, 48},          {bend, 24},   {bend, 48}};
-/* Not yet: some of their refined vertices land on one another or fold
- * (a few triangles facing in); they are built, their ports kept exactly. */
-static const sided_case NOT_YET[] = {{asymmetric_y, 24}, {asymmetric_y, 360}, {trifurcation, 48}, {soma, 48},
-                                     {tee, 360},         {bend, 360}};
+/* Every junction here, at a coarse, a middling and the default side count. */
+static const sided_case SOUND[] = {
+    {symmetric_y, 24},  {symmetric_y, 48},  {symmetric_y, 360},  {sleeve, 24},       {sleeve, 48},       {sleeve, 360},
+    {tee, 24},          {tee, 48},          {tee, 360},          {bend, 24},         {bend, 48},         {bend, 360},
+    {asymmetric_y, 24}, {asymmetric_y, 48}, {asymmetric_y, 360}, {trifurcation, 48}, {trifurcation, 360}, {soma, 48},
+    {soma, 360}};
 
+/* About two triangles a direction: each port's vertices, its collars (a
+ * third of them, then halving) and the coarse spread over the sphere. */
 static int triangle_limit(const junction_case *j, int sides)
 {
-    /* 20000 at 360 sides; fewer sides leave the middle as it is. These
-     * ports are far out (2 and 3 radii): the symmetric Y's piece has an
-     * area of 41, which edges of 2 pi / 24 cover with no fewer than 1400
-     * triangles, and bisection makes about 3 times that. */
-    double thinnest = j->arms[0].radius;
-    for (size_t a = 1; a < j->arm_count; a++) thinnest = fmin(thinnest, j->arms[a].radius);
-    double limit = (sides == 360 ? 20000 : 6000) * (double)j->arm_count / 3 / (thinnest * thinnest);
-    return (int)(j->centre_radius > 0 ? 4 * limit : limit);
+    return (int)(2 * j->arm_count * (size_t)sides * 3 / 2 + 2 * 200);
 }
 
 static void test_pieces_close_the_walls(void **state)
@@ -333,19 +328,6 @@ static void test_pieces_close_the_walls(void **state)
     for (size_t c = 0; c < sizeof SOUND / sizeof *SOUND; c++) {
         junction_case j = SOUND[c].make();
         expect_sound_piece(&j, SOUND[c].sides, triangle_limit(&j, SOUND[c].sides));
-    }
-}
-
-static void test_other_pieces_keep_their_ports(void **state)
-{
-    (void)state;
-    for (size_t c = 0; c < sizeof NOT_YET / sizeof *NOT_YET; c++) {
-        junction_case j = NOT_YET[c].make();
-        scene s;
-        assert_int_equal(build_case(&j, NOT_YET[c].sides, &s), TG_JUNCTION_OK);
-        weld_scene(&s);
-        expect_ports_first(&s, j.name);
-        free_arms(&s);
     }
 }
 
@@ -382,8 +364,9 @@ static double ray_exit(const scene *s, dvec3 dir)
 /* The symmetric Y's crotch is a saddle of the blended tubes, not the flat
  * web of the ports' hull: along the ray between the daughters the piece
  * is nearer the centre than the midpoint of the daughters' innermost port
- * vertices (a point of the hull), and near where the two tubes' own
- * surfaces meet. */
+ * vertices (a point of the hull), and beyond where the two tubes' own
+ * surfaces meet (the blend fills the crease; the piece's chords between
+ * its vertices there lie a little outside the blend). */
 static void test_the_crotch_is_a_saddle(void **state)
 {
     (void)state;
@@ -397,9 +380,8 @@ static void test_the_crotch_is_a_saddle(void **state)
     double piece = ray_exit(&s, dv_normalize(dv(1, 1e-4, 3e-4)));  /* off the mirror planes' edges */
     /* The tubes of radius 1 at 30 degrees either side meet at 2 on this ray. */
     print_message("crotch: piece at %.4f from the centre, hull at %.4f, tubes meet at 2\n", piece, hull);
-    assert_true(piece < hull - 0.25);
-    /* The smooth union fills the crease a little (the blend is 0.25 wide). */
-    assert_true(piece > 2.0 && piece < 2.25);
+    assert_true(piece < hull - 0.1);
+    assert_true(piece > 2.0 && piece < 2.45);
     free_arms(&s);
 }
 
@@ -453,7 +435,6 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pieces_close_the_walls),
-        cmocka_unit_test(test_other_pieces_keep_their_ports),
         cmocka_unit_test(test_overlapping_ports_are_refused),
         cmocka_unit_test(test_the_crotch_is_a_saddle),
         cmocka_unit_test(test_pieces_are_deterministic),

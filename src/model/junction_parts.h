@@ -1,8 +1,8 @@
 /* The stages of the junction piece (junction.c runs them in order):
- * junction_shape.c, the blended implicit surface and the projection of a
- * point onto it along the ray from the centre; junction_hull.c, the convex
- * hull that gives the piece its first connectivity; junction_refine.c, the
- * splitting of long edges. Internal to src/model/. */
+ * junction_ports.c, the ports checked and measured; junction_sphere.c,
+ * the directions the piece is built on; junction_hull.c, their convex hull,
+ * which gives the piece its connectivity; junction_shape.c, the blended
+ * surface the directions are carried out onto. Internal to src/model/. */
 #ifndef TG_JUNCTION_PARTS_H
 #define TG_JUNCTION_PARTS_H
 
@@ -46,6 +46,7 @@ typedef struct jshape {
     size_t arm_count;
     double reach;      /* no point of the piece is farther from the centre */
     double tolerance;  /* of the projection, in distance */
+    double inner;      /* the ball about the centre every arm starting there holds (0: none) */
 } jshape;
 
 /* The blended signed distance at a point, its gradient (unit, outward),
@@ -57,8 +58,6 @@ jsample tg_jshape_eval(const jshape *s, dvec3 p);
  * the ray does not cross it once, outward (the surface is not star-shaped
  * about the centre there). */
 int tg_jshape_project(const jshape *s, dvec3 p, dvec3 *on, jsample *at);
-/* Moves p, near the surface, along the gradient onto it: 0, or -1. */
-int tg_jshape_settle(const jshape *s, dvec3 p, dvec3 *on, jsample *at);
 
 /* The convex hull of n points (n >= 4), as triangles counter-clockwise
  * seen from outside, in *tri (count * 3 indices, malloc'd). 0; -1 out of
@@ -66,36 +65,18 @@ int tg_jshape_settle(const jshape *s, dvec3 p, dvec3 *on, jsample *at);
  * consistent. `scale` is the points' extent. */
 int tg_jhull(const dvec3 *points, size_t n, double scale, uint32_t **tri, size_t *count);
 
-/* A mesh being refined: positions, and triangles (indices into them). */
-typedef struct jmesh {
-    dvec3 *p;
-    size_t vertex_count, vertex_cap;
-    uint32_t *tri;
-    size_t triangle_count, triangle_cap;
-    uint16_t *ring;  /* per vertex: the port it belongs to, or NO_RING */
-} jmesh;
+/* junction_sphere.c: the directions the piece is built on. A port's cone:
+ * its axis (unit, from the centre), the cosine of its half angle (the
+ * ring's farthest direction from the axis), the ring's side step as an
+ * angle, and how far out its collars reach (an angle, once laid). */
+typedef struct jcone { dvec3 axis; double cos_half, step, collar; } jcone;
 
-#define TG_JUNCTION_NO_RING 0xffffu
+#define TG_JUNCTION_COARSE 140  /* directions of the coarse spread over the whole sphere */
 
-int tg_jmesh_add_vertex(jmesh *m, dvec3 p, uint16_t ring);
-int tg_jmesh_add_triangle(jmesh *m, uint32_t a, uint32_t b, uint32_t c);
-
-/* Splits every edge longer than max_edge but those between two vertices
- * of one port (the ports' chords stay as they are), each new vertex
- * projected, until none is left. 0; -1 out of memory; 1 a projection
- * failed. */
-int tg_jmesh_refine(jmesh *m, const jshape *s, double max_edge);
-
-/* junction_flips.c: edges flipped toward a Delaunay mesh on the surface
- * (never a port's chord, never a fold). 0, or -1 out of memory. */
-int tg_jmesh_flip(jmesh *m, dvec3 centre);
-
-/* junction_fans.c: every coarse chord of a port (between its coarse
- * vertices: coarse[v] is port vertex v's place among them, -1 if it is not
- * one; port p's vertex k is mesh vertex p * sides + k) replaced by the fan
- * of the port's edges it spans, from the chord's triangle's third corner.
- * TG_JUNCTION_OK, TG_JUNCTION_NO_MEMORY, or TG_JUNCTION_PORTS_OVERLAP when
- * the chords are not each used once (the ports are not faces of the hull). */
-int tg_jmesh_graft_ports(jmesh *m, int sides, size_t ports, const int32_t *coarse, const int32_t *coarse_count);
+void tg_jcones_measure(const jports *j, dvec3 centre, jcone *cones);
+/* Room for the extra directions, and the directions themselves (the
+ * collars, then the coarse spread): how many, at most room. */
+size_t tg_jsphere_room(const jports *j);
+size_t tg_jsphere_extra(jcone *cones, const jports *j, dvec3 *out, size_t room);
 
 #endif

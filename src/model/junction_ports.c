@@ -79,7 +79,7 @@ int tg_jports_measure(dvec3 centre, double centre_radius, const tg_junction_arm 
                       jports *out)
 {
     *out = (jports){arms, arm_count, sides, 0, NULL, NULL, 0, 0};
-    if (!arms || arm_count == 0 || arm_count >= TG_JUNCTION_NO_RING || sides < 3 || !finite3(centre) ||
+    if (!arms || arm_count == 0 || arm_count >= 0xffffu || sides < 3 || !finite3(centre) ||
         !(centre_radius >= 0) || !isfinite(centre_radius))
         return TG_JUNCTION_BAD_INPUT;
     for (size_t i = 0; i < arm_count; i++) {

@@ -73,48 +73,45 @@ jsample tg_jshape_eval(const jshape *s, dvec3 p)
     return out;
 }
 
-/* Newton's method along the ray, kept inside the bracket [lo, hi] that
- * holds the crossing (bisection when a step would leave it): a handful of
- * evaluations for a point already near the surface, as refinement's
- * midpoints are. The crossing must be outward and not grazing, or the
- * ray may meet the surface again farther on. */
+/* The first crossing of the surface along the ray from the centre through
+ * p: the ray is stepped out by a 32nd of the reach until it is outside,
+ * then the crossing found in that step by regula falsi (the Illinois
+ * variant, which halves the weight of an end kept twice). The first
+ * crossing is the near side of the piece wherever the shape is not
+ * star-shaped about the centre (an arm curving away): the far side of a
+ * bend is never reached. -1 when the ray never leaves the shape. */
 int tg_jshape_project(const jshape *s, dvec3 p, dvec3 *on, jsample *at)
 {
     dvec3 ray = dv_sub(p, s->centre);
-    double t = sqrt(dv_dot(ray, ray)), lo = 0, hi = s->reach;
-    if (!(t > 0)) return -1;
-    ray = dv_scale(ray, 1.0 / t);
-    if (t > hi) t = hi;
-    for (int step = 0; step < 80; step++) {
-        jsample v = tg_jshape_eval(s, dv_add(s->centre, dv_scale(ray, t)));
-        double slope = dv_dot(v.gradient, ray);
-        if (fabs(v.distance) <= s->tolerance) {
-            *on = dv_add(s->centre, dv_scale(ray, t));
-            *at = v;
-            return slope > 0.05 ? 0 : -1;
-        }
-        if (v.distance < 0) lo = t;
-        else hi = t;
-        double next = slope > 0.05 ? t - v.distance / slope : -1;
-        t = next > lo && next < hi ? next : (lo + hi) / 2;
-        if (hi - lo <= s->tolerance * 1e-3) break;
+    double len = sqrt(dv_dot(ray, ray)), step = s->reach / 32, lo = 0, hi = 0;
+    if (!(len > 0)) return -1;
+    ray = dv_scale(ray, 1.0 / len);
+    /* from the inner ball every arm holds (it starts at the centre), inside the shape */
+    lo = hi = 0.9 * s->inner;
+    jsample v = tg_jshape_eval(s, dv_add(s->centre, dv_scale(ray, hi)));
+    double f_lo = v.distance, f_hi = f_lo;
+    for (int i = 1; i <= 32 && f_hi < 0; i++) {
+        lo = hi, f_lo = f_hi, hi = 0.9 * s->inner + step * i;
+        v = tg_jshape_eval(s, dv_add(s->centre, dv_scale(ray, hi)));
+        f_hi = v.distance;
     }
-    return -1;
-}
-
-/* Newton's method along the gradient, for a point already near the
- * surface: it keeps a point of a straight arm at its place along the
- * axis, where the ray from the centre would push a point just behind a
- * port past the port's plane. */
-int tg_jshape_settle(const jshape *s, dvec3 p, dvec3 *on, jsample *at)
-{
-    for (int step = 0; step < 12; step++) {
-        jsample v = tg_jshape_eval(s, p);
-        if (fabs(v.distance) <= s->tolerance) {
-            *on = p, *at = v;
-            return dv_dot(v.gradient, dv_sub(p, s->centre)) > 0 ? 0 : -1;
+    if (f_hi < 0) return -1;
+    double t = hi;
+    for (int k = 0, kept = 0; k < 64 && fabs(v.distance) > s->tolerance && hi - lo > 1e-3 * s->tolerance; k++) {
+        t = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+        t = t > lo && t < hi ? t : (lo + hi) / 2;
+        v = tg_jshape_eval(s, dv_add(s->centre, dv_scale(ray, t)));
+        if (v.distance < 0) {
+            lo = t, f_lo = v.distance;
+            if (kept == 1) f_hi /= 2;
+            kept = 1;
+        } else {
+            hi = t, f_hi = v.distance;
+            if (kept == -1) f_lo /= 2;
+            kept = -1;
         }
-        p = dv_sub(p, dv_scale(v.gradient, v.distance));
     }
-    return -1;
+    *on = dv_add(s->centre, dv_scale(ray, t));
+    *at = v;
+    return 0;
 }

@@ -7,6 +7,7 @@
 
 #include <stddef.h>
 
+#include "3dgen/tree.h"
 #include "junction.h"
 #include "rings.h"
 
@@ -109,6 +110,7 @@ typedef struct join_site {
     size_t node;              /* the tree's node (3dgen/tree.h) */
     dvec3 centre;
     size_t first_arm, arm_count;
+    int built, status;        /* its piece built (in mesh); the last tg_junction_build's TG_JUNCTION_* */
     int joined;               /* 1: its piece is in mesh, its arms' rings before the ports left out */
     tg_junction_mesh mesh;
 } join_site;
@@ -121,10 +123,27 @@ typedef struct join_plan {
     size_t arm_count, arm_room;
     size_t unjoined;          /* sites left as separate tubes */
 } join_plan;
+/* What the junctions' files share: a ring's larger radius, a distance,
+ * and ring k along arm a from its near end, of the arm's count. */
+#define JOIN_NONE ((size_t)-1)
+static inline double join_ring_radius(const tg_ring *r)
+{
+    double u = sqrt(dv_dot(r->u, r->u)), v = sqrt(dv_dot(r->v, r->v));
+    return u > v ? u : v;
+}
+static inline double join_distance(dvec3 a, dvec3 b) { dvec3 d = dv_sub(a, b); return sqrt(dv_dot(d, d)); }
+static inline size_t join_arm_ring(const join_arm *a, size_t k) { return a->near <= a->far ? a->near + k : a->near - k; }
+static inline size_t join_arm_length(const join_arm *a) { return (a->near <= a->far ? a->far - a->near : a->near - a->far) + 1; }
+/* tube_join_sites.c: the sites of the tree's junctions and their arms
+ * (sites and arms in plan); tube_join_piece.c: site s's piece with its
+ * ports as placed (TG_JUNCTION_*). */
+int tg_join_sites_find(const tg_centreline *c, const tg_tree *tree, const tg_ring_list *rings, join_plan *plan);
+int tg_join_piece_build(const tg_ring_list *rings, const join_plan *plan, join_site *s);
 /* The sites of c's tree over its rings; owner[ring] (rings->count of them)
  * is 1 + the site that leaves the ring out of the walls, 0 for a ring the
  * walls keep. 0, or -1 out of memory. */
-int tg_joins_find(const tg_centreline *c, const tg_ring_list *rings, int sides, join_plan *plan, size_t *owner);
+int tg_joins_find(const tg_centreline *c, const tg_ring_list *rings, int sides, const tg_executor *executor, join_plan *plan,
+                  size_t *owner);
 void tg_joins_free(join_plan *plan);
 
 /* tube_runs.c: the walls' runs of rings (a path's rings between its ends

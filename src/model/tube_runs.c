@@ -50,7 +50,7 @@ int tg_runs_make(const tg_centreline *c, const tg_tube_options *o, const tg_ring
     size_t *owner = NULL;
     if (joins_wanted(c, o)) {
         owner = malloc((rings->count ? rings->count : 1) * sizeof *owner);
-        if (!owner || tg_joins_find(c, rings, o->sides, &out->joins, owner) != 0) return free(owner), -1;
+        if (!owner || tg_joins_find(c, rings, o->sides, &o->executor, &out->joins, owner) != 0) return free(owner), -1;
     }
     size_t runs = lay_runs(rings, owner, ends, NULL), room = runs ? runs : 1;
     out->walls.rings = rings->rings;

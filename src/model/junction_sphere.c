@@ -1,0 +1,118 @@
+/* The junction's directions: the piece is built on the sphere of
+ * directions about the junction's centre, then carried out along each
+ * direction's ray onto the surface (junction.c). Here the directions are
+ * chosen: every port vertex's own; about each port, collars of directions
+ * just outside the cone its ring makes, the first with a third as many as
+ * the ring, each next with half as many as the one before, so that the piece's triangles grow from the ring's side step to
+ * the coarse spacing; and a coarse, even spread (a Fibonacci sphere) over
+ * the rest. A collar direction belongs to the port whose cone it is
+ * nearest, and a coarse one must clear every collar, so that no two
+ * directions crowd one another. */
+#include "junction_parts.h"
+
+#include <math.h>
+
+#include "3dgen/maths.h"
+
+/* The coarse spacing, as an angle: 20 directions round a great circle. */
+#define COARSE_STEP (2 * TG_PI / 20)
+
+/* cos(a + g) from cos a (a in [0, pi]) and g >= 0 in radians; -1 once
+ * a + g reaches pi. Angles stay cosines: no inverse trigonometry. */
+static double cos_sum(double cos_a, double g)
+{
+    double cos_g = tg_cos(g);
+    if (cos_a <= -cos_g) return -1;
+    double sin_a = sqrt(1 - cos_a * cos_a);
+    return cos_a * cos_g - sin_a * tg_sin(g);
+}
+
+/* Direction d lies within angle g outside cone c (or inside it). */
+static int near_cone(const jcone *c, dvec3 d, double g) { return dv_dot(c->axis, d) > cos_sum(c->cos_half, g); }
+
+/* Two unit vectors square to d and to each other. */
+static void frame_of(dvec3 d, dvec3 *e1, dvec3 *e2)
+{
+    dvec3 pick = fabs(d.x) < 0.6 ? dv(1, 0, 0) : dv(0, 1, 0);
+    *e1 = dv_normalize(dv_cross(d, pick));
+    *e2 = dv_cross(d, *e1);
+}
+
+void tg_jcones_measure(const jports *j, dvec3 centre, jcone *cones)
+{
+    for (size_t p = 0; p < j->count; p++) {
+        const tg_junction_arm *a = &j->arms[j->arm_of[p]];
+        dvec3 axis = dv(0, 0, 0);
+        for (int k = 0; k < j->sides; k++) {
+            const float *v = a->ring + 3 * (size_t)k;
+            axis = dv_add(axis, dv_normalize(dv_sub(dv(v[0], v[1], v[2]), centre)));
+        }
+        axis = dv_normalize(axis);
+        double cos_half = 1;
+        for (int k = 0; k < j->sides; k++) {
+            const float *v = a->ring + 3 * (size_t)k;
+            double c = dv_dot(axis, dv_normalize(dv_sub(dv(v[0], v[1], v[2]), centre)));
+            cos_half = c < cos_half ? c : cos_half;
+        }
+        cones[p] = (jcone){axis, cos_half, 2 * TG_PI * sqrt(1 - cos_half * cos_half) / j->sides, 0};
+    }
+}
+
+/* The collars of port p: directions added to out (n of them at most room). */
+static size_t add_collars(jcone *cones, size_t count, size_t p, int sides, dvec3 *out, size_t room)
+{
+    jcone *c = &cones[p];
+    dvec3 e1, e2;
+    frame_of(c->axis, &e1, &e2);
+    size_t n = 0;
+    double gap = 0, step = c->step;
+    int m = sides;
+    for (int level = 1; step < COARSE_STEP && m > 6; level++) {
+        int shrink = level == 1 ? 3 : 2;  /* a third of the ring's first: the fans of three cost little to see */
+        m = m / shrink > 6 ? m / shrink : 6;
+        step *= shrink;
+        gap += 0.87 * step;
+        c->collar = gap;
+        double cos_beta = cos_sum(c->cos_half, gap), sin_beta = sqrt(1 - cos_beta * cos_beta);
+        if (cos_beta < -0.98) break;  /* all but the far pole: nothing left to spread over */
+        for (int i = 0; i < m && n < room; i++) {
+            double phi = 2 * TG_PI * (i + 0.5 * (level & 1)) / m;
+            dvec3 round = dv_add(dv_scale(e1, tg_cos(phi)), dv_scale(e2, tg_sin(phi)));
+            dvec3 d = dv_normalize(dv_add(dv_scale(c->axis, cos_beta), dv_scale(round, sin_beta)));
+            int mine = 1;
+            for (size_t q = 0; q < count && mine; q++)
+                if (q != p && near_cone(&cones[q], d, gap)) mine = 0;  /* nearer cone q: its collar's */
+            if (mine) out[n++] = d;
+        }
+    }
+    return n;
+}
+
+/* The coarse spread: the directions of a Fibonacci sphere of `total`
+ * points that clear every port's collars by half the coarse step. */
+static size_t add_coarse(const jcone *cones, size_t count, size_t total, dvec3 *out, size_t room)
+{
+    size_t n = 0;
+    const double golden = TG_PI * (3 - sqrt(5.0));
+    for (size_t i = 0; i < total && n < room; i++) {
+        double z = 1 - (2 * (double)i + 1) / (double)total, r = sqrt(1 - z * z), phi = golden * (double)i;
+        dvec3 d = dv(r * tg_cos(phi), r * tg_sin(phi), z);
+        int clear = 1;
+        for (size_t q = 0; q < count && clear; q++)
+            if (near_cone(&cones[q], d, cones[q].collar + 0.5 * COARSE_STEP)) clear = 0;
+        if (clear) out[n++] = d;
+    }
+    return n;
+}
+
+/* The ports' vertices, their collars (half as many as a ring, then a
+ * quarter, ..., six at least: fewer than a ring and six a level more) and
+ * the coarse spread. */
+size_t tg_jsphere_room(const jports *j) { return j->count * (2 * (size_t)j->sides + 6 * 32) + TG_JUNCTION_COARSE + 8; }
+
+size_t tg_jsphere_extra(jcone *cones, const jports *j, dvec3 *out, size_t room)
+{
+    size_t n = 0;
+    for (size_t p = 0; p < j->count; p++) n += add_collars(cones, j->count, p, j->sides, out + n, room - n);
+    return n + add_coarse(cones, j->count, TG_JUNCTION_COARSE, out + n, room - n);
+}
