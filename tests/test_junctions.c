@@ -20,6 +20,7 @@
 #include "3dgen/tree.h"
 
 #define SIZE 96
+#define OUT "build/test-output/junctions"
 #define PI 3.14159265358979323846
 
 /* A .vtp or .swc file as 3dgen reads it. */
@@ -242,6 +243,48 @@ static void test_a_neuron_is_one_closed_body(void **state)
     expect_closed_tree(c, "data/neuron.swc", junctions);
 }
 
+/* The sites are searched a task each: in any order, on any threads, the
+ * same mesh to the bit. */
+static void test_junctions_do_not_depend_on_the_threads(void **state)
+{
+    (void)state;
+    tg_centreline c = load_tree("data/neuron.swc");
+    tg_tube_options o = options(&c, TG_CAPS_ROUND, 1);
+    tg_tube one = tg_test_build(&c, o);
+    o.executor = (tg_executor){tg_run_backwards, NULL, 2};
+    tg_tube two = tg_test_build(&c, o);
+    assert_int_equal(one.vertex_count, two.vertex_count);
+    assert_int_equal(one.triangle_count, two.triangle_count);
+    assert_true(one.join_triangles > 0);
+    assert_memory_equal(one.positions, two.positions, 3 * one.vertex_count * sizeof(float));
+    assert_memory_equal(one.normals, two.normals, 3 * one.vertex_count * sizeof(float));
+    assert_memory_equal(one.colors, two.colors, 4 * one.vertex_count * sizeof(float));
+    assert_memory_equal(one.indices, two.indices, 3 * one.triangle_count * sizeof(uint32_t));
+    tg_tube_free(&one);
+    tg_tube_free(&two);
+    tg_centreline_free(&c);
+}
+
+/* explain names a piece's triangle by the junction's node, in text and JSON. */
+static void test_explain_names_the_junction(void **state)
+{
+    (void)state;
+    static const char *const args[2] = {"", " --json"};
+    static const char *const said[2] = {"triangle 11565 of the mesh: the piece of wall joining the paths at junction J1\n",
+                                        "\"junction\":\"J1\",\"triangle\":11565"};
+    assert_int_equal(system("mkdir -p " OUT), 0);
+    for (int json = 0; json < 2; json++) {
+        char cmd[300], path[200];
+        snprintf(cmd, sizeof cmd, "explain data/bifurcation.vtp --eye 0,0,11 --aim 0,0.5,30 --fov 75 --pixel 250,250%s", args[json]);
+        assert_int_equal(tg_run_3dgen(OUT, cmd, NULL, 0), 0);
+        snprintf(path, sizeof path, "%s/stdout.txt", OUT);
+        size_t size;
+        char *text = tg_read_text(path, &size);
+        assert_non_null(strstr(text, said[json]));
+        free(text);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -251,6 +294,8 @@ int main(void)
         cmocka_unit_test(test_from_inside_a_junction_no_outer_side_shows),
         cmocka_unit_test(test_from_outside_a_capped_tree_no_inner_side_shows),
         cmocka_unit_test(test_a_neuron_is_one_closed_body),
+        cmocka_unit_test(test_junctions_do_not_depend_on_the_threads),
+        cmocka_unit_test(test_explain_names_the_junction),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -71,8 +71,6 @@ int tg_jhull(const dvec3 *points, size_t n, double scale, uint32_t **tri, size_t
  * angle, and how far out its collars reach (an angle, once laid). */
 typedef struct jcone { dvec3 axis; double cos_half, step, collar; } jcone;
 
-#define TG_JUNCTION_COARSE 140  /* directions of the coarse spread over the whole sphere */
-
 void tg_jcones_measure(const jports *j, dvec3 centre, jcone *cones);
 /* Room for the extra directions, and the directions themselves (the
  * collars, then the coarse spread): how many, at most room. */

@@ -14,8 +14,13 @@
 
 #include "3dgen/maths.h"
 
-/* The coarse spacing, as an angle: 20 directions round a great circle. */
-#define COARSE_STEP (2 * TG_PI / 20)
+/* The coarse spacing, as an angle: a ninth as many directions round a
+ * great circle as the rings have sides, from 20 to 40 (360 sides: 40,
+ * 9 degrees apart), and the coarse spread's count, its sphere's area over
+ * a step's square (and a sixth more: the spread is not a lattice). */
+static int coarse_round(int sides) { return sides / 9 < 20 ? 20 : (sides / 9 > 40 ? 40 : sides / 9); }
+static double coarse_step(int sides) { return 2 * TG_PI / coarse_round(sides); }
+static size_t coarse_count(int sides) { double r = coarse_round(sides); return (size_t)(1.17 * 4 * TG_PI * r * r / (4 * TG_PI * TG_PI)); }
 
 /* cos(a + g) from cos a (a in [0, pi]) and g >= 0 in radians; -1 once
  * a + g reaches pi. Angles stay cosines: no inverse trigonometry. */
@@ -67,7 +72,7 @@ static size_t add_collars(jcone *cones, size_t count, size_t p, int sides, dvec3
     size_t n = 0;
     double gap = 0, step = c->step;
     int m = sides;
-    for (int level = 1; step < COARSE_STEP && m > 6; level++) {
+    for (int level = 1; step < coarse_step(sides) && m > 6; level++) {
         int shrink = level == 1 ? 3 : 2;  /* a third of the ring's first: the fans of three cost little to see */
         m = m / shrink > 6 ? m / shrink : 6;
         step *= shrink;
@@ -90,8 +95,10 @@ static size_t add_collars(jcone *cones, size_t count, size_t p, int sides, dvec3
 
 /* The coarse spread: the directions of a Fibonacci sphere of `total`
  * points that clear every port's collars by half the coarse step. */
-static size_t add_coarse(const jcone *cones, size_t count, size_t total, dvec3 *out, size_t room)
+static size_t add_coarse(const jcone *cones, size_t count, int sides, dvec3 *out, size_t room)
 {
+    size_t total = coarse_count(sides);
+    double step = coarse_step(sides);
     size_t n = 0;
     const double golden = TG_PI * (3 - sqrt(5.0));
     for (size_t i = 0; i < total && n < room; i++) {
@@ -99,7 +106,7 @@ static size_t add_coarse(const jcone *cones, size_t count, size_t total, dvec3 *
         dvec3 d = dv(r * tg_cos(phi), r * tg_sin(phi), z);
         int clear = 1;
         for (size_t q = 0; q < count && clear; q++)
-            if (near_cone(&cones[q], d, cones[q].collar + 0.5 * COARSE_STEP)) clear = 0;
+            if (near_cone(&cones[q], d, cones[q].collar + 0.5 * step)) clear = 0;
         if (clear) out[n++] = d;
     }
     return n;
@@ -108,11 +115,11 @@ static size_t add_coarse(const jcone *cones, size_t count, size_t total, dvec3 *
 /* The ports' vertices, their collars (half as many as a ring, then a
  * quarter, ..., six at least: fewer than a ring and six a level more) and
  * the coarse spread. */
-size_t tg_jsphere_room(const jports *j) { return j->count * (2 * (size_t)j->sides + 6 * 32) + TG_JUNCTION_COARSE + 8; }
+size_t tg_jsphere_room(const jports *j) { return j->count * (2 * (size_t)j->sides + 6 * 32) + coarse_count(j->sides) + 8; }
 
 size_t tg_jsphere_extra(jcone *cones, const jports *j, dvec3 *out, size_t room)
 {
     size_t n = 0;
     for (size_t p = 0; p < j->count; p++) n += add_collars(cones, j->count, p, j->sides, out + n, room - n);
-    return n + add_coarse(cones, j->count, TG_JUNCTION_COARSE, out + n, room - n);
+    return n + add_coarse(cones, j->count, j->sides, out + n, room - n);
 }

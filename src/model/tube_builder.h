@@ -113,6 +113,7 @@ typedef struct join_site {
     int built, status;        /* its piece built (in mesh); the last tg_junction_build's TG_JUNCTION_* */
     int joined;               /* 1: its piece is in mesh, its arms' rings before the ports left out */
     tg_junction_mesh mesh;
+    float *colours;           /* the piece's, 3 a vertex (tube_join_piece.c) */
 } join_site;
 typedef struct join_plan {
     int sides;

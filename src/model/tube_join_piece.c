@@ -39,13 +39,14 @@ static int arm_for_piece(const tg_ring_list *rings, const join_plan *plan, const
     if (!in->axis || (a->port != JOIN_NONE && !in->ring)) return -1;
     /* The axis through every ring half a radius on from the last taken
      * (rings a fifth of a radius apart bend little over that), the port
-     * and the rings about it always: the shape's cost is its segments. */
+     * and the rings about it always, and a ball's every ring (a sphere: its
+     * chords would dent it): the shape's cost is its segments. */
     in->axis[0] = (tg_arm_sample){s->centre, join_ring_radius(&rings->rings[a->near])};
     size_t taken = 1;
     for (size_t k = 0; k < count; k++) {
         const tg_ring *r = &rings->rings[join_arm_ring(a, k)];
         tg_arm_sample last = in->axis[taken - 1];
-        int keep = k + 2 >= count || k == 0 || join_distance(r->centre, last.centre) >= 0.5 * last.radius;
+        int keep = a->is_ball || k + 2 >= count || k == 0 || join_distance(r->centre, last.centre) >= 0.5 * last.radius;
         if (keep) in->axis[taken++] = (tg_arm_sample){r->centre, join_ring_radius(r)};
     }
     memset(out, 0, sizeof *out);
@@ -63,7 +64,42 @@ static int arm_for_piece(const tg_ring_list *rings, const join_plan *plan, const
     return 0;
 }
 
-/* The piece of site s with its ports as placed: TG_JUNCTION_*. */
+/* The colour of arm a's part of the piece: its port's, or (no port) its nearest ring's. */
+static const float *arm_colour(const tg_ring_list *rings, const join_arm *a)
+{
+    return rings->rings[a->port != JOIN_NONE ? a->port : a->near].rgb;
+}
+
+#define COLOUR_PASSES 8
+
+/* s->colours: the piece's colours blended from its ports' across it. Each
+ * vertex starts with its nearest arm's colour; then each but the ports'
+ * (fixed, so that the colour runs on from the walls) takes the mean of
+ * its neighbours' over COLOUR_PASSES passes, each from the pass before
+ * (the same whatever the order). 0, or -1 out of memory. */
+static int blend_colours(const tg_ring_list *rings, const join_plan *plan, join_site *s, size_t fixed)
+{
+    const tg_junction_mesh *m = &s->mesh;
+    size_t nv = m->vertex_count;
+    float *c = s->colours = malloc(3 * nv * sizeof *c), *sum = malloc(4 * nv * sizeof *sum), *was = malloc(3 * nv * sizeof *was);
+    if (!c || !sum || !was) return free(sum), free(was), -1;
+    for (size_t v = 0; v < nv; v++) memcpy(c + 3 * v, arm_colour(rings, &plan->arms[s->first_arm + m->arm[v]]), 3 * sizeof *c);
+    for (int pass = 0; pass < COLOUR_PASSES; pass++) {
+        memcpy(was, c, 3 * nv * sizeof *was);
+        memset(sum, 0, 4 * nv * sizeof *sum);
+        for (size_t i = 0; i < 3 * m->triangle_count; i++) {
+            uint32_t a = m->indices[i], b = m->indices[i % 3 == 2 ? i - 2 : i + 1];
+            for (int k = 0; k < 3; k++) sum[4 * a + (size_t)k] += was[3 * b + (size_t)k], sum[4 * b + (size_t)k] += was[3 * a + (size_t)k];
+            sum[4 * a + 3] += 1, sum[4 * b + 3] += 1;
+        }
+        for (size_t v = fixed; v < nv; v++)
+            for (int k = 0; k < 3 && sum[4 * v + 3] > 0; k++) c[3 * v + (size_t)k] = sum[4 * v + (size_t)k] / sum[4 * v + 3];
+    }
+    free(sum), free(was);
+    return 0;
+}
+
+/* The piece of site s with its ports as placed, and its colours: TG_JUNCTION_*. */
 int tg_join_piece_build(const tg_ring_list *rings, const join_plan *plan, join_site *s)
 {
     tg_junction_arm *arms = calloc(s->arm_count, sizeof *arms);
@@ -73,6 +109,9 @@ int tg_join_piece_build(const tg_ring_list *rings, const join_plan *plan, join_s
     for (size_t i = 0; i < s->arm_count; i++)
         if (arm_for_piece(rings, plan, s, &plan->arms[s->first_arm + i], &in[i], &arms[i]) != 0) goto cleanup;
     rc = tg_junction_build(s->centre, 0.0, arms, s->arm_count, plan->sides, &s->mesh);
+    size_t ports = 0;
+    for (size_t i = 0; i < s->arm_count; i++) ports += arms[i].ring != NULL;
+    if (rc == TG_JUNCTION_OK && blend_colours(rings, plan, s, ports * (size_t)plan->sides) != 0) rc = TG_JUNCTION_NO_MEMORY;
 cleanup:
     for (size_t i = 0; in && i < s->arm_count; i++) free(in[i].axis), free(in[i].ring);
     free(in);

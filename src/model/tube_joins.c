@@ -192,7 +192,7 @@ static int claim_sites(join_plan *plan, size_t *owner, size_t *port_of)
         join_site *s = &plan->sites[i];
         if (s->status == TG_JUNCTION_NO_MEMORY) return -1;
         s->joined = s->built && claim_rings(plan, i, owner, port_of) == 0;
-        if (!s->joined) tg_junction_mesh_free(&s->mesh);
+        if (!s->joined) tg_junction_mesh_free(&s->mesh), free(s->colours), s->colours = NULL;
         plan->unjoined += !s->joined;
     }
     return 0;
@@ -228,7 +228,7 @@ cleanup:
 
 void tg_joins_free(join_plan *plan)
 {
-    for (size_t i = 0; i < plan->site_count; i++) tg_junction_mesh_free(&plan->sites[i].mesh);
+    for (size_t i = 0; i < plan->site_count; i++) tg_junction_mesh_free(&plan->sites[i].mesh), free(plan->sites[i].colours);
     free(plan->sites), free(plan->arms), free(plan->cosines), free(plan->sines);
     memset(plan, 0, sizeof *plan);
 }

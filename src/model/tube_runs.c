@@ -88,12 +88,6 @@ static size_t wall_vertex_of(const wall_runs *w, const size_t *run_vertex, int s
     return run_vertex[lo] + (ring - w->walls.path_first[lo]) * (size_t)sides;
 }
 
-/* The colour of arm a's part of the piece: its port's, or (no port) its nearest ring's. */
-static const float *arm_colour(const wall_runs *w, const join_arm *a)
-{
-    return w->walls.rings[a->port != (size_t)-1 ? a->port : a->near].rgb;
-}
-
 static void build_piece(tube_builder *b, const wall_runs *w, const join_site *s, const size_t *run_vertex)
 {
     tg_tube *t = b->t;
@@ -101,8 +95,7 @@ static void build_piece(tube_builder *b, const wall_runs *w, const join_site *s,
     size_t v0 = b->v, t0 = b->tri, n = (size_t)b->n, port_vertices = 0;
     for (size_t i = 0; i < m->vertex_count; i++) {
         const float *p = m->positions + 3 * i, *q = m->normals + 3 * i;
-        const float *rgb = arm_colour(w, &w->joins.arms[s->first_arm + m->arm[i]]);
-        store_vertex(t, b->v++, dv(p[0], p[1], p[2]), dv(q[0], q[1], q[2]), rgb);
+        store_vertex(t, b->v++, dv(p[0], p[1], p[2]), dv(q[0], q[1], q[2]), s->colours + 3 * i);
     }
     /* the ports' normals the wall's own, so that the shading runs on across the seam */
     for (size_t k = 0; k < s->arm_count; k++) {

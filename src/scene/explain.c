@@ -207,6 +207,7 @@ static void tell_pixel(tg_context *ctx, const tg_scene *s, const tg_probe *probe
     size_t tri = p->r->primitive;
     p->coarse = p->r->coarse;
     if (p->coarse) locate_coarse(s->tube, s->line, p->r->vertex, &tri, p);
+    if (p->junction) p->coarse = 0;  /* a junction's piece is drawn whole: the triangle is the tube's own */
     const uint32_t *idx = p->coarse ? p->r->vertex : s->tube->mesh.indices + 3 * tri;
     tg_clip_planes planes;
     tg_clip_planes_for(ctx, &planes);
