@@ -96,6 +96,24 @@ static tg_centreline t_tree(void)
     return c;
 }
 
+/* Two junctions a row apart: the trunk ends at the origin, where a side
+ * branch leaves and a stub of one segment goes on to (0, 0, 0.3), from
+ * which two daughters part: the two are joined as one. */
+static tg_centreline close_pair(void)
+{
+    text_buf b = {0};
+    double a = 35 * PI / 180;
+    put(&b, "X, Y, Z, Radius\n");
+    put_run(&b, 0, 0, -20, 0, 0, 1, 20, 2.0);
+    put(&b, "0, 0, 0, 2.0\n0, 0, 0.3, 2.0\n\n");
+    put_run(&b, 0, 0, 0, 0, 1, 0, 12, 1.0);
+    put_run(&b, 0, 0, 0.3, sin(a), 0, cos(a), 20, 1.6);
+    put_run(&b, 0, 0, 0.3, -sin(a), 0, cos(a), 20, 1.4);
+    tg_centreline c = tg_test_parse(b.text);
+    free(b.text);
+    return c;
+}
+
 static tg_tube_options options(const tg_centreline *c, tg_caps caps, int junctions)
 {
     tg_tube_options o = tg_tube_defaults(c);
@@ -143,6 +161,12 @@ static void test_a_branch_from_a_trunks_middle_is_one_closed_surface(void **stat
 {
     (void)state;
     expect_closed_tree(t_tree(), "T", 1);
+}
+
+static void test_junctions_a_row_apart_are_one_piece(void **state)
+{
+    (void)state;
+    expect_closed_tree(close_pair(), "two junctions a row apart", 1);
 }
 
 static void test_the_sample_bifurcation_is_one_closed_surface(void **state)
@@ -290,6 +314,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_a_y_is_one_closed_surface),
         cmocka_unit_test(test_a_branch_from_a_trunks_middle_is_one_closed_surface),
+        cmocka_unit_test(test_junctions_a_row_apart_are_one_piece),
         cmocka_unit_test(test_the_sample_bifurcation_is_one_closed_surface),
         cmocka_unit_test(test_from_inside_a_junction_no_outer_side_shows),
         cmocka_unit_test(test_from_outside_a_capped_tree_no_inner_side_shows),

@@ -105,7 +105,7 @@ void tg_caps_build(tube_builder *b, const tg_ring_list *rings, const cap_ends *e
  * path's rings from `near` to `far` (ring-list indices, either way), its
  * port the ring where its wall stops (NONE: the arm ends inside, or is a
  * ball: a lone path about the centre, such as an SWC soma). */
-typedef struct join_arm { size_t path, near, far; int far_is_tip, is_ball; size_t port; } join_arm;
+typedef struct join_arm { size_t path, near, far; int far_is_tip, is_ball; size_t port, far_node; } join_arm;  /* far_node: the tree's, at far */
 typedef struct join_site {
     size_t node;              /* the tree's node (3dgen/tree.h) */
     dvec3 centre;
@@ -139,6 +139,8 @@ static inline size_t join_arm_length(const join_arm *a) { return (a->near <= a->
  * (sites and arms in plan); tube_join_piece.c: site s's piece with its
  * ports as placed (TG_JUNCTION_*). */
 int tg_join_sites_find(const tg_centreline *c, const tg_tree *tree, const tg_ring_list *rings, join_plan *plan);
+/* tube_join_merge.c: sites one ring apart made one (0, or -1 out of memory). */
+int tg_join_sites_merge(join_plan *plan, size_t node_count);
 int tg_join_piece_build(const tg_ring_list *rings, const join_plan *plan, join_site *s);
 /* The sites of c's tree over its rings; owner[ring] (rings->count of them)
  * is 1 + the site that leaves the ring out of the walls, 0 for a ring the

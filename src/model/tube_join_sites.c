@@ -27,7 +27,7 @@ static int rings_of_rows(const tg_centreline *c, const tg_ring_list *rings, size
 }
 
 /* An arm from the node over rings `near` .. `far` (either way along the list). */
-static int add_arm(join_plan *plan, size_t path, size_t near, size_t far, int far_is_tip)
+static int add_arm(join_plan *plan, size_t path, size_t near, size_t far, int far_is_tip, size_t far_node)
 {
     if (plan->arm_count == plan->arm_room) {
         size_t room = plan->arm_room ? 2 * plan->arm_room : 16;
@@ -35,7 +35,7 @@ static int add_arm(join_plan *plan, size_t path, size_t near, size_t far, int fa
         if (!grown) return -1;
         plan->arms = grown, plan->arm_room = room;
     }
-    plan->arms[plan->arm_count++] = (join_arm){path, near, far, far_is_tip, 0, JOIN_NONE};
+    plan->arms[plan->arm_count++] = (join_arm){path, near, far, far_is_tip, 0, JOIN_NONE, far_node};
     return 0;
 }
 
@@ -50,7 +50,7 @@ static int node_arms(const tg_centreline *c, const tg_tree *tree, const tg_ring_
         int from_here = e->from == n && (e->to != n || i == tree->node_first[n] || tree->node_edges[i - 1] != tree->node_edges[i]);
         size_t far = tg_tree_far_node(tree, tree->node_edges[i], n);
         int tip = tree->nodes[far].degree == 1;
-        if (add_arm(plan, e->path, from_here ? r0 : r1, from_here ? r1 : r0, tip) != 0) return -1;
+        if (add_arm(plan, e->path, from_here ? r0 : r1, from_here ? r1 : r0, tip, far) != 0) return -1;
     }
     return 0;
 }
@@ -106,12 +106,12 @@ int tg_join_sites_find(const tg_centreline *c, const tg_tree *tree, const tg_rin
         for (size_t p = 0; p < c->path_count && rc == 0; p++)
             if (lone[p] && ball_of(rings, p, s->centre)) {
                 size_t first = rings->path_first[p];
-                rc = add_arm(plan, p, first, first + rings->path_count[p] - 1, 1);
+                rc = add_arm(plan, p, first, first + rings->path_count[p] - 1, 1, JOIN_NONE);
                 if (rc == 0) plan->arms[plan->arm_count - 1].is_ball = 1, lone[p] = 0;
             }
         s->arm_count = plan->arm_count - s->first_arm;
     }
     free(lone);
-    return rc;
+    return rc == 0 ? tg_join_sites_merge(plan, tree->node_count) : rc;
 }
 

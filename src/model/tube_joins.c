@@ -117,17 +117,22 @@ static int ports_clear(const tg_ring_list *rings, const join_plan *plan, const j
 }
 
 /* Arm a's port at `reach`: its first ring that far out with a ring after
- * it; JOIN_NONE when the arm ends first. */
+ * it. When there is none, an arm that ends at another junction has its
+ * port halfway along (the middle ring, or the nearer of the two middle
+ * ones): the junction at its other end, short of room too, takes the
+ * middle from its side, the same ring or the next (two pieces meeting at
+ * one ring with no wall between, or a wall of one segment). JOIN_NONE for
+ * an arm to a tip that ends first, or an edge too short for a middle. */
 static size_t find_port(const tg_ring_list *rings, const join_arm *a, dvec3 centre, double reach)
 {
-    size_t m = join_arm_length(a);
+    size_t m = join_arm_length(a), half = (m - 1) / 2;
     for (size_t k = 0; k + 1 < m; k++)
         if (join_distance(rings->rings[join_arm_ring(a, k)].centre, centre) >= reach) return join_arm_ring(a, k);
-    return JOIN_NONE;
+    return a->far_is_tip || half == 0 ? JOIN_NONE : join_arm_ring(a, half);
 }
 
 /* Every arm's port at the reach: 0, or 1 if an arm that ends at another
- * junction is too short. */
+ * junction is too short for a port. */
 static int place_ports(const tg_ring_list *rings, join_plan *plan, join_site *s, double reach)
 {
     for (size_t i = 0; i < s->arm_count; i++) {
