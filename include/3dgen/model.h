@@ -227,6 +227,11 @@ typedef struct tg_chunk {
     /* A junction's piece (tg_tube_options.junctions): 1 + the tree node it
      * joins the walls at (3dgen/tree.h); 0 for every other chunk. */
     size_t junction;
+    /* On a wall chunk: bit 0 set when its run's first ring is a junction's
+     * port (joined to a piece, which is drawn whole), bit 1 its last. The
+     * level of detail draws such a ring with every side, so that no crack
+     * opens between a coarser ring and the piece. */
+    int joined;
 } tg_chunk;
 
 #define TG_CHUNK_SEGMENTS 8

@@ -88,6 +88,18 @@ static size_t wall_vertex_of(const wall_runs *w, const size_t *run_vertex, int s
     return run_vertex[lo] + (ring - w->walls.path_first[lo]) * (size_t)sides;
 }
 
+/* tg_chunk.joined: the run's end chunk whose end ring starts at wall vertex wall. */
+static void mark_joined(tg_tube *t, size_t wall)
+{
+    size_t n = (size_t)t->sides;
+    for (size_t i = 0; i < t->chunk_count; i++) {
+        tg_chunk *c = &t->chunks[i];
+        if (c->first_triangle >= t->wall_triangles || !c->lod_ok) continue;
+        if (c->first_of_path && c->first_vertex == wall) c->joined |= 1;
+        if (c->last_of_path && c->first_vertex + (size_t)c->segments * n == wall) c->joined |= 2;
+    }
+}
+
 static void build_piece(tube_builder *b, const wall_runs *w, const join_site *s, const size_t *run_vertex)
 {
     tg_tube *t = b->t;
@@ -103,6 +115,7 @@ static void build_piece(tube_builder *b, const wall_runs *w, const join_site *s,
         if (a->port == (size_t)-1) continue;
         size_t wall = wall_vertex_of(w, run_vertex, b->n, a->port);
         if (wall != (size_t)-1) memcpy(t->normals + 3 * (v0 + port_vertices), t->normals + 3 * wall, 3 * n * sizeof(float));
+        if (wall != (size_t)-1) mark_joined(t, wall);
         port_vertices += n;
     }
     for (size_t i = 0; i < 3 * m->triangle_count; i++) t->indices[3 * t0 + i] = (uint32_t)(v0 + m->indices[i]);

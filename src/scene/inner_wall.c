@@ -84,9 +84,10 @@ tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *t, int *wa
         if (!(distance - c->radius > reach)) return TG_CULL_NONE;
         if (!wall) continue;  /* a cap or a junction's piece: the near plane cuts it no hole */
         size_t last = c->first_vertex + (size_t)c->segments * n;
-        if (c->first_of_path && !(c->capped & 1) && !eye_behind_end(ctx, t, c->first_vertex, c->first_vertex + n, c->tube_radius))
+        int closed = c->capped | c->joined;  /* a cap or a junction's piece closes the end */
+        if (c->first_of_path && !(closed & 1) && !eye_behind_end(ctx, t, c->first_vertex, c->first_vertex + n, c->tube_radius))
             return TG_CULL_NONE;
-        if (c->last_of_path && !(c->capped & 2) && !eye_behind_end(ctx, t, last, last - n, c->tube_radius)) return TG_CULL_NONE;
+        if (c->last_of_path && !(closed & 2) && !eye_behind_end(ctx, t, last, last - n, c->tube_radius)) return TG_CULL_NONE;
     }
     if (!*way) return TG_CULL_NONE;
     int outside_is_front = (*way > 0) == (ctx->front_ccw != 0);  /* way > 0: counter-clockwise from outside */

@@ -75,7 +75,8 @@ static void strip(strip_writer *w, int r, int q, int sa, int sb)
 static int max_int(int a, int b) { return a > b ? a : b; }
 
 /* The side steps of a chunk's first ring, its inner rings and its last
- * ring: the ends take the coarser of their own and the neighbour's. */
+ * ring: the ends take the coarser of their own and the neighbour's, a
+ * junction's port every side. */
 typedef struct { int first, inner, last, segments; } ring_steps;
 
 static ring_steps steps_of(const tg_tube *t, size_t i, const lod_detail *details)
@@ -84,6 +85,8 @@ static ring_steps steps_of(const tg_tube *t, size_t i, const lod_detail *details
     int inner = details[i].side_step;
     ring_steps s = {c->first_of_path || i == 0 ? inner : max_int(inner, details[i - 1].side_step), inner,
                     c->last_of_path || i + 1 == t->chunk_count ? inner : max_int(inner, details[i + 1].side_step), c->segments};
+    if (c->joined & 1) s.first = 1;  /* a junction's port: as its piece, every side (tg_chunk.joined) */
+    if (c->joined & 2) s.last = 1;
     return s;
 }
 
