@@ -68,14 +68,17 @@ typedef struct tg_polylines_result {
     size_t cells_used;        /* line cells that became (parts of) paths */
     size_t duplicate_groups;  /* VMTK cells left out as another copy of a group's segment */
     int stitched;             /* two-point cells joined through their shared points */
+    size_t shared_lines;      /* cells sharing a trunk with another (VMTK's raw centrelines), the shared rows kept once */
 } tg_polylines_result;
 
 /* One path per line cell; two-point cells (a line soup, unless
  * whole_paths) stitched into paths through their shared points; the VMTK
  * branch arrays (GroupIds) used to keep one copy of a segment shared by
- * several centrelines. The colour is point_rgb's, else the default tube
- * colour. `name` is used in messages. 0 on success; -1 with err filled and
- * *out empty otherwise. */
+ * several centrelines; without them, a cell's leading stretch along an
+ * earlier cell from the same first point dropped, the cell starting at
+ * the earlier cell's point where they part. The colour is point_rgb's,
+ * else the default tube colour. `name` is used in messages. 0 on success;
+ * -1 with err filled and *out empty otherwise. */
 int tg_polylines_to_centreline(const tg_polylines *pl, const char *name, const tg_polylines_options *opt,
                                tg_centreline *out, tg_polylines_result *result, tg_error *err);
 

@@ -93,6 +93,7 @@ typedef struct cli_source {
     char point_arrays[1024], cell_arrays[1024];
     char radius[TG_POLY_NAME + 32];
     char cells[160];
+    size_t shared_lines;     /* line cells sharing a trunk (VMTK's raw centrelines), the shared rows kept once */
     char details[512];       /* the reader's own lines (an SWC file's samples, somas, types), or "" */
     int colored;             /* --color-by coloured the rows: the legend says how */
     tg_legend legend;

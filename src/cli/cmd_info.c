@@ -42,6 +42,9 @@ int cmd_info(int argc, char **argv)
         printf("cell arrays:  %s\n", src.cell_arrays);
         printf("radius from:  %s\n", src.radius);
         printf("cells:        %s\n", src.cells);
+        if (src.shared_lines)  /* VMTK's lines, each from the inlet (polylines_shared.c) */
+            printf("shared trunk: %zu lines sharing a trunk (their shared rows kept once, each branch from where it parts)\n",
+                   src.shared_lines);
         fputs(src.details, stdout);
     }
     printf("rows:         %zu\n", line.row_count);

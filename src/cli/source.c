@@ -106,6 +106,7 @@ static void describe(const tg_polylines *pl, const tg_polylines_result *res, con
     snprintf(src->radius, sizeof src->radius, "%s", contours[0] ? contours : res->radius_from);
     snprintf(src->cells, sizeof src->cells, "%zu line cells%s%s, %zu used", pl->cell_count, res->stitched ? " (two-point segments, joined)" : "",
              res->duplicate_groups ? " (VMTK groups: one copy of each GroupIds segment)" : "", res->cells_used);
+    src->shared_lines = res->shared_lines;
     snprintf(src->details, sizeof src->details, "%s", pl->details);
     src->is_polylines = 1;
 }

@@ -9,12 +9,20 @@
  *    writes): the cells of one group are copies of the same stretch of
  *    vessel on different centrelines (CenterlineIds), so only the first cell
  *    of each group id is kept; Blanking (the bifurcations) is kept like any
- *    other group, as it is still vessel wall.
+ *    other group, as it is still vessel wall;
+ *  - VMTK's raw centrelines (no GroupIds): a cell that runs along an
+ *    earlier cell from the same first point, as each of vmtkcenterlines'
+ *    lines repeats the trunk from the inlet, drops that shared stretch and
+ *    starts at the earlier cell's point where they part
+ *    (polylines_shared.c), so the trunk is built once and the branch
+ *    leaves its middle.
  * Consecutive repeated points of a cell are dropped (a tube needs distinct
  * centres); a cell left with fewer than two points makes no path. A reader
  * may give each point its colour and its line in the file (SWC).
  */
 #include "3dgen/polylines.h"
+
+#include "polylines_shared.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -303,19 +311,32 @@ done:
 }
 
 /* Each cell a path of its own, but for the cells that repeat an earlier
- * cell's group id (duplicate_groups). */
+ * cell's group id (duplicate_groups) and, in files without group ids, the
+ * leading stretch a cell shares with an earlier one (polylines_shared.c):
+ * such a path starts at the earlier cell's point where the two part. */
 static int join_cells(builder *b, tg_polylines_result *result)
 {
     const tg_polylines *pl = b->pl;
     unsigned char *skip = calloc(pl->cell_count, 1);
+    tg_shared_lines shared = {0};
     int rc = skip ? duplicate_groups(pl, skip, &result->duplicate_groups) : -1;
+    if (rc == 0 && !pl->whole_paths && !tg_polylines_find(pl, 1, "GroupIds"))
+        rc = tg_shared_lines_find(pl, b->radius, b->fixed_radius, &shared);
     if (rc != 0) fail(b->err, b->name, "expected to find memory for %zu cells, found none", pl->cell_count);
+    result->shared_lines = shared.sharing;
     for (size_t c = 0; c < pl->cell_count && rc == 0; c++) {
         if (skip[c]) continue;
+        size_t first = pl->cell_start[c];
+        if (shared.from && shared.from[c] > 0) {
+            first += shared.from[c] + 1;
+            if (first == pl->cell_start[c + 1]) continue;  /* all of it along the earlier cell */
+            rc = add_point(b, shared.meet[c]);
+        }
         result->cells_used++;
-        for (size_t k = pl->cell_start[c]; k < pl->cell_start[c + 1] && rc == 0; k++) rc = add_point(b, pl->cell_points[k]);
+        for (size_t k = first; k < pl->cell_start[c + 1] && rc == 0; k++) rc = add_point(b, pl->cell_points[k]);
         if (rc == 0) rc = close_path(b);
     }
+    tg_shared_lines_free(&shared);
     free(skip);
     return rc;
 }
