@@ -95,10 +95,12 @@ static void test_resample_and_facing_options(void **state)
            "3dgen render: --background and --stage facing: expected one of them (the facing stage has a fixed background), found both "
            "(see 3dgen render --help)");
     assert_int_equal(tg_count_entries(OUT, ".png"), 0);
+    /* data/vmtk-like.vtp: 1386 rows once the second line's copy of the
+     * trunk is dropped; as given, the joined junction takes the rows near it. */
     static const char *const infos[][2] = {
-        {"info data/vmtk-like.vtp", "rings:        142 (the rows resampled)\n"},
-        {"info data/vmtk-like.vtp --resample off", "rings:        1900\n"},
-        {"info data/vmtk-like.vtp --preset seed", "rings:        1900\n"},
+        {"info data/vmtk-like.vtp", "rings:        89 (the rows resampled)\n"},
+        {"info data/vmtk-like.vtp --resample off", "rings:        814\n"},
+        {"info data/vmtk-like.vtp --preset seed", "rings:        1386\n"},
         {"info data/model2.txt --geometry auto --resample on", "rings:        28 (the rows resampled)\n"},
         {"info data/model2.txt", "rings:        28\n"},
     };
