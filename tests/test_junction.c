@@ -364,9 +364,8 @@ static double ray_exit(const scene *s, dvec3 dir)
 /* The symmetric Y's crotch is a saddle of the blended tubes, not the flat
  * web of the ports' hull: along the ray between the daughters the piece
  * is nearer the centre than the midpoint of the daughters' innermost port
- * vertices (a point of the hull), and beyond where the two tubes' own
- * surfaces meet (the blend fills the crease; the piece's chords between
- * its vertices there lie a little outside the blend). */
+ * vertices (a point of the hull), and near where the two tubes' own
+ * surfaces meet (the piece has a vertex on the crease's deepest point). */
 static void test_the_crotch_is_a_saddle(void **state)
 {
     (void)state;
@@ -380,8 +379,9 @@ static void test_the_crotch_is_a_saddle(void **state)
     double piece = ray_exit(&s, dv_normalize(dv(1, 1e-4, 3e-4)));  /* off the mirror planes' edges */
     /* The tubes of radius 1 at 30 degrees either side meet at 2 on this ray. */
     print_message("crotch: piece at %.4f from the centre, hull at %.4f, tubes meet at 2\n", piece, hull);
-    assert_true(piece < hull - 0.1);
-    assert_true(piece > 2.0 && piece < 2.45);
+    assert_true(piece < hull - 0.25);
+    /* The smooth union fills the crease a little (the blend is 0.25 wide). */
+    assert_true(piece > 2.0 && piece < 2.2);
     free_arms(&s);
 }
 

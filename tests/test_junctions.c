@@ -294,8 +294,8 @@ static void test_explain_names_the_junction(void **state)
 {
     (void)state;
     static const char *const args[2] = {"", " --json"};
-    static const char *const said[2] = {"triangle 11565 of the mesh: the piece of wall joining the paths at junction J1\n",
-                                        "\"junction\":\"J1\",\"triangle\":11565"};
+    static const char *const said[2] = {" of the mesh: the piece of wall joining the paths at junction J1\n", "{\"pixel\":[250,250],"
+                                        "\"size\":[500,500],\"fragments\":1,\"junction\":\"J1\",\"triangle\":"};
     assert_int_equal(system("mkdir -p " OUT), 0);
     for (int json = 0; json < 2; json++) {
         char cmd[300], path[200];

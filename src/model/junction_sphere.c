@@ -112,14 +112,70 @@ static size_t add_coarse(const jcone *cones, size_t count, int sides, dvec3 *out
     return n;
 }
 
+/* The crease between ports p and q: the directions as far outside both
+ * cones, by g from where the two first meet (on the great circle through
+ * both axes: the crotch's deepest point) outward, g's steps doubling from
+ * the ports' side step to the coarse one, up to the wider collar. There
+ * the blended surface bends most, across the crease, and the collars on
+ * either side do not reach: without these the triangles between them
+ * would span the saddle as a flat web. Each direction solves
+ * d = alpha a + beta b + gamma (a x b) / |a x b| with d.a = cos(half_p + g),
+ * d.b = cos(half_q + g) and |d| = 1: two, gamma either sign. */
+typedef struct crease { dvec3 a, b, across; double c, s2; const jcone *p, *q; } crease;
+
+/* What is left of |d|^2 = 1 for gamma^2 at g (negative: the cones not met yet), and alpha, beta. */
+static double crease_rest(const crease *k, double g, double *alpha, double *beta)
+{
+    double A = cos_sum(k->p->cos_half, g), B = cos_sum(k->q->cos_half, g);
+    *alpha = (A - B * k->c) / k->s2, *beta = (B - A * k->c) / k->s2;
+    return 1 - (*alpha * *alpha + *beta * *beta + 2 * *alpha * *beta * k->c);
+}
+
+static size_t add_crease(const jcone *cones, size_t count, size_t p, size_t q, int sides, dvec3 *out, size_t room)
+{
+    crease k = {cones[p].axis, cones[q].axis, dv_cross(cones[p].axis, cones[q].axis), dv_dot(cones[p].axis, cones[q].axis), 0,
+                &cones[p], &cones[q]};
+    k.s2 = 1 - k.c * k.c;
+    if (!(k.s2 > 1e-8)) return 0;
+    k.across = dv_normalize(k.across);
+    double alpha, beta, lo = 0, hi = cones[p].collar > cones[q].collar ? cones[p].collar : cones[q].collar, wide = hi;
+    if (crease_rest(&k, hi, &alpha, &beta) < 0) return 0;  /* the collars do not meet */
+    for (int i = 0; i < 48 && crease_rest(&k, lo, &alpha, &beta) < 0; i++) {  /* where the cones first meet */
+        double mid = (lo + hi) / 2;
+        if (crease_rest(&k, mid, &alpha, &beta) < 0) lo = mid;
+        else hi = mid;
+    }
+    double g = crease_rest(&k, lo, &alpha, &beta) >= 0 ? lo : hi;
+    double step = 2 * (cones[p].step > cones[q].step ? cones[p].step : cones[q].step);
+    size_t n = 0;
+    for (int level = 0; g <= wide && n + 2 <= room && level < 64; level++, g += step, step = step * 2 < coarse_step(sides) ? step * 2 : step) {
+        double rest = crease_rest(&k, g, &alpha, &beta);
+        rest = rest > 0 ? rest : 0;
+        for (int sign = -1; sign <= 1; sign += 2) {
+            if (sign > 0 && level == 0) break;  /* the deepest point: one */
+            dvec3 d = dv_normalize(dv_add(dv_add(dv_scale(k.a, alpha), dv_scale(k.b, beta)), dv_scale(k.across, sign * sqrt(rest))));
+            int mine = 1;
+            for (size_t r = 0; r < count && mine; r++)
+                if (r != p && r != q && near_cone(&cones[r], d, g)) mine = 0;
+            if (mine) out[n++] = d;
+        }
+    }
+    return n;
+}
+
 /* The ports' vertices, their collars (half as many as a ring, then a
  * quarter, ..., six at least: fewer than a ring and six a level more) and
  * the coarse spread. */
-size_t tg_jsphere_room(const jports *j) { return j->count * (2 * (size_t)j->sides + 6 * 32) + coarse_count(j->sides) + 8; }
+size_t tg_jsphere_room(const jports *j)
+{
+    return j->count * (2 * (size_t)j->sides + 6 * 32) + j->count * j->count * 128 + coarse_count(j->sides) + 8;
+}
 
 size_t tg_jsphere_extra(jcone *cones, const jports *j, dvec3 *out, size_t room)
 {
     size_t n = 0;
     for (size_t p = 0; p < j->count; p++) n += add_collars(cones, j->count, p, j->sides, out + n, room - n);
+    for (size_t p = 0; p < j->count; p++)
+        for (size_t q = p + 1; q < j->count; q++) n += add_crease(cones, j->count, p, q, j->sides, out + n, room - n);
     return n + add_coarse(cones, j->count, j->sides, out + n, room - n);
 }
