@@ -1,6 +1,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "support.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -304,4 +305,160 @@ tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o)
     tg_error err;
     if (tg_tube_build(c, &o, &t, &err) != 0) fail_msg("%s", err.message);
     return t;
+}
+
+/* ---- triangles that cross: an edge of one through the inside of another ---- */
+
+typedef struct { double x, y, z; } tvec;
+
+static tvec tv_sub(tvec a, tvec b) { return (tvec){a.x - b.x, a.y - b.y, a.z - b.z}; }
+static double tv_dot(tvec a, tvec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static tvec tv_cross(tvec a, tvec b) { return (tvec){a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+
+static tvec corner_of(const float *positions, const uint32_t *indices, size_t t, int k)
+{
+    const float *p = positions + 3 * indices[3 * t + (size_t)k];
+    return (tvec){p[0], p[1], p[2]};
+}
+
+/* Whether segment pq passes through the inside of triangle abc (an end on
+ * its plane does not: that is a shared corner or edge, not a crossing). */
+static int segment_crosses(tvec p, tvec q, tvec a, tvec b, tvec c)
+{
+    tvec n = tv_cross(tv_sub(b, a), tv_sub(c, a));
+    double dp = tv_dot(n, tv_sub(p, a)), dq = tv_dot(n, tv_sub(q, a));
+    if ((dp > 0) == (dq > 0) || dp == 0 || dq == 0) return 0;
+    double f = dp / (dp - dq);
+    tvec x = {p.x + (q.x - p.x) * f, p.y + (q.y - p.y) * f, p.z + (q.z - p.z) * f};
+    double e0 = tv_dot(n, tv_cross(tv_sub(b, a), tv_sub(x, a)));
+    double e1 = tv_dot(n, tv_cross(tv_sub(c, b), tv_sub(x, b)));
+    double e2 = tv_dot(n, tv_cross(tv_sub(a, c), tv_sub(x, c)));
+    return (e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0);
+}
+
+static int share_a_corner(const float *positions, const uint32_t *indices, size_t a, size_t b)
+{
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            const float *p = positions + 3 * indices[3 * a + (size_t)i], *q = positions + 3 * indices[3 * b + (size_t)j];
+            if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) return 1;
+        }
+    return 0;
+}
+
+int tg_segment_crosses(const double p[3], const double q[3], const double a[3], const double b[3], const double c[3])
+{
+    return segment_crosses((tvec){p[0], p[1], p[2]}, (tvec){q[0], q[1], q[2]}, (tvec){a[0], a[1], a[2]}, (tvec){b[0], b[1], b[2]},
+                           (tvec){c[0], c[1], c[2]});
+}
+
+static int triangles_cross(const float *positions, const uint32_t *indices, size_t t, size_t u)
+{
+    tvec a[3], b[3];
+    for (int k = 0; k < 3; k++) a[k] = corner_of(positions, indices, t, k), b[k] = corner_of(positions, indices, u, k);
+    for (int k = 0; k < 3; k++)
+        if (segment_crosses(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segment_crosses(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
+            return 1;
+    return 0;
+}
+
+typedef struct { float lo[3], hi[3]; } tbox;
+
+static tbox box_of_triangle(const float *positions, const uint32_t *indices, size_t t)
+{
+    tbox b = {{HUGE_VALF, HUGE_VALF, HUGE_VALF}, {-HUGE_VALF, -HUGE_VALF, -HUGE_VALF}};
+    for (int k = 0; k < 3; k++) {
+        const float *p = positions + 3 * indices[3 * t + (size_t)k];
+        for (int i = 0; i < 3; i++) b.lo[i] = p[i] < b.lo[i] ? p[i] : b.lo[i], b.hi[i] = p[i] > b.hi[i] ? p[i] : b.hi[i];
+    }
+    return b;
+}
+
+static int boxes_meet(const tbox *a, const tbox *b)
+{
+    for (int i = 0; i < 3; i++)
+        if (a->lo[i] > b->hi[i] || b->lo[i] > a->hi[i]) return 0;
+    return 1;
+}
+
+/* The grid: GRID cells a side over the tested triangles' box; each
+ * triangle meeting that box listed in every cell its box meets. */
+#define GRID 48
+typedef struct { tbox region; double cell[3]; size_t *start, *list; } tgrid;
+
+static void cell_range(const tgrid *g, const tbox *b, int lo[3], int hi[3])
+{
+    for (int i = 0; i < 3; i++) {
+        double a = (b->lo[i] - g->region.lo[i]) / g->cell[i], z = (b->hi[i] - g->region.lo[i]) / g->cell[i];
+        lo[i] = a < 0 ? 0 : (a >= GRID ? GRID - 1 : (int)a);
+        hi[i] = z < 0 ? 0 : (z >= GRID ? GRID - 1 : (int)z);
+    }
+}
+
+/* Counts (fill 0) or lists (fill 1) triangle t in its cells. */
+static void grid_put(tgrid *g, const tbox *b, size_t t, int fill)
+{
+    int lo[3], hi[3];
+    cell_range(g, b, lo, hi);
+    for (int x = lo[0]; x <= hi[0]; x++)
+        for (int y = lo[1]; y <= hi[1]; y++)
+            for (int z = lo[2]; z <= hi[2]; z++) {
+                size_t c = ((size_t)x * GRID + (size_t)y) * GRID + (size_t)z;
+                if (fill) g->list[g->start[c]++] = t;
+                else g->start[c + 1]++;
+            }
+}
+
+static void grid_make(tgrid *g, const tbox *boxes, size_t triangles, size_t first, size_t count)
+{
+    g->region = boxes[first];
+    for (size_t t = first; t < first + count; t++)
+        for (int i = 0; i < 3; i++)
+            g->region.lo[i] = fminf(g->region.lo[i], boxes[t].lo[i]), g->region.hi[i] = fmaxf(g->region.hi[i], boxes[t].hi[i]);
+    for (int i = 0; i < 3; i++) g->cell[i] = ((double)g->region.hi[i] - g->region.lo[i]) / GRID + 1e-30;
+    g->start = calloc((size_t)GRID * GRID * GRID + 1, sizeof *g->start);
+    assert_non_null(g->start);
+    for (size_t t = 0; t < triangles; t++)
+        if (boxes_meet(&boxes[t], &g->region)) grid_put(g, &boxes[t], t, 0);
+    for (size_t c = 0; c < (size_t)GRID * GRID * GRID; c++) g->start[c + 1] += g->start[c];
+    g->list = malloc((g->start[(size_t)GRID * GRID * GRID] + 1) * sizeof *g->list);
+    assert_non_null(g->list);
+    for (size_t t = 0; t < triangles; t++)
+        if (boxes_meet(&boxes[t], &g->region)) grid_put(g, &boxes[t], t, 1);
+    /* start[c] is now cell c's end: shift back so that it is its start */
+    memmove(g->start + 1, g->start, (size_t)GRID * GRID * GRID * sizeof *g->start);
+    g->start[0] = 0;
+}
+
+size_t tg_mesh_crossings(const float *positions, const uint32_t *indices, size_t triangles, size_t first, size_t count,
+                         size_t *a, size_t *b)
+{
+    if (count == 0) return 0;
+    tbox *boxes = malloc(triangles * sizeof *boxes);
+    size_t *seen = malloc(triangles * sizeof *seen), crossings = 0;
+    assert_non_null(boxes);
+    assert_non_null(seen);
+    for (size_t t = 0; t < triangles; t++) boxes[t] = box_of_triangle(positions, indices, t), seen[t] = (size_t)-1;
+    tgrid g;
+    grid_make(&g, boxes, triangles, first, count);
+    for (size_t t = first; t < first + count; t++) {
+        int lo[3], hi[3];
+        cell_range(&g, &boxes[t], lo, hi);
+        for (int x = lo[0]; x <= hi[0]; x++)
+            for (int y = lo[1]; y <= hi[1]; y++)
+                for (int z = lo[2]; z <= hi[2]; z++) {
+                    size_t c = ((size_t)x * GRID + (size_t)y) * GRID + (size_t)z;
+                    for (size_t i = g.start[c]; i < g.start[c + 1]; i++) {
+                        size_t u = g.list[i];
+                        /* each pair once: a tested pair from its lower triangle */
+                        if (u == t || seen[u] == t || (u >= first && u < first + count && u < t)) continue;
+                        seen[u] = t;
+                        if (!boxes_meet(&boxes[t], &boxes[u]) || share_a_corner(positions, indices, t, u)) continue;
+                        if (!triangles_cross(positions, indices, t, u)) continue;
+                        if (crossings++ == 0) *a = t, *b = u;
+                    }
+                }
+    }
+    free(g.start), free(g.list), free(boxes), free(seen);
+    return crossings;
 }

@@ -89,6 +89,15 @@ void tg_expect_bad_corpus(const char *dir, int cases);
  * has two corners at one place; else 0, with what is wrong in why. */
 int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32_t *indices, size_t triangles, char *why,
                        size_t why_size);
+/* Triangles [first, first + count) of a mesh of `triangles` against every
+ * other triangle of it that shares no corner with them (corners compared
+ * by position): the pairs where an edge of one passes through the inside
+ * of the other, counted once each; the first such pair found in *a, *b
+ * (when there is one). Culled by a grid over the tested triangles' box. */
+/* Whether segment pq passes through the inside of triangle abc. */
+int tg_segment_crosses(const double p[3], const double q[3], const double a[3], const double b[3], const double c[3]);
+size_t tg_mesh_crossings(const float *positions, const uint32_t *indices, size_t triangles, size_t first, size_t count,
+                         size_t *a, size_t *b);
 
 #include "3dgen/model.h"
 /* A centreline read from a file, or parsed from text named "t.txt", and a

@@ -138,70 +138,20 @@ static dvec3 corner(const scene *s, size_t t, int k)
     return dv(p[0], p[1], p[2]);
 }
 
-static int shares_a_corner(const scene *s, size_t a, size_t b)
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            const float *p = s->positions + 3 * s->indices[3 * a + (size_t)i], *q = s->positions + 3 * s->indices[3 * b + (size_t)j];
-            if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) return 1;
-        }
-    return 0;
-}
-
 /* Whether segment pq passes through the inside of triangle abc. */
 static int segment_crosses(dvec3 p, dvec3 q, dvec3 a, dvec3 b, dvec3 c)
 {
-    dvec3 n = dv_cross(dv_sub(b, a), dv_sub(c, a));
-    double dp = dv_dot(n, dv_sub(p, a)), dq = dv_dot(n, dv_sub(q, a));
-    if ((dp > 0) == (dq > 0) || dp == 0 || dq == 0) return 0;
-    dvec3 x = dv_add(p, dv_scale(dv_sub(q, p), dp / (dp - dq)));
-    double e0 = dv_dot(n, dv_cross(dv_sub(b, a), dv_sub(x, a)));
-    double e1 = dv_dot(n, dv_cross(dv_sub(c, b), dv_sub(x, b)));
-    double e2 = dv_dot(n, dv_cross(dv_sub(a, c), dv_sub(x, c)));
-    return (e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0);
-}
-
-static int triangles_cross(const scene *s, size_t t, size_t u)
-{
-    dvec3 a[3], b[3];
-    for (int k = 0; k < 3; k++) a[k] = corner(s, t, k), b[k] = corner(s, u, k);
-    for (int k = 0; k < 3; k++)
-        if (segment_crosses(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segment_crosses(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
-            return 1;
-    return 0;
-}
-
-typedef struct box { double lo[3], hi[3]; } box;
-
-static box box_of(const scene *s, size_t t)
-{
-    box b = {{HUGE_VAL, HUGE_VAL, HUGE_VAL}, {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
-    for (int k = 0; k < 3; k++) {
-        const float *p = s->positions + 3 * s->indices[3 * t + (size_t)k];
-        for (int i = 0; i < 3; i++) b.lo[i] = fmin(b.lo[i], p[i]), b.hi[i] = fmax(b.hi[i], p[i]);
-    }
-    return b;
+    double pp[3] = {p.x, p.y, p.z}, qq[3] = {q.x, q.y, q.z}, aa[3] = {a.x, a.y, a.z}, bb[3] = {b.x, b.y, b.z}, cc[3] = {c.x, c.y, c.z};
+    return tg_segment_crosses(pp, qq, aa, bb, cc);
 }
 
 /* Every piece triangle against every other triangle (piece and walls)
  * that shares no corner with it: none may cross. */
 static void expect_no_crossing(const scene *s, const char *what)
 {
-    box *boxes = malloc(s->triangle_count * sizeof *boxes);
-    assert_non_null(boxes);
-    for (size_t t = 0; t < s->triangle_count; t++) boxes[t] = box_of(s, t);
-    for (size_t t = 0; t < s->piece_triangles; t++)
-        for (size_t u = t + 1; u < s->triangle_count; u++) {
-            const box *a = &boxes[t], *b = &boxes[u];
-            if (a->lo[0] > b->hi[0] || b->lo[0] > a->hi[0] || a->lo[1] > b->hi[1] || b->lo[1] > a->hi[1] ||
-                a->lo[2] > b->hi[2] || b->lo[2] > a->hi[2])
-                continue;
-            if (!shares_a_corner(s, t, u) && triangles_cross(s, t, u)) {
-                free(boxes);
-                fail_msg("%s: piece triangle %zu crosses %s triangle %zu", what, t, u < s->piece_triangles ? "piece" : "wall", u);
-            }
-        }
-    free(boxes);
+    size_t t = 0, u = 0;
+    if (tg_mesh_crossings(s->positions, s->indices, s->triangle_count, 0, s->piece_triangles, &t, &u) != 0)
+        fail_msg("%s: piece triangle %zu crosses %s triangle %zu", what, t, u < s->piece_triangles ? "piece" : "wall", u);
 }
 
 /* ---- what every piece must be ---- */
