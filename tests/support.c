@@ -336,26 +336,35 @@ static int segment_crosses(tvec p, tvec q, tvec a, tvec b, tvec c)
     return (e0 > 0 && e1 > 0 && e2 > 0) || (e0 < 0 && e1 < 0 && e2 < 0);
 }
 
-static int share_a_corner(const float *positions, const uint32_t *indices, size_t a, size_t b)
-{
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            const float *p = positions + 3 * indices[3 * a + (size_t)i], *q = positions + 3 * indices[3 * b + (size_t)j];
-            if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) return 1;
-        }
-    return 0;
-}
-
 int tg_segment_crosses(const double p[3], const double q[3], const double a[3], const double b[3], const double c[3])
 {
     return segment_crosses((tvec){p[0], p[1], p[2]}, (tvec){q[0], q[1], q[2]}, (tvec){a[0], a[1], a[2]}, (tvec){b[0], b[1], b[2]},
                            (tvec){c[0], c[1], c[2]});
 }
 
+static int same_place(const float *positions, uint32_t i, uint32_t j)
+{
+    const float *p = positions + 3 * i, *q = positions + 3 * j;
+    return p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+}
+
+/* Whether triangles t and u cross. Two that share an edge are folded, not
+ * crossed; two that share one corner cross when the edge of one away from
+ * that corner passes through the other (an edge from the shared corner
+ * meets the other's plane at it: no test of its own). */
 static int triangles_cross(const float *positions, const uint32_t *indices, size_t t, size_t u)
 {
+    const uint32_t *f = indices + 3 * t, *g = indices + 3 * u;
+    int shared = 0, ft = -1, gu = -1;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            if (same_place(positions, f[i], g[j])) shared++, ft = i, gu = j;
+    if (shared > 1) return 0;
     tvec a[3], b[3];
     for (int k = 0; k < 3; k++) a[k] = corner_of(positions, indices, t, k), b[k] = corner_of(positions, indices, u, k);
+    if (shared == 1)
+        return segment_crosses(a[(ft + 1) % 3], a[(ft + 2) % 3], b[0], b[1], b[2]) ||
+               segment_crosses(b[(gu + 1) % 3], b[(gu + 2) % 3], a[0], a[1], a[2]);
     for (int k = 0; k < 3; k++)
         if (segment_crosses(a[k], a[(k + 1) % 3], b[0], b[1], b[2]) || segment_crosses(b[k], b[(k + 1) % 3], a[0], a[1], a[2]))
             return 1;
@@ -453,7 +462,7 @@ size_t tg_mesh_crossings(const float *positions, const uint32_t *indices, size_t
                         /* each pair once: a tested pair from its lower triangle */
                         if (u == t || seen[u] == t || (u >= first && u < first + count && u < t)) continue;
                         seen[u] = t;
-                        if (!boxes_meet(&boxes[t], &boxes[u]) || share_a_corner(positions, indices, t, u)) continue;
+                        if (!boxes_meet(&boxes[t], &boxes[u])) continue;
                         if (!triangles_cross(positions, indices, t, u)) continue;
                         if (crossings++ == 0) *a = t, *b = u;
                     }

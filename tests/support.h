@@ -90,9 +90,10 @@ void tg_expect_bad_corpus(const char *dir, int cases);
 int tg_closed_manifold(const float *positions, size_t vertex_count, const uint32_t *indices, size_t triangles, char *why,
                        size_t why_size);
 /* Triangles [first, first + count) of a mesh of `triangles` against every
- * other triangle of it that shares no corner with them (corners compared
- * by position): the pairs where an edge of one passes through the inside
- * of the other, counted once each; the first such pair found in *a, *b
+ * other triangle of it that shares no edge with them (corners compared by
+ * position): the pairs where an edge of one passes through the inside of
+ * the other (for two sharing a corner, the edge away from it), counted
+ * once each; the first such pair found in *a, *b
  * (when there is one). Culled by a grid over the tested triangles' box. */
 /* Whether segment pq passes through the inside of triangle abc. */
 int tg_segment_crosses(const double p[3], const double q[3], const double a[3], const double b[3], const double c[3]);

@@ -412,22 +412,32 @@ static void test_random_junctions_are_sound(void **state)
     assert_true(only || s.joined * 10 >= s.junctions * 7);
 }
 
-/* The crossing check itself: two triangles through each other cross, two
- * apart or meeting at a corner do not. */
+/* The crossing check itself: a triangle through another crosses it, and
+ * one sharing a corner with it whose far edge passes through it; one
+ * apart, one meeting it at a corner only and one folded onto it across an
+ * edge do not. */
+static size_t pair_crossings(uint32_t a0, uint32_t a1, uint32_t a2, uint32_t b0, uint32_t b1, uint32_t b2)
+{
+    static const float positions[] = {0, 0, 0, 2, 0, 0, 0, 2, 0,                   /* 0-2: in z = 0 */
+                                      0.5f, 0.5f, -1, 0.5f, 0.5f, 1, 1.5f, 0.2f, 0,  /* 3-5: through it */
+                                      5, 5, 5, 6, 5, 5, 5, 6, 5,                   /* 6-8: apart */
+                                      -1, 0, 1, -1, 1, 1,                          /* 9-10: at corner 0, beside it */
+                                      0.6f, 0.4f, 1,                               /* 11: with 3, an edge through it */
+                                      1, 1, 0.5f};                                 /* 12: folded onto edge 0-1 */
+    const uint32_t indices[6] = {a0, a1, a2, b0, b1, b2};
+    size_t a = 9, b = 9, n = tg_mesh_crossings(positions, indices, 2, 0, 1, &a, &b);
+    if (n) assert_true(a == 0 && b == 1);
+    return n;
+}
+
 static void test_the_crossing_check_sees_crossings(void **state)
 {
     (void)state;
-    static const float positions[] = {0, 0, 0, 2, 0, 0, 0, 2, 0,     /* in z = 0 */
-                                      0.5f, 0.5f, -1, 0.5f, 0.5f, 1, 1.5f, 0.2f, 0,  /* through it */
-                                      5, 5, 5, 6, 5, 5, 5, 6, 5,     /* apart */
-                                      0, 0, 0, -1, 0, 1, -1, 1, 1};  /* meeting it at a corner */
-    static const uint32_t indices[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
-    size_t a = 0, b = 0;
-    assert_int_equal(tg_mesh_crossings(positions, indices, 4, 0, 1, &a, &b), 1);
-    assert_int_equal(a, 0);
-    assert_int_equal(b, 1);
-    assert_int_equal(tg_mesh_crossings(positions, indices, 4, 2, 2, &a, &b), 0);
-    assert_int_equal(tg_mesh_crossings(positions, indices, 4, 0, 4, &a, &b), 1);
+    assert_int_equal(pair_crossings(0, 1, 2, 3, 4, 5), 1);
+    assert_int_equal(pair_crossings(0, 1, 2, 0, 3, 11), 1);
+    assert_int_equal(pair_crossings(0, 1, 2, 6, 7, 8), 0);
+    assert_int_equal(pair_crossings(0, 1, 2, 0, 9, 10), 0);
+    assert_int_equal(pair_crossings(0, 1, 2, 1, 0, 12), 0);
 }
 
 int main(void)
