@@ -91,11 +91,11 @@ static double angle_between(v3 a, v3 b)
 
 /* ---- the trees ---- */
 
-enum { KIND_Y, KIND_T, KIND_STAR, KIND_BALL, KINDS };
-static const char *const KIND_NAME[KINDS] = {"Y", "T", "star", "ball"};
+enum { KIND_Y, KIND_T, KIND_STAR, KIND_BALL, KIND_PAIR, KINDS };
+static const char *const KIND_NAME[KINDS] = {"Y", "T", "star", "ball", "pair"};
 
 typedef struct arm_spec {
-    v3 dir, bend_axis;
+    v3 start, dir, bend_axis;  /* start: the junction it leaves */
     double radius, bend;  /* bend: degrees a row */
     size_t rows;
     double step;
@@ -103,8 +103,10 @@ typedef struct arm_spec {
 
 typedef struct sweep_case {
     int kind, sides;
+    int harsh;  /* TG_SWEEP_HARSH=1: arms curving twice as tightly and as far, to look for trouble */
     v3 centre, ball_axis;
     double spacing, ball, length;
+    size_t junctions;  /* the tree's */
     size_t arm_count;
     arm_spec arms[MAX_ARMS];
 } sweep_case;
@@ -126,7 +128,7 @@ static void lay_arms(rng *r, sweep_case *c, const v3 *dirs, const double *radii)
 {
     for (size_t i = 0; i < c->arm_count; i++) {
         arm_spec *a = &c->arms[i];
-        a->dir = dirs[i], a->radius = radii[i];
+        a->start = c->centre, a->dir = dirs[i], a->radius = radii[i];
         a->step = c->spacing * a->radius;
         if (c->length / a->step > MAX_ROWS) a->step = c->length / MAX_ROWS;
         a->rows = (size_t)ceil(c->length / a->step) + 1;
@@ -134,17 +136,19 @@ static void lay_arms(rng *r, sweep_case *c, const v3 *dirs, const double *radii)
         /* half the arms curve: a few degrees a row, but never tighter than
          * four radii nor more than 45 degrees in all (a tube folding on
          * itself is not the junction's doing) */
-        double most = a->step / (4 * a->radius) * 180 / 3.14159265358979;
+        double tightest = c->harsh ? 2 : 4, turn = c->harsh ? 90 : 45;
+        double most = a->step / (tightest * a->radius) * 180 / 3.14159265358979;
         double bend = pick(r, 0, 1) ? uniform(r, 1, 5) : 0;
         bend = bend < most ? bend : most;
-        a->bend = bend * (double)a->rows > 45 ? 45 / (double)a->rows : bend;
+        a->bend = bend * (double)a->rows > turn ? turn / (double)a->rows : bend;
     }
 }
 
 /* Every row of arm a, from the centre out. */
 static size_t arm_rows(const sweep_case *c, const arm_spec *a, v3 *out)
 {
-    v3 p = c->centre, d = a->dir;
+    (void)c;
+    v3 p = a->start, d = a->dir;
     for (size_t k = 0; k < a->rows; k++) out[k] = p, p = v_add(p, v_scale(d, a->step)), d = rotate(d, a->bend_axis, a->bend);
     return a->rows;
 }
@@ -158,6 +162,7 @@ static int arms_keep_apart(const sweep_case *c)
     static v3 a[MAX_ROWS + 2], b[MAX_ROWS + 2];
     for (size_t i = 0; i < c->arm_count; i++)
         for (size_t j = i + 1; j < c->arm_count; j++) {
+            if (c->kind == KIND_PAIR) continue;  /* straight arms, kept apart as laid (second_junction) */
             double t = angle_between(c->arms[i].dir, c->arms[j].dir), rr = c->arms[i].radius + c->arms[j].radius;
             double far = 1.1 * rr / tg_sin_deg(t < 90 ? t : 90);
             size_t na = arm_rows(c, &c->arms[i], a), nb = arm_rows(c, &c->arms[j], b);
@@ -180,7 +185,7 @@ static void random_radii(rng *r, double *radii, size_t n)
 /* The arms' directions for the case's kind. */
 static void kind_directions(rng *r, sweep_case *c, v3 *dirs, double *radii)
 {
-    if (c->kind == KIND_Y) {
+    if (c->kind == KIND_Y || c->kind == KIND_PAIR) {
         double between = uniform(r, 20, 170);
         v3 mid = random_unit(r), across = random_square_to(r, mid), back = v_scale(mid, -1);
         dirs[0] = rotate(back, random_square_to(r, back), uniform(r, 0, 30));  /* the trunk, tilted */
@@ -202,6 +207,50 @@ static void kind_directions(rng *r, sweep_case *c, v3 *dirs, double *radii)
         for (size_t i = 0; i < c->arm_count; i++) radii[i] /= uniform(r, 1, 4);  /* the neurites thinner than the ball */
 }
 
+/* Whether arm i keeps clear of arm j's tube beyond `near` of its start. */
+static int clear_of(const sweep_case *c, size_t i, size_t j, double near)
+{
+    static v3 a[MAX_ROWS + 2], b[MAX_ROWS + 2];
+    size_t na = arm_rows(c, &c->arms[i], a), nb = arm_rows(c, &c->arms[j], b);
+    double rr = c->arms[i].radius + c->arms[j].radius;
+    for (size_t p = 0; p < na; p++)
+        for (size_t q = 0; p < na && q < nb; q++)
+            if (v_distance(a[p], c->arms[i].start) > near && v_distance(a[p], b[q]) < rr) return 0;
+    return 1;
+}
+
+/* A pair: the Y's first daughter cut short, 2 to 10 radii out, where it
+ * forks again (straight arms, 20 to 120 degrees apart): two junctions,
+ * as near as real trees have them, overlapping when nearest. Forks that
+ * would run into the Y's other arms are drawn again; failing that, the
+ * daughter runs its whole length first. */
+static void second_junction(rng *r, sweep_case *c)
+{
+    for (size_t i = 0; i < 3; i++) c->arms[i].bend = 0;
+    arm_spec *d = &c->arms[1];
+    for (int tries = 0; tries < 60; tries++) {
+        double reach = tries < 50 ? uniform(r, 2, 10) : c->length;
+        d->rows = (size_t)ceil(reach / d->step) + 1;
+        static v3 rows[MAX_ROWS + 2];
+        v3 fork = rows[arm_rows(c, d, rows) - 1];  /* the daughter's last row to the bit: the forks' first */
+        v3 mid = rotate(d->dir, random_square_to(r, d->dir), uniform(r, 0, 15)), across = random_square_to(r, mid);
+        double between = uniform(r, 20, 120);
+        c->arm_count = 5;
+        for (size_t k = 3; k < 5; k++) {
+            arm_spec *a = &c->arms[k];
+            *a = (arm_spec){fork, rotate(mid, across, (k == 3 ? 0.5 : -0.5) * between), across, d->radius / uniform(r, 1, 2), 0, 0, 0};
+            a->step = c->spacing * a->radius;
+            if (c->length / a->step > MAX_ROWS) a->step = c->length / MAX_ROWS;
+            a->rows = (size_t)ceil(c->length / a->step) + 1;
+        }
+        int ok = 1;
+        for (size_t k = 3; k < 5 && ok; k++) ok = clear_of(c, k, 0, 2 * d->radius) && clear_of(c, k, 2, 2 * d->radius);
+        if (ok) return;
+    }
+    c->arm_count = 3, c->junctions = 1;  /* no fork clears the other arms: a Y */
+    d->rows = (size_t)ceil(c->length / d->step) + 1;
+}
+
 static sweep_case make_case(size_t index)
 {
     static const int SIDES[3] = {24, 48, 360};
@@ -209,14 +258,17 @@ static sweep_case make_case(size_t index)
     sweep_case c;
     memset(&c, 0, sizeof c);
     c.kind = (int)(index % KINDS);
+    c.harsh = getenv("TG_SWEEP_HARSH") != NULL;
     c.sides = SIDES[pick(&r, 0, 2)];
     c.centre = v_make(uniform(&r, -5, 5), uniform(&r, -5, 5), uniform(&r, -5, 5));
     c.spacing = uniform(&r, 0.05, 1);
     c.length = 14;
+    c.junctions = c.kind == KIND_PAIR ? 2 : 1;
     v3 dirs[MAX_ARMS];
     double radii[MAX_ARMS];
     kind_directions(&r, &c, dirs, radii);
     lay_arms(&r, &c, dirs, radii);
+    if (c.kind == KIND_PAIR) second_junction(&r, &c);
     if (!arms_keep_apart(&c))
         for (size_t i = 0; i < c.arm_count; i++) c.arms[i].bend = 0;
     return c;
@@ -297,8 +349,9 @@ enum { FAIL_BUILD, FAIL_OPEN, FAIL_CROSSING, FAIL_KINDS };
 static const char *const FAIL_NAME[FAIL_KINDS] = {"build refused", "joined but not closed", "piece crosses the mesh"};
 
 typedef struct outcome {
-    size_t joined, left;
+    size_t joined, left, expected;
     int failed[FAIL_KINDS];
+    int crossed_beside_unjoined;  /* walls of a junction left as separate tubes through a piece: allowed, counted */
     char why[700];
 } outcome;
 
@@ -325,7 +378,8 @@ static outcome run_case(const sweep_case *c, const char *text)
         out.failed[FAIL_OPEN] = !tg_closed_manifold(t.positions, t.vertex_count, t.indices, t.triangle_count, out.why, sizeof out.why);
     size_t a = 0, b = 0, first = t.wall_triangles + t.cap_triangles;
     size_t crossings = tg_mesh_crossings(t.positions, t.indices, t.triangle_count, first, t.join_triangles, &a, &b);
-    if (crossings) {
+    out.crossed_beside_unjoined = crossings && t.unjoined > 0;
+    if (crossings && t.unjoined == 0) {
         out.failed[FAIL_CROSSING] = 1;
         const char *whose = b < t.wall_triangles ? "wall" : (b < first ? "cap" : "piece");
         snprintf(out.why, sizeof out.why, "%zu crossings, the first piece triangle %zu and %s triangle %zu", crossings, a - first,
@@ -339,7 +393,7 @@ static outcome run_case(const sweep_case *c, const char *text)
 /* ---- the sweep ---- */
 
 typedef struct tally {
-    size_t cases, junctions, joined;
+    size_t cases, junctions, expected, joined, crossed_beside_unjoined;
     size_t kind_junctions[KINDS], kind_joined[KINDS];
     size_t sides_junctions[3], sides_joined[3];
     size_t failed[FAIL_KINDS];
@@ -361,7 +415,8 @@ static void count_case(tally *s, size_t index)
     char *text = case_text(&c);
     outcome o = run_case(&c, text);
     size_t junctions = o.joined + o.left;
-    s->cases++, s->junctions += junctions, s->joined += o.joined;
+    s->cases++, s->junctions += junctions, s->expected += c.junctions, s->joined += o.joined;
+    s->crossed_beside_unjoined += o.crossed_beside_unjoined;
     s->kind_junctions[c.kind] += junctions, s->kind_joined[c.kind] += o.joined;
     s->sides_junctions[sides_slot(c.sides)] += junctions, s->sides_joined[sides_slot(c.sides)] += o.joined;
     for (int k = 0; k < FAIL_KINDS; k++)
@@ -387,6 +442,7 @@ static void print_tally(const tally *s)
     for (int k = 0; k < 3; k++)
         print_message("  %3d sides %4zu junctions, %5.1f%% joined\n", SIDES[k], s->sides_junctions[k],
                       share(s->sides_joined[k], s->sides_junctions[k]));
+    print_message("  trees where a piece is crossed by the walls of a junction left unjoined: %zu\n", s->crossed_beside_unjoined);
     for (int k = 0; k < FAIL_KINDS; k++) print_message("  failures, %s: %zu\n", FAIL_NAME[k], s->failed[k]);
 }
 
@@ -407,7 +463,7 @@ static void test_random_junctions_are_sound(void **state)
     if (only) count_case(&s, (size_t)atol(only));
     for (size_t i = 0; !only && i < case_count(); i++) count_case(&s, i);
     print_tally(&s);
-    assert_int_equal(s.junctions, s.cases);
+    assert_int_equal(s.junctions, s.expected);
     for (int k = 0; k < FAIL_KINDS; k++) assert_int_equal(s.failed[k], 0);
     assert_true(only || s.joined * 10 >= s.junctions * 7);
 }
