@@ -379,8 +379,8 @@ static outcome run_case(const sweep_case *c, const char *text)
     size_t a = 0, b = 0, first = t.wall_triangles + t.cap_triangles;
     size_t crossings = tg_mesh_crossings(t.positions, t.indices, t.triangle_count, first, t.join_triangles, &a, &b);
     out.crossed_beside_unjoined = crossings && t.unjoined > 0;
-    if (crossings && t.unjoined == 0) {
-        out.failed[FAIL_CROSSING] = 1;
+    if (crossings) {
+        out.failed[FAIL_CROSSING] = t.unjoined == 0;
         const char *whose = b < t.wall_triangles ? "wall" : (b < first ? "cap" : "piece");
         snprintf(out.why, sizeof out.why, "%zu crossings, the first piece triangle %zu and %s triangle %zu", crossings, a - first,
                  whose, b);
@@ -419,6 +419,7 @@ static void count_case(tally *s, size_t index)
     s->crossed_beside_unjoined += o.crossed_beside_unjoined;
     s->kind_junctions[c.kind] += junctions, s->kind_joined[c.kind] += o.joined;
     s->sides_junctions[sides_slot(c.sides)] += junctions, s->sides_joined[sides_slot(c.sides)] += o.joined;
+    if (o.crossed_beside_unjoined) print_message("case %zu: %s, beside a junction left unjoined (allowed)\n", index, o.why), save_failure(index, text);
     for (int k = 0; k < FAIL_KINDS; k++)
         if (o.failed[k]) {
             char what[600];
