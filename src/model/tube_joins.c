@@ -90,6 +90,16 @@ static size_t inner_count(const join_arm *b)
     return b->port == JOIN_NONE ? join_arm_length(b) : (b->port > b->near ? b->port - b->near : b->near - b->port) + 1;
 }
 
+/* How far ring q reaches either way from its centre along the unit n:
+ * its u and v across, sqrt((u.n)^2 + (v.n)^2). */
+static double ring_reach(const tg_ring *q, dvec3 n) { return sqrt(dv_dot(q->u, n) * dv_dot(q->u, n) + dv_dot(q->v, n) * dv_dot(q->v, n)); }
+
+/* Port ring p's plane normal, pointing away from its site's centre. */
+static dvec3 port_out(const tg_ring *p, dvec3 centre)
+{
+    return dv_dot(p->plane_normal, dv_sub(p->centre, centre)) < 0 ? dv_scale(p->plane_normal, -1.0) : p->plane_normal;
+}
+
 /* Every other arm of s, up to its port, wholly behind each port's plane
  * by CLEARANCE of the larger radius (each of its rings, u and v across,
  * reaches sqrt((u.n)^2 + (v.n)^2) along the plane's normal n): the ports
@@ -101,15 +111,13 @@ static int ports_clear(const tg_ring_list *rings, const join_plan *plan, const j
         const join_arm *a = &plan->arms[s->first_arm + i];
         if (a->port == JOIN_NONE) continue;
         const tg_ring *p = &rings->rings[a->port];
-        dvec3 out = p->plane_normal;
-        if (dv_dot(out, dv_sub(p->centre, s->centre)) < 0) out = dv_scale(out, -1.0);
+        dvec3 out = port_out(p, s->centre);
         for (size_t j = 0; j < s->arm_count; j++) {
             const join_arm *b = &plan->arms[s->first_arm + j];
             for (size_t k = 0; j != i && k < inner_count(b); k++) {
                 const tg_ring *q = &rings->rings[join_arm_ring(b, k)];
                 double r = join_ring_radius(q), big = r > join_ring_radius(p) ? r : join_ring_radius(p);
-                double across = sqrt(dv_dot(q->u, out) * dv_dot(q->u, out) + dv_dot(q->v, out) * dv_dot(q->v, out));
-                if (dv_dot(dv_sub(q->centre, p->centre), out) + across > -CLEARANCE * big) return 0;
+                if (dv_dot(dv_sub(q->centre, p->centre), out) + ring_reach(q, out) > -CLEARANCE * big) return 0;
             }
         }
     }
@@ -189,17 +197,77 @@ static void search_site(void *data, size_t task)
     }
 }
 
+static void give_up(join_site *s)
+{
+    s->joined = 0;
+    tg_junction_mesh_free(&s->mesh), free(s->colours), s->colours = NULL;
+}
+
+/* Whether a wall of unjoined site j (a kept ring of an arm other than
+ * `edge`, the one through port ring `port` of joined site i) reaches
+ * behind that port's plane within the ball the piece of i lies in. */
+static int wall_behind_port(const tg_ring_list *rings, const join_plan *plan, size_t i, size_t j, size_t edge, size_t port,
+                            const size_t *owner)
+{
+    const join_site *si = &plan->sites[i], *sj = &plan->sites[j];
+    const tg_ring *p = &rings->rings[port];
+    dvec3 out = port_out(p, si->centre);
+    double ball = join_distance(p->centre, si->centre) + join_ring_radius(p);
+    for (size_t k = 0; k < sj->arm_count; k++) {
+        const join_arm *b = &plan->arms[sj->first_arm + k];
+        for (size_t m = 0; k != edge && m < join_arm_length(b); m++) {
+            const tg_ring *q = &rings->rings[join_arm_ring(b, m)];
+            if (owner[join_arm_ring(b, m)] || join_distance(q->centre, si->centre) - join_ring_radius(q) > ball) continue;
+            if (dv_dot(dv_sub(q->centre, p->centre), out) - ring_reach(q, out) < 0) return 1;
+        }
+    }
+    return 0;
+}
+
+/* Site i given up: the rings it left out back in the walls. */
+static void release_rings(join_plan *plan, size_t i, size_t *owner, size_t *port_of, size_t ring_count)
+{
+    give_up(&plan->sites[i]);
+    plan->unjoined++;
+    for (size_t r = 0; r < ring_count; r++) {
+        if (owner[r] == i + 1) owner[r] = 0;
+        if (port_of[r] == i + 1) port_of[r] = 0;
+    }
+}
+
+/* A site left unjoined keeps its arms' walls up to its centre; where such
+ * a wall reaches behind the plane of a joined neighbour's port on the edge
+ * between (the two sites close together), it would run through that
+ * neighbour's piece, so the neighbour is given up too: two junctions left
+ * as separate tubes rather than a piece crossed by a wall. One pass. */
+static void give_up_crossed(const tg_ring_list *rings, join_plan *plan, size_t *owner, size_t *port_of)
+{
+    for (size_t j = 0; j < plan->site_count; j++) {
+        const join_site *sj = &plan->sites[j];
+        for (size_t k = 0; !sj->joined && k < sj->arm_count; k++) {
+            const join_arm *b = &plan->arms[sj->first_arm + k];
+            for (size_t m = 0; m < join_arm_length(b); m++) {
+                size_t r = join_arm_ring(b, m), i = port_of[r] ? port_of[r] - 1 : j;
+                if (i != j && plan->sites[i].joined && wall_behind_port(rings, plan, i, j, k, r, owner))
+                    release_rings(plan, i, owner, port_of, rings->count);
+            }
+        }
+    }
+}
+
 /* Then, site by site in order, each built piece's rings claimed: the
- * site joined, or (its ports crossing an earlier site's) given up. */
-static int claim_sites(join_plan *plan, size_t *owner, size_t *port_of)
+ * site joined, or (its ports crossing an earlier site's) given up; then
+ * those a neighbour's walls would cross. */
+static int claim_sites(const tg_ring_list *rings, join_plan *plan, size_t *owner, size_t *port_of)
 {
     for (size_t i = 0; i < plan->site_count; i++) {
         join_site *s = &plan->sites[i];
         if (s->status == TG_JUNCTION_NO_MEMORY) return -1;
         s->joined = s->built && claim_rings(plan, i, owner, port_of) == 0;
-        if (!s->joined) tg_junction_mesh_free(&s->mesh), free(s->colours), s->colours = NULL;
+        if (!s->joined) give_up(s);
         plan->unjoined += !s->joined;
     }
+    give_up_crossed(rings, plan, owner, port_of);
     return 0;
 }
 
@@ -223,7 +291,7 @@ int tg_joins_find(const tg_centreline *c, const tg_ring_list *rings, int sides, 
     rc = tg_join_sites_find(c, &tree, rings, plan);
     search_job job = {rings, plan};
     if (rc == 0) tg_executor_run(executor, plan->site_count, search_site, &job);
-    if (rc == 0) rc = claim_sites(plan, owner, port_of);
+    if (rc == 0) rc = claim_sites(rings, plan, owner, port_of);
     tg_tree_free(&tree);
 cleanup:
     free(port_of);
