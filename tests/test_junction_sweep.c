@@ -5,16 +5,19 @@
  *
  * The trees: Y shapes, T shapes (a branch from a trunk's middle), three to
  * five arms from one point, and a small ball (a lone path of rings about
- * the centre, as an SWC soma is written) with three to eight neurites;
+ * the centre, as an SWC soma is written) with three to eight neurites,
+ * and pairs of junctions 2 to 10 radii apart (a Y's daughter forking);
  * arms straight or curving a few degrees a row, radii one to four times
  * apart, 20 to 170 degrees between arms, rows 0.05 to 1 radius apart.
  *
  * Per tree: the junctions joined and those left as separate tubes; when
  * none is left, the mesh must be closed and manifold; and no triangle of
  * a piece may cross another triangle of the mesh (a wall, a cap or a
- * piece). A junction left unjoined is allowed (counted); a joined one that
- * opens the surface or crosses a wall is a bug. TG_SWEEP_CASES=N runs N
- * trees instead; a failing tree is written to build/test-output/sweep/. */
+ * piece, a wall of a junction left unjoined beside it too). A junction
+ * left unjoined is allowed (counted); a joined one that opens the surface
+ * or crosses a wall is a bug. TG_SWEEP_CASES=N runs N trees instead,
+ * TG_SWEEP_ONLY=I tree I alone; a failing tree is written to
+ * build/test-output/sweep/. */
 #include "support.h"
 
 #include <math.h>
@@ -351,7 +354,6 @@ static const char *const FAIL_NAME[FAIL_KINDS] = {"build refused", "joined but n
 typedef struct outcome {
     size_t joined, left, expected;
     int failed[FAIL_KINDS];
-    int crossed_beside_unjoined;  /* walls of a junction left as separate tubes through a piece: allowed, counted */
     char why[700];
 } outcome;
 
@@ -378,12 +380,11 @@ static outcome run_case(const sweep_case *c, const char *text)
         out.failed[FAIL_OPEN] = !tg_closed_manifold(t.positions, t.vertex_count, t.indices, t.triangle_count, out.why, sizeof out.why);
     size_t a = 0, b = 0, first = t.wall_triangles + t.cap_triangles;
     size_t crossings = tg_mesh_crossings(t.positions, t.indices, t.triangle_count, first, t.join_triangles, &a, &b);
-    out.crossed_beside_unjoined = crossings && t.unjoined > 0;
     if (crossings) {
-        out.failed[FAIL_CROSSING] = t.unjoined == 0;
+        out.failed[FAIL_CROSSING] = 1;
         const char *whose = b < t.wall_triangles ? "wall" : (b < first ? "cap" : "piece");
-        snprintf(out.why, sizeof out.why, "%zu crossings, the first piece triangle %zu and %s triangle %zu", crossings, a - first,
-                 whose, b);
+        snprintf(out.why, sizeof out.why, "%zu crossings, the first piece triangle %zu and %s triangle %zu; %zu junctions left", crossings,
+                 a - first, whose, b, t.unjoined);
     }
     tg_tube_free(&t);
     tg_centreline_free(&line);
@@ -393,7 +394,7 @@ static outcome run_case(const sweep_case *c, const char *text)
 /* ---- the sweep ---- */
 
 typedef struct tally {
-    size_t cases, junctions, expected, joined, crossed_beside_unjoined;
+    size_t cases, junctions, expected, joined;
     size_t kind_junctions[KINDS], kind_joined[KINDS];
     size_t sides_junctions[3], sides_joined[3];
     size_t failed[FAIL_KINDS];
@@ -416,10 +417,8 @@ static void count_case(tally *s, size_t index)
     outcome o = run_case(&c, text);
     size_t junctions = o.joined + o.left;
     s->cases++, s->junctions += junctions, s->expected += c.junctions, s->joined += o.joined;
-    s->crossed_beside_unjoined += o.crossed_beside_unjoined;
     s->kind_junctions[c.kind] += junctions, s->kind_joined[c.kind] += o.joined;
     s->sides_junctions[sides_slot(c.sides)] += junctions, s->sides_joined[sides_slot(c.sides)] += o.joined;
-    if (o.crossed_beside_unjoined) print_message("case %zu: %s, beside a junction left unjoined (allowed)\n", index, o.why), save_failure(index, text);
     for (int k = 0; k < FAIL_KINDS; k++)
         if (o.failed[k]) {
             char what[600];
@@ -443,7 +442,6 @@ static void print_tally(const tally *s)
     for (int k = 0; k < 3; k++)
         print_message("  %3d sides %4zu junctions, %5.1f%% joined\n", SIDES[k], s->sides_junctions[k],
                       share(s->sides_joined[k], s->sides_junctions[k]));
-    print_message("  trees where a piece is crossed by the walls of a junction left unjoined: %zu\n", s->crossed_beside_unjoined);
     for (int k = 0; k < FAIL_KINDS; k++) print_message("  failures, %s: %zu\n", FAIL_NAME[k], s->failed[k]);
 }
 
