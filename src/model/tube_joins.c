@@ -239,9 +239,12 @@ static void release_rings(join_plan *plan, size_t i, size_t *owner, size_t *port
  * a wall reaches behind the plane of a joined neighbour's port on the edge
  * between (the two sites close together), it would run through that
  * neighbour's piece, so the neighbour is given up too: two junctions left
- * as separate tubes rather than a piece crossed by a wall. One pass. */
-static void give_up_crossed(const tg_ring_list *rings, join_plan *plan, size_t *owner, size_t *port_of)
+ * as separate tubes rather than a piece crossed by a wall. How many were
+ * given up (each gives its walls back, which may cross a piece next to
+ * it in turn: the caller passes again until none is). */
+static size_t give_up_crossed(const tg_ring_list *rings, join_plan *plan, size_t *owner, size_t *port_of)
 {
+    size_t given_up = 0;
     for (size_t j = 0; j < plan->site_count; j++) {
         const join_site *sj = &plan->sites[j];
         for (size_t k = 0; !sj->joined && k < sj->arm_count; k++) {
@@ -249,10 +252,11 @@ static void give_up_crossed(const tg_ring_list *rings, join_plan *plan, size_t *
             for (size_t m = 0; m < join_arm_length(b); m++) {
                 size_t r = join_arm_ring(b, m), i = port_of[r] ? port_of[r] - 1 : j;
                 if (i != j && plan->sites[i].joined && wall_behind_port(rings, plan, i, j, k, r, owner))
-                    release_rings(plan, i, owner, port_of, rings->count);
+                    release_rings(plan, i, owner, port_of, rings->count), given_up++;
             }
         }
     }
+    return given_up;
 }
 
 /* Then, site by site in order, each built piece's rings claimed: the
@@ -267,7 +271,7 @@ static int claim_sites(const tg_ring_list *rings, join_plan *plan, size_t *owner
         if (!s->joined) give_up(s);
         plan->unjoined += !s->joined;
     }
-    give_up_crossed(rings, plan, owner, port_of);
+    while (give_up_crossed(rings, plan, owner, port_of) > 0) continue;
     return 0;
 }
 
