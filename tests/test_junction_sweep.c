@@ -16,7 +16,8 @@
  * piece, a wall of a junction left unjoined beside it too). A junction
  * left unjoined is allowed (counted); a joined one that opens the surface
  * or crosses a wall is a bug. TG_SWEEP_CASES=N runs N trees instead,
- * TG_SWEEP_ONLY=I tree I alone; a failing tree is written to
+ * TG_SWEEP_ONLY=I tree I alone, TG_SWEEP_VERBOSE=1 names the trees with
+ * a junction left; a failing tree is written to
  * build/test-output/sweep/. */
 #include "support.h"
 
@@ -419,6 +420,11 @@ static void count_case(tally *s, size_t index)
     s->cases++, s->junctions += junctions, s->expected += c.junctions, s->joined += o.joined;
     s->kind_junctions[c.kind] += junctions, s->kind_joined[c.kind] += o.joined;
     s->sides_junctions[sides_slot(c.sides)] += junctions, s->sides_joined[sides_slot(c.sides)] += o.joined;
+    if (o.left && getenv("TG_SWEEP_VERBOSE")) {
+        char what[600];
+        describe(&c, what, sizeof what);
+        print_message("case %zu: %zu of %zu left: %s\n", index, o.left, junctions, what);
+    }
     for (int k = 0; k < FAIL_KINDS; k++)
         if (o.failed[k]) {
             char what[600];
