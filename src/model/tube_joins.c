@@ -21,7 +21,9 @@
  *  - the piece (tg_junction_build); where the ports overlap, once more at
  *    half as far again, then separate tubes.
  * A junction whose ports would cross a neighbour's on the edge between is
- * left unjoined too (the later one, by node). The rings between a joined
+ * left unjoined too (the later one, by node); and a joined one is given
+ * up when the walls of an unjoined neighbour reach behind one of its
+ * ports' planes (they would cross its piece). The rings between a joined
  * junction's centre and its ports are left out of the walls, which so run
  * from port to port (tube_runs.c).
  *
