@@ -70,7 +70,27 @@ static const float *arm_colour(const tg_ring_list *rings, const join_arm *a)
     return rings->rings[a->port != JOIN_NONE ? a->port : a->near].rgb;
 }
 
-#define COLOUR_PASSES 8
+#define COLOUR_PASSES 6
+
+/* One pass: each vertex but the first `fixed` takes the mean of its
+ * neighbours' colours in `was`. Each edge is taken once, from its
+ * lower-numbered end (an edge between two triangles is in both, walked
+ * both ways; a port's edges, in one, join fixed vertices only). */
+static void blend_pass(const tg_junction_mesh *m, const float *was, const float *degree, float *sum, float *c, size_t fixed)
+{
+    size_t nv = m->vertex_count;
+    memset(sum, 0, 3 * nv * sizeof *sum);
+    for (size_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *f = m->indices + 3 * t;
+        for (int e = 0; e < 3; e++) {
+            uint32_t a = f[e], b = f[e == 2 ? 0 : e + 1];
+            if (a > b) continue;
+            for (int k = 0; k < 3; k++) sum[3 * a + (size_t)k] += was[3 * b + (size_t)k], sum[3 * b + (size_t)k] += was[3 * a + (size_t)k];
+        }
+    }
+    for (size_t v = fixed; v < nv; v++)
+        for (int k = 0; k < 3 && degree[v] > 0; k++) c[3 * v + (size_t)k] = sum[3 * v + (size_t)k] / degree[v];
+}
 
 /* s->colours: the piece's colours blended from its ports' across it. Each
  * vertex starts with its nearest arm's colour; then each but the ports'
@@ -81,21 +101,20 @@ static int blend_colours(const tg_ring_list *rings, const join_plan *plan, join_
 {
     const tg_junction_mesh *m = &s->mesh;
     size_t nv = m->vertex_count;
-    float *c = s->colours = malloc(3 * nv * sizeof *c), *sum = malloc(4 * nv * sizeof *sum), *was = malloc(3 * nv * sizeof *was);
-    if (!c || !sum || !was) return free(sum), free(was), -1;
+    float *c = s->colours = malloc(3 * nv * sizeof *c), *sum = malloc(3 * nv * sizeof *sum), *was = malloc(3 * nv * sizeof *was);
+    float *degree = calloc(nv ? nv : 1, sizeof *degree);
+    if (!c || !sum || !was || !degree) return free(sum), free(was), free(degree), -1;
     for (size_t v = 0; v < nv; v++) memcpy(c + 3 * v, arm_colour(rings, &plan->arms[s->first_arm + m->arm[v]]), 3 * sizeof *c);
+    for (size_t t = 0; t < m->triangle_count; t++)
+        for (int e = 0; e < 3; e++) {
+            uint32_t a = m->indices[3 * t + (size_t)e], b = m->indices[3 * t + (size_t)(e == 2 ? 0 : e + 1)];
+            if (a < b) degree[a] += 1, degree[b] += 1;
+        }
     for (int pass = 0; pass < COLOUR_PASSES; pass++) {
         memcpy(was, c, 3 * nv * sizeof *was);
-        memset(sum, 0, 4 * nv * sizeof *sum);
-        for (size_t i = 0; i < 3 * m->triangle_count; i++) {
-            uint32_t a = m->indices[i], b = m->indices[i % 3 == 2 ? i - 2 : i + 1];
-            for (int k = 0; k < 3; k++) sum[4 * a + (size_t)k] += was[3 * b + (size_t)k], sum[4 * b + (size_t)k] += was[3 * a + (size_t)k];
-            sum[4 * a + 3] += 1, sum[4 * b + 3] += 1;
-        }
-        for (size_t v = fixed; v < nv; v++)
-            for (int k = 0; k < 3 && sum[4 * v + 3] > 0; k++) c[3 * v + (size_t)k] = sum[4 * v + (size_t)k] / sum[4 * v + 3];
+        blend_pass(m, was, degree, sum, c, fixed);
     }
-    free(sum), free(was);
+    free(sum), free(was), free(degree);
     return 0;
 }
 
