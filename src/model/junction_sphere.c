@@ -14,6 +14,10 @@
 
 #include "3dgen/maths.h"
 
+/* A collar's fewest directions: fewer make a star of long triangles
+ * where the collars give way to the coarse spread. */
+#define COLLAR_LEAST 12
+
 /* The coarse spacing, as an angle: a ninth as many directions round a
  * great circle as the rings have sides, from 20 to 40 (360 sides: 40,
  * 9 degrees apart), and the coarse spread's count, its sphere's area over
@@ -72,9 +76,9 @@ static size_t add_collars(jcone *cones, size_t count, size_t p, int sides, dvec3
     size_t n = 0;
     double gap = 0, step = c->step;
     int m = sides;
-    for (int level = 1; step < coarse_step(sides) && m > 6; level++) {
+    for (int level = 1; step < coarse_step(sides) && m > COLLAR_LEAST; level++) {
         int shrink = level == 1 ? 3 : 2;  /* a third of the ring's first: the fans of three cost little to see */
-        m = m / shrink > 6 ? m / shrink : 6;
+        m = m / shrink > COLLAR_LEAST ? m / shrink : COLLAR_LEAST;
         step *= shrink;
         gap += 0.87 * step;
         c->collar = gap;
@@ -164,11 +168,12 @@ static size_t add_crease(const jcone *cones, size_t count, size_t p, size_t q, i
 }
 
 /* The ports' vertices, their collars (half as many as a ring, then a
- * quarter, ..., six at least: fewer than a ring and six a level more) and
+ * quarter, ..., COLLAR_LEAST at least: fewer than a ring and that many a
+ * level more) and
  * the coarse spread. */
 size_t tg_jsphere_room(const jports *j)
 {
-    return j->count * (2 * (size_t)j->sides + 6 * 32) + j->count * j->count * 128 + coarse_count(j->sides) + 8;
+    return j->count * (2 * (size_t)j->sides + COLLAR_LEAST * 32) + j->count * j->count * 128 + coarse_count(j->sides) + 8;
 }
 
 size_t tg_jsphere_extra(jcone *cones, const jports *j, dvec3 *out, size_t room)

@@ -1,6 +1,7 @@
 /* A junction's piece (tube_joins.c): what tg_junction_build is given of
  * each arm (its shape near the centre, its port ring as the wall stores
  * it), and the call. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -70,51 +71,51 @@ static const float *arm_colour(const tg_ring_list *rings, const join_arm *a)
     return rings->rings[a->port != JOIN_NONE ? a->port : a->near].rgb;
 }
 
-#define COLOUR_PASSES 6
-
-/* One pass: each vertex but the first `fixed` takes the mean of its
- * neighbours' colours in `was`. Each edge is taken once, from its
- * lower-numbered end (an edge between two triangles is in both, walked
- * both ways; a port's edges, in one, join fixed vertices only). */
-static void blend_pass(const tg_junction_mesh *m, const float *was, const float *degree, float *sum, float *c, size_t fixed)
+/* How far p is outside arm a's tube (its axis samples' cone segments; 0
+ * inside), and the tube's least radius. */
+static double outside_arm(const tg_junction_arm *a, dvec3 p, double *radius)
 {
-    size_t nv = m->vertex_count;
-    memset(sum, 0, 3 * nv * sizeof *sum);
-    for (size_t t = 0; t < m->triangle_count; t++) {
-        const uint32_t *f = m->indices + 3 * t;
-        for (int e = 0; e < 3; e++) {
-            uint32_t a = f[e], b = f[e == 2 ? 0 : e + 1];
-            if (a > b) continue;
-            for (int k = 0; k < 3; k++) sum[3 * a + (size_t)k] += was[3 * b + (size_t)k], sum[3 * b + (size_t)k] += was[3 * a + (size_t)k];
-        }
+    double best = HUGE_VAL;
+    *radius = HUGE_VAL;
+    for (size_t i = 0; i < a->axis_count; i++) {
+        const tg_arm_sample *s0 = &a->axis[i], *s1 = &a->axis[i + 1 < a->axis_count ? i + 1 : i];
+        dvec3 d = dv_sub(s1->centre, s0->centre);
+        double len2 = dv_dot(d, d), t = len2 > 0 ? dv_dot(dv_sub(p, s0->centre), d) / len2 : 0;
+        t = t < 0 ? 0 : (t > 1 ? 1 : t);
+        double r = s0->radius + t * (s1->radius - s0->radius), out = join_distance(p, dv_add(s0->centre, dv_scale(d, t))) - r;
+        best = out < best ? out : best;
+        *radius = s0->radius < *radius ? s0->radius : *radius;
     }
-    for (size_t v = fixed; v < nv; v++)
-        for (int k = 0; k < 3 && degree[v] > 0; k++) c[3 * v + (size_t)k] = sum[3 * v + (size_t)k] / degree[v];
+    return best > 0 ? best : 0;
 }
 
-/* s->colours: the piece's colours blended from its ports' across it. Each
- * vertex starts with its nearest arm's colour; then each but the ports'
- * (fixed, so that the colour runs on from the walls) takes the mean of
- * its neighbours' over COLOUR_PASSES passes, each from the pass before
- * (the same whatever the order). 0, or -1 out of memory. */
-static int blend_colours(const tg_ring_list *rings, const join_plan *plan, join_site *s, size_t fixed)
+/* s->colours: each of the piece's own vertices the mean of the arms'
+ * colours weighted by 1 / (d^2 + (r / 10)^2)^2 for its distance d outside
+ * each arm's tube (r the tube's radius), so that a vertex on one arm's
+ * tube has that arm's colour and the colours meet where the tubes do, in
+ * the crotch and the neck of a neurite on its soma, smoothly; the ports'
+ * vertices their ring's, as the wall. 0, or -1 out of memory. */
+static int blend_colours(const tg_ring_list *rings, const join_plan *plan, join_site *s, const tg_junction_arm *arms, size_t fixed)
 {
     const tg_junction_mesh *m = &s->mesh;
-    size_t nv = m->vertex_count;
-    float *c = s->colours = malloc(3 * nv * sizeof *c), *sum = malloc(3 * nv * sizeof *sum), *was = malloc(3 * nv * sizeof *was);
-    float *degree = calloc(nv ? nv : 1, sizeof *degree);
-    if (!c || !sum || !was || !degree) return free(sum), free(was), free(degree), -1;
-    for (size_t v = 0; v < nv; v++) memcpy(c + 3 * v, arm_colour(rings, &plan->arms[s->first_arm + m->arm[v]]), 3 * sizeof *c);
-    for (size_t t = 0; t < m->triangle_count; t++)
-        for (int e = 0; e < 3; e++) {
-            uint32_t a = m->indices[3 * t + (size_t)e], b = m->indices[3 * t + (size_t)(e == 2 ? 0 : e + 1)];
-            if (a < b) degree[a] += 1, degree[b] += 1;
+    float *c = s->colours = malloc(3 * (m->vertex_count ? m->vertex_count : 1) * sizeof *c);
+    if (!c) return -1;
+    for (size_t v = 0; v < m->vertex_count; v++) {
+        const float *own = arm_colour(rings, &plan->arms[s->first_arm + m->arm[v]]);
+        if (v < fixed) {
+            memcpy(c + 3 * v, own, 3 * sizeof *c);
+            continue;
         }
-    for (int pass = 0; pass < COLOUR_PASSES; pass++) {
-        memcpy(was, c, 3 * nv * sizeof *was);
-        blend_pass(m, was, degree, sum, c, fixed);
+        dvec3 p = dv(m->positions[3 * v], m->positions[3 * v + 1], m->positions[3 * v + 2]);
+        double sum[3] = {0, 0, 0}, total = 0;
+        for (size_t i = 0; i < s->arm_count; i++) {
+            double r, d = outside_arm(&arms[i], p, &r), e = d * d + r * r / 100, w = 1 / (e * e);
+            const float *rgb = arm_colour(rings, &plan->arms[s->first_arm + i]);
+            for (int k = 0; k < 3; k++) sum[k] += w * ((double)rgb[k] - own[k]);  /* about its own: arms all of one colour give it exactly */
+            total += w;
+        }
+        for (int k = 0; k < 3; k++) c[3 * v + (size_t)k] = total > 0 ? (float)(own[k] + sum[k] / total) : own[k];
     }
-    free(sum), free(was), free(degree);
     return 0;
 }
 
@@ -130,7 +131,7 @@ int tg_join_piece_build(const tg_ring_list *rings, const join_plan *plan, join_s
     rc = tg_junction_build(s->centre, 0.0, arms, s->arm_count, plan->sides, &s->mesh);
     size_t ports = 0;
     for (size_t i = 0; i < s->arm_count; i++) ports += arms[i].ring != NULL;
-    if (rc == TG_JUNCTION_OK && blend_colours(rings, plan, s, ports * (size_t)plan->sides) != 0) rc = TG_JUNCTION_NO_MEMORY;
+    if (rc == TG_JUNCTION_OK && blend_colours(rings, plan, s, arms, ports * (size_t)plan->sides) != 0) rc = TG_JUNCTION_NO_MEMORY;
 cleanup:
     for (size_t i = 0; in && i < s->arm_count; i++) free(in[i].axis), free(in[i].ring);
     free(in);
