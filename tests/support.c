@@ -471,3 +471,42 @@ size_t tg_mesh_crossings(const float *positions, const uint32_t *indices, size_t
     free(g.start), free(g.list), free(boxes), free(seen);
     return crossings;
 }
+
+void tg_text_put(tg_text *b, const char *format, ...)
+{
+    char line[256];
+    va_list ap;
+    va_start(ap, format);
+    int n = vsnprintf(line, sizeof line, format, ap);
+    va_end(ap);
+    assert_true(n >= 0 && (size_t)n < sizeof line);
+    if (b->size + (size_t)n + 1 > b->room) {
+        b->room = 2 * (b->size + (size_t)n + 1);
+        b->text = realloc(b->text, b->room);
+        assert_non_null(b->text);
+    }
+    memcpy(b->text + b->size, line, (size_t)n + 1);
+    b->size += (size_t)n;
+}
+
+tg_facing_count tg_render_facing(const tg_scene *scene, const tg_view *view, int inner_cull, int size)
+{
+    tg_framebuffer fb;
+    tg_context ctx;
+    assert_int_equal(tg_framebuffer_init(&fb, size, size), 0);
+    tg_context_init(&ctx, &fb);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    style.stage = TG_STAGE_FACING;
+    style.inner_cull = inner_cull;
+    assert_int_equal(tg_render_main(&ctx, scene, view, &style), 0);
+    tg_facing_count n = {0, 0, 0};
+    for (int i = 0; i < size * size; i++) {
+        const uint8_t *p = fb.color + 4 * i;
+        if (p[0] == 255 && p[1] == 255 && p[2] == 255) n.outer++;
+        else if (p[0] == 255 && p[1] == 0 && p[2] == 0) n.inner++;
+        else if (p[0] || p[1] || p[2]) n.other++;
+    }
+    tg_context_free(&ctx);
+    tg_framebuffer_free(&fb);
+    return n;
+}

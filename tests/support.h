@@ -8,7 +8,9 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include "3dgen/model.h"
 #include "3dgen/render.h"
+#include "3dgen/scene.h"
 
 /* Compares decoded pixels with tests/golden/NAME.png. With TG_UPDATE_GOLDEN=1
  * in the environment the golden is (re)written instead. On a mismatch writes
@@ -34,31 +36,10 @@ tg_allocator tg_counting_allocator(tg_counted_memory *m, long grant);
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define TG_SANITIZED 1
-#include "3dgen/model.h"
-/* A centreline read from a file, or parsed from text named "t.txt", and a
- * tube built from it; each fails the test with the library's message. */
-tg_centreline tg_test_load(const char *path);
-tg_centreline tg_test_parse(const char *text);
-tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
-
 #endif
-#include "3dgen/model.h"
-/* A centreline read from a file, or parsed from text named "t.txt", and a
- * tube built from it; each fails the test with the library's message. */
-tg_centreline tg_test_load(const char *path);
-tg_centreline tg_test_parse(const char *text);
-tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
-
 #endif
 #ifndef TG_SANITIZED
 #define TG_SANITIZED 0
-#include "3dgen/model.h"
-/* A centreline read from a file, or parsed from text named "t.txt", and a
- * tube built from it; each fails the test with the library's message. */
-tg_centreline tg_test_load(const char *path);
-tg_centreline tg_test_parse(const char *text);
-tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
-
 #endif
 
 /* The 3dgen under test: $BIN, or build/3dgen. */
@@ -100,11 +81,21 @@ int tg_segment_crosses(const double p[3], const double q[3], const double a[3], 
 size_t tg_mesh_crossings(const float *positions, const uint32_t *indices, size_t triangles, size_t first, size_t count,
                          size_t *a, size_t *b);
 
-#include "3dgen/model.h"
 /* A centreline read from a file, or parsed from text named "t.txt", and a
  * tube built from it; each fails the test with the library's message. */
 tg_centreline tg_test_load(const char *path);
 tg_centreline tg_test_parse(const char *text);
 tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
+
+/* Text built up line by line (a centreline file made by a test): printf
+ * into it; text is malloc'd, NUL-terminated. */
+typedef struct tg_text { char *text; size_t size, room; } tg_text;
+void tg_text_put(tg_text *b, const char *format, ...);
+
+/* The facing stage (--stage facing) of a scene from a view, size x size,
+ * as counts of white (the wall's outer side), red (its inner side) and
+ * other non-black pixels. */
+typedef struct tg_facing_count { long outer, inner, other; } tg_facing_count;
+tg_facing_count tg_render_facing(const tg_scene *scene, const tg_view *view, int inner_cull, int size);
 
 #endif

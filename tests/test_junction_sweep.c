@@ -280,28 +280,10 @@ static sweep_case make_case(size_t index)
 
 /* ---- the text file ---- */
 
-typedef struct text_buf { char *text; size_t size, room; } text_buf;
-
-static void put(text_buf *b, const char *format, ...)
-{
-    char line[200];
-    va_list ap;
-    va_start(ap, format);
-    int n = vsnprintf(line, sizeof line, format, ap);
-    va_end(ap);
-    if (b->size + (size_t)n + 1 > b->room) {
-        b->room = 2 * (b->size + (size_t)n + 1);
-        b->text = realloc(b->text, b->room);
-        assert_non_null(b->text);
-    }
-    memcpy(b->text + b->size, line, (size_t)n + 1);
-    b->size += (size_t)n;
-}
-
-static void put_row(text_buf *b, v3 p, double radius) { put(b, "%.7f, %.7f, %.7f, %.7f\n", p.x, p.y, p.z, radius); }
+static void put_row(tg_text *b, v3 p, double radius) { tg_text_put(b, "%.7f, %.7f, %.7f, %.7f\n", p.x, p.y, p.z, radius); }
 
 /* Arm a's rows from row `from`, outward or (inward) back to the centre. */
-static void put_arm(text_buf *b, const sweep_case *c, const arm_spec *a, size_t from, int inward)
+static void put_arm(tg_text *b, const sweep_case *c, const arm_spec *a, size_t from, int inward)
 {
     static v3 rows[MAX_ROWS + 2];
     size_t n = arm_rows(c, a, rows);
@@ -310,13 +292,13 @@ static void put_arm(text_buf *b, const sweep_case *c, const arm_spec *a, size_t 
 
 /* A ball of radius c->ball about the centre: rings 10 degrees apart from
  * pole to pole along c->ball_axis, as src/formats/swc_paths.c writes a soma. */
-static void put_ball(text_buf *b, const sweep_case *c)
+static void put_ball(tg_text *b, const sweep_case *c)
 {
     for (int k = 0; k < 18; k++) {
         double a = 5 + 10 * k;
         put_row(b, v_add(c->centre, v_scale(c->ball_axis, -c->ball * tg_cos_deg(a))), c->ball * tg_sin_deg(a));
     }
-    put(b, "\n");
+    tg_text_put(b, "\n");
 }
 
 /* The case's paths: a Y's trunk in to the centre and its daughters out; a
@@ -324,14 +306,14 @@ static void put_ball(text_buf *b, const sweep_case *c)
  * in (either way round must do); the ball first. */
 static char *case_text(const sweep_case *c)
 {
-    text_buf b = {0};
-    put(&b, "X, Y, Z, Radius\n");
+    tg_text b = {0};
+    tg_text_put(&b, "X, Y, Z, Radius\n");
     if (c->kind == KIND_BALL) put_ball(&b, c);
     for (size_t i = 0; i < c->arm_count; i++) {
         if (c->kind == KIND_T && i == 0) continue;
         put_arm(&b, c, &c->arms[i], 0, i == 0 || (c->kind == KIND_T && i == 1));
         if (c->kind == KIND_T && i == 1) put_arm(&b, c, &c->arms[0], 1, 0);
-        put(&b, "\n");
+        tg_text_put(&b, "\n");
     }
     return b.text;
 }

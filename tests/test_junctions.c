@@ -44,38 +44,20 @@ static tg_centreline load_tree(const char *path)
 
 /* ---- trees made here ---- */
 
-typedef struct { char *text; size_t size, room; } text_buf;
-
-static void put(text_buf *b, const char *format, ...)
-{
-    va_list ap;
-    va_start(ap, format);
-    char line[200];
-    int n = vsnprintf(line, sizeof line, format, ap);
-    va_end(ap);
-    if (b->size + (size_t)n + 1 > b->room) {
-        b->room = 2 * (b->size + (size_t)n + 1);
-        b->text = realloc(b->text, b->room);
-        assert_non_null(b->text);
-    }
-    memcpy(b->text + b->size, line, (size_t)n + 1);
-    b->size += (size_t)n;
-}
-
 /* A straight run of rows from (x, y, z) along the unit (dx, dy, dz), every half unit. */
-static void put_run(text_buf *b, double x, double y, double z, double dx, double dy, double dz, double length, double r)
+static void put_run(tg_text *b, double x, double y, double z, double dx, double dy, double dz, double length, double r)
 {
-    for (int k = 0; k <= (int)(2 * length + 0.5); k++) put(b, "%.6f, %.6f, %.6f, %.3f\n", x + dx * k / 2, y + dy * k / 2, z + dz * k / 2, r);
-    put(b, "\n");
+    for (int k = 0; k <= (int)(2 * length + 0.5); k++) tg_text_put(b, "%.6f, %.6f, %.6f, %.3f\n", x + dx * k / 2, y + dy * k / 2, z + dz * k / 2, r);
+    tg_text_put(b, "\n");
 }
 
 /* A Y: a trunk along z up to the origin, two daughters leaving it at
  * `half_angle` degrees either side in the x-z plane. */
 static tg_centreline y_tree(double half_angle)
 {
-    text_buf b = {0};
+    tg_text b = {0};
     double a = half_angle * PI / 180;
-    put(&b, "X, Y, Z, Radius\n");
+    tg_text_put(&b, "X, Y, Z, Radius\n");
     put_run(&b, 0, 0, -20, 0, 0, 1, 20, 2.0);
     put_run(&b, 0, 0, 0, sin(a), 0, cos(a), 20, 1.6);
     put_run(&b, 0, 0, 0, -sin(a), 0, cos(a), 20, 1.4);
@@ -87,8 +69,8 @@ static tg_centreline y_tree(double half_angle)
 /* A T: a trunk along z through the origin, a branch leaving its middle along x. */
 static tg_centreline t_tree(void)
 {
-    text_buf b = {0};
-    put(&b, "X, Y, Z, Radius\n");
+    tg_text b = {0};
+    tg_text_put(&b, "X, Y, Z, Radius\n");
     put_run(&b, 0, 0, -20, 0, 0, 1, 40, 2.0);
     put_run(&b, 0, 0, 0, 1, 0, 0, 20, 1.2);
     tg_centreline c = tg_test_parse(b.text);
@@ -101,11 +83,11 @@ static tg_centreline t_tree(void)
  * which two daughters part: the two are joined as one. */
 static tg_centreline close_pair(void)
 {
-    text_buf b = {0};
+    tg_text b = {0};
     double a = 35 * PI / 180;
-    put(&b, "X, Y, Z, Radius\n");
+    tg_text_put(&b, "X, Y, Z, Radius\n");
     put_run(&b, 0, 0, -20, 0, 0, 1, 20, 2.0);
-    put(&b, "0, 0, 0, 2.0\n0, 0, 0.3, 2.0\n\n");
+    tg_text_put(&b, "0, 0, 0, 2.0\n0, 0, 0.3, 2.0\n\n");
     put_run(&b, 0, 0, 0, 0, 1, 0, 12, 1.0);
     put_run(&b, 0, 0, 0.3, sin(a), 0, cos(a), 20, 1.6);
     put_run(&b, 0, 0, 0.3, -sin(a), 0, cos(a), 20, 1.4);
@@ -177,29 +159,13 @@ static void test_the_sample_bifurcation_is_one_closed_surface(void **state)
 
 /* ---- the facing stage ---- */
 
-typedef struct { long outer, inner; } facing_count;
-
-static facing_count render_facing(const tg_scene *scene, tg_vec3 eye, tg_vec3 aim, double fovy)
+/* The facing stage from eye toward aim. */
+static tg_facing_count render_facing(const tg_scene *scene, tg_vec3 eye, tg_vec3 aim, double fovy)
 {
-    tg_framebuffer fb;
-    tg_context ctx;
-    assert_int_equal(tg_framebuffer_init(&fb, SIZE, SIZE), 0);
-    tg_context_init(&ctx, &fb);
-    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
-    style.stage = TG_STAGE_FACING;
     tg_view v = tg_view_start();
     v.kind = TG_VIEW_CUSTOM;
     v.eye = eye, v.aim = aim, v.up = tg_v3(0, 1, 0), v.fovy = (float)fovy;
-    assert_int_equal(tg_render_main(&ctx, scene, &v, &style), 0);
-    facing_count n = {0, 0};
-    for (int i = 0; i < SIZE * SIZE; i++) {
-        const uint8_t *p = fb.color + 4 * i;
-        n.outer += p[0] == 255 && p[1] == 255 && p[2] == 255;
-        n.inner += p[0] == 255 && p[1] == 0 && p[2] == 0;
-    }
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
-    return n;
+    return tg_render_facing(scene, &v, 1, SIZE);
 }
 
 /* From inside the Y: up the trunk toward the carina from several depths,
@@ -214,10 +180,10 @@ static void test_from_inside_a_junction_no_outer_side_shows(void **state)
     long white = 0, red = 0;
     for (int depth = 2; depth <= 12; depth += 2)
         for (int fov = 40; fov <= 90; fov += 50) {
-            facing_count up = render_facing(&scene, tg_v3(0, 0, (float)-depth), tg_v3(0, 0, 5), fov);
+            tg_facing_count up = render_facing(&scene, tg_v3(0, 0, (float)-depth), tg_v3(0, 0, 5), fov);
             for (int side = -1; side <= 1; side += 2) {
                 tg_vec3 eye = tg_v3((float)(side * sin(a) * depth), 0, (float)(cos(a) * depth));
-                facing_count back = render_facing(&scene, eye, tg_v3(0, 0, -5), fov);
+                tg_facing_count back = render_facing(&scene, eye, tg_v3(0, 0, -5), fov);
                 white += back.outer, red += back.inner;
             }
             white += up.outer, red += up.inner;
@@ -242,7 +208,7 @@ static void test_from_outside_a_capped_tree_no_inner_side_shows(void **state)
         for (int yaw = 0; yaw < 360; yaw += 45) {
             double el = elevations[e] * PI / 180, az = yaw * PI / 180, d = 25;
             tg_vec3 eye = tg_v3((float)(d * cos(el) * sin(az)), (float)(d * sin(el)), (float)(d * cos(el) * cos(az)));
-            facing_count n = render_facing(&scene, eye, tg_v3(0, 0, 0), 30);
+            tg_facing_count n = render_facing(&scene, eye, tg_v3(0, 0, 0), 30);
             white += n.outer, red += n.inner;
         }
     print_message("outside the capped Y: %ld white, %ld red\n", white, red);

@@ -303,36 +303,12 @@ static void test_sharp_corners_resampled_are_circular_arcs(void **state)
 
 /* ---- the facing stage ---- */
 
-typedef struct { long outer, inner, other; } facing_count;
-
-static facing_count render_facing(const tg_scene *scene, const tg_view *view, int inner_cull)
-{
-    tg_framebuffer fb;
-    tg_context ctx;
-    assert_int_equal(tg_framebuffer_init(&fb, SIZE, SIZE), 0);
-    tg_context_init(&ctx, &fb);
-    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
-    style.stage = TG_STAGE_FACING;
-    style.inner_cull = inner_cull;
-    assert_int_equal(tg_render_main(&ctx, scene, view, &style), 0);
-    facing_count n = {0, 0, 0};
-    for (int i = 0; i < SIZE * SIZE; i++) {
-        const uint8_t *p = fb.color + 4 * i;
-        if (p[0] == 255 && p[1] == 255 && p[2] == 255) n.outer++;
-        else if (p[0] == 255 && p[1] == 0 && p[2] == 0) n.inner++;
-        else if (p[0] || p[1] || p[2]) n.other++;
-    }
-    tg_context_free(&ctx);
-    tg_framebuffer_free(&fb);
-    return n;
-}
-
 /* From outside: eyes all round the arch, from just above its open ends to
  * overhead (and from below, its ends closed: `below`), every face drawn or
  * the inner culled. Sums over the views. */
-static facing_count outside(const tg_scene *scene, int inner_cull, int below)
+static tg_facing_count outside(const tg_scene *scene, int inner_cull, int below)
 {
-    facing_count sum = {0, 0, 0};
+    tg_facing_count sum = {0, 0, 0};
     static const double elevations[] = {8, 30, 55, 80, -30, -60};
     for (int e = 0; e < (below ? 6 : 4); e++)
         for (int yaw = 0; yaw < 360; yaw += 30) {
@@ -343,7 +319,7 @@ static facing_count outside(const tg_scene *scene, int inner_cull, int below)
             v.eye = tg_v3((float)(3 + d * cos(el) * sin(az)), (float)(5 + d * sin(el)), (float)(0.75 + d * cos(el) * cos(az)));
             v.up = tg_v3(0, 1, 0);
             v.fovy = 30;
-            facing_count n = render_facing(scene, &v, inner_cull);
+            tg_facing_count n = tg_render_facing(scene, &v, inner_cull, SIZE);
             assert_true(n.outer > 500);  /* the arch is in view */
             sum.outer += n.outer, sum.inner += n.inner, sum.other += n.other;
         }
@@ -351,15 +327,15 @@ static facing_count outside(const tg_scene *scene, int inner_cull, int below)
 }
 
 /* From inside: the eye on every 20th row, looking along the path both ways. */
-static facing_count inside(const tg_scene *scene, const tg_centreline *c)
+static tg_facing_count inside(const tg_scene *scene, const tg_centreline *c)
 {
-    facing_count sum = {0, 0, 0};
+    tg_facing_count sum = {0, 0, 0};
     for (size_t row = 0; row + 1 < c->row_count; row += 20)
         for (int back = 0; back < 2; back++) {
             tg_view v = tg_view_start();
             v.at = (double)row;
             v.look_back = back;
-            facing_count n = render_facing(scene, &v, 1);
+            tg_facing_count n = tg_render_facing(scene, &v, 1, SIZE);
             sum.outer += n.outer, sum.inner += n.inner, sum.other += n.other;
         }
     return sum;
@@ -372,7 +348,7 @@ static void test_facing_stage_over_many_views(void **state)
     for (int resample = 0; resample < 2; resample++) {
         tg_tube t = build(&c, resample);
         tg_scene scene = tg_scene_make(&c, &t);
-        facing_count out = outside(&scene, 1, 0), out_all = outside(&scene, 0, 0), in = inside(&scene, &c);
+        tg_facing_count out = outside(&scene, 1, 0), out_all = outside(&scene, 0, 0), in = inside(&scene, &c);
         print_message("resample %s: outside %ld white %ld red (every face drawn: %ld red), inside %ld red %ld white\n",
                       resample ? "on" : "off", out.outer, out.inner, out_all.inner, in.inner, in.outer);
         assert_int_equal(out.other + out_all.other + in.other, 0);  /* white, red and the black background alone */
@@ -398,7 +374,7 @@ static void test_facing_stage_of_the_capped_arch_from_everywhere(void **state)
     for (int resample = 0; resample < 2; resample++) {
         tg_tube t = build_capped(&c, resample, TG_CAPS_ROUND);
         tg_scene scene = tg_scene_make(&c, &t);
-        facing_count out = outside(&scene, 1, 1);
+        tg_facing_count out = outside(&scene, 1, 1);
         print_message("capped, resample %s: outside %ld white %ld red\n", resample ? "on" : "off", out.outer, out.inner);
         assert_int_equal(out.other, 0);
         if (resample) assert_int_equal(out.inner, 0);
@@ -444,14 +420,14 @@ static void test_facing_stage_on_seed_rows_run_either_way(void **state)
         for (int cull = 0; cull < 2; cull++) {
             tg_view view = tg_view_start();
             view.kind = sides[v];
-            facing_count out = render_facing(&scene, &view, cull);
+            tg_facing_count out = tg_render_facing(&scene, &view, cull, SIZE);
             assert_true(out.outer > 1000);
             assert_int_equal(out.inner, 0);
         }
     for (size_t path = 0; path < 2; path++) {
         tg_view view = tg_view_start();
         view.path = path, view.at = 3;
-        facing_count in = render_facing(&scene, &view, 1);
+        tg_facing_count in = tg_render_facing(&scene, &view, 1, SIZE);
         assert_int_equal(in.outer, 0);
         assert_true(in.inner > SIZE * SIZE / 2);
     }
