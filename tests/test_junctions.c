@@ -110,7 +110,8 @@ static int closed(const tg_tube *t, char *why, size_t size)
     return tg_closed_manifold(t->positions, t->vertex_count, t->indices, t->triangle_count, why, size);
 }
 
-/* The capped tree is one closed surface with its junctions joined, and not without them. */
+/* The capped tree is one closed surface with its junctions joined, no
+ * piece crossing anything, and not closed without them. */
 static void expect_closed_tree(tg_centreline c, const char *what, size_t junctions)
 {
     char why[200] = "";
@@ -124,6 +125,11 @@ static void expect_closed_tree(tg_centreline c, const char *what, size_t junctio
     assert_true(t.join_triangles > 0);
     assert_true(ok);
     assert_int_equal(tg_tube_triangle_count(&c, &o), t.triangle_count);
+    /* and no piece's triangle passes through another triangle of the mesh */
+    size_t a = 0, b = 0, first = t.wall_triangles + t.cap_triangles;
+    size_t crossings = tg_mesh_crossings(t.positions, t.indices, t.triangle_count, first, t.join_triangles, &a, &b);
+    if (crossings) print_message("%s: %zu crossings, the first triangles %zu and %zu\n", what, crossings, a, b);
+    assert_int_equal(crossings, 0);
     tg_tube_free(&t);
     tg_tube apart = tg_test_build(&c, options(&c, TG_CAPS_ROUND, 0));
     assert_int_equal(apart.join_triangles, 0);
