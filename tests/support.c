@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "3dgen/image.h"
+#include "3dgen/polylines.h"
 #include "3dgen/sha256.h"
 
 void tg_hash_pixels(const uint8_t *rgba, int w, int h, char out[65])
@@ -509,4 +510,37 @@ tg_facing_count tg_render_facing(const tg_scene *scene, const tg_view *view, int
     tg_context_free(&ctx);
     tg_framebuffer_free(&fb);
     return n;
+}
+
+tg_centreline tg_test_load_tree(const char *path)
+{
+    unsigned char *data;
+    size_t size;
+    tg_error err;
+    tg_polylines pl;
+    tg_centreline c;
+    tg_polylines_options opt = {.radius_array = NULL};
+    tg_polylines_result res;
+    if (tg_read_whole_file(path, &data, &size, &err) != 0) fail_msg("%s", err.message);
+    size_t n = strlen(path);
+    int swc = n >= 4 && strcmp(path + n - 4, ".swc") == 0;
+    int rc = swc ? tg_swc_parse(data, size, path, &pl, &err) : tg_vtk_xml_parse(data, size, path, &pl, &err);
+    free(data);
+    if (rc != 0) fail_msg("%s", err.message);
+    if (tg_polylines_to_centreline(&pl, path, &opt, &c, &res, &err) != 0) fail_msg("%s", err.message);
+    tg_polylines_free(&pl);
+    return c;
+}
+
+void tg_assert_same_image(const char *a, const char *b)
+{
+    tg_image x, y;
+    char err[600];
+    if (tg_png_read(a, &x, err, sizeof err) != 0) fail_msg("%s", err);
+    if (tg_png_read(b, &y, err, sizeof err) != 0) fail_msg("%s", err);
+    assert_int_equal(x.width, y.width);
+    assert_int_equal(x.height, y.height);
+    if (memcmp(x.rgba, y.rgba, (size_t)x.width * x.height * 4) != 0) fail_msg("%s and %s differ", a, b);
+    tg_image_free(&x);
+    tg_image_free(&y);
 }

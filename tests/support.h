@@ -87,6 +87,12 @@ tg_centreline tg_test_load(const char *path);
 tg_centreline tg_test_parse(const char *text);
 tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
 
+/* A VTK XML (.vtp) or SWC (.swc, by its name) file through its reader and
+ * made into paths, as 3dgen reads it; fails the test with the message. */
+tg_centreline tg_test_load_tree(const char *path);
+/* Fails the test unless the PNG files a and b decode to the same pixels. */
+void tg_assert_same_image(const char *a, const char *b);
+
 /* Text built up line by line (a centreline file made by a test): printf
  * into it; text is malloc'd, NUL-terminated. */
 typedef struct tg_text { char *text; size_t size, room; } tg_text;

@@ -176,19 +176,6 @@ static void test_version_help_info(void **state)
     free(out);
 }
 
-static void assert_same_image(const char *a, const char *b)
-{
-    tg_image x, y;
-    char err[600];
-    assert_int_equal(tg_png_read(a, &x, err, sizeof err), 0);
-    assert_int_equal(tg_png_read(b, &y, err, sizeof err), 0);
-    assert_int_equal(x.width, y.width);
-    assert_int_equal(x.height, y.height);
-    assert_memory_equal(x.rgba, y.rgba, (size_t)x.width * x.height * 4);
-    tg_image_free(&x);
-    tg_image_free(&y);
-}
-
 static void test_fly_frames(void **state)
 {
     (void)state;
@@ -198,15 +185,15 @@ static void test_fly_frames(void **state)
     assert_true(exists(OUT "/fly/frame-00001.png") && exists(OUT "/fly/frame-00025.png"));
     assert_false(exists(OUT "/fly/frame-00026.png"));
     assert_int_equal(run("render data/model3.txt --at 1 --size 64x48 -o " OUT "/at1.png", NULL, 0), 0);
-    assert_same_image(OUT "/fly/frame-00001.png", OUT "/at1.png");
+    tg_assert_same_image(OUT "/fly/frame-00001.png", OUT "/at1.png");
     /* Frame 3 at 2 per row is row 2 exactly. */
     assert_int_equal(run("render data/model3.txt --at 2 --size 64x48 -o " OUT "/at2.png", NULL, 0), 0);
-    assert_same_image(OUT "/fly/frame-00003.png", OUT "/at2.png");
+    tg_assert_same_image(OUT "/fly/frame-00003.png", OUT "/at2.png");
     /* A sub-range keeps the numbering; --every thins it. */
     assert_int_equal(run("fly data/model3.txt -o " OUT "/part --per-row 2 --size 64x48 --frames 4:9 --every 2", NULL, 0), 0);
     assert_int_equal(tg_count_entries(OUT "/part", ".png"), 3);
     assert_true(exists(OUT "/part/frame-00004.png") && exists(OUT "/part/frame-00006.png") && exists(OUT "/part/frame-00008.png"));
-    assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
+    tg_assert_same_image(OUT "/part/frame-00006.png", OUT "/fly/frame-00006.png");
     expect("fly data/model3.txt -o " OUT "/part --per-row 2 --frames 20:30", 1, "3dgen fly: --frames: expected frames from 1 to 25, found 20:30");
     /* A frame that cannot be written stops the flythrough with its message
      * and a failing status: on one thread, right there. */
@@ -275,7 +262,7 @@ static void test_fly_threads_same_frames(void **state)
         char a[128], b[128];
         snprintf(a, sizeof a, OUT "/fly1/frame-%05zu.png", f);
         snprintf(b, sizeof b, OUT "/fly3/frame-%05zu.png", f);
-        assert_same_image(a, b);
+        tg_assert_same_image(a, b);
     }
 }
 
@@ -300,12 +287,12 @@ static void test_reference_pipeline_from_the_commands(void **state)
     assert_int_equal(run("render data/model3.txt --view right -o " OUT "/fast.png", NULL, 0), 0);
     assert_int_equal(run("render data/model3.txt --view right --pipeline reference -o " OUT "/reference.png", NULL, 0), 0);
     assert_int_equal(run("render data/model3.txt --view right --pipeline fast -o " OUT "/fast-named.png", NULL, 0), 0);
-    assert_same_image(OUT "/fast.png", OUT "/reference.png");
-    assert_same_image(OUT "/fast.png", OUT "/fast-named.png");
+    tg_assert_same_image(OUT "/fast.png", OUT "/reference.png");
+    tg_assert_same_image(OUT "/fast.png", OUT "/fast-named.png");
     assert_int_equal(system("rm -rf " OUT "/flyf " OUT "/flyr && mkdir -p " OUT "/flyf " OUT "/flyr"), 0);
     assert_int_equal(run("fly data/model2.txt -o " OUT "/flyr --frames 5:5 --size 80x60 --pipeline reference", NULL, 0), 0);
     assert_int_equal(run("fly data/model2.txt -o " OUT "/flyf --frames 5:5 --size 80x60", NULL, 0), 0);
-    assert_same_image(OUT "/flyf/frame-00005.png", OUT "/flyr/frame-00005.png");
+    tg_assert_same_image(OUT "/flyf/frame-00005.png", OUT "/flyr/frame-00005.png");
     const char *pixels = " --at 4 --pixel 250,250 --pixel 10,10 --pixel 100,400";
     char args[256];
     snprintf(args, sizeof args, "explain data/model2.txt%s", pixels);
@@ -430,7 +417,7 @@ static void test_background_applies_to_layouts(void **state)
     (void)state;
     assert_int_equal(run("render data/model2.txt --layout -o " OUT "/layout.png", NULL, 0), 0);
     assert_int_equal(run("render data/model2.txt --layout --background 0,0,0 -o " OUT "/layout-black.png", NULL, 0), 0);
-    assert_same_image(OUT "/layout.png", OUT "/layout-black.png");  /* black is still the default */
+    tg_assert_same_image(OUT "/layout.png", OUT "/layout-black.png");  /* black is still the default */
     assert_int_equal(pixel_at(OUT "/layout.png", 0, 0), 0x000000);
     assert_int_equal(run("render data/model2.txt --layout --background 0,1,0 -o " OUT "/layout-green.png", NULL, 0), 0);
     assert_int_equal(pixel_at(OUT "/layout-green.png", 0, 0), 0x00ff00);
@@ -456,7 +443,7 @@ static void test_standard_input_and_end_of_options(void **state)
     free(out);
     assert_int_equal(run("render - --size 64x48 -o " OUT "/stdin.png < data/model3.txt", NULL, 0), 0);
     assert_int_equal(run("render data/model3.txt --size 64x48 -o " OUT "/file.png", NULL, 0), 0);
-    assert_same_image(OUT "/stdin.png", OUT "/file.png");
+    tg_assert_same_image(OUT "/stdin.png", OUT "/file.png");
     tg_write_text(OUT "/bad-stdin.txt", "0 0 0 0.5\n0 1 zz 0.5\n");
     expect("render - -o " OUT "/a.png < " OUT "/bad-stdin.txt", 1, "<stdin>:2:5: expected a number, found 'zz'");
     expect("info - < /dev/null", 1, "<stdin>:1:1: expected centreline rows, found an empty file");

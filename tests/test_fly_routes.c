@@ -32,19 +32,6 @@ static void assert_output_has(const char *file, const char *text)
     free(out);
 }
 
-static void assert_same_image(const char *a, const char *b)
-{
-    tg_image x, y;
-    char err[600];
-    assert_int_equal(tg_png_read(a, &x, err, sizeof err), 0);
-    assert_int_equal(tg_png_read(b, &y, err, sizeof err), 0);
-    assert_int_equal(x.width, y.width);
-    assert_int_equal(x.height, y.height);
-    if (memcmp(x.rgba, y.rgba, (size_t)x.width * x.height * 4) != 0) fail_msg("%s and %s differ", a, b);
-    tg_image_free(&x);
-    tg_image_free(&y);
-}
-
 /* Frames f of fly folders a and b, from first to last, the same images. */
 static void assert_same_frames(const char *a, const char *b, int first, int last)
 {
@@ -52,7 +39,7 @@ static void assert_same_frames(const char *a, const char *b, int first, int last
         char x[256], y[256];
         snprintf(x, sizeof x, "%s/frame-%05d.png", a, f);
         snprintf(y, sizeof y, "%s/frame-%05d.png", b, f);
-        assert_same_image(x, y);
+        tg_assert_same_image(x, y);
     }
 }
 
@@ -95,17 +82,17 @@ static void test_fly_follows_the_route_through_a_junction(void **state)
     tg_first_line(OUT "/stderr.txt", line, sizeof line);
     assert_string_equal(line, "3dgen fly: following root to E1 (23 rows, 2 pieces; 3dgen info lists the end points for --route A:B)");
     assert_int_equal(run("render data/bifurcation.vtp --route root:E1 --at 11 --size 48x36 -o " OUT "/junction.png"), 0);
-    assert_same_image(OUT "/bif/frame-00021.png", OUT "/junction.png");
+    tg_assert_same_image(OUT "/bif/frame-00021.png", OUT "/junction.png");
     assert_int_equal(run("render data/bifurcation.vtp --route root:E1 --at 11.5 --size 48x36 -o " OUT "/past.png"), 0);
-    assert_same_image(OUT "/bif/frame-00022.png", OUT "/past.png");
+    tg_assert_same_image(OUT "/bif/frame-00022.png", OUT "/past.png");
     /* The other branch, from tip to tip, frames numbered across it. */
     assert_int_equal(run("fly data/bifurcation.vtp --route E1:E2 -o " OUT "/tips --per-row 1 --size 48x36"), 0);
     assert_int_equal(tg_count_entries(OUT "/tips", ".png"), 22);
     assert_int_equal(run("render data/bifurcation.vtp --route E1:E2 --at 13 --size 48x36 -o " OUT "/tips13.png"), 0);
-    assert_same_image(OUT "/tips/frame-00013.png", OUT "/tips13.png");
+    tg_assert_same_image(OUT "/tips/frame-00013.png", OUT "/tips13.png");
     assert_int_equal(run("fly data/bifurcation.vtp --route E1:E2 -o " OUT "/part --per-row 1 --size 48x36 --frames 11:15 --every 2"), 0);
     assert_int_equal(tg_count_entries(OUT "/part", ".png"), 3);
-    assert_same_image(OUT "/part/frame-00015.png", OUT "/tips/frame-00015.png");
+    tg_assert_same_image(OUT "/part/frame-00015.png", OUT "/tips/frame-00015.png");
     /* --path flies one path alone, as before routes. */
     assert_int_equal(run("fly data/bifurcation.vtp --path 3 -o " OUT "/path3 --per-row 1 --size 48x36"), 0);
     assert_int_equal(tg_count_entries(OUT "/path3", ".png"), 10);
@@ -121,7 +108,7 @@ static void test_one_path_flies_as_before(void **state)
     assert_int_equal(tg_count_entries(OUT "/m2", ".png"), 26 * 2 + 1);
     assert_same_frames(OUT "/m2", OUT "/m2p", 1, 26 * 2 + 1);
     assert_int_equal(run("render data/model2.txt --at 7.5 --size 48x36 -o " OUT "/m2at.png"), 0);
-    assert_same_image(OUT "/m2/frame-00014.png", OUT "/m2at.png");
+    tg_assert_same_image(OUT "/m2/frame-00014.png", OUT "/m2at.png");
     assert_int_equal(run("fly data/network.txt -o " OUT "/net --per-row 2 --size 48x36"), 0);
     assert_int_equal(run("fly data/network.txt -o " OUT "/netp --path 1 --per-row 2 --size 48x36"), 0);
     assert_int_equal(tg_count_entries(OUT "/net", ".png"), 9);

@@ -23,25 +23,6 @@
 #define OUT "build/test-output/junctions"
 #define PI 3.14159265358979323846
 
-/* A .vtp or .swc file as 3dgen reads it. */
-static tg_centreline load_tree(const char *path)
-{
-    unsigned char *data;
-    size_t size;
-    tg_error err;
-    tg_polylines pl;
-    tg_centreline c;
-    tg_polylines_options opt = {0};
-    tg_polylines_result res;
-    assert_int_equal(tg_read_whole_file(path, &data, &size, &err), 0);
-    int swc = strstr(path, ".swc") != NULL;
-    if ((swc ? tg_swc_parse : tg_vtk_xml_parse)(data, size, path, &pl, &err) != 0) fail_msg("%s", err.message);
-    free(data);
-    if (tg_polylines_to_centreline(&pl, path, &opt, &c, &res, &err) != 0) fail_msg("%s", err.message);
-    tg_polylines_free(&pl);
-    return c;
-}
-
 /* ---- trees made here ---- */
 
 /* A straight run of rows from (x, y, z) along the unit (dx, dy, dz), every half unit. */
@@ -160,7 +141,7 @@ static void test_junctions_a_row_apart_are_one_piece(void **state)
 static void test_the_sample_bifurcation_is_one_closed_surface(void **state)
 {
     (void)state;
-    expect_closed_tree(load_tree("data/bifurcation.vtp"), "data/bifurcation.vtp", 1);
+    expect_closed_tree(tg_test_load_tree("data/bifurcation.vtp"), "data/bifurcation.vtp", 1);
 }
 
 /* ---- the facing stage ---- */
@@ -229,7 +210,7 @@ static void test_from_outside_a_capped_tree_no_inner_side_shows(void **state)
 static void test_a_neuron_is_one_closed_body(void **state)
 {
     (void)state;
-    tg_centreline c = load_tree("data/neuron.swc");
+    tg_centreline c = tg_test_load_tree("data/neuron.swc");
     tg_tree tree;
     tg_error err;
     assert_int_equal(tg_tree_build(&c, "data/neuron.swc", &tree, &err), 0);
@@ -244,7 +225,7 @@ static void test_a_neuron_is_one_closed_body(void **state)
 static void test_junctions_do_not_depend_on_the_threads(void **state)
 {
     (void)state;
-    tg_centreline c = load_tree("data/neuron.swc");
+    tg_centreline c = tg_test_load_tree("data/neuron.swc");
     tg_tube_options o = options(&c, TG_CAPS_ROUND, 1);
     tg_tube one = tg_test_build(&c, o);
     o.executor = (tg_executor){tg_run_backwards, NULL, 2};

@@ -40,21 +40,10 @@ static model from_text(const char *text)
 }
 
 /* A VTK XML or SWC sample through its reader, as 3dgen reads it. */
-static model from_reader(const char *path, int swc)
+static model from_reader(const char *path)
 {
     model m;
-    tg_error err;
-    unsigned char *data;
-    size_t size;
-    tg_polylines pl;
-    tg_polylines_result res;
-    tg_polylines_options opt = {.radius_array = NULL};
-    if (tg_read_whole_file(path, &data, &size, &err) != 0) fail_msg("%s", err.message);
-    int rc = swc ? tg_swc_parse(data, size, path, &pl, &err) : tg_vtk_xml_parse(data, size, path, &pl, &err);
-    free(data);
-    if (rc != 0) fail_msg("%s", err.message);
-    if (tg_polylines_to_centreline(&pl, path, &opt, &m.line, &res, &err) != 0) fail_msg("%s", err.message);
-    tg_polylines_free(&pl);
+    m.line = tg_test_load_tree(path);
     build_tree(&m, path);
     return m;
 }
@@ -99,7 +88,7 @@ static void assert_pieces(const tg_route *r, const char *expected)
 static void test_a_bifurcation_is_one_junction(void **state)
 {
     (void)state;
-    model m = from_reader("data/bifurcation.vtp", 0);
+    model m = from_reader("data/bifurcation.vtp");
     assert_int_equal(m.line.path_count, 3);
     assert_int_equal(m.tree.node_count, 4);
     assert_int_equal(m.tree.edge_count, 3);
@@ -221,7 +210,7 @@ static void test_an_swc_neuron_is_one_tree(void **state)
         forks += s[i].children >= 2;
         if (s[i].children == 0 && s[i].far > s[far].far) far = i;
     }
-    model m = from_reader("data/neuron.swc", 1);
+    model m = from_reader("data/neuron.swc");
     assert_int_equal(m.tree.part_count, 2);
     assert_int_equal(m.tree.end_count, tips + 2);  /* and the ball's two poles */
     assert_int_equal(m.tree.junction_count, forks);
@@ -244,7 +233,7 @@ static void test_an_swc_neuron_is_one_tree(void **state)
 static void test_routes_through_the_bifurcation(void **state)
 {
     (void)state;
-    model m = from_reader("data/bifurcation.vtp", 0);
+    model m = from_reader("data/bifurcation.vtp");
     tg_route r;
     assert_int_equal(tg_route_farthest(&m.tree, &m.line, m.tree.root, &r), 0);
     assert_pieces(&r, "1:1-11 2:1-13");  /* the longer branch: 15.7081 against 15.7056 */
@@ -303,7 +292,7 @@ static double apart(tg_vec3 a, tg_vec3 b) { return tg_v3_length(tg_v3_sub(a, b))
 static void test_the_eye_goes_smoothly_through_a_junction(void **state)
 {
     (void)state;
-    model m = from_reader("data/bifurcation.vtp", 0);
+    model m = from_reader("data/bifurcation.vtp");
     tg_route r;
     assert_int_equal(tg_route_farthest(&m.tree, &m.line, m.tree.root, &r), 0);
     tg_scene scene = tg_scene_make(&m.line, NULL);
@@ -355,7 +344,7 @@ static double share_off(const uint8_t *a, const uint8_t *b, size_t n)
 static void test_detail_and_culling_hold_on_a_route(void **state)
 {
     (void)state;
-    model m = from_reader("data/bifurcation.vtp", 0);
+    model m = from_reader("data/bifurcation.vtp");
     tg_route r;
     assert_int_equal(tg_route_farthest(&m.tree, &m.line, m.tree.root, &r), 0);
     tg_tube tube;

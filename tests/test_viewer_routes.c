@@ -25,16 +25,7 @@ static int setup(void **state)
 {
     static fixture f;
     tg_error err;
-    unsigned char *data;
-    size_t size;
-    tg_polylines pl;
-    tg_polylines_result res;
-    tg_polylines_options opt = {.radius_array = NULL};
-    assert_int_equal(tg_read_whole_file("data/bifurcation.vtp", &data, &size, &err), 0);
-    assert_int_equal(tg_vtk_xml_parse(data, size, "data/bifurcation.vtp", &pl, &err), 0);
-    free(data);
-    assert_int_equal(tg_polylines_to_centreline(&pl, "data/bifurcation.vtp", &opt, &f.line, &res, &err), 0);
-    tg_polylines_free(&pl);
+    f.line = tg_test_load_tree("data/bifurcation.vtp");
     tg_tube_options o = tg_tube_defaults(&f.line);
     o.sides = 24;
     assert_int_equal(tg_tube_build(&f.line, &o, &f.tube, &err), 0);
