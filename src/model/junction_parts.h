@@ -11,15 +11,13 @@
 
 #include "junction.h"
 
-/* The ports and the sizes they set (junction_ports.c). */
+/* The ports and the junction's size (junction_ports.c). */
 typedef struct jports {
     const tg_junction_arm *arms;
     size_t arm_count;
     int sides;
     size_t count;      /* arms with a port */
     size_t *arm_of;    /* per port: its arm */
-    double *radius;    /* per port: its ring's largest distance from its centre */
-    double max_edge;   /* the piece's longest edge away from the ports */
     double scale;      /* the largest distance of any point of the arms from the centre */
 } jports;
 

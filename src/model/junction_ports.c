@@ -1,16 +1,12 @@
-/* The junction's ports: the arguments checked, each port's radius, the
- * piece's target edge length, and the test that the ports can be joined
- * at all (every port a face of the convex hull of everything else). */
+/* The junction's ports: the arguments checked, which arm each port is,
+ * the junction's size, and the test that the ports can be joined at all
+ * (every port a face of the convex hull of everything else). */
 #include "junction_parts.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 #include "3dgen/maths.h"
-
-/* Away from the ports, edges are at most this fraction of a turn of the
- * thinnest arm: 24 sides round it, the coarsest level of detail's look. */
-#define SIDES_AWAY 24
 
 static int finite3(dvec3 p) { return isfinite(p.x) && isfinite(p.y) && isfinite(p.z); }
 
@@ -50,35 +46,17 @@ static double arm_reach(const tg_junction_arm *a, dvec3 centre, int sides)
     return far;
 }
 
-static double thickest_sample(const tg_junction_arm *a)
+/* Which arm each port is, in the arms' order. */
+static void number_ports(jports *j)
 {
-    double r = 0;
-    for (size_t i = 0; i < a->axis_count; i++) r = a->axis[i].radius > r ? a->axis[i].radius : r;
-    return r;
-}
-
-static void measure_ports(jports *j)
-{
-    double thinnest = HUGE_VAL;
-    for (size_t p = 0, i = 0; i < j->arm_count; i++) {
-        const tg_junction_arm *a = &j->arms[i];
-        double r = 0;
-        for (int k = 0; a->ring && k < j->sides; k++) {
-            dvec3 d = dv_sub(ring_vertex(a, k), a->port_centre);
-            double len = sqrt(dv_dot(d, d));
-            r = len > r ? len : r;
-        }
-        if (a->ring) j->arm_of[p] = i, j->radius[p++] = r;
-        r = a->ring ? r : thickest_sample(a);
-        thinnest = r < thinnest ? r : thinnest;
-    }
-    j->max_edge = 2 * TG_PI * thinnest / SIDES_AWAY;
+    for (size_t p = 0, i = 0; i < j->arm_count; i++)
+        if (j->arms[i].ring) j->arm_of[p++] = i;
 }
 
 int tg_jports_measure(dvec3 centre, double centre_radius, const tg_junction_arm *arms, size_t arm_count, int sides,
                       jports *out)
 {
-    *out = (jports){arms, arm_count, sides, 0, NULL, NULL, 0, 0};
+    *out = (jports){arms, arm_count, sides, 0, NULL, 0};
     if (!arms || arm_count == 0 || arm_count >= 0xffffu || sides < 3 || !finite3(centre) ||
         !(centre_radius >= 0) || !isfinite(centre_radius))
         return TG_JUNCTION_BAD_INPUT;
@@ -90,9 +68,8 @@ int tg_jports_measure(dvec3 centre, double centre_radius, const tg_junction_arm 
     }
     out->scale = centre_radius > out->scale ? centre_radius : out->scale;
     out->arm_of = malloc((out->count + 1) * sizeof *out->arm_of);
-    out->radius = malloc((out->count + 1) * sizeof *out->radius);
-    if (!out->arm_of || !out->radius) return tg_jports_free(out), TG_JUNCTION_NO_MEMORY;
-    measure_ports(out);
+    if (!out->arm_of) return tg_jports_free(out), TG_JUNCTION_NO_MEMORY;
+    number_ports(out);
     return TG_JUNCTION_OK;
 }
 
@@ -128,6 +105,6 @@ int tg_jports_overlap(const jports *j, dvec3 centre, double centre_radius)
 
 void tg_jports_free(jports *j)
 {
-    free(j->arm_of), free(j->radius);
-    j->arm_of = NULL, j->radius = NULL;
+    free(j->arm_of);
+    j->arm_of = NULL;
 }
