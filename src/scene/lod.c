@@ -1,5 +1,6 @@
 /* The tube's chunks drawn (tg_render_chunks): those in view, the wall's
- * nearest first and the marks last, each at its level of detail
+ * nearest first (its caps and the junctions' pieces among it) and the
+ * marks last, each at its level of detail
  * (lod_detail.c, copied into the frame's own mesh by lod_mesh.c) or at
  * full detail, where the wall's far side is left out when its inner face
  * is culled (far_arcs.c). Chunks that the depth buffer's summary shows
@@ -18,14 +19,22 @@ static int nearer_first(const void *pa, const void *pb)
     return a->index < b->index ? -1 : (a->index > b->index);
 }
 
-/* The chunks in view (of those whose winding is `winding`, or all for 0). */
-static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, int winding, chunk_order *order, size_t *wall_chunks)
+/* The marks' chunks, drawn after everything else (thesis 5.3.3: the
+ * program draws them after the wall). The caps and the junctions' pieces
+ * are wall too: sorted with it, so that from inside a soma, whose piece
+ * surrounds the eye, the piece is drawn first and hides what lies beyond. */
+static int is_marks(const tg_tube *t, const tg_chunk *c)
+{
+    return c->first_triangle >= t->wall_triangles && !c->cap && !c->junction;
+}
+
+size_t tg_chunks_in_order(const tg_context *ctx, const tg_tube *t, int winding, chunk_order *order, size_t *wall_chunks)
 {
     size_t n = 0, walls;
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
         if (winding && c->winding != winding) continue;
-        if (c->first_triangle >= t->wall_triangles || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
+        if (is_marks(t, c) || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
         if (c->repeats && ctx->depth_test && ctx->depth_write) continue;  /* hidden by the chunk it repeats */
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
         order[n++] = (chunk_order){sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius, i};
@@ -34,7 +43,7 @@ static size_t visible_in_order(const tg_context *ctx, const tg_tube *t, int wind
     *wall_chunks = walls;
     qsort(order, walls, sizeof *order, nearer_first);
     for (size_t i = 0; i < t->chunk_count; i++)
-        if (t->chunks[i].first_triangle >= t->wall_triangles && (!winding || t->chunks[i].winding == winding) &&
+        if (is_marks(t, &t->chunks[i]) && (!winding || t->chunks[i].winding == winding) &&
             tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
             order[n++] = (chunk_order){0, i};
     return n;
@@ -76,7 +85,7 @@ typedef struct chunk_pass {
 static int plan_pass(tg_context *ctx, chunk_pass *p)
 {
     tg_lod_details(ctx, p->t, p->lod, p->inside, p->details);
-    p->n = visible_in_order(ctx, p->t, p->winding, p->order, &p->walls);
+    p->n = tg_chunks_in_order(ctx, p->t, p->winding, p->order, &p->walls);
     return p->lod ? tg_frame_mesh_init(&p->f, ctx, p->t, p->details, p->order, p->n) : 0;
 }
 
@@ -130,7 +139,7 @@ static int draw_pass(tg_context *ctx, chunk_pass *p)
     int rc = 0;
     for (size_t k = 0; k < p->n && rc == 0; k++) {
         const tg_chunk *c = &p->t->chunks[p->order[k].index];
-        int inner_culled = wall_cull != TG_CULL_NONE && k < p->walls && c->outward == way;
+        int inner_culled = wall_cull != TG_CULL_NONE && c->first_triangle < p->t->wall_triangles && c->outward == way;
         ctx->cull = inner_culled ? wall_cull : own_cull;
         if (!p->reference && hidden(ctx, p, k, c)) continue;
         rc = draw_one(ctx, p, &copy, k, inner_culled);

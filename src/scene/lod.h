@@ -21,6 +21,12 @@ typedef struct { int side_step, ring_step; } lod_detail;
  * order is a function of the view alone. */
 typedef struct { double distance; size_t index; } chunk_order;
 
+/* lod.c: the chunks in view of ctx's matrices (of those whose winding is
+ * `winding`, or all for 0) into order, in drawing order: the wall's, its
+ * caps and the junctions' pieces nearest first (the first *wall_chunks),
+ * then the marks'; returns how many. */
+size_t tg_chunks_in_order(const tg_context *ctx, const tg_tube *t, int winding, chunk_order *order, size_t *wall_chunks);
+
 /* The frame's own mesh: the vertices each drawn chunk uses, copied side by
  * side (a coarse chunk uses every 8th vertex of every 2nd ring: reaching
  * them in the tube's arrays would cost a cache miss each, in the vertex
