@@ -1,8 +1,12 @@
-/* The level of detail on trees (src/scene/lod.c): the sample neuron
- * (data/neuron.swc) from inside its soma. Measured: the junctions' pieces
- * are sorted with the wall, so that the soma's piece, around the eye, is
- * drawn first and the occlusion test has it to hide the rest behind
- * (before, the pieces came after every wall chunk and hid nothing). */
+/* The level of detail on trees (src/scene/lod.c, lod_detail.c): the
+ * sample neuron (data/neuron.swc) from inside its soma and from outside.
+ * Measured: the junctions' pieces are sorted with the wall, so that the
+ * soma's piece, around the eye, is drawn first and the occlusion test has
+ * it to hide the rest behind (before, the pieces came after every wall
+ * chunk and hid nothing); the tubes thin on screen are drawn with fewer
+ * sides than a highlight needs, and the image stays within 1% of full
+ * detail (pixels more than 2 levels off, the bench's measure). */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -71,10 +75,62 @@ static void test_the_soma_around_the_eye_is_drawn_first(void **state)
     neuron_free(&n);
 }
 
+/* The percentage of pixels more than 2 levels off in a channel. */
+static double percent_off(const uint8_t *a, const uint8_t *b, size_t pixels)
+{
+    size_t off = 0;
+    for (size_t i = 0; i < pixels; i++) {
+        int far = 0;
+        for (int c = 0; c < 3; c++) far |= abs(a[4 * i + c] - b[4 * i + c]) > 2;
+        off += (size_t)far;
+    }
+    return 100.0 * (double)off / (double)pixels;
+}
+
+/* From outside, the neuron's finest dendrites are under 2 pixels across:
+ * their wall chunks are drawn with fewer than 40 sides (the floor for
+ * tubes wide enough to show a highlight), and the four external views
+ * stay within 1% of full detail (0.13 to 0.22% measured). */
+static void test_thin_tubes_take_fewer_sides(void **state)
+{
+    (void)state;
+    neuron n;
+    neuron_load(&n);
+    tg_style style = tg_style_for(TG_PRESET_DEFAULT);
+    size_t pixels = (size_t)SIZE * SIZE;
+    uint8_t *lod = malloc(4 * pixels);
+    lod_detail *details = malloc(n.tube.chunk_count * sizeof *details);
+    assert_true(lod && details);
+    for (int k = 0; k < 4; k++) {
+        tg_view view = tg_view_start();
+        view.kind = (tg_view_kind)(TG_VIEW_FRONT + k);
+        style.lod = 1;
+        assert_int_equal(tg_render_main(&n.ctx, &n.scene, &view, &style), 0);
+        memcpy(lod, n.fb.color, 4 * pixels);
+        tg_lod_details(&n.ctx, &n.tube, 1, 0, details);
+        size_t thin = 0, walls = 0;
+        for (size_t i = 0; i < n.tube.chunk_count; i++) {
+            if (!n.tube.chunks[i].lod_ok) continue;
+            walls++;
+            thin += n.tube.sides / details[i].side_step < 40;
+        }
+        style.lod = 0;
+        assert_int_equal(tg_render_main(&n.ctx, &n.scene, &view, &style), 0);
+        double off = percent_off(lod, n.fb.color, pixels);
+        print_message("view %d: %zu of %zu wall chunks under 40 sides, %.3f%% of pixels off\n", k, thin, walls, off);
+        assert_true(thin * 5 > walls);  /* the finest dendrites: over a fifth of the chunks */
+        assert_true(off < 1.0);
+    }
+    free(details);
+    free(lod);
+    neuron_free(&n);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_the_soma_around_the_eye_is_drawn_first),
+        cmocka_unit_test(test_thin_tubes_take_fewer_sides),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

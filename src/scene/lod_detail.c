@@ -3,8 +3,9 @@
  *
  *  - with as many ring sides as its size on screen needs, about one side
  *    per LOD_PIXELS pixels of circumference, from the full count down to a
- *    floor. With the eye inside the tube the wall has no silhouette, and
- *    LOD_PIXELS_INSIDE is coarser. make lod-sweep (the eye at some 120
+ *    floor (lower for tubes under THIN_PIXELS across). With the eye
+ *    inside the tube the wall has no silhouette, and LOD_PIXELS_INSIDE is
+ *    coarser. make lod-sweep (the eye at some 120
  *    places along the path, looking round in steps of 60 degrees, level
  *    and 60 up and down) finds at most 0.45% of pixels more than 2 levels
  *    off in 2250 views of digestive, 0.89% of digestive-3d, 0.81% of
@@ -26,6 +27,17 @@
 #include "lod.h"
 
 #define LOD_FLOOR 40  /* the chain ends at 45: fewer sides miss the specular highlight (shininess 10 to 24) */
+/* A tube under THIN_PIXELS across on screen shows no highlight to miss,
+ * nor any shading across it: its chain goes on down to THIN_FLOOR sides
+ * (360: 45, 15, 5; 120: 60, 30, 15, 5), as many as its circumference
+ * needs. The bench's neuron seen whole is hundreds of such tubes, at 60
+ * sides 120 triangles a ring for a pixel or two across; this takes its
+ * external view from 188,000 triangles to 66,000 (from 154 to 415 frames
+ * a second on one thread), with 0.33% of pixels more than 2 levels off
+ * against 0.16% before. At 4 pixels data/neuron.swc's views were 0.64%
+ * off (0.05% before), at 2 pixels 0.19%. */
+#define THIN_PIXELS 2.0
+#define THIN_FLOOR 5
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
 #define LOD_PIXELS_INSIDE 18.0 /* the same with the eye inside the tube */
 /* Rings skipped (tg_chunk.skip_*): about RING_PIXELS apart on screen where
@@ -42,17 +54,22 @@
 #define RING_TURN 0.02
 #define RING_LEVELS 1.0
 
-/* The chain of side counts for n sides, finest first; returns its length. */
-static int chain(int n, int levels[8])
+/* The chain of side counts for n sides, finest first, each dividing the
+ * one before, down to THIN_FLOOR; returns its length, and in *wide how
+ * many of them are at least LOD_FLOOR (a factor of 2 is tried first, so
+ * the chain to LOD_FLOOR is a prefix of this one). */
+static int chain(int n, int levels[8], int *wide)
 {
     int count = 0;
     levels[count++] = n;
+    *wide = 1;
     while (count < 8) {
         int cur = levels[count - 1], next = 0;
         static const int factors[] = {2, 3, 5};
         for (int f = 0; f < 3 && !next; f++)
-            if (cur % factors[f] == 0 && cur / factors[f] >= LOD_FLOOR) next = cur / factors[f];
+            if (cur % factors[f] == 0 && cur / factors[f] >= THIN_FLOOR) next = cur / factors[f];
         if (!next) break;
+        if (next >= LOD_FLOOR && *wide == count) (*wide)++;
         levels[count++] = next;
     }
     return count;
@@ -112,7 +129,7 @@ static double pixels_per_unit(const tg_context *ctx, const tg_tube *t, const tg_
 }
 
 static lod_detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg_chunk *c, const int *levels, int nlevels,
-                           double side_pixels)
+                               int wide, double side_pixels)
 {
     lod_detail full = {1, 1};
     if (!c->lod_ok) return full;
@@ -121,8 +138,8 @@ static lod_detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg
     double px = pixels_per_unit(ctx, t, c, &across);
     if (px == 0) return full;
     double need = 2.0 * TG_PI * c->tube_radius * px / side_pixels;
-    int level = levels[0];
-    for (int i = 0; i < nlevels; i++)
+    int level = levels[0], usable = 2.0 * c->tube_radius * px < THIN_PIXELS ? nlevels : wide;
+    for (int i = 0; i < usable; i++)
         if (levels[i] >= need) level = levels[i];
     lod_detail d = {sides / level, 1};
     /* Along the path: skip rings while the drawn ones stay close enough. */
@@ -138,7 +155,7 @@ static lod_detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg
 void tg_lod_details(const tg_context *ctx, const tg_tube *t, int lod, int inside, lod_detail *details)
 {
     double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
-    int levels[8], nlevels = chain(t->sides, levels);
+    int levels[8], wide, nlevels = chain(t->sides, levels, &wide);
     for (size_t i = 0; i < t->chunk_count; i++)
-        details[i] = lod ? chunk_detail(ctx, t, &t->chunks[i], levels, nlevels, side_pixels) : (lod_detail){1, 1};
+        details[i] = lod ? chunk_detail(ctx, t, &t->chunks[i], levels, nlevels, wide, side_pixels) : (lod_detail){1, 1};
 }
