@@ -116,6 +116,13 @@ static void test_a_repeated_header_starts_a_new_path(void **state)
     tg_centreline_free(&c);
     const char *text = "X Y Z Radius\n0 0 0 1\n0 0 1 1\nX Y Z Radius\n5 0 0 1\n5 0 1 1\n";
     assert_int_equal(tg_centreline_rows_in(text, strlen(text)), 4);
+    /* A byte order mark before a first row of numbers: skipped by the
+     * count as by the parse (fuzz_parse found the count one short). */
+    const char *marked = "\xEF\xBB\xBF" "5,5,0 1\n0,0,4,1\n5,0,0,1\n";
+    assert_int_equal(tg_centreline_rows_in(marked, strlen(marked)), 3);
+    c = parse_opt(marked, NULL, &h);
+    assert_int_equal(c.row_count, 3);
+    tg_centreline_free(&c);
     /* Another header is not the same one: it is a row in error. */
     expect_error("X Y Z Radius\n0 0 0 1\n0 0 1 1\nx y z radius\n5 0 0 1\n5 0 1 1\n", NULL,
                  "t.txt:4:1: expected a number, found 'x'");

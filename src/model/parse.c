@@ -119,10 +119,12 @@ static int starts_as_header(const char *s, size_t n)
 
 /* The rows of a valid file, at most (a VMTK file's repeated centres are
  * dropped), and the line of the row after the first `limit` (0 if there is
- * none). */
+ * none). A UTF-8 byte order mark is skipped, as the parse skips it
+ * (text_start): counted with it, a first line of numbers looked like a
+ * header (found by fuzz_parse). */
 static size_t count_rows(const char *text, size_t size, size_t limit, int *line_over)
 {
-    size_t rows = 0, pos = 0;
+    size_t rows = 0, pos = size >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
     int line = 0;
     *line_over = 0;
     while (pos < size) {
