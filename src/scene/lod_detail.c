@@ -30,12 +30,11 @@
 /* A tube under THIN_PIXELS across on screen shows no highlight to miss,
  * nor any shading across it: its chain goes on down to THIN_FLOOR sides
  * (360: 45, 15, 5; 120: 60, 30, 15, 5), as many as its circumference
- * needs. The bench's neuron seen whole is hundreds of such tubes, at 60
- * sides 120 triangles a ring for a pixel or two across; this takes its
- * external view from 188,000 triangles to 66,000 (from 154 to 415 frames
- * a second on one thread), with 0.33% of pixels more than 2 levels off
- * against 0.16% before. At 4 pixels data/neuron.swc's views were 0.64%
- * off (0.05% before), at 2 pixels 0.19%. */
+ * needs. A neuron seen whole is hundreds of such tubes, which at 60 sides
+ * are 120 triangles a ring for a pixel or two across (docs/performance.md).
+ * Under 4 pixels, data/neuron.swc's external views were 0.64% of pixels
+ * more than 2 levels off full detail (0.05% with the floor alone); under
+ * 2 pixels, 0.19%. */
 #define THIN_PIXELS 2.0
 #define THIN_FLOOR 5
 #define LOD_PIXELS 1.0         /* screen pixels per ring side */
