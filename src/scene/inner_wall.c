@@ -29,6 +29,7 @@
 
 #include "3dgen/scene.h"
 #include "eye.h"
+#include "lod.h"
 
 /* How far from the eye the near plane's rectangle reaches (ctx's
  * perspective projection, column-major as glFrustum makes it); 0 if the
@@ -75,8 +76,8 @@ tg_cull_mode tg_inner_wall_cull(const tg_context *ctx, const tg_tube *t, int *wa
     size_t n = (size_t)t->sides;
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
-        int wall = c->first_triangle < t->wall_triangles;
-        if (!wall && !c->cap && !c->junction) continue;  /* the marks */
+        if (tg_chunk_is_marks(t, c)) continue;
+        int wall = !tg_chunk_copied_whole(t, c);
         if (wall && (!c->lod_ok || (c->outward && *way && c->outward != *way))) return TG_CULL_NONE;
         if (c->outward) *way = c->outward;
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);

@@ -19,22 +19,17 @@ static int nearer_first(const void *pa, const void *pb)
     return a->index < b->index ? -1 : (a->index > b->index);
 }
 
-/* The marks' chunks, drawn after everything else (thesis 5.3.3: the
+/* The marks' chunks are drawn after everything else (thesis 5.3.3: the
  * program draws them after the wall). The caps and the junctions' pieces
  * are wall too: sorted with it, so that from inside a soma, whose piece
  * surrounds the eye, the piece is drawn first and hides what lies beyond. */
-static int is_marks(const tg_tube *t, const tg_chunk *c)
-{
-    return c->first_triangle >= t->wall_triangles && !c->cap && !c->junction;
-}
-
 size_t tg_chunks_in_order(const tg_context *ctx, const tg_tube *t, int winding, chunk_order *order, size_t *wall_chunks)
 {
     size_t n = 0, walls;
     for (size_t i = 0; i < t->chunk_count; i++) {
         const tg_chunk *c = &t->chunks[i];
         if (winding && c->winding != winding) continue;
-        if (is_marks(t, c) || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
+        if (tg_chunk_is_marks(t, c) || !tg_sphere_visible(ctx, c->centre, c->radius)) continue;
         if (c->repeats && ctx->depth_test && ctx->depth_write) continue;  /* hidden by the chunk it repeats */
         tg_vec3 e = tg_mat4_apply_point(&ctx->modelview, c->centre);
         order[n++] = (chunk_order){sqrt((double)e.x * e.x + (double)e.y * e.y + (double)e.z * e.z) - c->radius, i};
@@ -43,7 +38,7 @@ size_t tg_chunks_in_order(const tg_context *ctx, const tg_tube *t, int winding, 
     *wall_chunks = walls;
     qsort(order, walls, sizeof *order, nearer_first);
     for (size_t i = 0; i < t->chunk_count; i++)
-        if (is_marks(t, &t->chunks[i]) && (!winding || t->chunks[i].winding == winding) &&
+        if (tg_chunk_is_marks(t, &t->chunks[i]) && (!winding || t->chunks[i].winding == winding) &&
             tg_sphere_visible(ctx, t->chunks[i].centre, t->chunks[i].radius))
             order[n++] = (chunk_order){0, i};
     return n;

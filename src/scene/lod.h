@@ -80,6 +80,12 @@ int tg_render_chunks_winding(tg_context *ctx, const tg_tube *tube, int lod, int 
  * for the whole tube, their vertices being its last. */
 static inline int tg_chunk_copied_whole(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles; }
 
+/* A marks' chunk: after the wall, and neither a cap nor a junction's piece. */
+static inline int tg_chunk_is_marks(const tg_tube *t, const tg_chunk *c)
+{
+    return tg_chunk_copied_whole(t, c) && !c->cap && !c->junction;
+}
+
 /* A chunk of the wall whose rings share their vertices (lod_ok): its
  * triangles are the strips between its rings in the order
  * tg_draw_grid_part draws them (src/model/tube_wall.c), so at full detail the renderer

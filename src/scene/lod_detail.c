@@ -54,21 +54,18 @@
 #define RING_LEVELS 1.0
 
 /* The chain of side counts for n sides, finest first, each dividing the
- * one before, down to THIN_FLOOR; returns its length, and in *wide how
- * many of them are at least LOD_FLOOR (a factor of 2 is tried first, so
- * the chain to LOD_FLOOR is a prefix of this one). */
-static int chain(int n, int levels[8], int *wide)
+ * one before, down to THIN_FLOOR; returns its length. A factor of 2 is
+ * tried first, so the chain down to LOD_FLOOR is a prefix of this one. */
+static int chain(int n, int levels[8])
 {
     int count = 0;
     levels[count++] = n;
-    *wide = 1;
     while (count < 8) {
         int cur = levels[count - 1], next = 0;
         static const int factors[] = {2, 3, 5};
         for (int f = 0; f < 3 && !next; f++)
             if (cur % factors[f] == 0 && cur / factors[f] >= THIN_FLOOR) next = cur / factors[f];
         if (!next) break;
-        if (next >= LOD_FLOOR && *wide == count) (*wide)++;
         levels[count++] = next;
     }
     return count;
@@ -154,7 +151,8 @@ static lod_detail chunk_detail(const tg_context *ctx, const tg_tube *t, const tg
 void tg_lod_details(const tg_context *ctx, const tg_tube *t, int lod, int inside, lod_detail *details)
 {
     double side_pixels = inside ? LOD_PIXELS_INSIDE : LOD_PIXELS;
-    int levels[8], wide, nlevels = chain(t->sides, levels, &wide);
+    int levels[8], nlevels = chain(t->sides, levels), wide = 1;  /* wide: the levels down to the floor */
+    while (wide < nlevels && levels[wide] >= LOD_FLOOR) wide++;
     for (size_t i = 0; i < t->chunk_count; i++)
         details[i] = lod ? chunk_detail(ctx, t, &t->chunks[i], levels, nlevels, wide, side_pixels) : (lod_detail){1, 1};
 }
