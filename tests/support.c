@@ -544,3 +544,14 @@ void tg_assert_same_image(const char *a, const char *b)
     tg_image_free(&x);
     tg_image_free(&y);
 }
+
+size_t tg_pixels_off(const uint8_t *a, const uint8_t *b, size_t pixels)
+{
+    size_t off = 0;
+    for (size_t i = 0; i < pixels; i++) {
+        int far = 0;
+        for (int c = 0; c < 3; c++) far |= abs(a[4 * i + c] - b[4 * i + c]) > 2;
+        off += (size_t)far;
+    }
+    return off;
+}

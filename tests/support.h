@@ -90,6 +90,9 @@ tg_tube tg_test_build(const tg_centreline *c, tg_tube_options o);
 /* A VTK XML (.vtp) or SWC (.swc, by its name) file through its reader and
  * made into paths, as 3dgen reads it; fails the test with the message. */
 tg_centreline tg_test_load_tree(const char *path);
+/* How many of the RGBA8 pixels of a and b differ by more than 2 levels in
+ * a colour channel (the level of detail's measure, as the bench's). */
+size_t tg_pixels_off(const uint8_t *a, const uint8_t *b, size_t pixels);
 /* Fails the test unless the PNG files a and b decode to the same pixels. */
 void tg_assert_same_image(const char *a, const char *b);
 

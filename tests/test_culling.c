@@ -220,12 +220,7 @@ static void test_level_of_detail_keeps_the_image(void **state)
         assert_int_equal(tg_render_main(ctx, &d.scene, &view, &style), 0);
         style.inner_cull = 1;
         assert_true(submitted * 2 < ctx->stats.submitted);  /* it does draw less */
-        size_t off = 0;
-        for (size_t i = 0; i < n; i++) {
-            int far = 0;
-            for (int c = 0; c < 3; c++) far |= abs(lod[4 * i + c] - fb->color[4 * i + c]) > 2;
-            off += (size_t)far;
-        }
+        size_t off = tg_pixels_off(lod, fb->color, n);
         print_message("view %d: %zu of %zu pixels more than 2 levels off, %zu of %zu triangles\n", k, off, n, submitted,
                       ctx->stats.submitted);
         assert_true(off * 100 < n);

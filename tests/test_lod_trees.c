@@ -44,8 +44,6 @@ static void neuron_free(neuron *n)
     tg_centreline_free(&n->line);
 }
 
-static int is_marks(const tg_tube *t, const tg_chunk *c) { return c->first_triangle >= t->wall_triangles && !c->cap && !c->junction; }
-
 /* The start view's eye is inside the soma: its piece is the first chunk
  * drawn, the pieces are among the wall's chunks, the marks after them. */
 static void test_the_soma_around_the_eye_is_drawn_first(void **state)
@@ -66,25 +64,13 @@ static void test_the_soma_around_the_eye_is_drawn_first(void **state)
     size_t pieces = 0;
     for (size_t k = 0; k < count; k++) {
         const tg_chunk *c = &n.tube.chunks[order[k].index];
-        assert_int_equal(is_marks(&n.tube, c), k >= walls);
+        assert_int_equal(tg_chunk_is_marks(&n.tube, c), k >= walls);
         if (k > 0 && k < walls) assert_true(order[k - 1].distance <= order[k].distance);
         pieces += c->junction != 0;
     }
     assert_true(pieces > 1);
     free(order);
     neuron_free(&n);
-}
-
-/* The percentage of pixels more than 2 levels off in a channel. */
-static double percent_off(const uint8_t *a, const uint8_t *b, size_t pixels)
-{
-    size_t off = 0;
-    for (size_t i = 0; i < pixels; i++) {
-        int far = 0;
-        for (int c = 0; c < 3; c++) far |= abs(a[4 * i + c] - b[4 * i + c]) > 2;
-        off += (size_t)far;
-    }
-    return 100.0 * (double)off / (double)pixels;
 }
 
 /* From outside, the neuron's finest dendrites are under 2 pixels across:
@@ -116,7 +102,7 @@ static void test_thin_tubes_take_fewer_sides(void **state)
         }
         style.lod = 0;
         assert_int_equal(tg_render_main(&n.ctx, &n.scene, &view, &style), 0);
-        double off = percent_off(lod, n.fb.color, pixels);
+        double off = 100.0 * (double)tg_pixels_off(lod, n.fb.color, pixels) / (double)pixels;
         print_message("view %d: %zu of %zu wall chunks under 40 sides, %.3f%% of pixels off\n", k, thin, walls, off);
         assert_true(thin * 5 > walls);  /* the finest dendrites: over a fifth of the chunks */
         assert_true(off < 1.0);
